@@ -1,0 +1,29 @@
+# yalta_core: the language, the interpreter and the control part. Standard C++ only:
+# no Qt here, ever (DESIGN.md §1; CI checks it).
+add_library(yalta_core STATIC
+    util/files.cpp
+    util/large_stack.cpp
+    lang/analysis.cpp
+    lang/checker.cpp
+    lang/declarations.cpp
+    lang/diagnostic.cpp
+    lang/expr.cpp
+    lang/lexer.cpp
+    lang/parser.cpp
+    lang/plan_node.cpp
+    lang/printer.cpp
+    lang/sync_graph.cpp
+    lang/term_checker.cpp
+    lang/expr_checker.cpp
+    lang/expr_parser.cpp
+    lang/term_parser.cpp
+    lang/token_cursor.cpp
+    lang/text_writer.cpp
+)
+add_library(yalta::core ALIAS yalta_core)
+target_include_directories(yalta_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(yalta_core PUBLIC YALTA_VERSION="${PROJECT_VERSION}")
+find_package(Threads REQUIRED)
+target_link_libraries(yalta_core
+    PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads
+    PRIVATE yalta::warnings)

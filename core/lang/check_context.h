@@ -1,0 +1,74 @@
+#pragma once
+
+// Shared state of one run of the checker (checker.cpp, expr_checker.cpp,
+// term_checker.cpp): the program's name tables, what has been used, and the findings.
+
+#include "lang/diagnostic.h"
+#include "lang/program.h"
+
+#include <string>
+#include <string_view>
+#include <unordered_map>
+#include <unordered_set>
+#include <vector>
+
+namespace yalta::lang::detail {
+
+// Where an expression or a plan term stands: the main plan, or a composite class body.
+struct Scope
+{
+    const ClassDecl *owner = nullptr; // null: the main plan
+    const PlanDecl *plan = nullptr;
+    // The action instances this scope's term may name.
+    const std::unordered_map<std::string_view, const ActionDecl *> *actions = nullptr;
+
+    bool hasParam(const std::string &name) const;
+    std::string describe() const; // "plan 'p'" or "class 'c'"
+};
+
+// What may appear in an expression or an effect list.
+enum class EffectPlace { ClassRule, ClassEffects, PlanRule };
+
+struct CheckContext
+{
+    explicit CheckContext(const Program &p) : program(p) {}
+
+    const Program &program;
+    Diagnostics diagnostics;
+
+    std::unordered_map<std::string_view, const RelationDecl *> relations;
+    std::unordered_map<std::string_view, const EventDecl *> events;
+    std::unordered_map<std::string_view, const ConditionDecl *> conditions;
+    std::unordered_map<std::string_view, const ClassDecl *> classes;
+    std::unordered_map<std::string_view, const ActionDecl *> actions;
+    std::unordered_map<std::string_view, const SyncDecl *> syncs;
+    // Local instances of each composite class, by class.
+    std::unordered_map<const ClassDecl *, std::unordered_map<std::string_view, const ActionDecl *>>
+        localActions;
+
+    std::unordered_set<const void *> used; // declarations some other part names
+
+    void error(SourcePos pos, std::string message)
+    {
+        diagnostics.push_back({Severity::Error, pos, std::move(message)});
+    }
+    void warning(SourcePos pos, std::string message)
+    {
+        diagnostics.push_back({Severity::Warning, pos, std::move(message)});
+    }
+    const ClassDecl *classOf(const ActionDecl &action) const;
+};
+
+// expr_checker.cpp
+void checkExpr(CheckContext &ctx, const Expr &expr, const Scope &scope);
+void checkEffects(CheckContext &ctx, const std::vector<Effect> &effects, const Scope &scope,
+                  EffectPlace place);
+// The parameters an expression names, in order of appearance.
+void collectParams(const Expr &expr, std::vector<const Expr *> &out);
+
+// term_checker.cpp
+void checkTerm(CheckContext &ctx, const Node &root, const Scope &scope);
+
+std::string lineRef(SourcePos pos); // "line N"
+
+} // namespace yalta::lang::detail

@@ -1,0 +1,359 @@
+#include "lang/printer.h"
+
+#include "lang/text_writer.h"
+
+#include <charconv>
+#include <cmath>
+
+namespace yalta::lang {
+
+namespace {
+
+std::string formatNumber(double value)
+{
+    if (std::isinf(value))
+        return value > 0 ? "inf" : "-inf";
+    if (value == std::floor(value) && std::fabs(value) < 1e15)
+        return std::to_string(static_cast<long long>(value));
+    // The shortest text that reads back as the same double; positional unless that is
+    // long (1e-12), so that 0.0005 stays 0.0005.
+    char buffer[400];
+    auto fixed = std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::fixed);
+    if (fixed.ec == std::errc() && fixed.ptr - buffer <= 20)
+        return std::string(buffer, fixed.ptr);
+    auto shortest = std::to_chars(buffer, buffer + sizeof buffer, value);
+    return std::string(buffer, shortest.ptr);
+}
+
+std::string quote(const std::string &text)
+{
+    std::string out = "\"";
+    for (char c : text) {
+        switch (c) {
+        case '"': out += "\\\""; break;
+        case '\\': out += "\\\\"; break;
+        case '\n': out += "\\n"; break;
+        case '\t': out += "\\t"; break;
+        default: out += c;
+        }
+    }
+    return out + '"';
+}
+
+// Writes the AST through a TextWriter, one function per construct, in the order and
+// shape of language.md §2-§4.
+class Printer
+{
+public:
+    explicit Printer(TextWriter &writer) : w(writer) {}
+
+    void program(const Program &p);
+    void node(const Node &n);
+
+private:
+    void expr(const Expr &e);
+    void effect(const Effect &e);
+    void binding(const Binding &b);
+    void rule(const Rule &r);
+    void action(const ActionDecl &a);
+    void sync(const SyncDecl &s);
+    void classDecl(const ClassDecl &c);
+    void plan(const PlanDecl &p);
+    void guard(const Guard &g);
+    void state(const Node &n);
+    void sexpr(const SExpr &s);
+
+    TextWriter &w;
+};
+
+void Printer::expr(const Expr &e)
+{
+    switch (e.kind) {
+    case ExprKind::Number: w.atom(formatNumber(e.number)); return;
+    case ExprKind::String: w.atom(quote(e.text)); return;
+    case ExprKind::Boolean: w.atom(e.boolean ? "true" : "false"); return;
+    case ExprKind::Param: w.atom(e.text); return;
+    case ExprKind::DataRef: w.atom("*" + e.text); return;
+    case ExprKind::Call:
+        w.list([&] {
+            w.atom(e.text);
+            for (const Expr &arg : e.args)
+                expr(arg);
+        });
+        return;
+    }
+}
+
+void Printer::effect(const Effect &e)
+{
+    w.list([&] {
+        w.atom(effectKeyword(e.kind));
+        switch (e.kind) {
+        case EffectKind::Add:
+        case EffectKind::Del: expr(e.expr); break;
+        case EffectKind::Set:
+            w.atom("*" + e.text);
+            expr(e.expr);
+            break;
+        case EffectKind::Alarm: w.atom(quote(e.text)); break;
+        case EffectKind::Backup: w.atom(e.text); break;
+        case EffectKind::Stop:
+        case EffectKind::End:
+        case EffectKind::Interrupt: break;
+        }
+    });
+}
+
+void Printer::binding(const Binding &b)
+{
+    w.list([&] {
+        w.atom(b.name.text);
+        expr(b.value);
+    });
+}
+
+void Printer::rule(const Rule &r)
+{
+    w.atom("rule");
+    w.atom(r.name.text);
+    w.list([&] {
+        w.atom("when");
+        expr(r.when);
+    });
+    w.list([&] {
+        w.atom("then");
+        for (const Effect &e : r.then)
+            effect(e);
+    });
+}
+
+void Printer::action(const ActionDecl &a)
+{
+    w.atom("action");
+    w.atom(a.name.text);
+    w.atom(a.className.text);
+    for (const Binding &b : a.actuals)
+        binding(b);
+}
+
+void Printer::sync(const SyncDecl &s)
+{
+    w.atom("sync");
+    w.atom(s.name.text);
+    for (const SyncRule &r : s.rules) {
+        w.list([&] {
+            w.atom(r.kind == SyncKind::Before ? "before" : "with");
+            w.atom(r.first.text);
+            w.atom(r.second.text);
+        });
+    }
+}
+
+void Printer::classDecl(const ClassDecl &c)
+{
+    auto clause = [&](ClassClause which, bool present, auto &&items) {
+        const Comments &lines = c.clauseComments[static_cast<int>(which)];
+        if (!present && lines.empty())
+            return;
+        w.comments(lines);
+        w.list([&] {
+            w.atom(clauseKeyword(which));
+            items();
+        });
+    };
+    w.atom("class");
+    w.atom(c.name.text);
+    clause(ClassClause::Kind, c.kind.has_value(), [&] { w.atom(classKindName(*c.kind)); });
+    clause(ClassClause::Params, !c.params.empty(), [&] {
+        for (const Name &p : c.params)
+            w.atom(p.text);
+    });
+    clause(ClassClause::Duration, c.duration.has_value(), [&] {
+        w.atom(formatNumber(c.duration->min));
+        w.atom(formatNumber(c.duration->max));
+    });
+    clause(ClassClause::Mode, c.mode.has_value(), [&] { w.atom(modeName(*c.mode)); });
+    clause(ClassClause::Primitive, c.primitive.has_value(), [&] {
+        w.atom(c.primitive->name.text);
+        for (const Binding &b : c.primitive->args)
+            binding(b);
+    });
+    clause(ClassClause::Pre, !c.pre.empty(), [&] {
+        for (const Expr &e : c.pre)
+            expr(e);
+    });
+    for (const Rule &r : c.rules) {
+        w.comments(r.comments);
+        w.list([&] { rule(r); });
+    }
+    clause(ClassClause::Effects, !c.effects.empty(), [&] {
+        for (const Effect &e : c.effects)
+            effect(e);
+    });
+    for (const ActionDecl &a : c.actions) {
+        w.comments(a.comments);
+        w.list([&] { action(a); });
+    }
+    for (const SyncDecl &s : c.syncs) {
+        w.comments(s.comments);
+        w.list([&] { sync(s); });
+    }
+    clause(ClassClause::Body, c.body.has_value(), [&] { node(*c.body); });
+}
+
+void Printer::plan(const PlanDecl &p)
+{
+    w.atom("plan");
+    w.atom(p.name.text);
+    w.list([&] {
+        w.atom("params");
+        for (const Binding &b : p.params)
+            binding(b);
+    });
+    node(p.body);
+}
+
+void Printer::guard(const Guard &g)
+{
+    w.comments(g.comments);
+    w.list([&] {
+        w.atom("condition");
+        w.atom(g.condition.text);
+        if (g.state != State::Nil)
+            w.atom(stateName(g.state));
+    });
+}
+
+void Printer::state(const Node &n)
+{
+    if (n.state != initialState(n.kind))
+        w.atom(stateName(n.state));
+}
+
+void Printer::node(const Node &n)
+{
+    w.comments(n.comments);
+    if (n.kind == NodeKind::Nothing) {
+        w.atom("nothing");
+        return;
+    }
+    w.list(
+        [&] {
+            w.atom(nodeKeyword(n.kind));
+            switch (n.kind) {
+            case NodeKind::Seq:
+                for (const Node &child : n.children)
+                    node(child);
+                break;
+            case NodeKind::Par:
+            case NodeKind::Alt:
+                state(n);
+                w.atom(n.name.text);
+                for (const Node &branch : n.children)
+                    node(branch);
+                break;
+            case NodeKind::Cond:
+            case NodeKind::Tq:
+                for (std::size_t i = 0; i < n.children.size(); ++i) {
+                    if (i < n.guards.size())
+                        guard(n.guards[i]);
+                    node(n.children[i]);
+                }
+                break;
+            case NodeKind::Act:
+                w.atom(actTypeName(n.actType));
+                w.atom(n.name.text);
+                state(n);
+                break;
+            case NodeKind::React:
+                w.atom(n.name.text);
+                state(n);
+                break;
+            case NodeKind::Nothing: break;
+            }
+        },
+        n.trailing);
+}
+
+void Printer::sexpr(const SExpr &s)
+{
+    switch (s.kind) {
+    case SExpr::Kind::Symbol: w.atom(s.text); return;
+    case SExpr::Kind::DataRef: w.atom("*" + s.text); return;
+    case SExpr::Kind::String: w.atom(quote(s.text)); return;
+    case SExpr::Kind::Number: w.atom(formatNumber(s.number)); return;
+    case SExpr::Kind::List:
+        w.list([&] {
+            for (const SExpr &item : s.items)
+                sexpr(item);
+        });
+        return;
+    }
+}
+
+void Printer::program(const Program &p)
+{
+    if (p.header)
+        w.form(p.header->comments, [&] {
+            w.atom("yalta");
+            w.atom(std::to_string(p.header->version));
+        });
+    for (const RelationDecl &r : p.relations)
+        w.form(r.comments, [&] {
+            w.atom("relation");
+            w.atom(r.name.text);
+            w.atom(std::to_string(r.arity));
+        });
+    for (const EventDecl &e : p.events)
+        w.form(e.comments, [&] {
+            w.atom("event");
+            w.atom(e.name.text);
+            if (!e.description.empty())
+                w.atom(quote(e.description));
+        });
+    for (const ConditionDecl &c : p.conditions)
+        w.form(c.comments, [&] {
+            w.atom("condition");
+            w.atom(c.name.text);
+            expr(c.expr);
+        });
+    for (const ClassDecl &c : p.classes)
+        w.form(c.comments, [&] { classDecl(c); }, c.trailing);
+    for (const ActionDecl &a : p.actions)
+        w.form(a.comments, [&] { action(a); });
+    for (const SyncDecl &s : p.syncs)
+        w.form(s.comments, [&] { sync(s); });
+    for (const Rule &r : p.rules)
+        w.form(r.comments, [&] { rule(r); });
+    if (p.plan)
+        w.form(p.plan->comments, [&] { plan(*p.plan); }, p.plan->trailing);
+    if (p.checkpoint)
+        w.form(p.checkpoint->comments, [&] {
+            w.atom("checkpoint");
+            for (const SExpr &item : p.checkpoint->items)
+                sexpr(item);
+        });
+    w.closingComments(p.trailing);
+}
+
+} // namespace
+
+std::string print(const Program &program)
+{
+    TextWriter writer;
+    Printer(writer).program(program);
+    return writer.finish();
+}
+
+std::string printNode(const Node &node)
+{
+    TextWriter writer;
+    writer.root([&] { Printer(writer).node(node); });
+    std::string text = writer.finish();
+    // Comments above the node open with a line break, and finish() ends the last line.
+    std::size_t first = text.find_first_not_of('\n');
+    std::size_t last = text.find_last_not_of('\n');
+    return first == std::string::npos ? std::string() : text.substr(first, last - first + 1);
+}
+
+} // namespace yalta::lang

@@ -1,0 +1,19 @@
+#pragma once
+
+#include "lang/plan_node.h"
+#include "lang/program.h"
+
+#include <string>
+
+namespace yalta::lang {
+
+// The canonical text of language.md §6: declarations in kind order, two-space indents,
+// lists on one line when they fit in 100 columns, comments kept above their form.
+// print(parse(print(p))) == print(p).
+std::string print(const Program &program);
+
+// One plan-term node (and its subtree) in canonical form, without a final newline: what
+// the editor puts on the clipboard.
+std::string printNode(const Node &node);
+
+} // namespace yalta::lang

@@ -1,0 +1,80 @@
+#pragma once
+
+#include "lang/declarations.h"
+#include "lang/plan_node.h"
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+namespace yalta::lang {
+
+// The synchronisation graph of one par (report §3.1.2, semantics.md §4): one vertex per
+// action instance in the par's branches (not inside a nested par, not inside composite
+// bodies); an edge (a, b) when b can run next after a in the same branch, one for each
+// `before` rule, and a `with` pair for each `with` rule. Built from the plan text alone,
+// so the checker's deadlock test and the interpreter's readiness use the same graph.
+class SyncGraph
+{
+public:
+    struct Vertex
+    {
+        const Node *act = nullptr;
+        bool conditional = false; // inside a cond or alt branch of this par: may never run
+    };
+
+    struct WithPair
+    {
+        int first;
+        int second;
+        const SyncRule *rule;
+    };
+
+    struct Deadlock
+    {
+        // The cycle, vertex by vertex, for "deadlock: a -> b -> c -> a".
+        std::string description;
+    };
+
+    // rules may be null (a par with sync `none`). Rule names that are no vertex are
+    // listed by unresolvedRules() and otherwise ignored.
+    static SyncGraph build(const Node &par, const SyncDecl *rules);
+
+    std::size_t size() const { return m_vertices.size(); }
+    const Vertex &vertex(int v) const { return m_vertices[static_cast<std::size_t>(v)]; }
+    const std::string &name(int v) const { return vertex(v).act->name.text; }
+    // -1 when the action is no vertex of this graph.
+    int find(std::string_view action) const;
+
+    // Sequence and `before` edges, (from, to): the sequence edges come first.
+    const std::vector<std::pair<int, int>> &edges() const { return m_edges; }
+    std::size_t sequenceEdgeCount() const { return m_sequenceEdges; }
+    const std::vector<WithPair> &withPairs() const { return m_withPairs; }
+    const std::vector<const SyncRule *> &unresolvedRules() const { return m_unresolved; }
+    // The `with` group of each vertex: a group id shared by the vertices joined by rules.
+    int group(int v) const { return m_group[static_cast<std::size_t>(v)]; }
+
+    // language.md §5: merge each `with` group into one node; the plan can deadlock if a
+    // sequence or `before` edge joins two members of one group or the merged graph has a
+    // cycle. Linear in vertices and edges.
+    std::optional<Deadlock> findDeadlock() const;
+
+private:
+    struct Flow;
+    Flow flowOf(const Node &node, bool conditional);
+    void connect(const std::vector<int> &from, const std::vector<int> &to);
+    void computeGroups();
+
+    std::vector<Vertex> m_vertices;
+    std::unordered_map<std::string_view, int> m_index;
+    std::vector<std::pair<int, int>> m_edges;
+    std::size_t m_sequenceEdges = 0;
+    std::vector<WithPair> m_withPairs;
+    std::vector<const SyncRule *> m_unresolved;
+    std::vector<int> m_group;
+};
+
+} // namespace yalta::lang

@@ -1,0 +1,8 @@
+add_executable(yalta_core_tests
+    lexer_test.cpp
+)
+target_link_libraries(yalta_core_tests PRIVATE yalta::core yalta::cli yalta::warnings
+                      GTest::gtest GTest::gtest_main)
+target_compile_definitions(yalta_core_tests PRIVATE
+    YALTA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(yalta_core_tests PROPERTIES LABELS core DISCOVERY_TIMEOUT 60)
