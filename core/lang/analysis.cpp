@@ -11,8 +11,10 @@ Analysis analyze(std::string_view text)
     Analysis analysis;
     analysis.syntaxOk = !hasErrors(parsed.diagnostics);
     analysis.diagnostics = std::move(parsed.diagnostics);
-    Diagnostics found = check(parsed.program);
-    analysis.diagnostics.insert(analysis.diagnostics.end(), found.begin(), found.end());
+    if (!parsed.refused) {
+        Diagnostics found = check(parsed.program, {analysis.syntaxOk});
+        analysis.diagnostics.insert(analysis.diagnostics.end(), found.begin(), found.end());
+    }
     sortByPlace(analysis.diagnostics);
     analysis.program = std::move(parsed.program);
     return analysis;

@@ -21,6 +21,7 @@ struct Scope
     const PlanDecl *plan = nullptr;
     // The action instances this scope's term may name.
     const std::unordered_map<std::string_view, const ActionDecl *> *actions = nullptr;
+    bool anyParam = false; // a condition's declaration: its parameters are checked at each use
 
     bool hasParam(const std::string &name) const;
     std::string describe() const; // "plan 'p'" or "class 'c'"

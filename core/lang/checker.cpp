@@ -15,6 +15,8 @@ std::string lineRef(SourcePos pos)
 
 bool Scope::hasParam(const std::string &name) const
 {
+    if (anyParam)
+        return true;
     if (owner)
         return owner->hasParam(name);
     if (plan)
@@ -51,10 +53,12 @@ void declare(CheckContext &ctx, std::unordered_map<std::string_view, const Decl 
     table.reserve(decls.size());
     for (const Decl &decl : decls) {
         auto [it, fresh] = table.emplace(decl.name.text, &decl);
-        if (!fresh)
+        if (!fresh) {
             ctx.error(decl.name.pos, std::string("duplicate ") + what + " '" + decl.name.text
                                          + "' (first declared at " + lineRef(it->second->name.pos)
                                          + ")");
+            ctx.used.insert(&decl); // reported once, as a duplicate, not again as unused
+        }
     }
 }
 
@@ -77,6 +81,8 @@ void checkActionDecl(CheckContext &ctx, const ActionDecl &action, const Scope &s
     checkUniqueNames(ctx, given, "parameter");
     for (const Binding &b : action.actuals)
         checkExpr(ctx, b.value, scope);
+    if (action.className.text.empty())
+        return; // its class could not be read: reported by the parser
     auto it = ctx.classes.find(action.className.text);
     if (it == ctx.classes.end()) {
         ctx.error(action.className.pos, "unknown class '" + action.className.text + "'");
@@ -222,7 +228,7 @@ void warnUnused(CheckContext &ctx)
                 ctx.warning(s.name.pos, "unused sync '" + s.name.text + "'");
     }
     for (const ActionDecl &a : p.actions)
-        if (!ctx.used.count(&a))
+        if (!ctx.used.count(&a) && p.plan) // without a plan, "no plan" says it all
             ctx.warning(a.name.pos, "unused action '" + a.name.text + "'");
     for (const ConditionDecl &c : p.conditions)
         if (!ctx.used.count(&c))
@@ -237,7 +243,7 @@ void warnUnused(CheckContext &ctx)
 
 } // namespace
 
-Diagnostics check(const Program &program)
+Diagnostics check(const Program &program, CheckOptions options)
 {
     CheckContext ctx(program);
     declare(ctx, ctx.relations, program.relations, "relation");
@@ -247,6 +253,10 @@ Diagnostics check(const Program &program)
     declare(ctx, ctx.actions, program.actions, "action");
     declare(ctx, ctx.syncs, program.syncs, "sync");
 
+    // A condition may name parameters; which exist is checked where it is used.
+    Scope conditionScope{nullptr, nullptr, nullptr, true};
+    for (const ConditionDecl &c : program.conditions)
+        checkExpr(ctx, c.expr, conditionScope);
     for (const ClassDecl &cls : program.classes)
         checkClass(ctx, cls);
     checkRecursion(ctx);
@@ -279,7 +289,8 @@ Diagnostics check(const Program &program)
         ctx.error({1, 1}, empty ? "empty file: no plan (a file holds one (plan NAME ...))"
                                 : "no plan (a file holds one (plan NAME (params ...) (seq ...)))");
     }
-    warnUnused(ctx);
+    if (options.warnUnused)
+        warnUnused(ctx);
     sortByPlace(ctx.diagnostics);
     return std::move(ctx.diagnostics);
 }

@@ -148,7 +148,7 @@ Type ExprChecker::call(const Expr &e)
         return Type::Unknown;
     }
     m_ctx.used.insert(relation->second);
-    if (count != relation->second->arity)
+    if (relation->second->arity >= 0 && count != relation->second->arity)
         m_ctx.error(e.pos, "relation '" + e.text + "' takes "
                                + std::to_string(relation->second->arity) + " argument"
                                + (relation->second->arity == 1 ? "" : "s") + ", found "

@@ -21,6 +21,10 @@ std::optional<Expr> parseExpr(TokenCursor &cursor)
     case TokenKind::Number:
         expr.kind = ExprKind::Number;
         expr.number = token.number;
+        if (token.malformed) {
+            cursor.advance();
+            return std::nullopt;
+        }
         cursor.advance();
         return expr;
     case TokenKind::String:

@@ -10,7 +10,7 @@ namespace {
 bool isDelimiter(unsigned char c)
 {
     return c == '(' || c == ')' || c == '"' || c == ';' || c == ' ' || c == '\t' || c == '\n'
-           || c == '\r' || c == '\f' || c == '\v';
+           || c == '\r' || c == '\f' || c == '\v' || c == '\0';
 }
 
 bool isSymbolStart(char c)
@@ -200,6 +200,8 @@ void Lexer::skipBlanksAndComments()
             advanceByte();
         else if (c == ';')
             readComment();
+        else if (c == '\0')
+            skipCodePoint(); // reports the NUL byte; it then separates tokens like a blank
         else
             return;
     }
@@ -241,6 +243,7 @@ Token Lexer::readString()
     for (;;) {
         if (atEnd()) {
             error(token.pos, "unterminated string");
+            m_unterminated = true;
             token.text = m_text.substr(start);
             return token;
         }
@@ -292,12 +295,17 @@ bool Lexer::readAtom(Token &token)
     if (looksNumeric(text)) {
         if (!isWellFormedNumber(text)) {
             error(token.pos, "malformed number " + quoted(text));
-            return false;
+            token.kind = TokenKind::Number;
+            token.malformed = true;
+            return true;
         }
         auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), token.number);
         if (ec != std::errc() || end != text.data() + text.size()) {
             error(token.pos, "number out of range " + quoted(text));
-            return false;
+            token.kind = TokenKind::Number;
+            token.malformed = true;
+            token.number = 0.0;
+            return true;
         }
         token.kind = TokenKind::Number;
         return true;

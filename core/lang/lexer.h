@@ -20,6 +20,9 @@ struct Token
     std::string_view text;
     double number = 0.0;
     std::string value;
+    // A malformed or out-of-range number, already reported: it stands in its place so
+    // that the parser reports nothing more about it.
+    bool malformed = false;
 };
 
 struct SourceComment
@@ -42,6 +45,8 @@ public:
     const std::vector<SourceComment> &comments() const { return m_comments; }
     // The place just past the last character: where an unclosed list is reported.
     SourcePos endPos() const { return m_endPos; }
+    // An unterminated string ran to the end: the lists it swallowed are not unclosed.
+    bool sawUnterminatedString() const { return m_unterminated; }
 
 private:
     bool atEnd() const { return m_offset >= m_text.size(); }
@@ -61,6 +66,7 @@ private:
     int m_line = 1;
     int m_column = 1;
     SourcePos m_endPos;
+    bool m_unterminated = false;
 };
 
 } // namespace yalta::lang

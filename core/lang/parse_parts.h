@@ -10,6 +10,7 @@
 #include "lang/token_cursor.h"
 
 #include <optional>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -34,6 +35,12 @@ std::optional<Rule> parseRuleBody(TokenCursor &cursor, const TokenCursor::Frame 
 // no such action.
 std::optional<Node> parseBranch(TokenCursor &cursor);
 std::optional<Node> parseInstruction(TokenCursor &cursor);
+bool isInstructionKeyword(std::string_view head);
+// The rest of an instruction whose '(' and keyword were read (the plan form reads them
+// to tell its optional (params ...) from its term).
+std::optional<Node> parseInstructionBody(TokenCursor &cursor, const TokenCursor::Frame &frame,
+                                         const std::string &head, SourcePos pos,
+                                         Comments comments);
 // Splices nested seqs into their parent (fmt's canonical shape; not in a checkpoint).
 void flattenSeqs(Node &seq);
 

@@ -30,9 +30,12 @@ public:
     {}
 
     Program run();
+    bool refused() const { return m_cursor.aborted(); }
 
 private:
     void topLevelForm();
+    bool dispatch(const std::string &head, const TokenCursor::Frame &frame, SourcePos pos,
+                  Comments comments);
     void header(const TokenCursor::Frame &frame, SourcePos pos, Comments comments);
     void relation(const TokenCursor::Frame &frame, SourcePos pos, Comments comments);
     void event(const TokenCursor::Frame &frame, SourcePos pos, Comments comments);
@@ -81,6 +84,18 @@ void ProgramParser::topLevelForm()
     std::string head(m_cursor.token().text);
     SourcePos headPos = m_cursor.token().pos;
     m_cursor.advance();
+    if (!dispatch(head, frame, pos, std::move(comments))) {
+        m_cursor.error(headPos, "unknown form '" + head
+                                    + "' (expected yalta, relation, event, condition, class, "
+                                      "action, sync, rule, plan or checkpoint)");
+        m_cursor.skipRest(frame);
+    }
+}
+
+// Reads the form named head, the cursor past it; false if head names no top-level form.
+bool ProgramParser::dispatch(const std::string &head, const TokenCursor::Frame &frame,
+                             SourcePos pos, Comments comments)
+{
     if (head == "yalta") {
         header(frame, pos, std::move(comments));
     } else if (head == "relation") {
@@ -111,11 +126,9 @@ void ProgramParser::topLevelForm()
     } else if (head == "checkpoint") {
         checkpoint(frame, pos, std::move(comments));
     } else {
-        m_cursor.error(headPos, "unknown form '" + head
-                                    + "' (expected yalta, relation, event, condition, class, "
-                                      "action, sync, rule, plan or checkpoint)");
-        m_cursor.skipRest(frame);
+        return false;
     }
+    return true;
 }
 
 // (yalta VERSION)
@@ -151,6 +164,8 @@ void ProgramParser::relation(const TokenCursor::Frame &frame, SourcePos pos, Com
     }
     std::optional<long long> arity = m_cursor.integer("the arity of '" + name->text + "'", 0, 64);
     if (!arity) {
+        // Kept with an unknown arity, so that its uses are not reported as unknown too.
+        m_program.relations.push_back(RelationDecl{std::move(*name), -1, pos, std::move(comments)});
         m_cursor.skipRest(frame);
         return;
     }
@@ -173,6 +188,7 @@ void ProgramParser::event(const TokenCursor::Frame &frame, SourcePos pos, Commen
         m_cursor.advance();
     } else if (!m_cursor.atListEnd()) {
         m_cursor.unexpected("a description string for event '" + decl.name.text + "'");
+        m_program.events.push_back(std::move(decl));
         m_cursor.skipRest(frame);
         return;
     }
@@ -200,6 +216,13 @@ void ProgramParser::condition(const TokenCursor::Frame &frame, SourcePos pos, Co
     }
     std::optional<Expr> expr = parseExpr(m_cursor);
     if (!expr) {
+        // Kept (always true in place of the broken expression), so that its uses are not
+        // reported as unknown; a file with syntax errors is never printed or run.
+        Expr placeholder;
+        placeholder.kind = ExprKind::Boolean;
+        placeholder.boolean = true;
+        m_program.conditions.push_back(
+            ConditionDecl{std::move(*name), std::move(placeholder), pos, std::move(comments)});
         m_cursor.skipRest(frame);
         return;
     }
@@ -228,7 +251,7 @@ std::optional<ActionDecl> ProgramParser::action(const TokenCursor::Frame &frame,
     std::optional<Name> className = m_cursor.name("a class name");
     if (!className) {
         m_cursor.skipRest(frame);
-        return std::nullopt;
+        return decl; // kept without a class, so that its uses are not reported as unknown
     }
     decl.className = std::move(*className);
     while (!m_cursor.atListEnd()) {
@@ -355,6 +378,16 @@ void ProgramParser::classClause(ClassDecl &decl)
         }
         return;
     }
+    if (head == "yalta" || head == "relation" || head == "event" || head == "condition"
+        || head == "class" || head == "plan" || head == "checkpoint") {
+        // A top-level form inside a class: the class lacks its ')'. Say so, read the form
+        // as what it is, and do not report the end of the file as unclosed again.
+        m_cursor.error(pos, "class '" + decl.name.text + "' is not closed: expected ')' before ("
+                                + head + " ...) (to close '(' at " + lineOf(decl.pos) + ")");
+        m_cursor.suppressEndReport();
+        dispatch(head, frame, pos, std::move(comments));
+        return;
+    }
     ClassClause clause = ClassClause::Count;
     for (int c = 0; c < static_cast<int>(ClassClause::Count); ++c)
         if (head == clauseKeyword(static_cast<ClassClause>(c)))
@@ -412,6 +445,7 @@ void ProgramParser::classClause(ClassDecl &decl)
         bool ok = true;
         for (double *bound : {&duration.min, &duration.max}) {
             if (m_cursor.kind() == TokenKind::Number) {
+                ok = ok && !m_cursor.token().malformed; // reported by the lexer
                 *bound = m_cursor.token().number;
                 m_cursor.advance();
             } else if (bound == &duration.max && m_cursor.isSymbol("inf")) {
@@ -424,12 +458,12 @@ void ProgramParser::classClause(ClassDecl &decl)
                 break;
             }
         }
-        if (!ok) {
+        if (!ok && !m_cursor.atListEnd()) {
             m_cursor.skipRest(frame);
             decl.clausePos[index] = {};
             return;
         }
-        if (duration.min < 0 || duration.min > duration.max)
+        if (ok && (duration.min < 0 || duration.min > duration.max))
             m_cursor.error(pos, "duration of class '" + decl.name.text
                                     + "' needs 0 <= MIN <= MAX");
         decl.duration = duration;
@@ -522,25 +556,41 @@ void ProgramParser::plan(const TokenCursor::Frame &frame, SourcePos pos, Comment
     decl.name = std::move(*name);
     decl.pos = pos;
     decl.comments = std::move(comments);
+    std::optional<Node> body;
     if (m_cursor.kind() == TokenKind::Open) {
-        // (params ...) is recognised by its head; anything else is the term itself.
+        // (params ...) is optional: a list with another head is already the plan term.
         SourcePos listPos = m_cursor.token().pos;
-        TokenCursor::Frame paramsFrame = m_cursor.enter();
-        if (m_cursor.isSymbol("params")) {
+        Comments listComments = m_cursor.takeCommentsBefore(listPos);
+        TokenCursor::Frame listFrame = m_cursor.enter();
+        std::string head = m_cursor.kind() == TokenKind::Symbol ? std::string(m_cursor.token().text)
+                                                                : std::string();
+        if (head == "params") {
             decl.paramsPos = listPos;
+            decl.comments.insert(decl.comments.end(), listComments.begin(), listComments.end());
             m_cursor.advance();
             while (!m_cursor.atListEnd()) {
                 if (std::optional<Binding> param = parseBinding(m_cursor, "a plan parameter"))
                     decl.params.push_back(std::move(*param));
             }
-            m_cursor.leave(paramsFrame, "of 'params'");
+            m_cursor.leave(listFrame, "of 'params'");
+        } else if (detail::isInstructionKeyword(head)) {
+            m_cursor.advance();
+            body = detail::parseInstructionBody(m_cursor, listFrame, head, listPos,
+                                                std::move(listComments));
+            if (body && body->kind != NodeKind::Seq) {
+                Node seq = Node::seq();
+                seq.pos = body->pos;
+                seq.children.push_back(std::move(*body));
+                body = std::move(seq);
+            }
         } else {
-            m_cursor.error(listPos, "expected (params (P EXPR) ...) after the plan name, found "
-                                        + m_cursor.describeToken());
-            m_cursor.skipRest(paramsFrame);
+            m_cursor.error(listPos, "expected (params (P EXPR) ...) or the plan term after the "
+                                    "plan name, found " + m_cursor.describeToken());
+            m_cursor.skipRest(listFrame);
         }
     }
-    std::optional<Node> body = planBody("plan '" + decl.name.text + "'");
+    if (!body)
+        body = planBody("plan '" + decl.name.text + "'");
     if (body)
         decl.body = std::move(*body);
     else
@@ -605,6 +655,7 @@ ParseResult parse(std::string_view text)
     ParseResult result;
     ProgramParser parser(text, result.diagnostics);
     result.program = parser.run();
+    result.refused = parser.refused();
     // A checkpoint's nested seqs mark running composites (language.md §3): kept there.
     if (!result.program.isCheckpoint()) {
         if (result.program.plan)

@@ -14,6 +14,9 @@ struct ParseResult
 {
     Program program;
     Diagnostics diagnostics; // lexical and syntactic errors, in file order
+    // The file was refused as a whole (nesting too deep): the program is incomplete and
+    // is not worth checking.
+    bool refused = false;
 };
 
 // Reads a whole `.yalta` text into a Program. Never throws; every malformed part gives a

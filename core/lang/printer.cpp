@@ -4,6 +4,8 @@
 
 #include <charconv>
 #include <cmath>
+#include <functional>
+#include <vector>
 
 namespace yalta::lang {
 
@@ -62,6 +64,16 @@ private:
     void guard(const Guard &g);
     void state(const Node &n);
     void sexpr(const SExpr &s);
+    // Prints each item with f, telling the writer which one is the last.
+    template<class Items, class F>
+    void each(const Items &items, F &&f)
+    {
+        for (std::size_t i = 0; i < items.size(); ++i) {
+            if (i + 1 == items.size())
+                w.last();
+            f(items[i]);
+        }
+    }
 
     TextWriter &w;
 };
@@ -77,8 +89,7 @@ void Printer::expr(const Expr &e)
     case ExprKind::Call:
         w.list([&] {
             w.atom(e.text);
-            for (const Expr &arg : e.args)
-                expr(arg);
+            each(e.args, [&](const Expr &arg) { expr(arg); });
         });
         return;
     }
@@ -90,9 +101,13 @@ void Printer::effect(const Effect &e)
         w.atom(effectKeyword(e.kind));
         switch (e.kind) {
         case EffectKind::Add:
-        case EffectKind::Del: expr(e.expr); break;
+        case EffectKind::Del:
+            w.last();
+            expr(e.expr);
+            break;
         case EffectKind::Set:
             w.atom("*" + e.text);
+            w.last();
             expr(e.expr);
             break;
         case EffectKind::Alarm: w.atom(quote(e.text)); break;
@@ -108,6 +123,7 @@ void Printer::binding(const Binding &b)
 {
     w.list([&] {
         w.atom(b.name.text);
+        w.last();
         expr(b.value);
     });
 }
@@ -120,10 +136,10 @@ void Printer::rule(const Rule &r)
         w.atom("when");
         expr(r.when);
     });
+    w.last();
     w.list([&] {
         w.atom("then");
-        for (const Effect &e : r.then)
-            effect(e);
+        each(r.then, [&](const Effect &e) { effect(e); });
     });
 }
 
@@ -132,37 +148,39 @@ void Printer::action(const ActionDecl &a)
     w.atom("action");
     w.atom(a.name.text);
     w.atom(a.className.text);
-    for (const Binding &b : a.actuals)
-        binding(b);
+    each(a.actuals, [&](const Binding &b) { binding(b); });
 }
 
 void Printer::sync(const SyncDecl &s)
 {
     w.atom("sync");
     w.atom(s.name.text);
-    for (const SyncRule &r : s.rules) {
+    each(s.rules, [&](const SyncRule &r) {
         w.list([&] {
             w.atom(r.kind == SyncKind::Before ? "before" : "with");
             w.atom(r.first.text);
             w.atom(r.second.text);
         });
-    }
+    });
 }
 
 void Printer::classDecl(const ClassDecl &c)
 {
-    auto clause = [&](ClassClause which, bool present, auto &&items) {
+    // The clauses present, in printing order, each as a function that prints it; a
+    // class has a handful, so the indirection costs nothing and lets `each` mark the last.
+    std::vector<std::function<void()>> clauses;
+    auto clause = [&](ClassClause which, bool present, std::function<void()> items) {
         const Comments &lines = c.clauseComments[static_cast<int>(which)];
         if (!present && lines.empty())
             return;
-        w.comments(lines);
-        w.list([&] {
-            w.atom(clauseKeyword(which));
-            items();
+        clauses.push_back([this, which, &lines, items = std::move(items)] {
+            w.comments(lines);
+            w.list([&] {
+                w.atom(clauseKeyword(which));
+                items();
+            });
         });
     };
-    w.atom("class");
-    w.atom(c.name.text);
     clause(ClassClause::Kind, c.kind.has_value(), [&] { w.atom(classKindName(*c.kind)); });
     clause(ClassClause::Params, !c.params.empty(), [&] {
         for (const Name &p : c.params)
@@ -175,30 +193,33 @@ void Printer::classDecl(const ClassDecl &c)
     clause(ClassClause::Mode, c.mode.has_value(), [&] { w.atom(modeName(*c.mode)); });
     clause(ClassClause::Primitive, c.primitive.has_value(), [&] {
         w.atom(c.primitive->name.text);
-        for (const Binding &b : c.primitive->args)
-            binding(b);
+        each(c.primitive->args, [&](const Binding &b) { binding(b); });
     });
-    clause(ClassClause::Pre, !c.pre.empty(), [&] {
-        for (const Expr &e : c.pre)
-            expr(e);
+    clause(ClassClause::Pre, !c.pre.empty(), [&] { each(c.pre, [&](const Expr &e) { expr(e); }); });
+    for (const Rule &r : c.rules)
+        clauses.push_back([&] {
+            w.comments(r.comments);
+            w.list([&] { rule(r); });
+        });
+    clause(ClassClause::Effects, !c.effects.empty(),
+           [&] { each(c.effects, [&](const Effect &e) { effect(e); }); });
+    for (const ActionDecl &a : c.actions)
+        clauses.push_back([&] {
+            w.comments(a.comments);
+            w.list([&] { action(a); });
+        });
+    for (const SyncDecl &s : c.syncs)
+        clauses.push_back([&] {
+            w.comments(s.comments);
+            w.list([&] { sync(s); });
+        });
+    clause(ClassClause::Body, c.body.has_value(), [&] {
+        w.last();
+        node(*c.body);
     });
-    for (const Rule &r : c.rules) {
-        w.comments(r.comments);
-        w.list([&] { rule(r); });
-    }
-    clause(ClassClause::Effects, !c.effects.empty(), [&] {
-        for (const Effect &e : c.effects)
-            effect(e);
-    });
-    for (const ActionDecl &a : c.actions) {
-        w.comments(a.comments);
-        w.list([&] { action(a); });
-    }
-    for (const SyncDecl &s : c.syncs) {
-        w.comments(s.comments);
-        w.list([&] { sync(s); });
-    }
-    clause(ClassClause::Body, c.body.has_value(), [&] { node(*c.body); });
+    w.atom("class");
+    w.atom(c.name.text);
+    each(clauses, [](const std::function<void()> &print) { print(); });
 }
 
 void Printer::plan(const PlanDecl &p)
@@ -207,9 +228,9 @@ void Printer::plan(const PlanDecl &p)
     w.atom(p.name.text);
     w.list([&] {
         w.atom("params");
-        for (const Binding &b : p.params)
-            binding(b);
+        each(p.params, [&](const Binding &b) { binding(b); });
     });
+    w.last();
     node(p.body);
 }
 
@@ -242,21 +263,21 @@ void Printer::node(const Node &n)
             w.atom(nodeKeyword(n.kind));
             switch (n.kind) {
             case NodeKind::Seq:
-                for (const Node &child : n.children)
-                    node(child);
+                each(n.children, [&](const Node &child) { node(child); });
                 break;
             case NodeKind::Par:
             case NodeKind::Alt:
                 state(n);
                 w.atom(n.name.text);
-                for (const Node &branch : n.children)
-                    node(branch);
+                each(n.children, [&](const Node &branch) { node(branch); });
                 break;
             case NodeKind::Cond:
             case NodeKind::Tq:
                 for (std::size_t i = 0; i < n.children.size(); ++i) {
                     if (i < n.guards.size())
                         guard(n.guards[i]);
+                    if (i + 1 == n.children.size())
+                        w.last();
                     node(n.children[i]);
                 }
                 break;
@@ -284,8 +305,7 @@ void Printer::sexpr(const SExpr &s)
     case SExpr::Kind::Number: w.atom(formatNumber(s.number)); return;
     case SExpr::Kind::List:
         w.list([&] {
-            for (const SExpr &item : s.items)
-                sexpr(item);
+            each(s.items, [&](const SExpr &item) { sexpr(item); });
         });
         return;
     }
@@ -330,8 +350,7 @@ void Printer::program(const Program &p)
     if (p.checkpoint)
         w.form(p.checkpoint->comments, [&] {
             w.atom("checkpoint");
-            for (const SExpr &item : p.checkpoint->items)
-                sexpr(item);
+            each(p.checkpoint->items, [&](const SExpr &item) { sexpr(item); });
         });
     w.closingComments(p.trailing);
 }

@@ -146,6 +146,8 @@ bool parseAlt(TokenCursor &cursor, Node &node)
         return false;
     node.state = lead.state;
     node.name.pos = lead.subject.pos;
+    if (lead.subject.kind == TokenKind::Number && lead.subject.malformed)
+        return false;
     if (lead.subject.kind == TokenKind::Number) {
         double n = lead.subject.number;
         if (n != std::floor(n) || n < 1 || n > 1e9
@@ -321,10 +323,11 @@ bool parseReact(TokenCursor &cursor, Node &node)
 
 std::optional<Node> parseInstruction(TokenCursor &cursor)
 {
-    Node node;
-    node.pos = cursor.token().pos;
+    SourcePos pos = cursor.token().pos;
     if (cursor.isSymbol("nothing")) {
-        node.comments = cursor.takeCommentsBefore(node.pos);
+        Node node;
+        node.pos = pos;
+        node.comments = cursor.takeCommentsBefore(pos);
         node.kind = NodeKind::Nothing;
         cursor.advance();
         return node;
@@ -334,7 +337,7 @@ std::optional<Node> parseInstruction(TokenCursor &cursor)
         cursor.skipItem();
         return std::nullopt;
     }
-    node.comments = cursor.takeCommentsBefore(node.pos);
+    Comments comments = cursor.takeCommentsBefore(pos);
     TokenCursor::Frame frame = cursor.enter();
     if (cursor.kind() != TokenKind::Symbol) {
         cursor.unexpected("an instruction keyword");
@@ -344,6 +347,28 @@ std::optional<Node> parseInstruction(TokenCursor &cursor)
     std::string head(cursor.token().text);
     SourcePos headPos = cursor.token().pos;
     cursor.advance();
+    if (!isInstructionKeyword(head)) {
+        cursor.error(headPos, "unknown instruction '" + head
+                                  + "' (expected seq, par, alt, cond, tq, act, react or nothing)");
+        cursor.skipRest(frame);
+        return std::nullopt;
+    }
+    return parseInstructionBody(cursor, frame, head, pos, std::move(comments));
+}
+
+bool isInstructionKeyword(std::string_view head)
+{
+    return head == "seq" || head == "alt" || head == "par" || head == "cond" || head == "tq"
+           || head == "act" || head == "react";
+}
+
+std::optional<Node> parseInstructionBody(TokenCursor &cursor, const TokenCursor::Frame &frame,
+                                         const std::string &head, SourcePos pos,
+                                         Comments comments)
+{
+    Node node;
+    node.pos = pos;
+    node.comments = std::move(comments);
     bool ok = false;
     if (head == "seq")
         ok = parseSeq(cursor, node);
@@ -359,12 +384,6 @@ std::optional<Node> parseInstruction(TokenCursor &cursor)
         ok = parseAct(cursor, node);
     else if (head == "react")
         ok = parseReact(cursor, node);
-    else {
-        cursor.error(headPos, "unknown instruction '" + head
-                                  + "' (expected seq, par, alt, cond, tq, act, react or nothing)");
-        cursor.skipRest(frame);
-        return std::nullopt;
-    }
     if (!ok) {
         cursor.skipRest(frame);
         return std::nullopt;

@@ -48,6 +48,7 @@ void TextWriter::atom(std::string_view text)
         m_first = false;
         return;
     case Mode::Broken:
+        m_nextIsLast = false;
         if (m_lined)
             newLine(m_indent);
         else

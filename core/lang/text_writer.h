@@ -21,6 +21,13 @@ public:
     explicit TextWriter(int width = 100) : m_width(width) {}
 
     void atom(std::string_view text);
+    // Says that the next item is the last of its list, so that its line also carries the
+    // closing parentheses that follow it: they count against the width.
+    void last()
+    {
+        if (m_mode == Mode::Broken)
+            m_nextIsLast = true;
+    }
     // Comment lines to stand above the next item (they force the enclosing list to break).
     void comments(const Comments &lines);
 
@@ -54,7 +61,7 @@ private:
     void newLine(int indent);
     void separate();
     template<class Body>
-    void layout(Body &&body, const Comments &trailing);
+    void layout(Body &&body, const Comments &trailing, int closersAfter);
     bool overBudget() const { return m_measured > m_budget; }
 
     int m_width;
@@ -67,6 +74,8 @@ private:
     int m_measured = 0;
     int m_budget = 0;
     bool m_anyForm = false;
+    bool m_nextIsLast = false;
+    int m_closersForLast = 0; // in a broken list: the ')' that follow its last item
 };
 
 template<class Body>
@@ -94,23 +103,26 @@ void TextWriter::list(Body &&body, const Comments &trailing)
         emit(")");
         m_first = false;
         return;
-    case Mode::Broken:
+    case Mode::Broken: {
+        int closersAfter = m_nextIsLast ? m_closersForLast : 0;
+        m_nextIsLast = false;
         if (m_lined || !m_first) {
             newLine(m_indent);
             m_lined = true;
         }
-        layout(body, trailing);
+        layout(body, trailing, closersAfter);
         return;
+    }
     }
 }
 
 template<class Body>
-void TextWriter::layout(Body &&body, const Comments &trailing)
+void TextWriter::layout(Body &&body, const Comments &trailing, int closersAfter)
 {
     if (trailing.empty()) {
         m_mode = Mode::Measure;
         m_measured = 0;
-        m_budget = m_width - m_column;
+        m_budget = m_width - m_column - closersAfter;
         m_first = true;
         body();
         bool fits = m_measured + 2 <= m_budget;
@@ -128,8 +140,10 @@ void TextWriter::layout(Body &&body, const Comments &trailing)
     m_mode = Mode::Broken;
     int savedIndent = m_indent;
     bool savedLined = m_lined;
+    int savedClosers = m_closersForLast;
     m_indent = m_column + 2;
     m_lined = false;
+    m_closersForLast = trailing.empty() ? closersAfter + 1 : 0;
     emit("(");
     m_first = true;
     body();
@@ -142,6 +156,8 @@ void TextWriter::layout(Body &&body, const Comments &trailing)
     emit(")");
     m_indent = savedIndent;
     m_lined = savedLined;
+    m_closersForLast = savedClosers;
+    m_nextIsLast = false;
     m_first = false;
 }
 
@@ -159,7 +175,8 @@ void TextWriter::form(const Comments &leading, Body &&body, const Comments &trai
     m_indent = 0;
     m_lined = false;
     m_first = true;
-    layout(body, trailing);
+    m_nextIsLast = false;
+    layout(body, trailing, 0);
 }
 
 } // namespace yalta::lang

@@ -57,7 +57,7 @@ void TokenCursor::skipRest(const Frame &frame)
 {
     for (;;) {
         if (m_token.kind == TokenKind::End) {
-            if (!m_aborted && !m_reportedEnd) {
+            if (!m_aborted && !m_reportedEnd && !m_lexer.sawUnterminatedString()) {
                 m_reportedEnd = true;
                 error(m_lexer.endPos(), "unexpected end of file: expected ')' (to close '(' at line "
                                             + std::to_string(frame.open.line) + ")");
@@ -84,6 +84,8 @@ void TokenCursor::skipItem()
 
 void TokenCursor::error(SourcePos pos, std::string message)
 {
+    if (m_aborted)
+        return; // after the nesting limit, what is left of the file is not read
     m_diagnostics.push_back({Severity::Error, pos, std::move(message)});
 }
 
@@ -99,6 +101,11 @@ std::string TokenCursor::describeToken() const
     case TokenKind::Open: return "'('";
     case TokenKind::Close: return "')'";
     case TokenKind::DataRef: return "'*" + std::string(m_token.text.substr(0, 40)) + "'";
+    case TokenKind::String: {
+        // The value, not the raw text: invalid bytes were dropped from it.
+        std::string_view value = std::string_view(m_token.value).substr(0, 40);
+        return "string \"" + std::string(value) + (m_token.value.size() > 40 ? "...\"" : "\"");
+    }
     default: {
         std::string_view text = m_token.text.substr(0, 40);
         return "'" + std::string(text) + (m_token.text.size() > 40 ? "...'" : "'");
@@ -144,7 +151,8 @@ std::optional<Name> TokenCursor::name(std::string_view what, bool allowDots)
         return std::nullopt;
     }
     if (!allowDots && result.text.find('.') != std::string::npos) {
-        error(m_token.pos, "a declared name cannot contain '.': " + describeToken());
+        error(m_token.pos, "a name cannot contain '.': " + describeToken()
+                               + " (dots join instance and data paths)");
         advance();
         return std::nullopt;
     }
@@ -163,7 +171,10 @@ std::optional<long long> TokenCursor::integer(std::string_view what, long long m
     double value = m_token.number;
     SourcePos pos = m_token.pos;
     std::string text(m_token.text);
+    bool malformed = m_token.malformed;
     advance();
+    if (malformed)
+        return std::nullopt;
     if (value != std::floor(value) || text.find_first_of(".eE") != std::string::npos) {
         error(pos, "expected " + std::string(what) + " (an integer), found '" + text + "'");
         return std::nullopt;

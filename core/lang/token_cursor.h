@@ -66,6 +66,9 @@ public:
     std::optional<long long> integer(std::string_view what, long long minimum, long long maximum);
 
     bool aborted() const { return m_aborted; }
+    // After a form that could not be closed was recovered from: the end of the file is
+    // not reported again as unclosed.
+    void suppressEndReport() { m_reportedEnd = true; }
 
 private:
     Lexer m_lexer;

@@ -1,5 +1,12 @@
 add_executable(yalta_core_tests
+    test_support.cpp
     lexer_test.cpp
+    parser_test.cpp
+    printer_test.cpp
+    checker_test.cpp
+    sync_graph_test.cpp
+    golden_diagnostics_test.cpp
+    cli_test.cpp
 )
 target_link_libraries(yalta_core_tests PRIVATE yalta::core yalta::cli yalta::warnings
                       GTest::gtest GTest::gtest_main)

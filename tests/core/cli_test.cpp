@@ -1,0 +1,180 @@
+#include "cli/cli_commands.h"
+#include "test_support.h"
+#include "util/files.h"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+using namespace yalta;
+using namespace yalta::test;
+
+namespace {
+
+struct CliRun
+{
+    int status;
+    std::string out;
+    std::string err;
+};
+
+CliRun yaltaCli(const std::vector<std::string> &args)
+{
+    std::ostringstream out, err;
+    int status = cli::runYalta(args, out, err);
+    return {status, out.str(), err.str()};
+}
+
+class CliTest : public testing::Test
+{
+protected:
+    void SetUp() override
+    {
+        m_dir = std::filesystem::temp_directory_path()
+                / ("yalta-cli-" + std::to_string(::getpid()) + "-"
+                   + testing::UnitTest::GetInstance()->current_test_info()->name());
+        std::filesystem::create_directories(m_dir);
+    }
+    void TearDown() override { std::filesystem::remove_all(m_dir); }
+
+    std::string write(const std::string &name, const std::string &text)
+    {
+        std::filesystem::path path = m_dir / name;
+        std::ofstream(path, std::ios::binary) << text;
+        return path.string();
+    }
+
+    std::filesystem::path m_dir;
+};
+
+const char *const kValid = "(class step (kind atomic))\n(action a step)\n"
+                           "(plan p (params) (seq (act ActAtom a)))";
+
+} // namespace
+
+TEST_F(CliTest, helpAndVersion)
+{
+    CliRun help = yaltaCli({"--help"});
+    EXPECT_EQ(help.status, 0);
+    EXPECT_NE(help.out.find("yalta check FILE"), std::string::npos);
+    CliRun version = yaltaCli({"--version"});
+    EXPECT_EQ(version.status, 0);
+    EXPECT_EQ(version.out, std::string("yalta ") + YALTA_VERSION + "\n");
+}
+
+TEST_F(CliTest, usageErrorsExitTwoWithAUsageLine)
+{
+    for (const auto &args : std::vector<std::vector<std::string>>{
+             {}, {"frobnicate"}, {"check"}, {"fmt"}, {"fmt", "--bogus", "x"}, {"graph"},
+             {"fmt", "--check", "-i", "x"}}) {
+        CliRun r = yaltaCli(args);
+        EXPECT_EQ(r.status, 2);
+        EXPECT_NE(r.err.find("usage: yalta"), std::string::npos);
+    }
+}
+
+TEST_F(CliTest, checkExitStatusesAndDiagnosticForm)
+{
+    std::string good = write("good.yalta", kValid);
+    std::string bad = write("bad.yalta", "(plan p (params) (seq (act ActAtom ghost)))");
+    EXPECT_EQ(yaltaCli({"check", good}).status, 0);
+    CliRun r = yaltaCli({"check", good, bad});
+    EXPECT_EQ(r.status, 1);
+    EXPECT_EQ(r.err, bad + ":1:36: error: unknown action 'ghost'\n");
+    CliRun missing = yaltaCli({"check", (m_dir / "nope.yalta").string()});
+    EXPECT_EQ(missing.status, 1);
+    EXPECT_NE(missing.err.find("cannot open"), std::string::npos);
+}
+
+TEST_F(CliTest, warningsAloneExitZero)
+{
+    std::string path = write("w.yalta", std::string(kValid) + "\n(event unused_event \"x\")");
+    CliRun r = yaltaCli({"check", path});
+    EXPECT_EQ(r.status, 0);
+    EXPECT_NE(r.err.find("warning: unused event 'unused_event'"), std::string::npos);
+}
+
+TEST_F(CliTest, aFileOverSixtyFourMebibytesIsRefusedWithAPosition)
+{
+    std::string path = (m_dir / "huge.yalta").string();
+    {
+        std::ofstream out(path, std::ios::binary);
+        std::string block(1 << 20, ' ');
+        for (int i = 0; i < 65; ++i)
+            out << block;
+    }
+    CliRun r = yaltaCli({"check", path});
+    EXPECT_EQ(r.status, 1);
+    EXPECT_EQ(r.err, path + ":1:1: error: file larger than 64 MiB: the file is refused\n");
+}
+
+TEST_F(CliTest, fmtPrintsChecksAndRewritesAtomically)
+{
+    std::string path = write("p.yalta", kValid);
+    CliRun printed = yaltaCli({"fmt", path});
+    EXPECT_EQ(printed.status, 0);
+    EXPECT_EQ(printed.out, "(class step (kind atomic))\n\n(action a step)\n\n"
+                           "(plan p (params) (seq (act ActAtom a)))\n");
+    EXPECT_EQ(yaltaCli({"fmt", "--check", path}).status, 1);
+    EXPECT_EQ(yaltaCli({"fmt", "-i", path}).status, 0);
+    EXPECT_EQ(readText(path), printed.out);
+    EXPECT_EQ(yaltaCli({"fmt", "--check", path}).status, 0);
+    // No temporary file is left beside it.
+    int entries = 0;
+    for ([[maybe_unused]] const auto &e : std::filesystem::directory_iterator(m_dir))
+        ++entries;
+    EXPECT_EQ(entries, 1);
+}
+
+TEST_F(CliTest, fmtRefusesASyntaxErrorAndLeavesTheFileAlone)
+{
+    std::string text = "(plan p (params) (seq (act ActAtom a))";
+    std::string path = write("broken.yalta", text);
+    CliRun r = yaltaCli({"fmt", "-i", path});
+    EXPECT_EQ(r.status, 1);
+    EXPECT_NE(r.err.find("to close '(' at line 1"), std::string::npos);
+    EXPECT_EQ(readText(path), text);
+    EXPECT_TRUE(yaltaCli({"fmt", path}).out.empty());
+}
+
+TEST_F(CliTest, graphDrawsEachParWithUndirectedWithEdges)
+{
+    CliRun r = yaltaCli({"graph", (sourceDir() / "plans" / "synchronisation.yalta").string()});
+    EXPECT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(r.out.rfind("digraph \"synchronisation\" {", 0), 0u);
+    EXPECT_NE(r.out.find("\"plan 0.0/act1\" -> \"plan 0.0/act2\";"), std::string::npos);
+    EXPECT_NE(r.out.find("\"plan 0.0/act1\" -> \"plan 0.0/act5\" [style=dashed"), std::string::npos);
+    EXPECT_NE(r.out.find("\"plan 0.0/act2\" -> \"plan 0.0/act4\" [dir=none"), std::string::npos);
+    EXPECT_EQ(r.out.find("\"plan 0.0/act4\" -> \"plan 0.0/act2\""), std::string::npos);
+    std::string bad = write("dl.yalta", "(class s (kind atomic)) (action a s) (action b s)"
+                                        "(sync G (before b a)) (plan p (params) (seq (par G "
+                                        "(seq (act ActAtom a) (act ActAtom b)))))");
+    CliRun dl = yaltaCli({"graph", bad});
+    EXPECT_EQ(dl.status, 1);
+    EXPECT_NE(dl.err.find("deadlock: a -> b -> a"), std::string::npos);
+}
+
+TEST_F(CliTest, graphCoversParsInsideCompositeBodies)
+{
+    CliRun r = yaltaCli({"graph", (sourceDir() / "plans" / "nested_composites.yalta").string()});
+    EXPECT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(r.out.find("subgraph \"cluster class "), std::string::npos);
+}
+
+TEST(Files, atomicWriteReplacesAndKeepsTheModeOnFailureNothingChanges)
+{
+    std::filesystem::path dir = std::filesystem::temp_directory_path() / "yalta-files-test";
+    std::filesystem::create_directories(dir);
+    std::string path = (dir / "a.txt").string();
+    ASSERT_TRUE(writeFileAtomically(path, "one"));
+    ASSERT_TRUE(writeFileAtomically(path, "two"));
+    EXPECT_EQ(readFile(path).value(), "two");
+    Status failed = writeFileAtomically((dir / "missing" / "b.txt").string(), "x");
+    EXPECT_FALSE(failed);
+    EXPECT_NE(failed.error().find("cannot create"), std::string::npos);
+    EXPECT_FALSE(readFile((dir / "nothing-here").string()));
+    Result<std::string> folder = readFile(dir.string());
+    EXPECT_FALSE(folder);
+    std::filesystem::remove_all(dir);
+}

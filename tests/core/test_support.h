@@ -1,0 +1,27 @@
+#pragma once
+
+#include "lang/analysis.h"
+#include "lang/parser.h"
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace yalta::test {
+
+// The project's source folder (plans/, tests/golden/), set by CMake.
+inline std::filesystem::path sourceDir()
+{
+    return YALTA_SOURCE_DIR;
+}
+
+std::string readText(const std::filesystem::path &path);
+std::vector<std::filesystem::path> filesIn(const std::filesystem::path &folder,
+                                           const std::string &extension);
+// Every plan file the printer tests run over: plans/ and the golden folders.
+std::vector<std::filesystem::path> allPlanFiles();
+
+// Diagnostics as "LINE:COL: error: message" lines, for readable failures.
+std::string describe(const lang::Diagnostics &diagnostics);
+
+} // namespace yalta::test
