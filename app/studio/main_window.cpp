@@ -1,0 +1,136 @@
+#include "app/studio/main_window.h"
+
+#include "editor/diagnostics_dock.h"
+#include "editor/plan_document.h"
+#include "editor/text_view.h"
+
+#include <QAction>
+#include <QApplication>
+#include <QCloseEvent>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QLabel>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QSettings>
+#include <QStatusBar>
+
+namespace yalta::studio {
+
+namespace {
+
+constexpr int kStateVersion = 1; // bump when the docks change incompatibly
+
+QSettings studioSettings() {
+    return QSettings(QStringLiteral("YALTA"), QStringLiteral("YALTA Studio"));
+}
+
+} // namespace
+
+MainWindow::MainWindow(QWidget *parent)
+    : QMainWindow(parent)
+    , m_document(new editor::PlanDocument(this))
+    , m_textView(new editor::TextView(m_document, this))
+    , m_diagnosticsDock(new editor::DiagnosticsDock(m_document, this))
+    , m_countsLabel(new QLabel(this)) {
+    setObjectName(QStringLiteral("mainWindow"));
+    setCentralWidget(m_textView);
+    addDockWidget(Qt::BottomDockWidgetArea, m_diagnosticsDock);
+    m_countsLabel->setObjectName(QStringLiteral("countsLabel"));
+    m_countsLabel->setToolTip(tr("Errors and warnings in the plan"));
+    statusBar()->addPermanentWidget(m_countsLabel);
+    createActions();
+    resize(1000, 700);
+    resizeDocks({m_diagnosticsDock}, {150}, Qt::Vertical); // the text keeps most of the room
+
+    connect(m_document, &editor::PlanDocument::changed, this, &MainWindow::documentChanged);
+    connect(m_diagnosticsDock, &editor::DiagnosticsDock::diagnosticActivated, this,
+            &MainWindow::goToDiagnostic);
+    documentChanged();
+}
+
+Status MainWindow::openFile(const QString &path) {
+    return m_document->load(path);
+}
+
+void MainWindow::readSettings() {
+    QSettings settings = studioSettings();
+    restoreGeometry(settings.value(QStringLiteral("mainWindow/geometry")).toByteArray());
+    restoreState(settings.value(QStringLiteral("mainWindow/state")).toByteArray(), kStateVersion);
+}
+
+void MainWindow::closeEvent(QCloseEvent *event) {
+    writeSettings();
+    event->accept();
+}
+
+void MainWindow::createActions() {
+    QMenu *fileMenu = menuBar()->addMenu(tr("&File"));
+    QAction *openAction = fileMenu->addAction(tr("&Open…"), this, &MainWindow::open);
+    openAction->setObjectName(QStringLiteral("openAction"));
+    openAction->setShortcuts(QKeySequence::Open);
+    openAction->setStatusTip(tr("Open a plan file"));
+    fileMenu->addSeparator();
+    QAction *quitAction = fileMenu->addAction(tr("&Quit"), this, &QWidget::close);
+    quitAction->setObjectName(QStringLiteral("quitAction"));
+    // Some platform themes bind nothing to Quit (DESIGN.md §4).
+    QList<QKeySequence> quitKeys = QKeySequence::keyBindings(QKeySequence::Quit);
+    if (quitKeys.isEmpty())
+        quitKeys = {QKeySequence(Qt::CTRL | Qt::Key_Q)};
+    quitAction->setShortcuts(quitKeys);
+    quitAction->setStatusTip(tr("Quit YALTA Studio"));
+
+    QMenu *viewMenu = menuBar()->addMenu(tr("&View"));
+    QAction *diagnosticsAction = m_diagnosticsDock->toggleViewAction();
+    diagnosticsAction->setStatusTip(tr("Show or hide the diagnostics panel"));
+    viewMenu->addAction(diagnosticsAction);
+
+    QMenu *helpMenu = menuBar()->addMenu(tr("&Help"));
+    QAction *aboutAction = helpMenu->addAction(tr("&About YALTA Studio"), this, &MainWindow::about);
+    aboutAction->setObjectName(QStringLiteral("aboutAction"));
+    aboutAction->setStatusTip(tr("Show the version of YALTA Studio"));
+    QAction *aboutQtAction = helpMenu->addAction(tr("About &Qt"), qApp, &QApplication::aboutQt);
+    aboutQtAction->setStatusTip(tr("Show the version of Qt"));
+}
+
+void MainWindow::open() {
+    const QString dir = QFileInfo(m_document->filePath()).absolutePath();
+    const QString path = QFileDialog::getOpenFileName(
+        this, tr("Open plan"), m_document->filePath().isEmpty() ? QString() : dir,
+        tr("YALTA plans (*.yalta);;All files (*)"));
+    if (path.isEmpty())
+        return;
+    const Status opened = openFile(path);
+    if (!opened.ok())
+        QMessageBox::warning(this, tr("Open plan"), QString::fromStdString(opened.error()));
+}
+
+void MainWindow::about() {
+    QMessageBox::about(this, tr("About YALTA Studio"),
+                       tr("<p><b>YALTA Studio %1</b></p>"
+                          "<p>Editor and monitor for YALTA robot task plans.</p>")
+                           .arg(QStringLiteral(YALTA_VERSION)));
+}
+
+void MainWindow::goToDiagnostic(int line, int column) {
+    m_textView->goToLine(line, column);
+    m_textView->setFocus();
+}
+
+void MainWindow::documentChanged() {
+    setWindowTitle(tr("%1[*] — YALTA Studio").arg(m_document->displayName()));
+    setWindowModified(false); // a document changes only by loading until editing lands
+    const int errors = m_document->errorCount();
+    const int warnings = m_document->warningCount();
+    m_countsLabel->setText((errors == 1 ? tr("1 error") : tr("%1 errors").arg(errors))
+                           + QStringLiteral(", ")
+                           + (warnings == 1 ? tr("1 warning") : tr("%1 warnings").arg(warnings)));
+}
+
+void MainWindow::writeSettings() const {
+    QSettings settings = studioSettings();
+    settings.setValue(QStringLiteral("mainWindow/geometry"), saveGeometry());
+    settings.setValue(QStringLiteral("mainWindow/state"), saveState(kStateVersion));
+}
+
+} // namespace yalta::studio

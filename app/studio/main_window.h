@@ -1,0 +1,58 @@
+#pragma once
+
+#include "util/result.h"
+
+#include <QMainWindow>
+
+class QAction;
+class QLabel;
+
+namespace yalta::editor {
+class DiagnosticsDock;
+class PlanDocument;
+class TextView;
+} // namespace yalta::editor
+
+namespace yalta::studio {
+
+// The one main window of yalta-studio. It owns the PlanDocument and wires the panels to
+// it: the text view in the middle, the diagnostics dock (a click sends the text cursor to
+// the diagnostic's place), the File / View / Help menus and the status bar's error and
+// warning counts. The work lives in the document and the panels, not here. Geometry and
+// dock layout are kept in QSettings by readSettings() and on close.
+class MainWindow : public QMainWindow {
+    Q_OBJECT
+
+public:
+    explicit MainWindow(QWidget *parent = nullptr);
+
+    // Loads path into the document; on failure the document is unchanged and the error
+    // says why (the caller decides how to tell the user).
+    Status openFile(const QString &path);
+
+    // Restores geometry and dock layout. Not done by the constructor, so that screenshots
+    // and tests get the default layout.
+    void readSettings();
+
+    editor::PlanDocument *document() const { return m_document; }
+    editor::TextView *textView() const { return m_textView; }
+    editor::DiagnosticsDock *diagnosticsDock() const { return m_diagnosticsDock; }
+
+protected:
+    void closeEvent(QCloseEvent *event) override;
+
+private:
+    void createActions();
+    void open();
+    void about();
+    void goToDiagnostic(int line, int column);
+    void documentChanged();
+    void writeSettings() const;
+
+    editor::PlanDocument *m_document;
+    editor::TextView *m_textView;
+    editor::DiagnosticsDock *m_diagnosticsDock;
+    QLabel *m_countsLabel;
+};
+
+} // namespace yalta::studio

@@ -1,0 +1,34 @@
+#pragma once
+
+#include <QDockWidget>
+
+class QListWidget;
+class QListWidgetItem;
+
+namespace yalta::editor {
+
+class PlanDocument;
+
+// The diagnostics panel (language.md §5): one row per diagnostic of the document, in
+// file order, written `LINE:COL: error|warning: message`. It rebuilds its list whenever
+// the document emits changed(); the document must outlive it. Clicking a row (or
+// pressing Enter on it) emits diagnosticActivated() with that diagnostic's place, which
+// the main window sends to the text view.
+class DiagnosticsDock : public QDockWidget {
+    Q_OBJECT
+
+public:
+    explicit DiagnosticsDock(PlanDocument *document, QWidget *parent = nullptr);
+
+signals:
+    void diagnosticActivated(int line, int column);
+
+private:
+    void reload();
+    void activate(QListWidgetItem *item);
+
+    PlanDocument *m_document;
+    QListWidget *m_list;
+};
+
+} // namespace yalta::editor

@@ -1,0 +1,18 @@
+# yalta_gui_tests: the editor's and yalta-studio's widgets driven with QTest under
+# QT_QPA_PLATFORM=offscreen, sharing the one QApplication of gui_test_main.cpp.
+add_executable(yalta_gui_tests
+    gui_test_main.cpp
+    plan_files.h
+    plan_document_test.cpp
+    text_view_test.cpp
+    diagnostics_dock_test.cpp
+    main_window_test.cpp
+    studio_options_test.cpp
+)
+target_link_libraries(yalta_gui_tests PRIVATE
+    yalta::studio_app yalta::editor Qt6::Test GTest::gtest yalta::warnings)
+# Discovery runs the binary at build time without ENVIRONMENT: the main sets offscreen
+# itself when QT_QPA_PLATFORM is unset (DESIGN.md §4).
+gtest_discover_tests(yalta_gui_tests
+    DISCOVERY_TIMEOUT 60
+    PROPERTIES LABELS gui ENVIRONMENT QT_QPA_PLATFORM=offscreen)

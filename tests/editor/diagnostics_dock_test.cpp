@@ -1,0 +1,78 @@
+#include "editor/diagnostics_dock.h"
+#include "editor/plan_document.h"
+#include "tests/editor/plan_files.h"
+
+#include <QListWidget>
+#include <QSignalSpy>
+#include <QTest>
+#include <gtest/gtest.h>
+
+namespace yalta::editor {
+namespace {
+
+QString expectedRow(const lang::Diagnostic &d) {
+    return QStringLiteral("%1:%2: %3: %4")
+        .arg(d.pos.line)
+        .arg(d.pos.column)
+        .arg(QString::fromLatin1(d.severity == lang::Severity::Error ? "error" : "warning"),
+             QString::fromStdString(d.message));
+}
+
+int errorRow(const PlanDocument &document, const std::string &needle) {
+    const lang::Diagnostics &all = document.diagnostics();
+    for (std::size_t i = 0; i < all.size(); ++i)
+        if (all[i].severity == lang::Severity::Error
+            && all[i].message.find(needle) != std::string::npos)
+            return static_cast<int>(i);
+    return -1;
+}
+
+TEST(DiagnosticsDockTest, ListsEveryDiagnosticInOrder) {
+    test::PlanFiles files;
+    PlanDocument document;
+    DiagnosticsDock dock(&document);
+    auto *list = dock.findChild<QListWidget *>();
+    ASSERT_NE(list, nullptr);
+    EXPECT_EQ(list->count(), 0);
+
+    ASSERT_TRUE(
+        document.load(files.write(QStringLiteral("bad.yalta"), test::kUnknownClassPlan)).ok());
+
+    const lang::Diagnostics &all = document.diagnostics();
+    ASSERT_EQ(list->count(), static_cast<int>(all.size()));
+    for (int row = 0; row < list->count(); ++row)
+        EXPECT_EQ(list->item(row)->text(), expectedRow(all[static_cast<std::size_t>(row)]));
+    const int row = errorRow(document, "nosuch");
+    ASSERT_GE(row, 0);
+    EXPECT_TRUE(list->item(row)->text().contains(QStringLiteral(": error: ")));
+    EXPECT_TRUE(list->item(row)->toolTip().startsWith(QStringLiteral("bad.yalta:")));
+
+    ASSERT_TRUE(document.load(files.write(QStringLiteral("ok.yalta"), test::kValidPlan)).ok());
+    EXPECT_EQ(list->count(), 0);
+}
+
+TEST(DiagnosticsDockTest, ClickingARowEmitsItsPlace) {
+    test::PlanFiles files;
+    PlanDocument document;
+    DiagnosticsDock dock(&document);
+    ASSERT_TRUE(
+        document.load(files.write(QStringLiteral("bad.yalta"), test::kUnknownClassPlan)).ok());
+    dock.resize(600, 200);
+    dock.show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(&dock));
+    auto *list = dock.findChild<QListWidget *>();
+    const int row = errorRow(document, "nosuch");
+    ASSERT_GE(row, 0);
+    const lang::Diagnostic &error = document.diagnostics()[static_cast<std::size_t>(row)];
+    QSignalSpy activated(&dock, &DiagnosticsDock::diagnosticActivated);
+
+    QTest::mouseClick(list->viewport(), Qt::LeftButton, {},
+                      list->visualItemRect(list->item(row)).center());
+
+    ASSERT_EQ(activated.count(), 1);
+    EXPECT_EQ(activated.at(0).at(0).toInt(), error.pos.line);
+    EXPECT_EQ(activated.at(0).at(1).toInt(), error.pos.column);
+}
+
+} // namespace
+} // namespace yalta::editor
