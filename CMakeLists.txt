@@ -9,7 +9,13 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
     set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
 endif()
 
-option(YALTA_WERROR "Treat compiler warnings as errors" OFF)
+# CI (which sets CI=true) builds with -Werror; a developer's build only warns.
+if(DEFINED ENV{CI} AND "$ENV{CI}")
+    set(yalta_werror_default ON)
+else()
+    set(yalta_werror_default OFF)
+endif()
+option(YALTA_WERROR "Treat compiler warnings as errors" ${yalta_werror_default})
 option(YALTA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(YALTA_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 option(YALTA_CORE_ONLY "Build only the core, the yalta CLI and their tests (no Qt)" OFF)
@@ -21,6 +27,10 @@ add_library(yalta::warnings ALIAS yalta_warnings)
 target_compile_options(yalta_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
                        $<$<BOOL:${YALTA_WERROR}>:-Werror>)
 
+if(YALTA_FUZZ)
+    set(YALTA_SANITIZE ON)
+    add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 if(YALTA_SANITIZE)
     add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
                         -fno-sanitize-recover=undefined)

@@ -9,10 +9,22 @@
 #include <string>
 #include <string_view>
 #include <unordered_map>
-#include <unordered_set>
 #include <vector>
 
 namespace yalta::lang::detail {
+
+// A declaration in a name table, with what its uses have shown: whether anything names
+// it, and for an action instance where the plan term first runs it.
+template<class Decl>
+struct Entry
+{
+    const Decl *decl = nullptr;
+    bool used = false;
+    SourcePos firstRun;
+};
+
+template<class Decl>
+using Table = std::unordered_map<std::string_view, Entry<Decl>>;
 
 // Where an expression or a plan term stands: the main plan, or a composite class body.
 struct Scope
@@ -20,7 +32,8 @@ struct Scope
     const ClassDecl *owner = nullptr; // null: the main plan
     const PlanDecl *plan = nullptr;
     // The action instances this scope's term may name.
-    const std::unordered_map<std::string_view, const ActionDecl *> *actions = nullptr;
+    Table<ActionDecl> *actions = nullptr;
+    Table<SyncDecl> *syncs = nullptr;
     bool anyParam = false; // a condition's declaration: its parameters are checked at each use
 
     bool hasParam(const std::string &name) const;
@@ -37,17 +50,15 @@ struct CheckContext
     const Program &program;
     Diagnostics diagnostics;
 
-    std::unordered_map<std::string_view, const RelationDecl *> relations;
-    std::unordered_map<std::string_view, const EventDecl *> events;
-    std::unordered_map<std::string_view, const ConditionDecl *> conditions;
-    std::unordered_map<std::string_view, const ClassDecl *> classes;
-    std::unordered_map<std::string_view, const ActionDecl *> actions;
-    std::unordered_map<std::string_view, const SyncDecl *> syncs;
-    // Local instances of each composite class, by class.
-    std::unordered_map<const ClassDecl *, std::unordered_map<std::string_view, const ActionDecl *>>
-        localActions;
-
-    std::unordered_set<const void *> used; // declarations some other part names
+    Table<RelationDecl> relations;
+    Table<EventDecl> events;
+    Table<ConditionDecl> conditions;
+    Table<ClassDecl> classes;
+    Table<ActionDecl> actions;
+    Table<SyncDecl> syncs;
+    // Local instances and sync graphs of each class, by class.
+    std::unordered_map<const ClassDecl *, Table<ActionDecl>> localActions;
+    std::unordered_map<const ClassDecl *, Table<SyncDecl>> localSyncs;
 
     void error(SourcePos pos, std::string message)
     {
@@ -57,7 +68,8 @@ struct CheckContext
     {
         diagnostics.push_back({Severity::Warning, pos, std::move(message)});
     }
-    const ClassDecl *classOf(const ActionDecl &action) const;
+    // The class of an action instance, marked used; null if unknown.
+    const ClassDecl *classOf(const ActionDecl &action);
 };
 
 // expr_checker.cpp

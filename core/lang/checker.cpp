@@ -33,10 +33,13 @@ std::string Scope::describe() const
     return plan ? "plan '" + plan->name.text + "'" : "the plan";
 }
 
-const ClassDecl *CheckContext::classOf(const ActionDecl &action) const
+const ClassDecl *CheckContext::classOf(const ActionDecl &action)
 {
     auto it = classes.find(action.className.text);
-    return it == classes.end() ? nullptr : it->second;
+    if (it == classes.end())
+        return nullptr;
+    it->second.used = true;
+    return it->second.decl;
 }
 
 } // namespace detail
@@ -46,50 +49,58 @@ namespace {
 using namespace detail;
 
 // Fills a name table; a second declaration of a name in one namespace is an error.
+// Fills a name table; a second declaration of a name in one namespace is an error (and
+// only the first is in the table: the second is not reported again as unused).
 template<class Decl>
-void declare(CheckContext &ctx, std::unordered_map<std::string_view, const Decl *> &table,
-             const std::vector<Decl> &decls, const char *what)
+void declare(CheckContext &ctx, Table<Decl> &table, const std::vector<Decl> &decls,
+             const char *what)
 {
     table.reserve(decls.size());
     for (const Decl &decl : decls) {
-        auto [it, fresh] = table.emplace(decl.name.text, &decl);
-        if (!fresh) {
+        auto [it, fresh] = table.try_emplace(decl.name.text, Entry<Decl>{&decl, false, {}});
+        if (!fresh)
             ctx.error(decl.name.pos, std::string("duplicate ") + what + " '" + decl.name.text
-                                         + "' (first declared at " + lineRef(it->second->name.pos)
-                                         + ")");
-            ctx.used.insert(&decl); // reported once, as a duplicate, not again as unused
+                                         + "' (first declared at "
+                                         + lineRef(it->second.decl->name.pos) + ")");
+    }
+}
+
+// Names of one short list (parameters, bindings, rules) are unique; the lists are short,
+// so comparing pairs costs less than a table.
+template<class Item, class GetName>
+void checkUniqueNames(CheckContext &ctx, const std::vector<Item> &items, GetName name,
+                      const std::string &what)
+{
+    for (std::size_t i = 1; i < items.size(); ++i) {
+        for (std::size_t j = 0; j < i; ++j) {
+            if (name(items[i]).text == name(items[j]).text) {
+                ctx.error(name(items[i]).pos, "duplicate " + what + " '" + name(items[i]).text
+                                                  + "' (first at " + lineRef(name(items[j]).pos)
+                                                  + ")");
+                break;
+            }
         }
     }
 }
 
-void checkUniqueNames(CheckContext &ctx, const std::vector<Name> &names, const std::string &what)
+const Name &bindingName(const Binding &b)
 {
-    std::unordered_map<std::string_view, SourcePos> seen;
-    for (const Name &n : names) {
-        auto [it, fresh] = seen.emplace(n.text, n.pos);
-        if (!fresh)
-            ctx.error(n.pos, "duplicate " + what + " '" + n.text + "' (first at "
-                                 + lineRef(it->second) + ")");
-    }
+    return b.name;
 }
 
 void checkActionDecl(CheckContext &ctx, const ActionDecl &action, const Scope &scope)
 {
-    std::vector<Name> given;
-    for (const Binding &b : action.actuals)
-        given.push_back(b.name);
-    checkUniqueNames(ctx, given, "parameter");
+    checkUniqueNames(ctx, action.actuals, bindingName, "parameter");
     for (const Binding &b : action.actuals)
         checkExpr(ctx, b.value, scope);
     if (action.className.text.empty())
         return; // its class could not be read: reported by the parser
-    auto it = ctx.classes.find(action.className.text);
-    if (it == ctx.classes.end()) {
+    const ClassDecl *found = ctx.classOf(action);
+    if (!found) {
         ctx.error(action.className.pos, "unknown class '" + action.className.text + "'");
         return;
     }
-    const ClassDecl &cls = *it->second;
-    ctx.used.insert(&cls);
+    const ClassDecl &cls = *found;
     for (const Binding &b : action.actuals)
         if (!cls.hasParam(b.name.text))
             ctx.error(b.name.pos, "class '" + cls.name.text + "' has no parameter '" + b.name.text
@@ -108,19 +119,17 @@ void checkActionDecl(CheckContext &ctx, const ActionDecl &action, const Scope &s
 void checkRules(CheckContext &ctx, const std::vector<Rule> &rules, const Scope &scope,
                 EffectPlace place)
 {
-    std::vector<Name> names;
     for (const Rule &r : rules) {
-        names.push_back(r.name);
         checkExpr(ctx, r.when, scope);
         checkEffects(ctx, r.then, scope, place);
     }
-    checkUniqueNames(ctx, names, "rule");
+    checkUniqueNames(ctx, rules, [](const Rule &r) -> const Name & { return r.name; }, "rule");
 }
 
 void checkClass(CheckContext &ctx, const ClassDecl &cls)
 {
     Scope scope{&cls, nullptr, nullptr};
-    checkUniqueNames(ctx, cls.params, "parameter");
+    checkUniqueNames(ctx, cls.params, [](const Name &n) -> const Name & { return n; }, "parameter");
     bool composite = cls.kind == ClassKind::Composite;
     if (cls.body && !composite && cls.kind)
         ctx.error(cls.clause(ClassClause::Body), "body on class '" + cls.name.text + "' of kind "
@@ -149,10 +158,8 @@ void checkClass(CheckContext &ctx, const ClassDecl &cls)
     checkRules(ctx, cls.rules, scope, EffectPlace::ClassRule);
     checkEffects(ctx, cls.effects, scope, EffectPlace::ClassEffects);
 
-    auto &locals = ctx.localActions[&cls];
-    declare(ctx, locals, cls.actions, "action");
-    std::unordered_map<std::string_view, const SyncDecl *> syncs;
-    declare(ctx, syncs, cls.syncs, "sync");
+    declare(ctx, ctx.localActions[&cls], cls.actions, "action");
+    declare(ctx, ctx.localSyncs[&cls], cls.syncs, "sync");
     for (const ActionDecl &a : cls.actions)
         checkActionDecl(ctx, a, scope);
 }
@@ -175,7 +182,7 @@ void checkRecursion(CheckContext &ctx)
             if (n->kind == NodeKind::Act) {
                 auto it = locals.find(n->name.text);
                 if (it != locals.end())
-                    if (const ClassDecl *used = ctx.classOf(*it->second))
+                    if (const ClassDecl *used = ctx.classOf(*it->second.decl))
                         out.push_back(used);
             }
             for (const Node &child : n->children)
@@ -213,32 +220,28 @@ void checkRecursion(CheckContext &ctx)
             visit(visit, &cls);
 }
 
+template<class Decl>
+void warnUnusedIn(CheckContext &ctx, const Table<Decl> &table, const std::string &what,
+                  const std::string &note = {})
+{
+    for (const auto &[name, entry] : table)
+        if (!entry.used)
+            ctx.warning(entry.decl->name.pos, "unused " + what + " '" + entry.decl->name.text + "'"
+                                                  + note);
+}
+
 void warnUnused(CheckContext &ctx)
 {
-    const Program &p = ctx.program;
-    for (const ClassDecl &c : p.classes) {
-        if (!ctx.used.count(&c))
-            ctx.warning(c.name.pos, "unused class '" + c.name.text + "'");
-        for (const ActionDecl &a : c.actions)
-            if (!ctx.used.count(&a))
-                ctx.warning(a.name.pos, "unused action '" + a.name.text + "' (class '"
-                                            + c.name.text + "' never runs it)");
-        for (const SyncDecl &s : c.syncs)
-            if (!ctx.used.count(&s))
-                ctx.warning(s.name.pos, "unused sync '" + s.name.text + "'");
-    }
-    for (const ActionDecl &a : p.actions)
-        if (!ctx.used.count(&a) && p.plan) // without a plan, "no plan" says it all
-            ctx.warning(a.name.pos, "unused action '" + a.name.text + "'");
-    for (const ConditionDecl &c : p.conditions)
-        if (!ctx.used.count(&c))
-            ctx.warning(c.name.pos, "unused condition '" + c.name.text + "'");
-    for (const EventDecl &e : p.events)
-        if (!ctx.used.count(&e))
-            ctx.warning(e.name.pos, "unused event '" + e.name.text + "'");
-    for (const SyncDecl &s : p.syncs)
-        if (!ctx.used.count(&s))
-            ctx.warning(s.name.pos, "unused sync '" + s.name.text + "'");
+    warnUnusedIn(ctx, ctx.classes, "class");
+    for (const auto &[cls, table] : ctx.localActions)
+        warnUnusedIn(ctx, table, "action", " (class '" + cls->name.text + "' never runs it)");
+    for (const auto &[cls, table] : ctx.localSyncs)
+        warnUnusedIn(ctx, table, "sync");
+    if (ctx.program.plan) // without a plan, "no plan" says it all
+        warnUnusedIn(ctx, ctx.actions, "action");
+    warnUnusedIn(ctx, ctx.conditions, "condition");
+    warnUnusedIn(ctx, ctx.events, "event");
+    warnUnusedIn(ctx, ctx.syncs, "sync");
 }
 
 } // namespace
@@ -254,7 +257,7 @@ Diagnostics check(const Program &program, CheckOptions options)
     declare(ctx, ctx.syncs, program.syncs, "sync");
 
     // A condition may name parameters; which exist is checked where it is used.
-    Scope conditionScope{nullptr, nullptr, nullptr, true};
+    Scope conditionScope{nullptr, nullptr, nullptr, nullptr, true};
     for (const ConditionDecl &c : program.conditions)
         checkExpr(ctx, c.expr, conditionScope);
     for (const ClassDecl &cls : program.classes)
@@ -262,7 +265,7 @@ Diagnostics check(const Program &program, CheckOptions options)
     checkRecursion(ctx);
 
     const PlanDecl *plan = program.plan ? &*program.plan : nullptr;
-    Scope planScope{nullptr, plan, &ctx.actions};
+    Scope planScope{nullptr, plan, &ctx.actions, &ctx.syncs};
     for (const ActionDecl &a : program.actions)
         checkActionDecl(ctx, a, planScope);
     checkRules(ctx, program.rules, planScope, EffectPlace::PlanRule);
@@ -270,17 +273,14 @@ Diagnostics check(const Program &program, CheckOptions options)
     for (const ClassDecl &cls : program.classes) {
         if (!cls.body || cls.kind != ClassKind::Composite)
             continue;
-        Scope body{&cls, nullptr, &ctx.localActions[&cls]};
+        Scope body{&cls, nullptr, &ctx.localActions[&cls], &ctx.localSyncs[&cls]};
         checkTerm(ctx, *cls.body, body);
     }
     if (plan) {
-        std::vector<Name> params;
         Scope constants{nullptr, nullptr, &ctx.actions};
-        for (const Binding &b : plan->params) {
-            params.push_back(b.name);
+        for (const Binding &b : plan->params)
             checkExpr(ctx, b.value, constants);
-        }
-        checkUniqueNames(ctx, params, "parameter");
+        checkUniqueNames(ctx, plan->params, bindingName, "parameter");
         checkTerm(ctx, plan->body, planScope);
     } else {
         bool empty = program.classes.empty() && program.actions.empty() && program.relations.empty()

@@ -147,12 +147,10 @@ Type ExprChecker::call(const Expr &e)
                                + "' (not an operator, a function or a declared relation)");
         return Type::Unknown;
     }
-    m_ctx.used.insert(relation->second);
-    if (relation->second->arity >= 0 && count != relation->second->arity)
-        m_ctx.error(e.pos, "relation '" + e.text + "' takes "
-                               + std::to_string(relation->second->arity) + " argument"
-                               + (relation->second->arity == 1 ? "" : "s") + ", found "
-                               + std::to_string(count));
+    int arity = relation->second.decl->arity;
+    if (arity >= 0 && count != arity)
+        m_ctx.error(e.pos, "relation '" + e.text + "' takes " + std::to_string(arity) + " argument"
+                               + (arity == 1 ? "" : "s") + ", found " + std::to_string(count));
     return Type::Boolean;
 }
 
@@ -204,8 +202,8 @@ void checkEffects(CheckContext &ctx, const std::vector<Effect> &effects, const S
                 ctx.error(effect.textPos, "unknown action '" + effect.text + "'");
                 break;
             }
-            ctx.used.insert(it->second);
-            const ClassDecl *cls = ctx.classOf(*it->second);
+            it->second.used = true;
+            const ClassDecl *cls = ctx.classOf(*it->second.decl);
             if (cls && cls->kind != ClassKind::Composite)
                 ctx.error(effect.textPos, "backup '" + effect.text
                                               + "' must be a composite action (class '"

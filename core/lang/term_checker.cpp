@@ -55,15 +55,14 @@ private:
     void act(const Node &node);
     void guard(const Guard &guard);
     void par(const Node &node);
-    const ActionDecl *resolve(const Node &node);
+    Entry<ActionDecl> *resolve(const Node &node);
     void collectNestedActs(const Node &node, std::unordered_map<std::string_view, const char *> &where,
                            bool insideNested);
 
     CheckContext &m_ctx;
     const Scope &m_scope;
-    std::unordered_map<std::string_view, SourcePos> m_firstUse;
     std::unordered_map<std::string_view, SourcePos> m_altNumbers;
-    std::unordered_map<const SyncDecl *, SourcePos> m_syncUse;
+    std::unordered_map<const SyncDecl *, SourcePos> m_syncUse; // the par that has each graph
 };
 
 void TermChecker::visit(const Node &node)
@@ -75,7 +74,7 @@ void TermChecker::visit(const Node &node)
         if (it == m_ctx.events.end())
             m_ctx.error(node.name.pos, "unknown event '" + node.name.text + "'");
         else
-            m_ctx.used.insert(it->second);
+            it->second.used = true;
         break;
     }
     case NodeKind::Alt: {
@@ -111,17 +110,17 @@ void TermChecker::visit(const Node &node)
 }
 
 // In a checkpoint, `cm.go` names instance go of the class of composite instance cm.
-const ActionDecl *TermChecker::resolve(const Node &node)
+Entry<ActionDecl> *TermChecker::resolve(const Node &node)
 {
     const std::string &path = node.name.text;
     std::size_t dot = path.find('.');
     auto first = m_scope.actions->find(std::string_view(path).substr(0, dot));
     if (first == m_scope.actions->end())
         return nullptr;
-    const ActionDecl *decl = first->second;
+    Entry<ActionDecl> *entry = &first->second;
     while (dot != std::string::npos && m_ctx.program.isCheckpoint()) {
         std::size_t next = path.find('.', dot + 1);
-        const ClassDecl *cls = m_ctx.classOf(*decl);
+        const ClassDecl *cls = m_ctx.classOf(*entry->decl);
         if (!cls)
             return nullptr;
         auto locals = m_ctx.localActions.find(cls);
@@ -131,26 +130,30 @@ const ActionDecl *TermChecker::resolve(const Node &node)
             dot + 1, next == std::string::npos ? std::string::npos : next - dot - 1));
         if (inner == locals->second.end())
             return nullptr;
-        decl = inner->second;
+        entry = &inner->second;
         dot = next;
     }
-    return dot == std::string::npos ? decl : nullptr;
+    return dot == std::string::npos ? entry : nullptr;
 }
 
 void TermChecker::act(const Node &node)
 {
-    const ActionDecl *decl = resolve(node);
-    if (!decl) {
+    Entry<ActionDecl> *entry = resolve(node);
+    if (!entry) {
         m_ctx.error(node.name.pos, "unknown action '" + node.name.text + "'");
         return;
     }
-    m_ctx.used.insert(decl);
-    auto [it, fresh] = m_firstUse.emplace(node.name.text, node.name.pos);
-    if (!fresh)
+    entry->used = true;
+    // In a checkpoint an expanded body may name the instances of a class twice (two
+    // copies running); the full paths differ, so the first-use check keys on the path.
+    if (entry->firstRun.known() && !m_ctx.program.isCheckpoint())
         m_ctx.error(node.name.pos, "action '" + node.name.text + "' used more than once in "
-                                       + m_scope.describe() + " (first at " + lineRef(it->second)
-                                       + "); each occurrence needs its own instance");
-    const ClassDecl *cls = m_ctx.classOf(*decl);
+                                       + m_scope.describe() + " (first at "
+                                       + lineRef(entry->firstRun) + "); each occurrence needs "
+                                       + "its own instance");
+    else if (!entry->firstRun.known())
+        entry->firstRun = node.name.pos;
+    const ClassDecl *cls = m_ctx.classOf(*entry->decl);
     if (cls && cls->kind && actTypeFor(*cls->kind) != node.actType)
         m_ctx.error(node.pos, std::string(actTypeName(node.actType)) + " disagrees with class '"
                                   + cls->name.text + "' of kind " + classKindName(*cls->kind)
@@ -166,9 +169,9 @@ void TermChecker::guard(const Guard &g)
         m_ctx.error(g.condition.pos, "unknown condition '" + g.condition.text + "'");
         return;
     }
-    m_ctx.used.insert(it->second);
+    it->second.used = true;
     std::vector<const Expr *> params;
-    collectParams(it->second->expr, params);
+    collectParams(it->second.decl->expr, params);
     for (const Expr *param : params) {
         if (!m_scope.hasParam(param->text)) {
             m_ctx.error(g.condition.pos, "condition '" + g.condition.text + "' names parameter '"
@@ -187,8 +190,8 @@ void TermChecker::collectNestedActs(const Node &node,
         if (child.kind == NodeKind::Act) {
             if (insideNested)
                 where.emplace(child.name.text, "lies inside a nested par (which has its own graph)");
-            if (const ActionDecl *decl = resolve(child)) {
-                const ClassDecl *cls = m_ctx.classOf(*decl);
+            if (Entry<ActionDecl> *entry = resolve(child)) {
+                const ClassDecl *cls = m_ctx.classOf(*entry->decl);
                 auto locals = cls ? m_ctx.localActions.find(cls) : m_ctx.localActions.end();
                 if (locals != m_ctx.localActions.end())
                     for (const auto &[local, localDecl] : locals->second)
@@ -204,30 +207,22 @@ void TermChecker::par(const Node &node)
 {
     const SyncDecl *rules = nullptr;
     if (node.name.text != "none") {
-        const std::vector<SyncDecl> *declared = m_scope.owner ? &m_scope.owner->syncs : nullptr;
-        if (declared) {
-            for (const SyncDecl &s : *declared)
-                if (s.name.text == node.name.text)
-                    rules = &s;
-            if (!rules) {
-                m_ctx.error(node.name.pos, "class '" + m_scope.owner->name.text
-                                               + "' declares no sync '" + node.name.text + "'");
-                return;
-            }
-        } else {
-            auto it = m_ctx.syncs.find(node.name.text);
-            if (it == m_ctx.syncs.end()) {
-                m_ctx.error(node.name.pos, "unknown sync graph '" + node.name.text + "'");
-                return;
-            }
-            rules = it->second;
+        auto it = m_scope.syncs->find(node.name.text);
+        if (it == m_scope.syncs->end()) {
+            m_ctx.error(node.name.pos, m_scope.owner ? "class '" + m_scope.owner->name.text
+                                                           + "' declares no sync '"
+                                                           + node.name.text + "'"
+                                                     : "unknown sync graph '" + node.name.text
+                                                           + "'");
+            return;
         }
-        m_ctx.used.insert(rules);
-        auto [it, fresh] = m_syncUse.emplace(rules, node.pos);
+        it->second.used = true;
+        rules = it->second.decl;
+        auto [use, fresh] = m_syncUse.emplace(rules, node.pos);
         if (!fresh) {
             m_ctx.error(node.name.pos, "sync '" + node.name.text
                                            + "' already belongs to the par at "
-                                           + lineRef(it->second)
+                                           + lineRef(use->second)
                                            + " (each par has its own synchronisation graph)");
             return;
         }

@@ -96,20 +96,24 @@ void TokenCursor::warning(SourcePos pos, std::string message)
 
 std::string TokenCursor::describeToken() const
 {
+    // Built by appending: GCC 12 warns falsely (-Wrestrict) on "'" + std::string at -O3.
+    auto shown = [](std::string_view prefix, std::string_view text, std::string_view quote) {
+        constexpr std::size_t kShown = 40;
+        std::string out(prefix);
+        out.append(text.substr(0, kShown));
+        if (text.size() > kShown)
+            out.append("...");
+        out.append(quote);
+        return out;
+    };
     switch (m_token.kind) {
     case TokenKind::End: return "end of file";
     case TokenKind::Open: return "'('";
     case TokenKind::Close: return "')'";
-    case TokenKind::DataRef: return "'*" + std::string(m_token.text.substr(0, 40)) + "'";
-    case TokenKind::String: {
-        // The value, not the raw text: invalid bytes were dropped from it.
-        std::string_view value = std::string_view(m_token.value).substr(0, 40);
-        return "string \"" + std::string(value) + (m_token.value.size() > 40 ? "...\"" : "\"");
-    }
-    default: {
-        std::string_view text = m_token.text.substr(0, 40);
-        return "'" + std::string(text) + (m_token.text.size() > 40 ? "...'" : "'");
-    }
+    case TokenKind::DataRef: return shown("'*", m_token.text, "'");
+    // The value, not the raw text: invalid bytes were dropped from it.
+    case TokenKind::String: return shown("string \"", m_token.value, "\"");
+    default: return shown("'", m_token.text, "'");
     }
 }
 

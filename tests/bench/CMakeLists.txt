@@ -1,0 +1,5 @@
+# Benchmarks (Google Benchmark), run by hand; figures go into the issue notes:
+#   build/tests/bench/yalta_bench_language
+add_executable(yalta_bench_language bench_language.cpp plan_generator.cpp)
+target_link_libraries(yalta_bench_language PRIVATE yalta::core yalta::warnings
+                      benchmark::benchmark benchmark::benchmark_main)

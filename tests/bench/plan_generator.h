@@ -1,0 +1,16 @@
+#pragma once
+
+#include <string>
+
+namespace yalta::bench {
+
+// A plan of `actions` atomic action instances, in pars of two branches of five actions,
+// every par with its own sync graph of one `before` and one `with` rule: about 55 bytes
+// of text per action, so 100,000 actions make some 5.5 MB.
+std::string generatePlan(int actions);
+
+// One par of `branches` single-action branches whose sync graph chains them with
+// branches - 1 `before` rules.
+std::string generateChainedPar(int branches);
+
+} // namespace yalta::bench
