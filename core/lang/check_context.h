@@ -4,6 +4,7 @@
 // term_checker.cpp): the program's name tables, what has been used, and the findings.
 
 #include "lang/diagnostic.h"
+#include "lang/name_table.h"
 #include "lang/program.h"
 
 #include <string>
@@ -24,7 +25,7 @@ struct Entry
 };
 
 template<class Decl>
-using Table = std::unordered_map<std::string_view, Entry<Decl>>;
+using Table = NameTable<Entry<Decl>>;
 
 // Where an expression or a plan term stands: the main plan, or a composite class body.
 struct Scope

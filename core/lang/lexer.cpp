@@ -196,8 +196,14 @@ void Lexer::skipBlanksAndComments()
 {
     while (!atEnd()) {
         unsigned char c = peekByte();
-        if (c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v')
-            advanceByte();
+        if (c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v') {
+            ++m_offset;
+            ++m_column;
+        } else if (c == '\n') {
+            ++m_offset;
+            ++m_line;
+            m_column = 1;
+        }
         else if (c == ';')
             readComment();
         else if (c == '\0')
@@ -286,8 +292,19 @@ bool Lexer::readAtom(Token &token)
 {
     std::size_t start = m_offset;
     bool clean = true;
-    while (!atEnd() && !isDelimiter(peekByte()))
-        clean = skipCodePoint() && clean;
+    // Atoms are ASCII but for mistakes: printable ASCII moves one column a byte, without
+    // the UTF-8 decoding that anything else goes through.
+    while (!atEnd()) {
+        unsigned char c = peekByte();
+        if (c > ' ' && c < 0x7F && !isDelimiter(c)) {
+            ++m_offset;
+            ++m_column;
+        } else if (c >= 0x80) {
+            clean = skipCodePoint() && clean;
+        } else {
+            break;
+        }
+    }
     std::string_view text = m_text.substr(start, m_offset - start);
     token.text = text;
     if (!clean)

@@ -27,7 +27,16 @@ class ProgramParser
 public:
     ProgramParser(std::string_view text, Diagnostics &diagnostics)
         : m_cursor(text, diagnostics)
-    {}
+    {
+        // Action instances are most of a large plan's declarations: counting them first
+        // (a scan at memory speed) sizes their list once, instead of copying megabytes
+        // through its reallocations.
+        std::size_t instances = 0;
+        for (std::size_t at = text.find("(action"); at != std::string_view::npos;
+             at = text.find("(action", at + 7))
+            ++instances;
+        m_program.actions.reserve(instances);
+    }
 
     Program run();
     bool refused() const { return m_cursor.aborted(); }

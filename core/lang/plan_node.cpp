@@ -2,6 +2,31 @@
 
 namespace yalta::lang {
 
+const Comments CommentBox::kNone;
+
+CommentBox::CommentBox(const CommentBox &other)
+    : m_box(other.m_box ? std::make_unique<Lines>(*other.m_box) : nullptr)
+{}
+
+CommentBox &CommentBox::operator=(const CommentBox &other)
+{
+    if (this != &other)
+        m_box = other.m_box ? std::make_unique<Lines>(*other.m_box) : nullptr;
+    return *this;
+}
+
+CommentBox::Lines &CommentBox::box()
+{
+    if (!m_box)
+        m_box = std::make_unique<Lines>();
+    return *m_box;
+}
+
+bool CommentBox::operator==(const CommentBox &other) const
+{
+    return leading() == other.leading() && trailing() == other.trailing();
+}
+
 Node Node::seq(std::vector<Node> instructions)
 {
     Node node;

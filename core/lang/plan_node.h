@@ -2,6 +2,7 @@
 
 #include "lang/source_pos.h"
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -27,6 +28,38 @@ struct Guard
     bool operator==(const Guard &other) const = default;
 };
 
+// The comments of a plan-term node: those above it and those before its closing
+// parenthesis. Most nodes have none, so they are kept out of line and allocated only
+// when there are some (a plan of 100,000 actions saves 5 MB); copies are deep, equality
+// compares contents.
+class CommentBox
+{
+public:
+    CommentBox() = default;
+    CommentBox(const CommentBox &other);
+    CommentBox &operator=(const CommentBox &other);
+    CommentBox(CommentBox &&) noexcept = default;
+    CommentBox &operator=(CommentBox &&) noexcept = default;
+
+    const Comments &leading() const { return m_box ? m_box->leading : kNone; }
+    const Comments &trailing() const { return m_box ? m_box->trailing : kNone; }
+    Comments &editLeading() { return box().leading; }
+    Comments &editTrailing() { return box().trailing; }
+
+    bool operator==(const CommentBox &other) const;
+
+private:
+    struct Lines
+    {
+        Comments leading;
+        Comments trailing;
+    };
+    Lines &box();
+
+    static const Comments kNone;
+    std::unique_ptr<Lines> m_box;
+};
+
 // A node of the plan term (language.md §3). One struct for every construct, so that
 // passes over the term (ids, printing, layout, interpretation) walk a single shape:
 //   Seq:     children = instructions
@@ -48,8 +81,7 @@ struct Node
     Name name;
     std::vector<Guard> guards;
     std::vector<Node> children;
-    Comments comments;
-    Comments trailing; // comments before the closing parenthesis
+    CommentBox comments;
 
     static Node seq(std::vector<Node> instructions = {});
     bool operator==(const Node &other) const = default;

@@ -253,7 +253,7 @@ void Printer::state(const Node &n)
 
 void Printer::node(const Node &n)
 {
-    w.comments(n.comments);
+    w.comments(n.comments.leading());
     if (n.kind == NodeKind::Nothing) {
         w.atom("nothing");
         return;
@@ -293,7 +293,7 @@ void Printer::node(const Node &n)
             case NodeKind::Nothing: break;
             }
         },
-        n.trailing);
+        n.comments.trailing());
 }
 
 void Printer::sexpr(const SExpr &s)

@@ -105,18 +105,30 @@ bool isIdentifierText(const std::string &s)
     return !s.empty() && ((s[0] >= 'A' && s[0] <= 'Z') || (s[0] >= 'a' && s[0] <= 'z') || s[0] == '_');
 }
 
+// Moves the nodes gathered in scratch into node's children, sized exactly.
+void settleChildren(TokenCursor &cursor, std::vector<Node> &scratch, Node &node)
+{
+    node.children.reserve(scratch.size());
+    for (Node &child : scratch)
+        node.children.push_back(std::move(child));
+    cursor.keepScratch(std::move(scratch));
+}
+
 void readBranches(TokenCursor &cursor, Node &node)
 {
+    std::vector<Node> branches = cursor.takeScratch();
     while (!cursor.atListEnd()) {
         if (std::optional<Node> branch = parseBranch(cursor))
-            node.children.push_back(std::move(*branch));
+            branches.push_back(std::move(*branch));
     }
+    settleChildren(cursor, branches, node);
 }
 
 void takeTrailing(TokenCursor &cursor, Node &node)
 {
     if (cursor.kind() == TokenKind::Close)
-        node.trailing = cursor.takeCommentsBefore(cursor.token().pos);
+        if (Comments lines = cursor.takeCommentsBefore(cursor.token().pos); !lines.empty())
+            node.comments.editTrailing() = std::move(lines);
 }
 
 // (seq Instruction ...)
@@ -124,12 +136,14 @@ bool parseSeq(TokenCursor &cursor, Node &node)
 {
     node.kind = NodeKind::Seq;
     bool ok = true;
+    std::vector<Node> instructions = cursor.takeScratch();
     while (!cursor.atListEnd()) {
         if (std::optional<Node> instruction = parseInstruction(cursor))
-            node.children.push_back(std::move(*instruction));
+            instructions.push_back(std::move(*instruction));
         else
             ok = false;
     }
+    settleChildren(cursor, instructions, node);
     if (node.children.empty() && ok)
         cursor.error(node.pos, "empty seq: a seq holds at least one instruction "
                                "(write (seq nothing))");
@@ -327,7 +341,8 @@ std::optional<Node> parseInstruction(TokenCursor &cursor)
     if (cursor.isSymbol("nothing")) {
         Node node;
         node.pos = pos;
-        node.comments = cursor.takeCommentsBefore(pos);
+        if (Comments lines = cursor.takeCommentsBefore(pos); !lines.empty())
+            node.comments.editLeading() = std::move(lines);
         node.kind = NodeKind::Nothing;
         cursor.advance();
         return node;
@@ -368,7 +383,8 @@ std::optional<Node> parseInstructionBody(TokenCursor &cursor, const TokenCursor:
 {
     Node node;
     node.pos = pos;
-    node.comments = std::move(comments);
+    if (!comments.empty())
+        node.comments.editLeading() = std::move(comments);
     bool ok = false;
     if (head == "seq")
         ok = parseSeq(cursor, node);
@@ -401,7 +417,7 @@ std::optional<Node> parseBranch(TokenCursor &cursor)
     Node seq = Node::seq();
     seq.pos = node->pos;
     seq.comments = std::move(node->comments);
-    node->comments.clear();
+    node->comments = CommentBox();
     seq.children.push_back(std::move(*node));
     return seq;
 }
@@ -417,29 +433,40 @@ void flattenSeqs(Node &node)
         nested = nested || child.kind == NodeKind::Seq;
     if (!nested)
         return;
+    std::size_t count = 0;
+    for (const Node &child : node.children)
+        count += child.kind == NodeKind::Seq ? child.children.size() : 1;
     std::vector<Node> flat;
+    flat.reserve(count);
     Comments carried; // comments left at the end of a nested seq go to what follows it
     for (Node &child : node.children) {
         if (child.kind != NodeKind::Seq) {
             if (!carried.empty()) {
-                child.comments.insert(child.comments.begin(), carried.begin(), carried.end());
+                Comments &lines = child.comments.editLeading();
+                lines.insert(lines.begin(), carried.begin(), carried.end());
                 carried.clear();
             }
             flat.push_back(std::move(child));
             continue;
         }
         Comments leading = std::move(carried);
-        leading.insert(leading.end(), child.comments.begin(), child.comments.end());
+        leading.insert(leading.end(), child.comments.leading().begin(),
+                       child.comments.leading().end());
         carried.clear();
         for (std::size_t i = 0; i < child.children.size(); ++i) {
             Node &inner = child.children[i];
-            if (i == 0)
-                inner.comments.insert(inner.comments.begin(), leading.begin(), leading.end());
+            if (i == 0 && !leading.empty()) {
+                Comments &lines = inner.comments.editLeading();
+                lines.insert(lines.begin(), leading.begin(), leading.end());
+            }
             flat.push_back(std::move(inner));
         }
-        carried = std::move(child.trailing);
+        carried = child.comments.trailing();
     }
-    node.trailing.insert(node.trailing.begin(), carried.begin(), carried.end());
+    if (!carried.empty()) {
+        Comments &lines = node.comments.editTrailing();
+        lines.insert(lines.begin(), carried.begin(), carried.end());
+    }
     node.children = std::move(flat);
 }
 

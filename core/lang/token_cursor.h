@@ -2,11 +2,13 @@
 
 #include "lang/diagnostic.h"
 #include "lang/lexer.h"
+#include "lang/plan_node.h"
 #include "lang/source_pos.h"
 
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace yalta::lang {
 
@@ -66,6 +68,12 @@ public:
     std::optional<long long> integer(std::string_view what, long long minimum, long long maximum);
 
     bool aborted() const { return m_aborted; }
+
+    // Lists in which the term parser gathers a node's children before moving them into a
+    // vector of the exact size: one allocation per node rather than a series of
+    // reallocations and a final shrink. They live as long as the parse.
+    std::vector<Node> takeScratch();
+    void keepScratch(std::vector<Node> list);
     // After a form that could not be closed was recovered from: the end of the file is
     // not reported again as unclosed.
     void suppressEndReport() { m_reportedEnd = true; }
@@ -78,6 +86,7 @@ private:
     bool m_aborted = false;
     bool m_reportedEnd = false;
     std::size_t m_commentCursor = 0;
+    std::vector<std::vector<Node>> m_scratch;
 };
 
 } // namespace yalta::lang

@@ -188,8 +188,8 @@ TEST(Parser, commentsAttachToTheNextForm)
     EXPECT_EQ(r.program.classes[0].clauseComments[static_cast<int>(ClassClause::Duration)],
               Comments{"; the duration"});
     const Node &body = planBody(r);
-    EXPECT_EQ(body.children[0].comments, Comments{"; first"});
-    EXPECT_EQ(body.trailing, Comments{"; at the end"});
+    EXPECT_EQ(body.children[0].comments.leading(), Comments{"; first"});
+    EXPECT_EQ(body.comments.trailing(), Comments{"; at the end"});
     EXPECT_EQ(r.program.trailing, Comments{"; bye"});
 }
 
