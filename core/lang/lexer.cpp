@@ -296,13 +296,13 @@ bool Lexer::readAtom(Token &token)
     // the UTF-8 decoding that anything else goes through.
     while (!atEnd()) {
         unsigned char c = peekByte();
-        if (c > ' ' && c < 0x7F && !isDelimiter(c)) {
+        if (isDelimiter(c))
+            break;
+        if (c > ' ' && c < 0x7F) {
             ++m_offset;
             ++m_column;
-        } else if (c >= 0x80) {
-            clean = skipCodePoint() && clean;
         } else {
-            break;
+            clean = skipCodePoint() && clean; // a control character or a multi-byte one
         }
     }
     std::string_view text = m_text.substr(start, m_offset - start);

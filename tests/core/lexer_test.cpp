@@ -157,3 +157,11 @@ TEST(Lexer, manyBadAtomsDoNotExhaustTheStack)
     EXPECT_EQ(l.diagnostics.size(), 200000u);
     EXPECT_TRUE(l.tokens.empty());
 }
+
+TEST(Lexer, aControlCharacterIsPartOfAnAtomAndTheLexerMovesOn)
+{
+    Lexed l = lex("\x08\x08 (a\x01b)");
+    ASSERT_EQ(l.diagnostics.size(), 2u);
+    EXPECT_NE(l.diagnostics[0].message.find("unexpected"), std::string::npos);
+    EXPECT_EQ(l.tokens.size(), 2u); // the parentheses; both atoms were malformed
+}
