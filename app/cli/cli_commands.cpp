@@ -15,7 +15,8 @@ namespace {
 const char *const kUsage = "usage: yalta check FILE... | fmt [--check|-i] FILE | graph FILE"
                            " | --help | --version";
 
-const char *const kHelp = R"(yalta - the headless YALTA tool (plans for computer-assisted teleoperation)
+const char *const kHelp =
+    R"(yalta - the headless YALTA tool (plans for computer-assisted teleoperation)
 
 usage:
   yalta check FILE...          parse and check plans; diagnostics on stderr
@@ -29,15 +30,13 @@ exit status: 0 success, 1 errors in a file, 2 usage error.
 (`run` and `simulate` arrive with the interpreter and the simulator.)
 )";
 
-int usageError(std::ostream &err, const std::string &message)
-{
+int usageError(std::ostream &err, const std::string &message) {
     err << "yalta: " << message << "\n" << kUsage << "\n";
     return kExitUsage;
 }
 
 // Reads a plan file; a read failure is reported as a diagnostic of that file.
-bool load(const std::string &path, std::string &text, std::ostream &err)
-{
+bool load(const std::string &path, std::string &text, std::ostream &err) {
     Result<std::string> read = readFile(path);
     if (!read) {
         if (read.error().rfind("file larger", 0) == 0)
@@ -50,14 +49,12 @@ bool load(const std::string &path, std::string &text, std::ostream &err)
     return true;
 }
 
-void report(const std::string &path, const lang::Diagnostics &diagnostics, std::ostream &err)
-{
+void report(const std::string &path, const lang::Diagnostics &diagnostics, std::ostream &err) {
     for (const lang::Diagnostic &d : diagnostics)
         err << lang::formatDiagnostic(path, d) << "\n";
 }
 
-int check(const std::vector<std::string> &files, std::ostream &err)
-{
+int check(const std::vector<std::string> &files, std::ostream &err) {
     if (files.empty())
         return usageError(err, "check needs at least one FILE");
     bool anyErrors = false;
@@ -74,8 +71,7 @@ int check(const std::vector<std::string> &files, std::ostream &err)
     return anyErrors ? kExitErrors : kExitOk;
 }
 
-int fmt(const std::vector<std::string> &args, std::ostream &out, std::ostream &err)
-{
+int fmt(const std::vector<std::string> &args, std::ostream &out, std::ostream &err) {
     bool checkOnly = false;
     bool inPlace = false;
     std::vector<std::string> files;
@@ -124,8 +120,7 @@ int fmt(const std::vector<std::string> &args, std::ostream &out, std::ostream &e
     return kExitOk;
 }
 
-int graph(const std::vector<std::string> &args, std::ostream &out, std::ostream &err)
-{
+int graph(const std::vector<std::string> &args, std::ostream &out, std::ostream &err) {
     if (args.size() != 1)
         return usageError(err, "graph takes one FILE");
     std::string text;
@@ -141,8 +136,7 @@ int graph(const std::vector<std::string> &args, std::ostream &out, std::ostream 
 
 } // namespace
 
-int runYalta(const std::vector<std::string> &args, std::ostream &out, std::ostream &err)
-{
+int runYalta(const std::vector<std::string> &args, std::ostream &out, std::ostream &err) {
     if (args.empty())
         return usageError(err, "no command given");
     const std::string &command = args.front();

@@ -9,8 +9,7 @@ namespace yalta::cli {
 
 namespace {
 
-std::string quoted(const std::string &text)
-{
+std::string quoted(const std::string &text) {
     std::string out = "\"";
     for (char c : text) {
         if (c == '"' || c == '\\')
@@ -20,13 +19,12 @@ std::string quoted(const std::string &text)
     return out + '"';
 }
 
-class DotWriter
-{
+class DotWriter {
 public:
-    explicit DotWriter(const lang::Program &program) : m_program(program) {}
+    explicit DotWriter(const lang::Program &program)
+        : m_program(program) {}
 
-    std::string run()
-    {
+    std::string run() {
         std::string title = m_program.plan ? m_program.plan->name.text : "plan";
         m_out = "digraph " + quoted(title) + " {\n  compound=true;\n  node [shape=box];\n";
         if (m_program.plan)
@@ -39,16 +37,14 @@ public:
     }
 
 private:
-    void walk(const lang::Node &node, const lang::ClassDecl *owner, const std::string &scope)
-    {
+    void walk(const lang::Node &node, const lang::ClassDecl *owner, const std::string &scope) {
         if (node.kind == lang::NodeKind::Par)
             par(node, owner, scope);
         for (const lang::Node &child : node.children)
             walk(child, owner, scope);
     }
 
-    const lang::SyncDecl *rulesOf(const lang::Node &par, const lang::ClassDecl *owner) const
-    {
+    const lang::SyncDecl *rulesOf(const lang::Node &par, const lang::ClassDecl *owner) const {
         if (par.name.text == "none")
             return nullptr;
         if (!owner)
@@ -59,13 +55,13 @@ private:
         return nullptr;
     }
 
-    void par(const lang::Node &node, const lang::ClassDecl *owner, const std::string &scope)
-    {
+    void par(const lang::Node &node, const lang::ClassDecl *owner, const std::string &scope) {
         lang::SyncGraph graph = lang::SyncGraph::build(node, rulesOf(node, owner));
         std::string prefix = scope + " " + node.id + "/";
         m_out += "  subgraph " + quoted("cluster " + scope + " " + node.id) + " {\n";
-        m_out += "    label=" + quoted(scope + ": par " + node.name.text + " (node " + node.id
-                                       + ", line " + std::to_string(node.pos.line) + ")")
+        m_out += "    label="
+                 + quoted(scope + ": par " + node.name.text + " (node " + node.id + ", line "
+                          + std::to_string(node.pos.line) + ")")
                  + ";\n";
         for (std::size_t v = 0; v < graph.size(); ++v) {
             const std::string &name = graph.name(static_cast<int>(v));
@@ -93,8 +89,7 @@ private:
 
 } // namespace
 
-std::string writeSyncGraphsDot(const lang::Program &program)
-{
+std::string writeSyncGraphsDot(const lang::Program &program) {
     return DotWriter(program).run();
 }
 

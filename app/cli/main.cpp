@@ -5,12 +5,11 @@
 #include <string>
 #include <vector>
 
-int main(int argc, char **argv)
-{
+int main(int argc, char **argv) {
     std::vector<std::string> args(argv + 1, argv + argc);
     // Deeply nested files need a deep stack (util/large_stack.h).
-    int status = yalta::runWithLargeStack(
-        [&] { return yalta::cli::runYalta(args, std::cout, std::cerr); });
+    int status =
+        yalta::runWithLargeStack([&] { return yalta::cli::runYalta(args, std::cout, std::cerr); });
     std::cout.flush();
     return status;
 }

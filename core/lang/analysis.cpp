@@ -5,8 +5,7 @@
 
 namespace yalta::lang {
 
-Analysis analyze(std::string_view text)
-{
+Analysis analyze(std::string_view text) {
     ParseResult parsed = parse(text);
     Analysis analysis;
     analysis.syntaxOk = !hasErrors(parsed.diagnostics);

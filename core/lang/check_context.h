@@ -17,8 +17,7 @@ namespace yalta::lang::detail {
 // A declaration in a name table, with what its uses have shown: whether anything names
 // it, and for an action instance where the plan term first runs it.
 template<class Decl>
-struct Entry
-{
+struct Entry {
     const Decl *decl = nullptr;
     bool used = false;
     SourcePos firstRun;
@@ -28,8 +27,7 @@ template<class Decl>
 using Table = NameTable<Entry<Decl>>;
 
 // Where an expression or a plan term stands: the main plan, or a composite class body.
-struct Scope
-{
+struct Scope {
     const ClassDecl *owner = nullptr; // null: the main plan
     const PlanDecl *plan = nullptr;
     // The action instances this scope's term may name.
@@ -44,9 +42,9 @@ struct Scope
 // What may appear in an expression or an effect list.
 enum class EffectPlace { ClassRule, ClassEffects, PlanRule };
 
-struct CheckContext
-{
-    explicit CheckContext(const Program &p) : program(p) {}
+struct CheckContext {
+    explicit CheckContext(const Program &p)
+        : program(p) {}
 
     const Program &program;
     Diagnostics diagnostics;
@@ -61,12 +59,10 @@ struct CheckContext
     std::unordered_map<const ClassDecl *, Table<ActionDecl>> localActions;
     std::unordered_map<const ClassDecl *, Table<SyncDecl>> localSyncs;
 
-    void error(SourcePos pos, std::string message)
-    {
+    void error(SourcePos pos, std::string message) {
         diagnostics.push_back({Severity::Error, pos, std::move(message)});
     }
-    void warning(SourcePos pos, std::string message)
-    {
+    void warning(SourcePos pos, std::string message) {
         diagnostics.push_back({Severity::Warning, pos, std::move(message)});
     }
     // The class of an action instance, marked used; null if unknown.
@@ -75,7 +71,9 @@ struct CheckContext
 
 // expr_checker.cpp
 void checkExpr(CheckContext &ctx, const Expr &expr, const Scope &scope);
-void checkEffects(CheckContext &ctx, const std::vector<Effect> &effects, const Scope &scope,
+void checkEffects(CheckContext &ctx,
+                  const std::vector<Effect> &effects,
+                  const Scope &scope,
                   EffectPlace place);
 // The parameters an expression names, in order of appearance.
 void collectParams(const Expr &expr, std::vector<const Expr *> &out);

@@ -8,13 +8,11 @@ namespace yalta::lang {
 
 namespace detail {
 
-std::string lineRef(SourcePos pos)
-{
+std::string lineRef(SourcePos pos) {
     return "line " + std::to_string(pos.line);
 }
 
-bool Scope::hasParam(const std::string &name) const
-{
+bool Scope::hasParam(const std::string &name) const {
     if (anyParam)
         return true;
     if (owner)
@@ -26,15 +24,13 @@ bool Scope::hasParam(const std::string &name) const
     return false;
 }
 
-std::string Scope::describe() const
-{
+std::string Scope::describe() const {
     if (owner)
         return "class '" + owner->name.text + "'";
     return plan ? "plan '" + plan->name.text + "'" : "the plan";
 }
 
-const ClassDecl *CheckContext::classOf(const ActionDecl &action)
-{
+const ClassDecl *CheckContext::classOf(const ActionDecl &action) {
     auto it = classes.find(action.className.text);
     if (it == classes.end())
         return nullptr;
@@ -52,9 +48,10 @@ using namespace detail;
 // Fills a name table; a second declaration of a name in one namespace is an error (and
 // only the first is in the table: the second is not reported again as unused).
 template<class Decl>
-void declare(CheckContext &ctx, Table<Decl> &table, const std::vector<Decl> &decls,
-             const char *what)
-{
+void declare(CheckContext &ctx,
+             Table<Decl> &table,
+             const std::vector<Decl> &decls,
+             const char *what) {
     table.reserve(decls.size());
     for (const Decl &decl : decls) {
         auto [it, fresh] = table.try_emplace(decl.name.text, Entry<Decl>{&decl, false, {}});
@@ -68,9 +65,10 @@ void declare(CheckContext &ctx, Table<Decl> &table, const std::vector<Decl> &dec
 // Names of one short list (parameters, bindings, rules) are unique; the lists are short,
 // so comparing pairs costs less than a table.
 template<class Item, class GetName>
-void checkUniqueNames(CheckContext &ctx, const std::vector<Item> &items, GetName name,
-                      const std::string &what)
-{
+void checkUniqueNames(CheckContext &ctx,
+                      const std::vector<Item> &items,
+                      GetName name,
+                      const std::string &what) {
     for (std::size_t i = 1; i < items.size(); ++i) {
         for (std::size_t j = 0; j < i; ++j) {
             if (name(items[i]).text == name(items[j]).text) {
@@ -83,13 +81,11 @@ void checkUniqueNames(CheckContext &ctx, const std::vector<Item> &items, GetName
     }
 }
 
-const Name &bindingName(const Binding &b)
-{
+const Name &bindingName(const Binding &b) {
     return b.name;
 }
 
-void checkActionDecl(CheckContext &ctx, const ActionDecl &action, const Scope &scope)
-{
+void checkActionDecl(CheckContext &ctx, const ActionDecl &action, const Scope &scope) {
     checkUniqueNames(ctx, action.actuals, bindingName, "parameter");
     for (const Binding &b : action.actuals)
         checkExpr(ctx, b.value, scope);
@@ -103,8 +99,8 @@ void checkActionDecl(CheckContext &ctx, const ActionDecl &action, const Scope &s
     const ClassDecl &cls = *found;
     for (const Binding &b : action.actuals)
         if (!cls.hasParam(b.name.text))
-            ctx.error(b.name.pos, "class '" + cls.name.text + "' has no parameter '" + b.name.text
-                                      + "'");
+            ctx.error(b.name.pos,
+                      "class '" + cls.name.text + "' has no parameter '" + b.name.text + "'");
     for (const Name &param : cls.params) {
         bool supplied = false;
         for (const Binding &b : action.actuals)
@@ -116,20 +112,22 @@ void checkActionDecl(CheckContext &ctx, const ActionDecl &action, const Scope &s
     }
 }
 
-void checkRules(CheckContext &ctx, const std::vector<Rule> &rules, const Scope &scope,
-                EffectPlace place)
-{
+void checkRules(CheckContext &ctx,
+                const std::vector<Rule> &rules,
+                const Scope &scope,
+                EffectPlace place) {
     for (const Rule &r : rules) {
         checkExpr(ctx, r.when, scope);
         checkEffects(ctx, r.then, scope, place);
     }
-    checkUniqueNames(ctx, rules, [](const Rule &r) -> const Name & { return r.name; }, "rule");
+    checkUniqueNames(
+        ctx, rules, [](const Rule &r) -> const Name & { return r.name; }, "rule");
 }
 
-void checkClass(CheckContext &ctx, const ClassDecl &cls)
-{
+void checkClass(CheckContext &ctx, const ClassDecl &cls) {
     Scope scope{&cls, nullptr, nullptr};
-    checkUniqueNames(ctx, cls.params, [](const Name &n) -> const Name & { return n; }, "parameter");
+    checkUniqueNames(
+        ctx, cls.params, [](const Name &n) -> const Name & { return n; }, "parameter");
     bool composite = cls.kind == ClassKind::Composite;
     if (cls.body && !composite && cls.kind)
         ctx.error(cls.clause(ClassClause::Body), "body on class '" + cls.name.text + "' of kind "
@@ -165,8 +163,7 @@ void checkClass(CheckContext &ctx, const ClassDecl &cls)
 }
 
 // A composite class whose body uses itself, directly or through others.
-void checkRecursion(CheckContext &ctx)
-{
+void checkRecursion(CheckContext &ctx) {
     enum class Mark { White, Grey, Black };
     std::unordered_map<const ClassDecl *, Mark> mark;
     std::vector<const ClassDecl *> path;
@@ -206,8 +203,8 @@ void checkRecursion(CheckContext &ctx)
                         cycle += c->name.text + " -> ";
                 }
                 cycle += next->name.text;
-                ctx.error(next->name.pos, "composite class '" + next->name.text
-                                              + "' uses itself: " + cycle);
+                ctx.error(next->name.pos,
+                          "composite class '" + next->name.text + "' uses itself: " + cycle);
             } else if (m == Mark::White) {
                 self(self, next);
             }
@@ -221,17 +218,17 @@ void checkRecursion(CheckContext &ctx)
 }
 
 template<class Decl>
-void warnUnusedIn(CheckContext &ctx, const Table<Decl> &table, const std::string &what,
-                  const std::string &note = {})
-{
+void warnUnusedIn(CheckContext &ctx,
+                  const Table<Decl> &table,
+                  const std::string &what,
+                  const std::string &note = {}) {
     for (const auto &[name, entry] : table)
         if (!entry.used)
-            ctx.warning(entry.decl->name.pos, "unused " + what + " '" + entry.decl->name.text + "'"
-                                                  + note);
+            ctx.warning(entry.decl->name.pos,
+                        "unused " + what + " '" + entry.decl->name.text + "'" + note);
 }
 
-void warnUnused(CheckContext &ctx)
-{
+void warnUnused(CheckContext &ctx) {
     warnUnusedIn(ctx, ctx.classes, "class");
     for (const auto &[cls, table] : ctx.localActions)
         warnUnusedIn(ctx, table, "action", " (class '" + cls->name.text + "' never runs it)");
@@ -246,8 +243,7 @@ void warnUnused(CheckContext &ctx)
 
 } // namespace
 
-Diagnostics check(const Program &program, CheckOptions options)
-{
+Diagnostics check(const Program &program, CheckOptions options) {
     CheckContext ctx(program);
     declare(ctx, ctx.relations, program.relations, "relation");
     declare(ctx, ctx.events, program.events, "event");

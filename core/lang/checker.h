@@ -5,8 +5,7 @@
 
 namespace yalta::lang {
 
-struct CheckOptions
-{
+struct CheckOptions {
     // Unused-declaration warnings rest on the whole file having been read: after a
     // syntax error the use may sit in the part that could not be, so they are left out.
     bool warnUnused = true;

@@ -12,16 +12,14 @@
 namespace yalta::lang {
 
 // `(P EXPR)`: an actual parameter, a plan parameter or a primitive argument.
-struct Binding
-{
+struct Binding {
     Name name;
     Expr value;
 
     bool operator==(const Binding &other) const = default;
 };
 
-struct Header
-{
+struct Header {
     int version = 1;
     SourcePos pos;
     Comments comments;
@@ -29,8 +27,7 @@ struct Header
     bool operator==(const Header &other) const = default;
 };
 
-struct RelationDecl
-{
+struct RelationDecl {
     Name name;
     int arity = 0;
     SourcePos pos;
@@ -39,8 +36,7 @@ struct RelationDecl
     bool operator==(const RelationDecl &other) const = default;
 };
 
-struct EventDecl
-{
+struct EventDecl {
     Name name;
     std::string description;
     SourcePos pos;
@@ -49,8 +45,7 @@ struct EventDecl
     bool operator==(const EventDecl &other) const = default;
 };
 
-struct ConditionDecl
-{
+struct ConditionDecl {
     Name name;
     Expr expr;
     SourcePos pos;
@@ -59,8 +54,7 @@ struct ConditionDecl
     bool operator==(const ConditionDecl &other) const = default;
 };
 
-struct Rule
-{
+struct Rule {
     Name name;
     Expr when;
     std::vector<Effect> then;
@@ -70,8 +64,7 @@ struct Rule
     bool operator==(const Rule &other) const = default;
 };
 
-struct ActionDecl
-{
+struct ActionDecl {
     Name name;
     Name className;
     std::vector<Binding> actuals;
@@ -83,8 +76,7 @@ struct ActionDecl
 
 enum class SyncKind { Before, With };
 
-struct SyncRule
-{
+struct SyncRule {
     SyncKind kind = SyncKind::Before;
     Name first;
     Name second;
@@ -93,8 +85,7 @@ struct SyncRule
     bool operator==(const SyncRule &other) const = default;
 };
 
-struct SyncDecl
-{
+struct SyncDecl {
     Name name;
     std::vector<SyncRule> rules;
     SourcePos pos;
@@ -106,16 +97,14 @@ struct SyncDecl
 enum class ClassKind { Atomic, Continuous, Composite };
 enum class Mode { Auto, Semi, Manual };
 
-struct Duration
-{
+struct Duration {
     double min = 0.0;
     double max = 0.0; // +infinity for `inf`
 
     bool operator==(const Duration &other) const = default;
 };
 
-struct Primitive
-{
+struct Primitive {
     Name name;
     std::vector<Binding> args;
 
@@ -126,8 +115,7 @@ struct Primitive
 // comments above it. Rules, local actions and syncs carry their own.
 enum class ClassClause { Kind, Params, Duration, Mode, Primitive, Pre, Effects, Body, Count };
 
-struct ClassDecl
-{
+struct ClassDecl {
     Name name;
     SourcePos pos;
     Comments comments;
@@ -152,8 +140,7 @@ struct ClassDecl
     bool operator==(const ClassDecl &other) const = default;
 };
 
-struct PlanDecl
-{
+struct PlanDecl {
     Name name;
     std::vector<Binding> params;
     Node body; // a Seq
@@ -167,8 +154,7 @@ struct PlanDecl
 
 // A generic S-expression, kept as read: the inner shape of `(checkpoint ...)` belongs to
 // the interpreter (semantics.md §8), so the language layer only carries it through.
-struct SExpr
-{
+struct SExpr {
     enum class Kind { List, Symbol, Number, String, DataRef };
     Kind kind = Kind::List;
     std::string text; // Symbol/DataRef: as written (DataRef without '*'); String: the value
@@ -179,8 +165,7 @@ struct SExpr
     bool operator==(const SExpr &other) const = default;
 };
 
-struct Checkpoint
-{
+struct Checkpoint {
     std::vector<SExpr> items; // the forms after the `checkpoint` keyword
     SourcePos pos;
     Comments comments;

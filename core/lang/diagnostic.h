@@ -11,8 +11,7 @@ namespace yalta::lang {
 enum class Severity { Error, Warning };
 
 // One finding of the reader, parser or checker, at a place in the text.
-struct Diagnostic
-{
+struct Diagnostic {
     Severity severity = Severity::Error;
     SourcePos pos;
     std::string message;

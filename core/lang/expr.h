@@ -18,8 +18,7 @@ enum class ExprKind {
 
 // An expression of language.md §4, as written. Plain data: the checker and the
 // evaluators of later layers walk it.
-struct Expr
-{
+struct Expr {
     ExprKind kind = ExprKind::Number;
     SourcePos pos;
     double number = 0.0;
@@ -33,8 +32,7 @@ struct Expr
 enum class EffectKind { Add, Del, Set, Alarm, Stop, End, Backup, Interrupt };
 
 // One effect of `effects` or of a rule's `then`.
-struct Effect
-{
+struct Effect {
     EffectKind kind = EffectKind::Alarm;
     SourcePos pos;
     Expr expr;        // Add/Del: the fact, a Call; Set: the new value

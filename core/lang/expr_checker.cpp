@@ -9,20 +9,23 @@ namespace {
 // What the checker can tell of an expression's value without running it.
 enum class Type { Unknown, Number, String, Boolean, Vector };
 
-const char *typeName(Type type)
-{
+const char *typeName(Type type) {
     switch (type) {
-    case Type::Number: return "a number";
-    case Type::String: return "a string";
-    case Type::Boolean: return "a truth value";
-    case Type::Vector: return "a vector";
-    case Type::Unknown: break;
+    case Type::Number:
+        return "a number";
+    case Type::String:
+        return "a string";
+    case Type::Boolean:
+        return "a truth value";
+    case Type::Vector:
+        return "a vector";
+    case Type::Unknown:
+        break;
     }
     return "a value";
 }
 
-struct Signature
-{
+struct Signature {
     std::string_view head;
     int minArgs;
     int maxArgs; // -1: no limit
@@ -30,45 +33,55 @@ struct Signature
 };
 
 constexpr Signature kSignatures[] = {
-    {"+", 1, -1, "one or more arguments"}, {"*", 1, -1, "one or more arguments"},
-    {"-", 1, 2, "one or two arguments"},   {"/", 2, 2, "two arguments"},
-    {"<", 2, 2, "two arguments"},          {"<=", 2, 2, "two arguments"},
-    {"=", 2, 2, "two arguments"},          {"!=", 2, 2, "two arguments"},
-    {">=", 2, 2, "two arguments"},         {">", 2, 2, "two arguments"},
-    {"and", 1, -1, "one or more arguments"}, {"or", 1, -1, "one or more arguments"},
-    {"not", 1, 1, "one argument"},         {"vec", 3, 3, "three arguments"},
-    {"dist", 2, 2, "two arguments"},       {"norm", 1, 1, "one argument"},
-    {"min", 1, -1, "one or more arguments"}, {"max", 1, -1, "one or more arguments"},
-    {"abs", 1, 1, "one argument"},         {"attr", 2, 2, "two arguments"},
+    {"+", 1, -1, "one or more arguments"},
+    {"*", 1, -1, "one or more arguments"},
+    {"-", 1, 2, "one or two arguments"},
+    {"/", 2, 2, "two arguments"},
+    {"<", 2, 2, "two arguments"},
+    {"<=", 2, 2, "two arguments"},
+    {"=", 2, 2, "two arguments"},
+    {"!=", 2, 2, "two arguments"},
+    {">=", 2, 2, "two arguments"},
+    {">", 2, 2, "two arguments"},
+    {"and", 1, -1, "one or more arguments"},
+    {"or", 1, -1, "one or more arguments"},
+    {"not", 1, 1, "one argument"},
+    {"vec", 3, 3, "three arguments"},
+    {"dist", 2, 2, "two arguments"},
+    {"norm", 1, 1, "one argument"},
+    {"min", 1, -1, "one or more arguments"},
+    {"max", 1, -1, "one or more arguments"},
+    {"abs", 1, 1, "one argument"},
+    {"attr", 2, 2, "two arguments"},
 };
 
-const Signature *findSignature(std::string_view head)
-{
+const Signature *findSignature(std::string_view head) {
     for (const Signature &s : kSignatures)
         if (s.head == head)
             return &s;
     return nullptr;
 }
 
-bool isArithmetic(std::string_view h)
-{
+bool isArithmetic(std::string_view h) {
     return h == "+" || h == "-" || h == "*" || h == "/" || h == "min" || h == "max" || h == "abs";
 }
 
-bool isOrdering(std::string_view h)
-{
+bool isOrdering(std::string_view h) {
     return h == "<" || h == "<=" || h == ">=" || h == ">";
 }
 
-class ExprChecker
-{
+class ExprChecker {
 public:
-    ExprChecker(CheckContext &ctx, const Scope &scope) : m_ctx(ctx), m_scope(scope) {}
+    ExprChecker(CheckContext &ctx, const Scope &scope)
+        : m_ctx(ctx)
+        , m_scope(scope) {}
 
     Type check(const Expr &e);
 
 private:
-    void expect(const Expr &arg, Type actual, std::initializer_list<Type> allowed,
+    void expect(const Expr &arg,
+                Type actual,
+                std::initializer_list<Type> allowed,
                 std::string_view what);
     Type call(const Expr &e);
 
@@ -76,9 +89,10 @@ private:
     const Scope &m_scope;
 };
 
-void ExprChecker::expect(const Expr &arg, Type actual, std::initializer_list<Type> allowed,
-                         std::string_view what)
-{
+void ExprChecker::expect(const Expr &arg,
+                         Type actual,
+                         std::initializer_list<Type> allowed,
+                         std::string_view what) {
     if (actual == Type::Unknown)
         return;
     for (Type t : allowed)
@@ -88,26 +102,29 @@ void ExprChecker::expect(const Expr &arg, Type actual, std::initializer_list<Typ
                              + typeName(actual));
 }
 
-Type ExprChecker::check(const Expr &e)
-{
+Type ExprChecker::check(const Expr &e) {
     switch (e.kind) {
-    case ExprKind::Number: return Type::Number;
-    case ExprKind::String: return Type::String;
-    case ExprKind::Boolean: return Type::Boolean;
-    case ExprKind::DataRef: return Type::Unknown;
+    case ExprKind::Number:
+        return Type::Number;
+    case ExprKind::String:
+        return Type::String;
+    case ExprKind::Boolean:
+        return Type::Boolean;
+    case ExprKind::DataRef:
+        return Type::Unknown;
     case ExprKind::Param:
         if (!m_scope.hasParam(e.text))
             m_ctx.error(e.pos, "unknown parameter '" + e.text + "' (" + m_scope.describe()
                                    + " has no such parameter; write a constant as a string: \""
                                    + e.text + "\")");
         return Type::Unknown;
-    case ExprKind::Call: return call(e);
+    case ExprKind::Call:
+        return call(e);
     }
     return Type::Unknown;
 }
 
-Type ExprChecker::call(const Expr &e)
-{
+Type ExprChecker::call(const Expr &e) {
     std::vector<Type> types;
     types.reserve(e.args.size());
     for (const Expr &arg : e.args)
@@ -156,22 +173,21 @@ Type ExprChecker::call(const Expr &e)
 
 } // namespace
 
-void checkExpr(CheckContext &ctx, const Expr &expr, const Scope &scope)
-{
+void checkExpr(CheckContext &ctx, const Expr &expr, const Scope &scope) {
     ExprChecker(ctx, scope).check(expr);
 }
 
-void collectParams(const Expr &expr, std::vector<const Expr *> &out)
-{
+void collectParams(const Expr &expr, std::vector<const Expr *> &out) {
     if (expr.kind == ExprKind::Param)
         out.push_back(&expr);
     for (const Expr &arg : expr.args)
         collectParams(arg, out);
 }
 
-void checkEffects(CheckContext &ctx, const std::vector<Effect> &effects, const Scope &scope,
-                  EffectPlace place)
-{
+void checkEffects(CheckContext &ctx,
+                  const std::vector<Effect> &effects,
+                  const Scope &scope,
+                  EffectPlace place) {
     for (const Effect &effect : effects) {
         switch (effect.kind) {
         case EffectKind::Add:
@@ -183,7 +199,9 @@ void checkEffects(CheckContext &ctx, const std::vector<Effect> &effects, const S
             }
             checkExpr(ctx, effect.expr, scope);
             break;
-        case EffectKind::Set: checkExpr(ctx, effect.expr, scope); break;
+        case EffectKind::Set:
+            checkExpr(ctx, effect.expr, scope);
+            break;
         case EffectKind::Stop:
         case EffectKind::End:
             if (place != EffectPlace::ClassRule) {
@@ -205,14 +223,14 @@ void checkEffects(CheckContext &ctx, const std::vector<Effect> &effects, const S
             it->second.used = true;
             const ClassDecl *cls = ctx.classOf(*it->second.decl);
             if (cls && cls->kind != ClassKind::Composite)
-                ctx.error(effect.textPos, "backup '" + effect.text
-                                              + "' must be a composite action (class '"
-                                              + cls->name.text + "' is "
-                                              + classKindName(*cls->kind) + ")");
+                ctx.error(effect.textPos,
+                          "backup '" + effect.text + "' must be a composite action (class '"
+                              + cls->name.text + "' is " + classKindName(*cls->kind) + ")");
             break;
         }
         case EffectKind::Alarm:
-        case EffectKind::Interrupt: break;
+        case EffectKind::Interrupt:
+            break;
         }
     }
 }

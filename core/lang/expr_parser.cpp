@@ -4,16 +4,15 @@ namespace yalta::lang::detail {
 
 namespace {
 
-bool isOperatorSymbol(std::string_view s)
-{
-    return !s.empty() && !((s[0] >= 'A' && s[0] <= 'Z') || (s[0] >= 'a' && s[0] <= 'z') || s[0] == '_');
+bool isOperatorSymbol(std::string_view s) {
+    return !s.empty()
+           && !((s[0] >= 'A' && s[0] <= 'Z') || (s[0] >= 'a' && s[0] <= 'z') || s[0] == '_');
 }
 
 } // namespace
 
 // EXPR ::= NUMBER | STRING | true | false | PARAM | *PATH | (HEAD EXPR ...)
-std::optional<Expr> parseExpr(TokenCursor &cursor)
-{
+std::optional<Expr> parseExpr(TokenCursor &cursor) {
     const Token &token = cursor.token();
     Expr expr;
     expr.pos = token.pos;
@@ -82,8 +81,7 @@ std::optional<Expr> parseExpr(TokenCursor &cursor)
     }
 }
 
-std::optional<Effect> parseEffect(TokenCursor &cursor)
-{
+std::optional<Effect> parseEffect(TokenCursor &cursor) {
     if (cursor.kind() != TokenKind::Open) {
         cursor.unexpected("an effect such as (add (REL ...)) or (alarm \"...\")");
         cursor.skipItem();
@@ -165,8 +163,7 @@ std::optional<Effect> parseEffect(TokenCursor &cursor)
     return effect;
 }
 
-std::vector<Effect> parseEffectList(TokenCursor &cursor)
-{
+std::vector<Effect> parseEffectList(TokenCursor &cursor) {
     std::vector<Effect> effects;
     while (!cursor.atListEnd()) {
         if (std::optional<Effect> effect = parseEffect(cursor))
@@ -175,8 +172,7 @@ std::vector<Effect> parseEffectList(TokenCursor &cursor)
     return effects;
 }
 
-std::optional<Binding> parseBinding(TokenCursor &cursor, std::string_view what)
-{
+std::optional<Binding> parseBinding(TokenCursor &cursor, std::string_view what) {
     if (cursor.kind() != TokenKind::Open) {
         cursor.unexpected(std::string(what) + " (NAME EXPR)");
         cursor.skipItem();
@@ -203,9 +199,8 @@ std::optional<Binding> parseBinding(TokenCursor &cursor, std::string_view what)
 }
 
 // (rule NAME (when EXPR) (then EFFECT ...))
-std::optional<Rule> parseRuleBody(TokenCursor &cursor, const TokenCursor::Frame &frame,
-                                  SourcePos pos)
-{
+std::optional<Rule>
+parseRuleBody(TokenCursor &cursor, const TokenCursor::Frame &frame, SourcePos pos) {
     Rule rule;
     rule.pos = pos;
     std::optional<Name> name = cursor.name("a rule name");

@@ -7,29 +7,24 @@ namespace yalta::lang {
 
 namespace {
 
-bool isDelimiter(unsigned char c)
-{
+bool isDelimiter(unsigned char c) {
     return c == '(' || c == ')' || c == '"' || c == ';' || c == ' ' || c == '\t' || c == '\n'
            || c == '\r' || c == '\f' || c == '\v' || c == '\0';
 }
 
-bool isSymbolStart(char c)
-{
+bool isSymbolStart(char c) {
     return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || c == '_';
 }
 
-bool isSymbolChar(char c)
-{
+bool isSymbolChar(char c) {
     return isSymbolStart(c) || (c >= '0' && c <= '9') || c == '.' || c == '-';
 }
 
-bool isDigit(char c)
-{
+bool isDigit(char c) {
     return c >= '0' && c <= '9';
 }
 
-bool isIdentifier(std::string_view s)
-{
+bool isIdentifier(std::string_view s) {
     if (s.empty() || !isSymbolStart(s[0]))
         return false;
     for (char c : s)
@@ -38,15 +33,13 @@ bool isIdentifier(std::string_view s)
     return true;
 }
 
-bool isOperator(std::string_view s)
-{
+bool isOperator(std::string_view s) {
     return s == "+" || s == "-" || s == "*" || s == "/" || s == "<" || s == "<=" || s == "="
            || s == "!=" || s == ">=" || s == ">";
 }
 
 // -?[0-9]+(\.[0-9]+)?([eE][+-]?[0-9]+)?
-bool isWellFormedNumber(std::string_view s)
-{
+bool isWellFormedNumber(std::string_view s) {
     std::size_t i = 0;
     auto digits = [&] {
         std::size_t start = i;
@@ -73,8 +66,7 @@ bool isWellFormedNumber(std::string_view s)
     return i == s.size();
 }
 
-bool looksNumeric(std::string_view s)
-{
+bool looksNumeric(std::string_view s) {
     if (s.empty())
         return false;
     if (isDigit(s[0]))
@@ -82,8 +74,7 @@ bool looksNumeric(std::string_view s)
     return s.size() > 1 && (s[0] == '-' || s[0] == '+' || s[0] == '.') && isDigit(s[1]);
 }
 
-std::string quoted(std::string_view s)
-{
+std::string quoted(std::string_view s) {
     constexpr std::size_t kShown = 40;
     std::string shown(s.substr(0, kShown));
     if (s.size() > kShown)
@@ -95,21 +86,18 @@ std::string quoted(std::string_view s)
 
 Lexer::Lexer(std::string_view text, Diagnostics &diagnostics)
     : m_text(text)
-    , m_diagnostics(diagnostics)
-{
+    , m_diagnostics(diagnostics) {
     // A UTF-8 byte order mark is not text.
     if (m_text.substr(0, 3) == "\xEF\xBB\xBF")
         m_offset = 3;
 }
 
-unsigned char Lexer::peekByte(std::size_t ahead) const
-{
+unsigned char Lexer::peekByte(std::size_t ahead) const {
     std::size_t at = m_offset + ahead;
     return at < m_text.size() ? static_cast<unsigned char>(m_text[at]) : 0;
 }
 
-void Lexer::advanceByte()
-{
+void Lexer::advanceByte() {
     unsigned char c = static_cast<unsigned char>(m_text[m_offset++]);
     if (c == '\n') {
         ++m_line;
@@ -119,13 +107,11 @@ void Lexer::advanceByte()
     }
 }
 
-void Lexer::error(SourcePos pos, std::string message)
-{
+void Lexer::error(SourcePos pos, std::string message) {
     m_diagnostics.push_back({Severity::Error, pos, std::move(message)});
 }
 
-bool Lexer::skipCodePoint()
-{
+bool Lexer::skipCodePoint() {
     SourcePos pos{m_line, m_column};
     unsigned char lead = peekByte();
     if (lead < 0x80) {
@@ -175,8 +161,7 @@ bool Lexer::skipCodePoint()
     return true;
 }
 
-void Lexer::readComment()
-{
+void Lexer::readComment() {
     SourcePos pos{m_line, m_column};
     std::size_t start = m_offset;
     while (!atEnd() && peekByte() != '\n')
@@ -192,8 +177,7 @@ void Lexer::readComment()
     m_comments.push_back({pos, std::move(kept)});
 }
 
-void Lexer::skipBlanksAndComments()
-{
+void Lexer::skipBlanksAndComments() {
     while (!atEnd()) {
         unsigned char c = peekByte();
         if (c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v') {
@@ -203,8 +187,7 @@ void Lexer::skipBlanksAndComments()
             ++m_offset;
             ++m_line;
             m_column = 1;
-        }
-        else if (c == ';')
+        } else if (c == ';')
             readComment();
         else if (c == '\0')
             skipCodePoint(); // reports the NUL byte; it then separates tokens like a blank
@@ -213,8 +196,7 @@ void Lexer::skipBlanksAndComments()
     }
 }
 
-Token Lexer::next()
-{
+Token Lexer::next() {
     // A loop, not recursion: a text of a million bad atoms must not exhaust the stack.
     for (;;) {
         skipBlanksAndComments();
@@ -239,8 +221,7 @@ Token Lexer::next()
     }
 }
 
-Token Lexer::readString()
-{
+Token Lexer::readString() {
     Token token;
     token.kind = TokenKind::String;
     token.pos = {m_line, m_column};
@@ -265,10 +246,18 @@ Token Lexer::readString()
                 continue; // reported as unterminated on the next turn
             char e = static_cast<char>(peekByte());
             switch (e) {
-            case '"': token.value += '"'; break;
-            case '\\': token.value += '\\'; break;
-            case 'n': token.value += '\n'; break;
-            case 't': token.value += '\t'; break;
+            case '"':
+                token.value += '"';
+                break;
+            case '\\':
+                token.value += '\\';
+                break;
+            case 'n':
+                token.value += '\n';
+                break;
+            case 't':
+                token.value += '\t';
+                break;
             default:
                 error(escapePos, std::string("unknown escape '\\") + e + "' in string");
                 break;
@@ -288,8 +277,7 @@ Token Lexer::readString()
     return token;
 }
 
-bool Lexer::readAtom(Token &token)
-{
+bool Lexer::readAtom(Token &token) {
     std::size_t start = m_offset;
     bool clean = true;
     // Atoms are ASCII but for mistakes: printable ASCII moves one column a byte, without

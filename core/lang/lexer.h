@@ -13,8 +13,7 @@ enum class TokenKind { Open, Close, Symbol, Number, String, DataRef, End };
 
 // One token of language.md §1. `text` views the source (for a DataRef, the path after
 // '*'); a String's value, escapes resolved, is in `value`.
-struct Token
-{
+struct Token {
     TokenKind kind = TokenKind::End;
     SourcePos pos;
     std::string_view text;
@@ -25,8 +24,7 @@ struct Token
     bool malformed = false;
 };
 
-struct SourceComment
-{
+struct SourceComment {
     SourcePos pos;
     std::string text; // from ';' to the end of the line, trailing blanks removed
 };
@@ -36,8 +34,7 @@ struct SourceComment
 // a malformed or out-of-range number, an unterminated string, an unknown escape, a
 // stray character) go to the diagnostics and the token is skipped; the comments it
 // passes are kept in order for the parser to attach.
-class Lexer
-{
+class Lexer {
 public:
     Lexer(std::string_view text, Diagnostics &diagnostics);
 

@@ -14,22 +14,19 @@ namespace yalta::lang {
 // the order they were declared. Iterators and pointers into it stay valid until the next
 // insertion; the checker fills each table before it looks anything up.
 template<class Value>
-class NameTable
-{
+class NameTable {
 public:
     using Item = std::pair<std::string_view, Value>;
     using iterator = typename std::vector<Item>::iterator;
     using const_iterator = typename std::vector<Item>::const_iterator;
 
-    void reserve(std::size_t count)
-    {
+    void reserve(std::size_t count) {
         m_items.reserve(count);
         if (count * 2 > m_slots.size())
             rehash(slotsFor(count));
     }
 
-    std::pair<iterator, bool> try_emplace(std::string_view key, Value value)
-    {
+    std::pair<iterator, bool> try_emplace(std::string_view key, Value value) {
         if ((m_items.size() + 1) * 2 > m_slots.size())
             rehash(slotsFor(m_items.size() + 1));
         std::size_t hash = hashOf(key);
@@ -41,20 +38,20 @@ public:
         return {m_items.end() - 1, true};
     }
 
-    iterator find(std::string_view key)
-    {
+    iterator find(std::string_view key) {
         if (m_slots.empty())
             return m_items.end();
         std::size_t slot = probe(key, hashOf(key));
-        return m_slots[slot].index == kEmpty ? m_items.end() : m_items.begin() + m_slots[slot].index;
+        return m_slots[slot].index == kEmpty ? m_items.end()
+                                             : m_items.begin() + m_slots[slot].index;
     }
 
-    const_iterator find(std::string_view key) const
-    {
+    const_iterator find(std::string_view key) const {
         if (m_slots.empty())
             return m_items.end();
         std::size_t slot = probe(key, hashOf(key));
-        return m_slots[slot].index == kEmpty ? m_items.end() : m_items.begin() + m_slots[slot].index;
+        return m_slots[slot].index == kEmpty ? m_items.end()
+                                             : m_items.begin() + m_slots[slot].index;
     }
 
     std::size_t count(std::string_view key) const { return find(key) == end() ? 0 : 1; }
@@ -69,8 +66,7 @@ private:
 
     // A slot keeps high bits of its key's hash: most probes that miss are told apart
     // there, without reading the key itself from memory far away.
-    struct Slot
-    {
+    struct Slot {
         std::uint32_t index = kEmpty;
         std::uint32_t tag = 0;
     };
@@ -78,8 +74,7 @@ private:
     static std::size_t hashOf(std::string_view key) { return std::hash<std::string_view>{}(key); }
     static std::uint32_t tagOf(std::size_t hash) { return static_cast<std::uint32_t>(hash >> 32); }
 
-    static std::size_t slotsFor(std::size_t count)
-    {
+    static std::size_t slotsFor(std::size_t count) {
         std::size_t slots = 16;
         while (slots < count * 2)
             slots *= 2;
@@ -87,8 +82,7 @@ private:
     }
 
     // The slot holding key, or the empty slot where it would go.
-    std::size_t probe(std::string_view key, std::size_t hash) const
-    {
+    std::size_t probe(std::string_view key, std::size_t hash) const {
         std::size_t mask = m_slots.size() - 1;
         std::uint32_t tag = tagOf(hash);
         for (std::size_t slot = hash & mask;; slot = (slot + 1) & mask) {
@@ -98,8 +92,7 @@ private:
         }
     }
 
-    void rehash(std::size_t slots)
-    {
+    void rehash(std::size_t slots) {
         m_slots.assign(slots, Slot{});
         for (std::size_t i = 0; i < m_items.size(); ++i) {
             std::size_t hash = hashOf(m_items[i].first);

@@ -26,8 +26,8 @@ std::vector<Effect> parseEffectList(TokenCursor &cursor);
 // (P EXPR)
 std::optional<Binding> parseBinding(TokenCursor &cursor, std::string_view what);
 // (rule NAME (when EXPR) (then EFFECT ...)), the cursor past "rule"
-std::optional<Rule> parseRuleBody(TokenCursor &cursor, const TokenCursor::Frame &frame,
-                                  SourcePos pos);
+std::optional<Rule>
+parseRuleBody(TokenCursor &cursor, const TokenCursor::Frame &frame, SourcePos pos);
 
 // S ::= (seq Instruction ...); a single instruction is accepted and wrapped in a seq.
 // Action names and alternative numbers may be dotted instance paths: a checkpoint names
@@ -38,8 +38,10 @@ std::optional<Node> parseInstruction(TokenCursor &cursor);
 bool isInstructionKeyword(std::string_view head);
 // The rest of an instruction whose '(' and keyword were read (the plan form reads them
 // to tell its optional (params ...) from its term).
-std::optional<Node> parseInstructionBody(TokenCursor &cursor, const TokenCursor::Frame &frame,
-                                         const std::string &head, SourcePos pos,
+std::optional<Node> parseInstructionBody(TokenCursor &cursor,
+                                         const TokenCursor::Frame &frame,
+                                         const std::string &head,
+                                         SourcePos pos,
                                          Comments comments);
 // Splices nested seqs into their parent (fmt's canonical shape; not in a checkpoint).
 void flattenSeqs(Node &seq);

@@ -16,18 +16,15 @@ using detail::parseEffectList;
 using detail::parseExpr;
 using detail::parseRuleBody;
 
-std::string lineOf(SourcePos pos)
-{
+std::string lineOf(SourcePos pos) {
     return "line " + std::to_string(pos.line);
 }
 
 // Reads the top-level forms of language.md §2 into a Program.
-class ProgramParser
-{
+class ProgramParser {
 public:
     ProgramParser(std::string_view text, Diagnostics &diagnostics)
-        : m_cursor(text, diagnostics)
-    {
+        : m_cursor(text, diagnostics) {
         // Action instances are most of a large plan's declarations: counting them first
         // (a scan at memory speed) sizes their list once, instead of copying megabytes
         // through its reallocations.
@@ -43,7 +40,9 @@ public:
 
 private:
     void topLevelForm();
-    bool dispatch(const std::string &head, const TokenCursor::Frame &frame, SourcePos pos,
+    bool dispatch(const std::string &head,
+                  const TokenCursor::Frame &frame,
+                  SourcePos pos,
                   Comments comments);
     void header(const TokenCursor::Frame &frame, SourcePos pos, Comments comments);
     void relation(const TokenCursor::Frame &frame, SourcePos pos, Comments comments);
@@ -63,8 +62,7 @@ private:
     SourcePos m_firstPlan;
 };
 
-Program ProgramParser::run()
-{
+Program ProgramParser::run() {
     while (m_cursor.kind() != TokenKind::End) {
         if (m_cursor.kind() == TokenKind::Open) {
             topLevelForm();
@@ -80,8 +78,7 @@ Program ProgramParser::run()
     return std::move(m_program);
 }
 
-void ProgramParser::topLevelForm()
-{
+void ProgramParser::topLevelForm() {
     SourcePos pos = m_cursor.token().pos;
     Comments comments = m_cursor.takeCommentsBefore(pos);
     TokenCursor::Frame frame = m_cursor.enter();
@@ -102,9 +99,10 @@ void ProgramParser::topLevelForm()
 }
 
 // Reads the form named head, the cursor past it; false if head names no top-level form.
-bool ProgramParser::dispatch(const std::string &head, const TokenCursor::Frame &frame,
-                             SourcePos pos, Comments comments)
-{
+bool ProgramParser::dispatch(const std::string &head,
+                             const TokenCursor::Frame &frame,
+                             SourcePos pos,
+                             Comments comments) {
     if (head == "yalta") {
         header(frame, pos, std::move(comments));
     } else if (head == "relation") {
@@ -141,8 +139,7 @@ bool ProgramParser::dispatch(const std::string &head, const TokenCursor::Frame &
 }
 
 // (yalta VERSION)
-void ProgramParser::header(const TokenCursor::Frame &frame, SourcePos pos, Comments comments)
-{
+void ProgramParser::header(const TokenCursor::Frame &frame, SourcePos pos, Comments comments) {
     std::optional<long long> version = m_cursor.integer("the language version", 1, 1);
     if (!version) {
         m_cursor.skipRest(frame);
@@ -158,16 +155,15 @@ void ProgramParser::header(const TokenCursor::Frame &frame, SourcePos pos, Comme
 }
 
 // (relation NAME ARITY)
-void ProgramParser::relation(const TokenCursor::Frame &frame, SourcePos pos, Comments comments)
-{
+void ProgramParser::relation(const TokenCursor::Frame &frame, SourcePos pos, Comments comments) {
     std::optional<Name> name = m_cursor.name("a relation name");
     if (!name) {
         m_cursor.skipRest(frame);
         return;
     }
     if (m_cursor.atListEnd()) {
-        m_cursor.error(m_cursor.token().pos, "'relation' takes NAME and ARITY: arity of '"
-                                                 + name->text + "' is missing");
+        m_cursor.error(m_cursor.token().pos,
+                       "'relation' takes NAME and ARITY: arity of '" + name->text + "' is missing");
         m_cursor.skipRest(frame);
         return;
     }
@@ -184,8 +180,7 @@ void ProgramParser::relation(const TokenCursor::Frame &frame, SourcePos pos, Com
 }
 
 // (event NAME ["description"])
-void ProgramParser::event(const TokenCursor::Frame &frame, SourcePos pos, Comments comments)
-{
+void ProgramParser::event(const TokenCursor::Frame &frame, SourcePos pos, Comments comments) {
     std::optional<Name> name = m_cursor.name("an event name");
     if (!name) {
         m_cursor.skipRest(frame);
@@ -206,8 +201,7 @@ void ProgramParser::event(const TokenCursor::Frame &frame, SourcePos pos, Commen
 }
 
 // (condition NAME EXPR)
-void ProgramParser::condition(const TokenCursor::Frame &frame, SourcePos pos, Comments comments)
-{
+void ProgramParser::condition(const TokenCursor::Frame &frame, SourcePos pos, Comments comments) {
     std::optional<Name> name = m_cursor.name("a condition name");
     if (!name) {
         m_cursor.skipRest(frame);
@@ -241,8 +235,7 @@ void ProgramParser::condition(const TokenCursor::Frame &frame, SourcePos pos, Co
 }
 
 // (action NAME CLASS (P EXPR) ...)
-std::optional<ActionDecl> ProgramParser::action(const TokenCursor::Frame &frame, SourcePos pos)
-{
+std::optional<ActionDecl> ProgramParser::action(const TokenCursor::Frame &frame, SourcePos pos) {
     ActionDecl decl;
     decl.pos = pos;
     std::optional<Name> name = m_cursor.name("an action name");
@@ -272,8 +265,7 @@ std::optional<ActionDecl> ProgramParser::action(const TokenCursor::Frame &frame,
 }
 
 // (sync NAME (before A B) (with A B) ...)
-std::optional<SyncDecl> ProgramParser::sync(const TokenCursor::Frame &frame, SourcePos pos)
-{
+std::optional<SyncDecl> ProgramParser::sync(const TokenCursor::Frame &frame, SourcePos pos) {
     SyncDecl decl;
     decl.pos = pos;
     std::optional<Name> name = m_cursor.name("a sync graph name");
@@ -305,11 +297,10 @@ std::optional<SyncDecl> ProgramParser::sync(const TokenCursor::Frame &frame, Sou
         }
         std::string keyword = rule.kind == SyncKind::Before ? "before" : "with";
         m_cursor.advance();
-        std::optional<Name> first = m_cursor.atListEnd() ? std::nullopt
-                                                          : m_cursor.name("an action name");
-        std::optional<Name> second = !first || m_cursor.atListEnd()
-                                         ? std::nullopt
-                                         : m_cursor.name("an action name");
+        std::optional<Name> first =
+            m_cursor.atListEnd() ? std::nullopt : m_cursor.name("an action name");
+        std::optional<Name> second =
+            !first || m_cursor.atListEnd() ? std::nullopt : m_cursor.name("an action name");
         if (!first || !second) {
             if (m_cursor.atListEnd())
                 m_cursor.error(rule.pos, "'" + keyword + "' takes two action names");
@@ -326,8 +317,7 @@ std::optional<SyncDecl> ProgramParser::sync(const TokenCursor::Frame &frame, Sou
 }
 
 // (class NAME CLAUSE ...)
-void ProgramParser::classDecl(const TokenCursor::Frame &frame, SourcePos pos, Comments comments)
-{
+void ProgramParser::classDecl(const TokenCursor::Frame &frame, SourcePos pos, Comments comments) {
     ClassDecl decl;
     decl.pos = pos;
     decl.comments = std::move(comments);
@@ -347,8 +337,7 @@ void ProgramParser::classDecl(const TokenCursor::Frame &frame, SourcePos pos, Co
     m_program.classes.push_back(std::move(decl));
 }
 
-void ProgramParser::classClause(ClassDecl &decl)
-{
+void ProgramParser::classClause(ClassDecl &decl) {
     SourcePos pos = m_cursor.token().pos;
     if (m_cursor.kind() != TokenKind::Open) {
         m_cursor.unexpected("a clause (kind ...), (params ...), ... of class '" + decl.name.text
@@ -473,8 +462,7 @@ void ProgramParser::classClause(ClassDecl &decl)
             return;
         }
         if (ok && (duration.min < 0 || duration.min > duration.max))
-            m_cursor.error(pos, "duration of class '" + decl.name.text
-                                    + "' needs 0 <= MIN <= MAX");
+            m_cursor.error(pos, "duration of class '" + decl.name.text + "' needs 0 <= MIN <= MAX");
         decl.duration = duration;
         break;
     }
@@ -532,8 +520,7 @@ void ProgramParser::classClause(ClassDecl &decl)
     m_cursor.leave(frame, context);
 }
 
-std::optional<Node> ProgramParser::planBody(std::string_view owner)
-{
+std::optional<Node> ProgramParser::planBody(std::string_view owner) {
     if (m_cursor.atListEnd()) {
         m_cursor.unexpected("the plan term (seq ...) of " + std::string(owner));
         return std::nullopt;
@@ -547,16 +534,16 @@ std::optional<Node> ProgramParser::planBody(std::string_view owner)
 }
 
 // (plan NAME [(params (P EXPR) ...)] S)
-void ProgramParser::plan(const TokenCursor::Frame &frame, SourcePos pos, Comments comments)
-{
+void ProgramParser::plan(const TokenCursor::Frame &frame, SourcePos pos, Comments comments) {
     std::optional<Name> name = m_cursor.name("a plan name");
     if (!name) {
         m_cursor.skipRest(frame);
         return;
     }
     if (m_firstPlan.known()) {
-        m_cursor.error(pos, "second plan '" + name->text + "' (a file holds one plan; the first is at "
-                                + lineOf(m_firstPlan) + ")");
+        m_cursor.error(pos, "second plan '" + name->text
+                                + "' (a file holds one plan; the first is at " + lineOf(m_firstPlan)
+                                + ")");
         m_cursor.skipRest(frame);
         return;
     }
@@ -594,7 +581,8 @@ void ProgramParser::plan(const TokenCursor::Frame &frame, SourcePos pos, Comment
             }
         } else {
             m_cursor.error(listPos, "expected (params (P EXPR) ...) or the plan term after the "
-                                    "plan name, found " + m_cursor.describeToken());
+                                    "plan name, found "
+                                        + m_cursor.describeToken());
             m_cursor.skipRest(listFrame);
         }
     }
@@ -611,8 +599,7 @@ void ProgramParser::plan(const TokenCursor::Frame &frame, SourcePos pos, Comment
 }
 
 // (checkpoint ITEM ...): carried as generic S-expressions (semantics.md §8).
-void ProgramParser::checkpoint(const TokenCursor::Frame &frame, SourcePos pos, Comments comments)
-{
+void ProgramParser::checkpoint(const TokenCursor::Frame &frame, SourcePos pos, Comments comments) {
     Checkpoint result;
     result.pos = pos;
     result.comments = std::move(comments);
@@ -622,21 +609,29 @@ void ProgramParser::checkpoint(const TokenCursor::Frame &frame, SourcePos pos, C
     }
     m_cursor.leave(frame, "of 'checkpoint'");
     if (m_program.checkpoint)
-        m_cursor.error(pos, "duplicate checkpoint (first at " + lineOf(m_program.checkpoint->pos)
-                                + ")");
+        m_cursor.error(pos,
+                       "duplicate checkpoint (first at " + lineOf(m_program.checkpoint->pos) + ")");
     else
         m_program.checkpoint = std::move(result);
 }
 
-std::optional<SExpr> ProgramParser::sexpr()
-{
+std::optional<SExpr> ProgramParser::sexpr() {
     const Token &token = m_cursor.token();
     SExpr item;
     item.pos = token.pos;
     switch (token.kind) {
-    case TokenKind::Symbol: item.kind = SExpr::Kind::Symbol; item.text = std::string(token.text); break;
-    case TokenKind::DataRef: item.kind = SExpr::Kind::DataRef; item.text = std::string(token.text); break;
-    case TokenKind::String: item.kind = SExpr::Kind::String; item.text = token.value; break;
+    case TokenKind::Symbol:
+        item.kind = SExpr::Kind::Symbol;
+        item.text = std::string(token.text);
+        break;
+    case TokenKind::DataRef:
+        item.kind = SExpr::Kind::DataRef;
+        item.text = std::string(token.text);
+        break;
+    case TokenKind::String:
+        item.kind = SExpr::Kind::String;
+        item.text = token.value;
+        break;
     case TokenKind::Number:
         item.kind = SExpr::Kind::Number;
         item.number = token.number;
@@ -659,8 +654,7 @@ std::optional<SExpr> ProgramParser::sexpr()
 
 } // namespace
 
-ParseResult parse(std::string_view text)
-{
+ParseResult parse(std::string_view text) {
     ParseResult result;
     ProgramParser parser(text, result.diagnostics);
     result.program = parser.run();

@@ -10,8 +10,7 @@ namespace yalta::lang {
 // The deepest list nesting a file may have (language.md §5); deeper is refused.
 inline constexpr int kMaxNesting = 10000;
 
-struct ParseResult
-{
+struct ParseResult {
     Program program;
     Diagnostics diagnostics; // lexical and syntactic errors, in file order
     // The file was refused as a whole (nesting too deep): the program is incomplete and

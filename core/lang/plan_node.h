@@ -17,8 +17,7 @@ enum class State { Nil, Begin, Delay, Await, Armed, Exec, Final, Trap };
 enum class ActType { Atom, Cont, Comp };
 
 // `(condition NAME [STATE])` guarding a cond branch or a tq body; NAME `T` is otherwise.
-struct Guard
-{
+struct Guard {
     Name condition;
     State state = State::Nil;
     SourcePos pos;
@@ -32,8 +31,7 @@ struct Guard
 // parenthesis. Most nodes have none, so they are kept out of line and allocated only
 // when there are some (a plan of 100,000 actions saves 5 MB); copies are deep, equality
 // compares contents.
-class CommentBox
-{
+class CommentBox {
 public:
     CommentBox() = default;
     CommentBox(const CommentBox &other);
@@ -49,8 +47,7 @@ public:
     bool operator==(const CommentBox &other) const;
 
 private:
-    struct Lines
-    {
+    struct Lines {
         Comments leading;
         Comments trailing;
     };
@@ -71,8 +68,7 @@ private:
 //   React:   name = event
 //   Nothing: no payload
 // `id` is the stable id of semantics.md §7 ("0", "0.1", "0.1.0", ...).
-struct Node
-{
+struct Node {
     NodeKind kind = NodeKind::Nothing;
     SourcePos pos;
     std::string id;

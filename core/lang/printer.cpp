@@ -11,8 +11,7 @@ namespace yalta::lang {
 
 namespace {
 
-std::string formatNumber(double value)
-{
+std::string formatNumber(double value) {
     if (std::isinf(value))
         return value > 0 ? "inf" : "-inf";
     if (value == std::floor(value) && std::fabs(value) < 1e15)
@@ -27,16 +26,24 @@ std::string formatNumber(double value)
     return std::string(buffer, shortest.ptr);
 }
 
-std::string quote(const std::string &text)
-{
+std::string quote(const std::string &text) {
     std::string out = "\"";
     for (char c : text) {
         switch (c) {
-        case '"': out += "\\\""; break;
-        case '\\': out += "\\\\"; break;
-        case '\n': out += "\\n"; break;
-        case '\t': out += "\\t"; break;
-        default: out += c;
+        case '"':
+            out += "\\\"";
+            break;
+        case '\\':
+            out += "\\\\";
+            break;
+        case '\n':
+            out += "\\n";
+            break;
+        case '\t':
+            out += "\\t";
+            break;
+        default:
+            out += c;
         }
     }
     return out + '"';
@@ -44,10 +51,10 @@ std::string quote(const std::string &text)
 
 // Writes the AST through a TextWriter, one function per construct, in the order and
 // shape of language.md §2-§4.
-class Printer
-{
+class Printer {
 public:
-    explicit Printer(TextWriter &writer) : w(writer) {}
+    explicit Printer(TextWriter &writer)
+        : w(writer) {}
 
     void program(const Program &p);
     void node(const Node &n);
@@ -66,8 +73,7 @@ private:
     void sexpr(const SExpr &s);
     // Prints each item with f, telling the writer which one is the last.
     template<class Items, class F>
-    void each(const Items &items, F &&f)
-    {
+    void each(const Items &items, F &&f) {
         for (std::size_t i = 0; i < items.size(); ++i) {
             if (i + 1 == items.size())
                 w.last();
@@ -78,14 +84,23 @@ private:
     TextWriter &w;
 };
 
-void Printer::expr(const Expr &e)
-{
+void Printer::expr(const Expr &e) {
     switch (e.kind) {
-    case ExprKind::Number: w.atom(formatNumber(e.number)); return;
-    case ExprKind::String: w.atom(quote(e.text)); return;
-    case ExprKind::Boolean: w.atom(e.boolean ? "true" : "false"); return;
-    case ExprKind::Param: w.atom(e.text); return;
-    case ExprKind::DataRef: w.atom("*" + e.text); return;
+    case ExprKind::Number:
+        w.atom(formatNumber(e.number));
+        return;
+    case ExprKind::String:
+        w.atom(quote(e.text));
+        return;
+    case ExprKind::Boolean:
+        w.atom(e.boolean ? "true" : "false");
+        return;
+    case ExprKind::Param:
+        w.atom(e.text);
+        return;
+    case ExprKind::DataRef:
+        w.atom("*" + e.text);
+        return;
     case ExprKind::Call:
         w.list([&] {
             w.atom(e.text);
@@ -95,8 +110,7 @@ void Printer::expr(const Expr &e)
     }
 }
 
-void Printer::effect(const Effect &e)
-{
+void Printer::effect(const Effect &e) {
     w.list([&] {
         w.atom(effectKeyword(e.kind));
         switch (e.kind) {
@@ -110,17 +124,21 @@ void Printer::effect(const Effect &e)
             w.last();
             expr(e.expr);
             break;
-        case EffectKind::Alarm: w.atom(quote(e.text)); break;
-        case EffectKind::Backup: w.atom(e.text); break;
+        case EffectKind::Alarm:
+            w.atom(quote(e.text));
+            break;
+        case EffectKind::Backup:
+            w.atom(e.text);
+            break;
         case EffectKind::Stop:
         case EffectKind::End:
-        case EffectKind::Interrupt: break;
+        case EffectKind::Interrupt:
+            break;
         }
     });
 }
 
-void Printer::binding(const Binding &b)
-{
+void Printer::binding(const Binding &b) {
     w.list([&] {
         w.atom(b.name.text);
         w.last();
@@ -128,8 +146,7 @@ void Printer::binding(const Binding &b)
     });
 }
 
-void Printer::rule(const Rule &r)
-{
+void Printer::rule(const Rule &r) {
     w.atom("rule");
     w.atom(r.name.text);
     w.list([&] {
@@ -143,16 +160,14 @@ void Printer::rule(const Rule &r)
     });
 }
 
-void Printer::action(const ActionDecl &a)
-{
+void Printer::action(const ActionDecl &a) {
     w.atom("action");
     w.atom(a.name.text);
     w.atom(a.className.text);
     each(a.actuals, [&](const Binding &b) { binding(b); });
 }
 
-void Printer::sync(const SyncDecl &s)
-{
+void Printer::sync(const SyncDecl &s) {
     w.atom("sync");
     w.atom(s.name.text);
     each(s.rules, [&](const SyncRule &r) {
@@ -164,8 +179,7 @@ void Printer::sync(const SyncDecl &s)
     });
 }
 
-void Printer::classDecl(const ClassDecl &c)
-{
+void Printer::classDecl(const ClassDecl &c) {
     // The clauses present, in printing order, each as a function that prints it; a
     // class has a handful, so the indirection costs nothing and lets `each` mark the last.
     std::vector<std::function<void()>> clauses;
@@ -222,8 +236,7 @@ void Printer::classDecl(const ClassDecl &c)
     each(clauses, [](const std::function<void()> &print) { print(); });
 }
 
-void Printer::plan(const PlanDecl &p)
-{
+void Printer::plan(const PlanDecl &p) {
     w.atom("plan");
     w.atom(p.name.text);
     w.list([&] {
@@ -234,8 +247,7 @@ void Printer::plan(const PlanDecl &p)
     node(p.body);
 }
 
-void Printer::guard(const Guard &g)
-{
+void Printer::guard(const Guard &g) {
     w.comments(g.comments);
     w.list([&] {
         w.atom("condition");
@@ -245,14 +257,12 @@ void Printer::guard(const Guard &g)
     });
 }
 
-void Printer::state(const Node &n)
-{
+void Printer::state(const Node &n) {
     if (n.state != initialState(n.kind))
         w.atom(stateName(n.state));
 }
 
-void Printer::node(const Node &n)
-{
+void Printer::node(const Node &n) {
     w.comments(n.comments.leading());
     if (n.kind == NodeKind::Nothing) {
         w.atom("nothing");
@@ -290,29 +300,34 @@ void Printer::node(const Node &n)
                 w.atom(n.name.text);
                 state(n);
                 break;
-            case NodeKind::Nothing: break;
+            case NodeKind::Nothing:
+                break;
             }
         },
         n.comments.trailing());
 }
 
-void Printer::sexpr(const SExpr &s)
-{
+void Printer::sexpr(const SExpr &s) {
     switch (s.kind) {
-    case SExpr::Kind::Symbol: w.atom(s.text); return;
-    case SExpr::Kind::DataRef: w.atom("*" + s.text); return;
-    case SExpr::Kind::String: w.atom(quote(s.text)); return;
-    case SExpr::Kind::Number: w.atom(formatNumber(s.number)); return;
+    case SExpr::Kind::Symbol:
+        w.atom(s.text);
+        return;
+    case SExpr::Kind::DataRef:
+        w.atom("*" + s.text);
+        return;
+    case SExpr::Kind::String:
+        w.atom(quote(s.text));
+        return;
+    case SExpr::Kind::Number:
+        w.atom(formatNumber(s.number));
+        return;
     case SExpr::Kind::List:
-        w.list([&] {
-            each(s.items, [&](const SExpr &item) { sexpr(item); });
-        });
+        w.list([&] { each(s.items, [&](const SExpr &item) { sexpr(item); }); });
         return;
     }
 }
 
-void Printer::program(const Program &p)
-{
+void Printer::program(const Program &p) {
     if (p.header)
         w.form(p.header->comments, [&] {
             w.atom("yalta");
@@ -338,7 +353,8 @@ void Printer::program(const Program &p)
             expr(c.expr);
         });
     for (const ClassDecl &c : p.classes)
-        w.form(c.comments, [&] { classDecl(c); }, c.trailing);
+        w.form(
+            c.comments, [&] { classDecl(c); }, c.trailing);
     for (const ActionDecl &a : p.actions)
         w.form(a.comments, [&] { action(a); });
     for (const SyncDecl &s : p.syncs)
@@ -346,7 +362,8 @@ void Printer::program(const Program &p)
     for (const Rule &r : p.rules)
         w.form(r.comments, [&] { rule(r); });
     if (p.plan)
-        w.form(p.plan->comments, [&] { plan(*p.plan); }, p.plan->trailing);
+        w.form(
+            p.plan->comments, [&] { plan(*p.plan); }, p.plan->trailing);
     if (p.checkpoint)
         w.form(p.checkpoint->comments, [&] {
             w.atom("checkpoint");
@@ -357,15 +374,13 @@ void Printer::program(const Program &p)
 
 } // namespace
 
-std::string print(const Program &program)
-{
+std::string print(const Program &program) {
     TextWriter writer;
     Printer(writer).program(program);
     return writer.finish();
 }
 
-std::string printNode(const Node &node)
-{
+std::string printNode(const Node &node) {
     TextWriter writer;
     writer.root([&] { Printer(writer).node(node); });
     std::string text = writer.finish();

@@ -10,8 +10,7 @@ namespace yalta::lang {
 // One `.yalta` file: its declarations in input order within each kind, the plan, and for
 // a checkpoint its context. Plain data, owned by whoever parsed it (the CLI, a
 // PlanDocument, the interpreter's loader).
-struct Program
-{
+struct Program {
     std::optional<Header> header;
     std::vector<RelationDecl> relations;
     std::vector<EventDecl> events;

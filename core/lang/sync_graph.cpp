@@ -7,8 +7,7 @@ namespace yalta::lang {
 
 // What a sub-term contributes to the sequence edges: the vertices that can run first in
 // it, those that can run last, and whether it can finish without running any vertex.
-struct SyncGraph::Flow
-{
+struct SyncGraph::Flow {
     std::vector<int> first;
     std::vector<int> last;
     bool nullable = true;
@@ -16,22 +15,19 @@ struct SyncGraph::Flow
 
 namespace {
 
-void appendAll(std::vector<int> &to, const std::vector<int> &from)
-{
+void appendAll(std::vector<int> &to, const std::vector<int> &from) {
     to.insert(to.end(), from.begin(), from.end());
 }
 
 } // namespace
 
-void SyncGraph::connect(const std::vector<int> &from, const std::vector<int> &to)
-{
+void SyncGraph::connect(const std::vector<int> &from, const std::vector<int> &to) {
     for (int a : from)
         for (int b : to)
             m_edges.emplace_back(a, b);
 }
 
-SyncGraph::Flow SyncGraph::flowOf(const Node &node, bool conditional)
-{
+SyncGraph::Flow SyncGraph::flowOf(const Node &node, bool conditional) {
     Flow flow;
     switch (node.kind) {
     case NodeKind::Act: {
@@ -82,7 +78,7 @@ SyncGraph::Flow SyncGraph::flowOf(const Node &node, bool conditional)
         flow.nullable = true;
         return flow;
     }
-    case NodeKind::Par:     // a nested par has its own graph: transparent here
+    case NodeKind::Par: // a nested par has its own graph: transparent here
     case NodeKind::React:
     case NodeKind::Nothing:
         return flow;
@@ -90,8 +86,7 @@ SyncGraph::Flow SyncGraph::flowOf(const Node &node, bool conditional)
     return flow;
 }
 
-SyncGraph SyncGraph::build(const Node &par, const SyncDecl *rules)
-{
+SyncGraph SyncGraph::build(const Node &par, const SyncDecl *rules) {
     SyncGraph graph;
     for (const Node &branch : par.children)
         graph.flowOf(branch, false);
@@ -114,14 +109,12 @@ SyncGraph SyncGraph::build(const Node &par, const SyncDecl *rules)
     return graph;
 }
 
-int SyncGraph::find(std::string_view action) const
-{
+int SyncGraph::find(std::string_view action) const {
     auto it = m_index.find(action);
     return it == m_index.end() ? -1 : it->second;
 }
 
-void SyncGraph::computeGroups()
-{
+void SyncGraph::computeGroups() {
     std::vector<int> parent(m_vertices.size());
     std::iota(parent.begin(), parent.end(), 0);
     auto root = [&](int v) {
@@ -139,8 +132,7 @@ void SyncGraph::computeGroups()
         m_group[v] = root(static_cast<int>(v));
 }
 
-std::optional<SyncGraph::Deadlock> SyncGraph::findDeadlock() const
-{
+std::optional<SyncGraph::Deadlock> SyncGraph::findDeadlock() const {
     for (auto [a, b] : m_edges) {
         if (group(a) == group(b))
             return Deadlock{"deadlock: '" + name(a) + "' and '" + name(b)
@@ -156,8 +148,7 @@ std::optional<SyncGraph::Deadlock> SyncGraph::findDeadlock() const
     enum class Mark { White, Grey, Black };
     std::vector<Mark> mark(n, Mark::White);
     std::vector<int> enteredBy(n, -1); // the edge that led the search into a group
-    struct Step
-    {
+    struct Step {
         int group;
         std::size_t next;
     };
@@ -194,10 +185,12 @@ std::optional<SyncGraph::Deadlock> SyncGraph::findDeadlock() const
                 g = group(m_edges[static_cast<std::size_t>(entering)].first);
             }
             std::reverse(cycle.begin(), cycle.end());
-            std::string text = "deadlock: " + name(m_edges[static_cast<std::size_t>(cycle[0])].first);
+            std::string text =
+                "deadlock: " + name(m_edges[static_cast<std::size_t>(cycle[0])].first);
             for (std::size_t i = 0; i < cycle.size(); ++i) {
                 int to = m_edges[static_cast<std::size_t>(cycle[i])].second;
-                int leaving = m_edges[static_cast<std::size_t>(cycle[(i + 1) % cycle.size()])].first;
+                int leaving =
+                    m_edges[static_cast<std::size_t>(cycle[(i + 1) % cycle.size()])].first;
                 text += " -> " + name(to);
                 if (leaving != to)
                     text += " (with " + name(leaving) + ")";

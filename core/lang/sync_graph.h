@@ -17,24 +17,20 @@ namespace yalta::lang {
 // bodies); an edge (a, b) when b can run next after a in the same branch, one for each
 // `before` rule, and a `with` pair for each `with` rule. Built from the plan text alone,
 // so the checker's deadlock test and the interpreter's readiness use the same graph.
-class SyncGraph
-{
+class SyncGraph {
 public:
-    struct Vertex
-    {
+    struct Vertex {
         const Node *act = nullptr;
         bool conditional = false; // inside a cond or alt branch of this par: may never run
     };
 
-    struct WithPair
-    {
+    struct WithPair {
         int first;
         int second;
         const SyncRule *rule;
     };
 
-    struct Deadlock
-    {
+    struct Deadlock {
         // The cycle, vertex by vertex, for "deadlock: a -> b -> c -> a".
         std::string description;
     };

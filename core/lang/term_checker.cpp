@@ -7,25 +7,28 @@ namespace yalta::lang::detail {
 
 namespace {
 
-ActType actTypeFor(ClassKind kind)
-{
+ActType actTypeFor(ClassKind kind) {
     switch (kind) {
-    case ClassKind::Atomic: return ActType::Atom;
-    case ClassKind::Continuous: return ActType::Cont;
-    case ClassKind::Composite: return ActType::Comp;
+    case ClassKind::Atomic:
+        return ActType::Atom;
+    case ClassKind::Continuous:
+        return ActType::Cont;
+    case ClassKind::Composite:
+        return ActType::Comp;
     }
     return ActType::Atom;
 }
 
 // Whether a term can run to its end without waiting for any reply: the body of a loop
 // that can is an instantaneous loop (language.md §5 warning).
-bool completesWithoutWaiting(const Node &node)
-{
+bool completesWithoutWaiting(const Node &node) {
     switch (node.kind) {
-    case NodeKind::Nothing: return true;
+    case NodeKind::Nothing:
+        return true;
     case NodeKind::Act:
     case NodeKind::React:
-    case NodeKind::Alt: return false;
+    case NodeKind::Alt:
+        return false;
     case NodeKind::Seq:
     case NodeKind::Par:
         for (const Node &child : node.children)
@@ -43,10 +46,11 @@ bool completesWithoutWaiting(const Node &node)
 }
 
 // Checks one plan term (the main plan's, or a composite class's body) against its scope.
-class TermChecker
-{
+class TermChecker {
 public:
-    TermChecker(CheckContext &ctx, const Scope &scope) : m_ctx(ctx), m_scope(scope) {}
+    TermChecker(CheckContext &ctx, const Scope &scope)
+        : m_ctx(ctx)
+        , m_scope(scope) {}
 
     void run(const Node &root) { visit(root); }
 
@@ -56,7 +60,8 @@ private:
     void guard(const Guard &guard);
     void par(const Node &node);
     Entry<ActionDecl> *resolve(const Node &node);
-    void collectNestedActs(const Node &node, std::unordered_map<std::string_view, const char *> &where,
+    void collectNestedActs(const Node &node,
+                           std::unordered_map<std::string_view, const char *> &where,
                            bool insideNested);
 
     CheckContext &m_ctx;
@@ -65,10 +70,11 @@ private:
     std::unordered_map<const SyncDecl *, SourcePos> m_syncUse; // the par that has each graph
 };
 
-void TermChecker::visit(const Node &node)
-{
+void TermChecker::visit(const Node &node) {
     switch (node.kind) {
-    case NodeKind::Act: act(node); break;
+    case NodeKind::Act:
+        act(node);
+        break;
     case NodeKind::React: {
         auto it = m_ctx.events.find(node.name.text);
         if (it == m_ctx.events.end())
@@ -80,8 +86,8 @@ void TermChecker::visit(const Node &node)
     case NodeKind::Alt: {
         auto [it, fresh] = m_altNumbers.emplace(node.name.text, node.name.pos);
         if (!fresh)
-            m_ctx.error(node.name.pos, "duplicate alternative number '" + node.name.text
-                                           + "' in " + m_scope.describe() + " (first at "
+            m_ctx.error(node.name.pos, "duplicate alternative number '" + node.name.text + "' in "
+                                           + m_scope.describe() + " (first at "
                                            + lineRef(it->second) + ")");
         break;
     }
@@ -101,17 +107,19 @@ void TermChecker::visit(const Node &node)
             m_ctx.warning(node.pos, "instantaneous loop: the body of this tq can complete "
                                     "without waiting for anything");
         break;
-    case NodeKind::Par: par(node); break;
+    case NodeKind::Par:
+        par(node);
+        break;
     case NodeKind::Seq:
-    case NodeKind::Nothing: break;
+    case NodeKind::Nothing:
+        break;
     }
     for (const Node &child : node.children)
         visit(child);
 }
 
 // In a checkpoint, `cm.go` names instance go of the class of composite instance cm.
-Entry<ActionDecl> *TermChecker::resolve(const Node &node)
-{
+Entry<ActionDecl> *TermChecker::resolve(const Node &node) {
     const std::string &path = node.name.text;
     std::size_t dot = path.find('.');
     auto first = m_scope.actions->find(std::string_view(path).substr(0, dot));
@@ -136,8 +144,7 @@ Entry<ActionDecl> *TermChecker::resolve(const Node &node)
     return dot == std::string::npos ? entry : nullptr;
 }
 
-void TermChecker::act(const Node &node)
-{
+void TermChecker::act(const Node &node) {
     Entry<ActionDecl> *entry = resolve(node);
     if (!entry) {
         m_ctx.error(node.name.pos, "unknown action '" + node.name.text + "'");
@@ -160,8 +167,7 @@ void TermChecker::act(const Node &node)
                                   + " (write " + actTypeName(actTypeFor(*cls->kind)) + ")");
 }
 
-void TermChecker::guard(const Guard &g)
-{
+void TermChecker::guard(const Guard &g) {
     if (g.isOtherwise())
         return;
     auto it = m_ctx.conditions.find(g.condition.text);
@@ -184,12 +190,12 @@ void TermChecker::guard(const Guard &g)
 
 void TermChecker::collectNestedActs(const Node &node,
                                     std::unordered_map<std::string_view, const char *> &where,
-                                    bool insideNested)
-{
+                                    bool insideNested) {
     for (const Node &child : node.children) {
         if (child.kind == NodeKind::Act) {
             if (insideNested)
-                where.emplace(child.name.text, "lies inside a nested par (which has its own graph)");
+                where.emplace(child.name.text,
+                              "lies inside a nested par (which has its own graph)");
             if (Entry<ActionDecl> *entry = resolve(child)) {
                 const ClassDecl *cls = m_ctx.classOf(*entry->decl);
                 auto locals = cls ? m_ctx.localActions.find(cls) : m_ctx.localActions.end();
@@ -203,17 +209,15 @@ void TermChecker::collectNestedActs(const Node &node,
     }
 }
 
-void TermChecker::par(const Node &node)
-{
+void TermChecker::par(const Node &node) {
     const SyncDecl *rules = nullptr;
     if (node.name.text != "none") {
         auto it = m_scope.syncs->find(node.name.text);
         if (it == m_scope.syncs->end()) {
-            m_ctx.error(node.name.pos, m_scope.owner ? "class '" + m_scope.owner->name.text
-                                                           + "' declares no sync '"
-                                                           + node.name.text + "'"
-                                                     : "unknown sync graph '" + node.name.text
-                                                           + "'");
+            m_ctx.error(node.name.pos, m_scope.owner
+                                           ? "class '" + m_scope.owner->name.text
+                                                 + "' declares no sync '" + node.name.text + "'"
+                                           : "unknown sync graph '" + node.name.text + "'");
             return;
         }
         it->second.used = true;
@@ -262,8 +266,7 @@ void TermChecker::par(const Node &node)
 
 } // namespace
 
-void checkTerm(CheckContext &ctx, const Node &root, const Scope &scope)
-{
+void checkTerm(CheckContext &ctx, const Node &root, const Scope &scope) {
     TermChecker(ctx, scope).run(root);
 }
 

@@ -7,8 +7,7 @@ namespace yalta::lang::detail {
 
 namespace {
 
-std::optional<State> stateFromWord(std::string_view word)
-{
+std::optional<State> stateFromWord(std::string_view word) {
     static const std::pair<std::string_view, State> kWords[] = {
         {"nil", State::Nil},     {"begin", State::Begin}, {"delay", State::Delay},
         {"await", State::Await}, {"armed", State::Armed}, {"exec", State::Exec},
@@ -20,8 +19,7 @@ std::optional<State> stateFromWord(std::string_view word)
     return std::nullopt;
 }
 
-std::string listStates(std::initializer_list<State> allowed)
-{
+std::string listStates(std::initializer_list<State> allowed) {
     std::string list;
     for (State s : allowed) {
         if (!list.empty())
@@ -31,8 +29,7 @@ std::string listStates(std::initializer_list<State> allowed)
     return list;
 }
 
-bool contains(std::initializer_list<State> allowed, State state)
-{
+bool contains(std::initializer_list<State> allowed, State state) {
     for (State s : allowed)
         if (s == state)
             return true;
@@ -40,9 +37,9 @@ bool contains(std::initializer_list<State> allowed, State state)
 }
 
 // An optional trailing STATE, as in (act TYPE NAME [STATE]) or (condition C [STATE]).
-State optionalState(TokenCursor &cursor, std::string_view construct,
-                    std::initializer_list<State> allowed)
-{
+State optionalState(TokenCursor &cursor,
+                    std::string_view construct,
+                    std::initializer_list<State> allowed) {
     State initial = *allowed.begin();
     if (cursor.kind() != TokenKind::Symbol)
         return initial;
@@ -60,17 +57,16 @@ State optionalState(TokenCursor &cursor, std::string_view construct,
 
 // `(alt [STATE] NUM ...)` and `(par [STATE] SYNC ...)`: a state word is a state only when
 // another atom follows it; otherwise it is the number or the sync name itself.
-struct LeadingAtoms
-{
+struct LeadingAtoms {
     State state;
     Token subject;
     bool ok = true;
 };
 
-LeadingAtoms readStateAndSubject(TokenCursor &cursor, std::string_view construct,
+LeadingAtoms readStateAndSubject(TokenCursor &cursor,
+                                 std::string_view construct,
                                  std::string_view subjectWhat,
-                                 std::initializer_list<State> allowed)
-{
+                                 std::initializer_list<State> allowed) {
     LeadingAtoms result{*allowed.begin(), {}, true};
     if (!cursor.atAtom()) {
         cursor.unexpected(subjectWhat);
@@ -81,8 +77,8 @@ LeadingAtoms readStateAndSubject(TokenCursor &cursor, std::string_view construct
     std::string firstText(first.text);
     first.text = {};
     cursor.advance();
-    std::optional<State> asState = first.kind == TokenKind::Symbol ? stateFromWord(firstText)
-                                                                    : std::nullopt;
+    std::optional<State> asState =
+        first.kind == TokenKind::Symbol ? stateFromWord(firstText) : std::nullopt;
     if (asState && cursor.atAtom()) {
         if (!contains(allowed, *asState))
             cursor.error(first.pos, "unknown state '" + firstText + "' for "
@@ -100,22 +96,20 @@ LeadingAtoms readStateAndSubject(TokenCursor &cursor, std::string_view construct
     return result;
 }
 
-bool isIdentifierText(const std::string &s)
-{
-    return !s.empty() && ((s[0] >= 'A' && s[0] <= 'Z') || (s[0] >= 'a' && s[0] <= 'z') || s[0] == '_');
+bool isIdentifierText(const std::string &s) {
+    return !s.empty()
+           && ((s[0] >= 'A' && s[0] <= 'Z') || (s[0] >= 'a' && s[0] <= 'z') || s[0] == '_');
 }
 
 // Moves the nodes gathered in scratch into node's children, sized exactly.
-void settleChildren(TokenCursor &cursor, std::vector<Node> &scratch, Node &node)
-{
+void settleChildren(TokenCursor &cursor, std::vector<Node> &scratch, Node &node) {
     node.children.reserve(scratch.size());
     for (Node &child : scratch)
         node.children.push_back(std::move(child));
     cursor.keepScratch(std::move(scratch));
 }
 
-void readBranches(TokenCursor &cursor, Node &node)
-{
+void readBranches(TokenCursor &cursor, Node &node) {
     std::vector<Node> branches = cursor.takeScratch();
     while (!cursor.atListEnd()) {
         if (std::optional<Node> branch = parseBranch(cursor))
@@ -124,16 +118,14 @@ void readBranches(TokenCursor &cursor, Node &node)
     settleChildren(cursor, branches, node);
 }
 
-void takeTrailing(TokenCursor &cursor, Node &node)
-{
+void takeTrailing(TokenCursor &cursor, Node &node) {
     if (cursor.kind() == TokenKind::Close)
         if (Comments lines = cursor.takeCommentsBefore(cursor.token().pos); !lines.empty())
             node.comments.editTrailing() = std::move(lines);
 }
 
 // (seq Instruction ...)
-bool parseSeq(TokenCursor &cursor, Node &node)
-{
+bool parseSeq(TokenCursor &cursor, Node &node) {
     node.kind = NodeKind::Seq;
     bool ok = true;
     std::vector<Node> instructions = cursor.takeScratch();
@@ -151,11 +143,10 @@ bool parseSeq(TokenCursor &cursor, Node &node)
 }
 
 // (alt [begin|await] NUM S S ...)
-bool parseAlt(TokenCursor &cursor, Node &node)
-{
+bool parseAlt(TokenCursor &cursor, Node &node) {
     node.kind = NodeKind::Alt;
-    LeadingAtoms lead = readStateAndSubject(cursor, "alt", "an alternative number",
-                                            {State::Begin, State::Await});
+    LeadingAtoms lead =
+        readStateAndSubject(cursor, "alt", "an alternative number", {State::Begin, State::Await});
     if (!lead.ok)
         return false;
     node.state = lead.state;
@@ -167,16 +158,17 @@ bool parseAlt(TokenCursor &cursor, Node &node)
         if (n != std::floor(n) || n < 1 || n > 1e9
             || lead.subject.value.find_first_of(".eE") != std::string::npos) {
             cursor.error(lead.subject.pos, "alternative number must be a positive integer or a "
-                                           "name, found '" + lead.subject.value + "'");
+                                           "name, found '"
+                                               + lead.subject.value + "'");
             return false;
         }
         node.name.text = std::to_string(static_cast<long long>(n));
-    } else if (lead.subject.kind == TokenKind::Symbol && isIdentifierText(lead.subject.value)
-) {
+    } else if (lead.subject.kind == TokenKind::Symbol && isIdentifierText(lead.subject.value)) {
         node.name.text = lead.subject.value;
     } else {
         cursor.error(lead.subject.pos, "alternative number must be a positive integer or a name, "
-                                       "found '" + lead.subject.value + "'");
+                                       "found '"
+                                           + lead.subject.value + "'");
         return false;
     }
     readBranches(cursor, node);
@@ -188,8 +180,7 @@ bool parseAlt(TokenCursor &cursor, Node &node)
 }
 
 // (par [begin|exec|final] SYNC S S ...)
-bool parsePar(TokenCursor &cursor, Node &node)
-{
+bool parsePar(TokenCursor &cursor, Node &node) {
     node.kind = NodeKind::Par;
     LeadingAtoms lead = readStateAndSubject(cursor, "par", "a sync graph name or 'none'",
                                             {State::Begin, State::Exec, State::Final});
@@ -198,8 +189,8 @@ bool parsePar(TokenCursor &cursor, Node &node)
     node.state = lead.state;
     if (lead.subject.kind != TokenKind::Symbol || !isIdentifierText(lead.subject.value)
         || lead.subject.value.find('.') != std::string::npos) {
-        cursor.error(lead.subject.pos, "expected a sync graph name or 'none', found '"
-                                           + lead.subject.value + "'");
+        cursor.error(lead.subject.pos,
+                     "expected a sync graph name or 'none', found '" + lead.subject.value + "'");
         return false;
     }
     node.name = {lead.subject.value, lead.subject.pos};
@@ -212,8 +203,7 @@ bool parsePar(TokenCursor &cursor, Node &node)
 }
 
 // (condition NAME [nil|await])
-std::optional<Guard> parseGuard(TokenCursor &cursor)
-{
+std::optional<Guard> parseGuard(TokenCursor &cursor) {
     Guard guard;
     guard.pos = cursor.token().pos;
     guard.comments = cursor.takeCommentsBefore(guard.pos);
@@ -241,8 +231,7 @@ std::optional<Guard> parseGuard(TokenCursor &cursor)
 }
 
 // (cond (condition C [STATE]) S ...)
-bool parseCond(TokenCursor &cursor, Node &node)
-{
+bool parseCond(TokenCursor &cursor, Node &node) {
     node.kind = NodeKind::Cond;
     bool ok = true;
     while (!cursor.atListEnd()) {
@@ -272,8 +261,7 @@ bool parseCond(TokenCursor &cursor, Node &node)
 }
 
 // (tq (condition C [STATE]) S)
-bool parseTq(TokenCursor &cursor, Node &node)
-{
+bool parseTq(TokenCursor &cursor, Node &node) {
     node.kind = NodeKind::Tq;
     std::optional<Guard> guard = parseGuard(cursor);
     if (!guard)
@@ -291,8 +279,7 @@ bool parseTq(TokenCursor &cursor, Node &node)
 }
 
 // (act TYPE ACTION [STATE])
-bool parseAct(TokenCursor &cursor, Node &node)
-{
+bool parseAct(TokenCursor &cursor, Node &node) {
     node.kind = NodeKind::Act;
     if (cursor.kind() != TokenKind::Symbol) {
         cursor.unexpected("an action type (ActAtom, ActCont or ActComp)");
@@ -316,14 +303,13 @@ bool parseAct(TokenCursor &cursor, Node &node)
         return false;
     node.name = std::move(*name);
     node.state = optionalState(cursor, "act",
-                               {State::Nil, State::Delay, State::Await, State::Armed,
-                                State::Exec, State::Final, State::Trap});
+                               {State::Nil, State::Delay, State::Await, State::Armed, State::Exec,
+                                State::Final, State::Trap});
     return true;
 }
 
 // (react EVENT [nil|await])
-bool parseReact(TokenCursor &cursor, Node &node)
-{
+bool parseReact(TokenCursor &cursor, Node &node) {
     node.kind = NodeKind::React;
     std::optional<Name> event = cursor.name("an event name");
     if (!event)
@@ -335,8 +321,7 @@ bool parseReact(TokenCursor &cursor, Node &node)
 
 } // namespace
 
-std::optional<Node> parseInstruction(TokenCursor &cursor)
-{
+std::optional<Node> parseInstruction(TokenCursor &cursor) {
     SourcePos pos = cursor.token().pos;
     if (cursor.isSymbol("nothing")) {
         Node node;
@@ -371,16 +356,16 @@ std::optional<Node> parseInstruction(TokenCursor &cursor)
     return parseInstructionBody(cursor, frame, head, pos, std::move(comments));
 }
 
-bool isInstructionKeyword(std::string_view head)
-{
+bool isInstructionKeyword(std::string_view head) {
     return head == "seq" || head == "alt" || head == "par" || head == "cond" || head == "tq"
            || head == "act" || head == "react";
 }
 
-std::optional<Node> parseInstructionBody(TokenCursor &cursor, const TokenCursor::Frame &frame,
-                                         const std::string &head, SourcePos pos,
-                                         Comments comments)
-{
+std::optional<Node> parseInstructionBody(TokenCursor &cursor,
+                                         const TokenCursor::Frame &frame,
+                                         const std::string &head,
+                                         SourcePos pos,
+                                         Comments comments) {
     Node node;
     node.pos = pos;
     if (!comments.empty())
@@ -409,8 +394,7 @@ std::optional<Node> parseInstructionBody(TokenCursor &cursor, const TokenCursor:
     return node;
 }
 
-std::optional<Node> parseBranch(TokenCursor &cursor)
-{
+std::optional<Node> parseBranch(TokenCursor &cursor) {
     std::optional<Node> node = parseInstruction(cursor);
     if (!node || node->kind == NodeKind::Seq)
         return node;
@@ -422,8 +406,7 @@ std::optional<Node> parseBranch(TokenCursor &cursor)
     return seq;
 }
 
-void flattenSeqs(Node &node)
-{
+void flattenSeqs(Node &node) {
     for (Node &child : node.children)
         flattenSeqs(child);
     if (node.kind != NodeKind::Seq)

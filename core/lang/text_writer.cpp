@@ -4,8 +4,7 @@ namespace yalta::lang {
 
 const Comments TextWriter::kNoComments;
 
-void TextWriter::emit(std::string_view text)
-{
+void TextWriter::emit(std::string_view text) {
     m_out.append(text);
     for (char c : text) {
         if (c == '\n')
@@ -15,22 +14,19 @@ void TextWriter::emit(std::string_view text)
     }
 }
 
-void TextWriter::newLine(int indent)
-{
+void TextWriter::newLine(int indent) {
     // A blank line never carries trailing spaces.
     m_out += '\n';
     m_out.append(static_cast<std::size_t>(indent), ' ');
     m_column = indent;
 }
 
-void TextWriter::separate()
-{
+void TextWriter::separate() {
     if (!m_first)
         emit(" ");
 }
 
-void TextWriter::atom(std::string_view text)
-{
+void TextWriter::atom(std::string_view text) {
     switch (m_mode) {
     case Mode::Measure:
         if (overBudget())
@@ -59,8 +55,7 @@ void TextWriter::atom(std::string_view text)
     }
 }
 
-void TextWriter::comments(const Comments &lines)
-{
+void TextWriter::comments(const Comments &lines) {
     if (lines.empty())
         return;
     if (m_mode == Mode::Measure) {
@@ -75,8 +70,7 @@ void TextWriter::comments(const Comments &lines)
     m_lined = true;
 }
 
-void TextWriter::closingComments(const Comments &lines)
-{
+void TextWriter::closingComments(const Comments &lines) {
     if (lines.empty())
         return;
     if (m_anyForm)
@@ -89,8 +83,7 @@ void TextWriter::closingComments(const Comments &lines)
     }
 }
 
-std::string TextWriter::finish()
-{
+std::string TextWriter::finish() {
     if (!m_out.empty())
         m_out += '\n';
     return std::move(m_out);

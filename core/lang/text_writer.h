@@ -15,16 +15,15 @@ namespace yalta::lang {
 // its items; the writer calls it up to three times — to measure it against the space
 // left (stopping at the first character past it), to write it flat, or to write it
 // broken — so the printer needs no layout code and printing stays linear in the text.
-class TextWriter
-{
+class TextWriter {
 public:
-    explicit TextWriter(int width = 100) : m_width(width) {}
+    explicit TextWriter(int width = 100)
+        : m_width(width) {}
 
     void atom(std::string_view text);
     // Says that the next item is the last of its list, so that its line also carries the
     // closing parentheses that follow it: they count against the width.
-    void last()
-    {
+    void last() {
         if (m_mode == Mode::Broken)
             m_nextIsLast = true;
     }
@@ -39,8 +38,7 @@ public:
     void form(const Comments &leading, Body &&body, const Comments &trailing = kNoComments);
     // Items written at the start of the text, outside any list (one plan-term node).
     template<class Body>
-    void root(Body &&body)
-    {
+    void root(Body &&body) {
         m_mode = Mode::Broken;
         m_indent = 0;
         m_lined = false;
@@ -68,9 +66,9 @@ private:
     std::string m_out;
     int m_column = 0;
     Mode m_mode = Mode::Broken;
-    bool m_first = true;   // the next item is the first of its list: no space before it
-    bool m_lined = false;  // in a broken list: items now go on lines of their own
-    int m_indent = 0;      // in a broken list: the column of its items' lines
+    bool m_first = true;  // the next item is the first of its list: no space before it
+    bool m_lined = false; // in a broken list: items now go on lines of their own
+    int m_indent = 0;     // in a broken list: the column of its items' lines
     int m_measured = 0;
     int m_budget = 0;
     bool m_anyForm = false;
@@ -79,8 +77,7 @@ private:
 };
 
 template<class Body>
-void TextWriter::list(Body &&body, const Comments &trailing)
-{
+void TextWriter::list(Body &&body, const Comments &trailing) {
     switch (m_mode) {
     case Mode::Measure:
         if (overBudget())
@@ -117,8 +114,7 @@ void TextWriter::list(Body &&body, const Comments &trailing)
 }
 
 template<class Body>
-void TextWriter::layout(Body &&body, const Comments &trailing, int closersAfter)
-{
+void TextWriter::layout(Body &&body, const Comments &trailing, int closersAfter) {
     if (trailing.empty()) {
         m_mode = Mode::Measure;
         m_measured = 0;
@@ -162,8 +158,7 @@ void TextWriter::layout(Body &&body, const Comments &trailing, int closersAfter)
 }
 
 template<class Body>
-void TextWriter::form(const Comments &leading, Body &&body, const Comments &trailing)
-{
+void TextWriter::form(const Comments &leading, Body &&body, const Comments &trailing) {
     if (m_anyForm)
         emit("\n\n");
     m_anyForm = true;

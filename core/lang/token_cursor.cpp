@@ -8,13 +8,11 @@ namespace yalta::lang {
 
 TokenCursor::TokenCursor(std::string_view text, Diagnostics &diagnostics)
     : m_lexer(text, diagnostics)
-    , m_diagnostics(diagnostics)
-{
+    , m_diagnostics(diagnostics) {
     m_token = m_lexer.next();
 }
 
-void TokenCursor::advance()
-{
+void TokenCursor::advance() {
     if (m_aborted)
         return;
     if (m_token.kind == TokenKind::Open)
@@ -34,15 +32,13 @@ void TokenCursor::advance()
     }
 }
 
-TokenCursor::Frame TokenCursor::enter()
-{
+TokenCursor::Frame TokenCursor::enter() {
     Frame frame{m_token.pos, m_depth + 1};
     advance();
     return frame;
 }
 
-void TokenCursor::leave(const Frame &frame, std::string_view context)
-{
+void TokenCursor::leave(const Frame &frame, std::string_view context) {
     if (m_token.kind == TokenKind::Close && m_depth == frame.depth) {
         advance();
         return;
@@ -53,14 +49,14 @@ void TokenCursor::leave(const Frame &frame, std::string_view context)
     skipRest(frame);
 }
 
-void TokenCursor::skipRest(const Frame &frame)
-{
+void TokenCursor::skipRest(const Frame &frame) {
     for (;;) {
         if (m_token.kind == TokenKind::End) {
             if (!m_aborted && !m_reportedEnd && !m_lexer.sawUnterminatedString()) {
                 m_reportedEnd = true;
-                error(m_lexer.endPos(), "unexpected end of file: expected ')' (to close '(' at line "
-                                            + std::to_string(frame.open.line) + ")");
+                error(m_lexer.endPos(),
+                      "unexpected end of file: expected ')' (to close '(' at line "
+                          + std::to_string(frame.open.line) + ")");
             }
             return;
         }
@@ -72,8 +68,7 @@ void TokenCursor::skipRest(const Frame &frame)
     }
 }
 
-void TokenCursor::skipItem()
-{
+void TokenCursor::skipItem() {
     if (m_token.kind == TokenKind::Open) {
         Frame frame = enter();
         skipRest(frame);
@@ -82,20 +77,17 @@ void TokenCursor::skipItem()
     }
 }
 
-void TokenCursor::error(SourcePos pos, std::string message)
-{
+void TokenCursor::error(SourcePos pos, std::string message) {
     if (m_aborted)
         return; // after the nesting limit, what is left of the file is not read
     m_diagnostics.push_back({Severity::Error, pos, std::move(message)});
 }
 
-void TokenCursor::warning(SourcePos pos, std::string message)
-{
+void TokenCursor::warning(SourcePos pos, std::string message) {
     m_diagnostics.push_back({Severity::Warning, pos, std::move(message)});
 }
 
-std::string TokenCursor::describeToken() const
-{
+std::string TokenCursor::describeToken() const {
     // Built by appending: GCC 12 warns falsely (-Wrestrict) on "'" + std::string at -O3.
     auto shown = [](std::string_view prefix, std::string_view text, std::string_view quote) {
         constexpr std::size_t kShown = 40;
@@ -107,25 +99,29 @@ std::string TokenCursor::describeToken() const
         return out;
     };
     switch (m_token.kind) {
-    case TokenKind::End: return "end of file";
-    case TokenKind::Open: return "'('";
-    case TokenKind::Close: return "')'";
-    case TokenKind::DataRef: return shown("'*", m_token.text, "'");
+    case TokenKind::End:
+        return "end of file";
+    case TokenKind::Open:
+        return "'('";
+    case TokenKind::Close:
+        return "')'";
+    case TokenKind::DataRef:
+        return shown("'*", m_token.text, "'");
     // The value, not the raw text: invalid bytes were dropped from it.
-    case TokenKind::String: return shown("string \"", m_token.value, "\"");
-    default: return shown("'", m_token.text, "'");
+    case TokenKind::String:
+        return shown("string \"", m_token.value, "\"");
+    default:
+        return shown("'", m_token.text, "'");
     }
 }
 
-void TokenCursor::unexpected(std::string_view expected)
-{
+void TokenCursor::unexpected(std::string_view expected) {
     if (m_token.kind == TokenKind::End && (m_aborted || m_reportedEnd))
         return;
     error(m_token.pos, "expected " + std::string(expected) + ", found " + describeToken());
 }
 
-Comments TokenCursor::takeCommentsBefore(SourcePos pos)
-{
+Comments TokenCursor::takeCommentsBefore(SourcePos pos) {
     Comments taken;
     const auto &all = m_lexer.comments();
     while (m_commentCursor < all.size() && all[m_commentCursor].pos < pos)
@@ -133,13 +129,11 @@ Comments TokenCursor::takeCommentsBefore(SourcePos pos)
     return taken;
 }
 
-Comments TokenCursor::takeAllComments()
-{
+Comments TokenCursor::takeAllComments() {
     return takeCommentsBefore({1 << 30, 0});
 }
 
-std::optional<Name> TokenCursor::name(std::string_view what, bool allowDots)
-{
+std::optional<Name> TokenCursor::name(std::string_view what, bool allowDots) {
     if (m_token.kind != TokenKind::Symbol) {
         unexpected(what);
         skipItem();
@@ -147,8 +141,8 @@ std::optional<Name> TokenCursor::name(std::string_view what, bool allowDots)
     }
     Name result{std::string(m_token.text), m_token.pos};
     char first = result.text.front();
-    bool identifier = (first >= 'A' && first <= 'Z') || (first >= 'a' && first <= 'z')
-                      || first == '_';
+    bool identifier =
+        (first >= 'A' && first <= 'Z') || (first >= 'a' && first <= 'z') || first == '_';
     if (!identifier) {
         error(m_token.pos, "expected " + std::string(what) + ", found operator " + describeToken());
         advance();
@@ -164,9 +158,8 @@ std::optional<Name> TokenCursor::name(std::string_view what, bool allowDots)
     return result;
 }
 
-std::optional<long long> TokenCursor::integer(std::string_view what, long long minimum,
-                                              long long maximum)
-{
+std::optional<long long>
+TokenCursor::integer(std::string_view what, long long minimum, long long maximum) {
     if (m_token.kind != TokenKind::Number) {
         unexpected(what);
         skipItem();
@@ -191,8 +184,7 @@ std::optional<long long> TokenCursor::integer(std::string_view what, long long m
     return static_cast<long long>(value);
 }
 
-std::vector<Node> TokenCursor::takeScratch()
-{
+std::vector<Node> TokenCursor::takeScratch() {
     if (m_scratch.empty())
         return {};
     std::vector<Node> list = std::move(m_scratch.back());
@@ -200,8 +192,7 @@ std::vector<Node> TokenCursor::takeScratch()
     return list;
 }
 
-void TokenCursor::keepScratch(std::vector<Node> list)
-{
+void TokenCursor::keepScratch(std::vector<Node> list) {
     list.clear();
     m_scratch.push_back(std::move(list));
 }

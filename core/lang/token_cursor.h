@@ -16,12 +16,10 @@ namespace yalta::lang {
 // error recovery, the nesting limit, and the comments waiting to be attached. Owned by
 // one parse; the parse functions of parser.cpp, term_parser.cpp and expr_parser.cpp
 // share it.
-class TokenCursor
-{
+class TokenCursor {
 public:
     // An open list: where its '(' stood and the depth inside it.
-    struct Frame
-    {
+    struct Frame {
         SourcePos open;
         int depth = 0;
     };
@@ -30,12 +28,10 @@ public:
 
     const Token &token() const { return m_token; }
     TokenKind kind() const { return m_token.kind; }
-    bool isSymbol(std::string_view text) const
-    {
+    bool isSymbol(std::string_view text) const {
         return m_token.kind == TokenKind::Symbol && m_token.text == text;
     }
-    bool atListEnd() const
-    {
+    bool atListEnd() const {
         return m_token.kind == TokenKind::Close || m_token.kind == TokenKind::End;
     }
     bool atAtom() const { return !atListEnd() && m_token.kind != TokenKind::Open; }

@@ -11,25 +11,22 @@ namespace yalta {
 
 namespace {
 
-std::string systemError(const std::string &what, const std::string &path)
-{
+std::string systemError(const std::string &what, const std::string &path) {
     return "cannot " + what + " '" + path + "': " + std::strerror(errno);
 }
 
-class FileDescriptor
-{
+class FileDescriptor {
 public:
-    explicit FileDescriptor(int fd) : m_fd(fd) {}
-    ~FileDescriptor()
-    {
+    explicit FileDescriptor(int fd)
+        : m_fd(fd) {}
+    ~FileDescriptor() {
         if (m_fd >= 0)
             ::close(m_fd);
     }
     FileDescriptor(const FileDescriptor &) = delete;
     FileDescriptor &operator=(const FileDescriptor &) = delete;
     int get() const { return m_fd; }
-    int release()
-    {
+    int release() {
         int fd = m_fd;
         m_fd = -1;
         return fd;
@@ -39,8 +36,7 @@ private:
     int m_fd;
 };
 
-bool writeAll(int fd, const std::string &text)
-{
+bool writeAll(int fd, const std::string &text) {
     std::size_t written = 0;
     while (written < text.size()) {
         ssize_t n = ::write(fd, text.data() + written, text.size() - written);
@@ -55,12 +51,11 @@ bool writeAll(int fd, const std::string &text)
 
 } // namespace
 
-Result<std::string> readFile(const std::string &path, std::size_t maxBytes)
-{
+Result<std::string> readFile(const std::string &path, std::size_t maxBytes) {
     FileDescriptor fd(::open(path.c_str(), O_RDONLY | O_CLOEXEC));
     if (fd.get() < 0)
         return Result<std::string>::failure(systemError("open", path));
-    struct stat info{};
+    struct stat info {};
     if (::fstat(fd.get(), &info) != 0)
         return Result<std::string>::failure(systemError("read", path));
     if (S_ISDIR(info.st_mode))
@@ -82,20 +77,19 @@ Result<std::string> readFile(const std::string &path, std::size_t maxBytes)
             break;
         // A pipe or a growing file has no size up front: the limit holds while reading too.
         if (text.size() + static_cast<std::size_t>(n) > maxBytes)
-            return Result<std::string>::failure("file larger than "
-                                                + std::to_string(maxBytes >> 20) + " MiB");
+            return Result<std::string>::failure("file larger than " + std::to_string(maxBytes >> 20)
+                                                + " MiB");
         text.append(buffer, static_cast<std::size_t>(n));
     }
     return Result<std::string>::success(std::move(text));
 }
 
-Status writeFileAtomically(const std::string &path, const std::string &text)
-{
+Status writeFileAtomically(const std::string &path, const std::string &text) {
     std::string temporary = path + ".XXXXXX";
     FileDescriptor fd(::mkstemp(temporary.data()));
     if (fd.get() < 0)
         return Status::failure(systemError("create a temporary file beside", path));
-    struct stat original{};
+    struct stat original {};
     if (::stat(path.c_str(), &original) == 0)
         ::fchmod(fd.get(), original.st_mode & 07777);
     else

@@ -6,14 +6,12 @@ namespace yalta {
 
 namespace {
 
-struct Job
-{
+struct Job {
     const std::function<int()> *work;
     int result = 0;
 };
 
-void *runJob(void *argument)
-{
+void *runJob(void *argument) {
     Job *job = static_cast<Job *>(argument);
     job->result = (*job->work)();
     return nullptr;
@@ -21,8 +19,7 @@ void *runJob(void *argument)
 
 } // namespace
 
-int runWithLargeStack(const std::function<int()> &work, std::size_t bytes)
-{
+int runWithLargeStack(const std::function<int()> &work, std::size_t bytes) {
     Job job{&work};
     pthread_attr_t attributes;
     if (pthread_attr_init(&attributes) != 0)

@@ -9,12 +9,10 @@ namespace yalta {
 // The outcome of a fallible call that crosses a library boundary: a value, or an error
 // message meant for a person. No exception leaves the core (DESIGN.md §3).
 template<class T>
-class Result
-{
+class Result {
 public:
     static Result success(T value) { return Result(std::in_place_index<0>, std::move(value)); }
-    static Result failure(std::string message)
-    {
+    static Result failure(std::string message) {
         return Result(std::in_place_index<1>, std::move(message));
     }
 
@@ -28,18 +26,15 @@ public:
 private:
     template<std::size_t I, class U>
     Result(std::in_place_index_t<I> index, U &&payload)
-        : m_data(index, std::forward<U>(payload))
-    {}
+        : m_data(index, std::forward<U>(payload)) {}
 
     std::variant<T, std::string> m_data;
 };
 
 // For calls that succeed with nothing to return.
-struct Done
-{};
+struct Done {};
 using Status = Result<Done>;
-inline Status succeeded()
-{
+inline Status succeeded() {
     return Status::success(Done{});
 }
 

@@ -9,28 +9,24 @@
 #include "plan_generator.h"
 
 #include <benchmark/benchmark.h>
-
 #include <sys/resource.h>
 
 using namespace yalta;
 
 namespace {
 
-double peakRssMegabytes()
-{
+double peakRssMegabytes() {
     rusage usage{};
     getrusage(RUSAGE_SELF, &usage);
     return static_cast<double>(usage.ru_maxrss) / 1024.0;
 }
 
-void setBytes(benchmark::State &state, const std::string &text)
-{
+void setBytes(benchmark::State &state, const std::string &text) {
     state.SetBytesProcessed(static_cast<int64_t>(state.iterations() * text.size()));
     state.counters["text_MB"] = static_cast<double>(text.size()) / 1e6;
 }
 
-void BM_ParseCheckPrint(benchmark::State &state)
-{
+void BM_ParseCheckPrint(benchmark::State &state) {
     std::string text = bench::generatePlan(static_cast<int>(state.range(0)));
     for (auto _ : state) {
         lang::ParseResult parsed = lang::parse(text);
@@ -44,8 +40,7 @@ void BM_ParseCheckPrint(benchmark::State &state)
     state.counters["peak_rss_MB"] = peakRssMegabytes();
 }
 
-void BM_Parse(benchmark::State &state)
-{
+void BM_Parse(benchmark::State &state) {
     std::string text = bench::generatePlan(static_cast<int>(state.range(0)));
     for (auto _ : state) {
         lang::ParseResult parsed = lang::parse(text);
@@ -54,8 +49,7 @@ void BM_Parse(benchmark::State &state)
     setBytes(state, text);
 }
 
-void BM_Check(benchmark::State &state)
-{
+void BM_Check(benchmark::State &state) {
     std::string text = bench::generatePlan(static_cast<int>(state.range(0)));
     lang::ParseResult parsed = lang::parse(text);
     for (auto _ : state) {
@@ -65,8 +59,7 @@ void BM_Check(benchmark::State &state)
     state.SetComplexityN(state.range(0));
 }
 
-void BM_Print(benchmark::State &state)
-{
+void BM_Print(benchmark::State &state) {
     std::string text = bench::generatePlan(static_cast<int>(state.range(0)));
     lang::ParseResult parsed = lang::parse(text);
     for (auto _ : state) {
@@ -77,9 +70,9 @@ void BM_Print(benchmark::State &state)
 }
 
 // The deadlock check alone, on one par whose graph has 10,000 `before` rules.
-void BM_DeadlockCheck(benchmark::State &state)
-{
-    lang::ParseResult parsed = lang::parse(bench::generateChainedPar(static_cast<int>(state.range(0))));
+void BM_DeadlockCheck(benchmark::State &state) {
+    lang::ParseResult parsed =
+        lang::parse(bench::generateChainedPar(static_cast<int>(state.range(0))));
     const lang::Node &par = parsed.program.plan->body.children.front();
     const lang::SyncDecl *rules = parsed.program.findSync("chain");
     for (auto _ : state) {
@@ -94,6 +87,11 @@ void BM_DeadlockCheck(benchmark::State &state)
 // The 100k case first, so that its peak RSS is not the 1M case's.
 BENCHMARK(BM_ParseCheckPrint)->Arg(100000)->Arg(10000)->Arg(1000000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Parse)->Arg(100000)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_Check)->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond)->Complexity();
+BENCHMARK(BM_Check)
+    ->Arg(10000)
+    ->Arg(100000)
+    ->Arg(1000000)
+    ->Unit(benchmark::kMillisecond)
+    ->Complexity();
 BENCHMARK(BM_Print)->Arg(100000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_DeadlockCheck)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond)->Complexity();

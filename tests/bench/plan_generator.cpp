@@ -2,8 +2,7 @@
 
 namespace yalta::bench {
 
-std::string generatePlan(int actions)
-{
+std::string generatePlan(int actions) {
     int pars = actions / 10;
     std::string text = "(yalta 1)\n\n(class step (kind atomic) (params who) (duration 1 3))\n\n";
     text.reserve(static_cast<std::size_t>(actions) * 60);
@@ -31,8 +30,7 @@ std::string generatePlan(int actions)
     return text;
 }
 
-std::string generateChainedPar(int branches)
-{
+std::string generateChainedPar(int branches) {
     std::string text = "(class step (kind atomic))\n";
     std::string sync = "(sync chain";
     std::string par = "(plan chained (params) (seq (par chain";

@@ -6,8 +6,7 @@
 using namespace yalta::lang;
 using namespace yalta::test;
 
-TEST(Checker, everyExamplePlanChecksWithoutAnyDiagnostic)
-{
+TEST(Checker, everyExamplePlanChecksWithoutAnyDiagnostic) {
     auto files = filesIn(sourceDir() / "plans", ".yalta");
     ASSERT_GE(files.size(), 6u);
     for (const auto &path : files) {
@@ -16,8 +15,7 @@ TEST(Checker, everyExamplePlanChecksWithoutAnyDiagnostic)
     }
 }
 
-TEST(Checker, keepsGoingAfterAnErrorAndReportsThemAllInFileOrder)
-{
+TEST(Checker, keepsGoingAfterAnErrorAndReportsThemAllInFileOrder) {
     Analysis a = analyze("(class step (kind atomic) (params who))\n"
                          "(action a step)\n"
                          "(action b nosuch)\n"
@@ -26,15 +24,15 @@ TEST(Checker, keepsGoingAfterAnErrorAndReportsThemAllInFileOrder)
     EXPECT_NE(a.diagnostics[0].message.find("lacks parameter 'who'"), std::string::npos);
     EXPECT_NE(a.diagnostics[1].message.find("unused action 'b'"), std::string::npos);
     EXPECT_NE(a.diagnostics[2].message.find("unknown class 'nosuch'"), std::string::npos);
-    EXPECT_NE(a.diagnostics[3].message.find("ActComp disagrees with class 'step'"), std::string::npos);
+    EXPECT_NE(a.diagnostics[3].message.find("ActComp disagrees with class 'step'"),
+              std::string::npos);
     EXPECT_NE(a.diagnostics[4].message.find("used more than once"), std::string::npos);
     EXPECT_NE(a.diagnostics[5].message.find("unknown event 'ghost'"), std::string::npos);
     for (std::size_t i = 1; i < a.diagnostics.size(); ++i)
         EXPECT_FALSE(a.diagnostics[i].pos < a.diagnostics[i - 1].pos);
 }
 
-TEST(Checker, aModeParameterMayFallBackOnTheClassMode)
-{
+TEST(Checker, aModeParameterMayFallBackOnTheClassMode) {
     Analysis a = analyze("(class go (kind atomic) (params who mode) (mode semi))\n"
                          "(action g go (who \"bras1\"))\n(plan p (params) (seq (act ActAtom g)))");
     EXPECT_TRUE(a.diagnostics.empty()) << describe(a.diagnostics);
@@ -44,13 +42,13 @@ TEST(Checker, aModeParameterMayFallBackOnTheClassMode)
     EXPECT_NE(b.diagnostics[0].message.find("lacks parameter 'mode'"), std::string::npos);
 }
 
-TEST(Checker, aCheckpointResolvesInstancePaths)
-{
-    Analysis a = analyze("(class go (kind atomic))\n"
-                         "(class fetch (kind composite) (action g go) (body (seq (act ActAtom g))))\n"
-                         "(action f fetch)\n"
-                         "(plan p (params) (seq (seq (act ActAtom f.g exec) (act ActComp f final))))\n"
-                         "(checkpoint (step 4))");
+TEST(Checker, aCheckpointResolvesInstancePaths) {
+    Analysis a =
+        analyze("(class go (kind atomic))\n"
+                "(class fetch (kind composite) (action g go) (body (seq (act ActAtom g))))\n"
+                "(action f fetch)\n"
+                "(plan p (params) (seq (seq (act ActAtom f.g exec) (act ActComp f final))))\n"
+                "(checkpoint (step 4))");
     EXPECT_TRUE(a.diagnostics.empty()) << describe(a.diagnostics);
     Analysis b = analyze("(class go (kind atomic))\n(action g go)\n"
                          "(plan p (params) (seq (act ActAtom g.x)))");
@@ -58,18 +56,17 @@ TEST(Checker, aCheckpointResolvesInstancePaths)
     EXPECT_EQ(b.diagnostics[1].message, "unknown action 'g.x'");
 }
 
-TEST(Checker, aBackupTargetCountsAsUsed)
-{
-    Analysis a = analyze("(class go (kind atomic))\n"
-                         "(class rescue (kind composite) (action g go) (body (seq (act ActAtom g))))\n"
-                         "(action h go)\n(action r rescue)\n"
-                         "(rule panic (when (> *temperature 80)) (then (backup r)))\n"
-                         "(plan p (params) (seq (act ActAtom h)))");
+TEST(Checker, aBackupTargetCountsAsUsed) {
+    Analysis a =
+        analyze("(class go (kind atomic))\n"
+                "(class rescue (kind composite) (action g go) (body (seq (act ActAtom g))))\n"
+                "(action h go)\n(action r rescue)\n"
+                "(rule panic (when (> *temperature 80)) (then (backup r)))\n"
+                "(plan p (params) (seq (act ActAtom h)))");
     EXPECT_TRUE(a.diagnostics.empty()) << describe(a.diagnostics);
 }
 
-TEST(Checker, deadlockCheckOfTenThousandRulesIsLinear)
-{
+TEST(Checker, deadlockCheckOfTenThousandRulesIsLinear) {
     // 10,000 branches chained by before rules: the check must not blow up.
     std::string text = "(class s (kind atomic))\n";
     std::string sync = "(sync G";

@@ -2,9 +2,8 @@
 #include "test_support.h"
 #include "util/files.h"
 
-#include <gtest/gtest.h>
-
 #include <fstream>
+#include <gtest/gtest.h>
 #include <sstream>
 
 using namespace yalta;
@@ -12,25 +11,21 @@ using namespace yalta::test;
 
 namespace {
 
-struct CliRun
-{
+struct CliRun {
     int status;
     std::string out;
     std::string err;
 };
 
-CliRun yaltaCli(const std::vector<std::string> &args)
-{
+CliRun yaltaCli(const std::vector<std::string> &args) {
     std::ostringstream out, err;
     int status = cli::runYalta(args, out, err);
     return {status, out.str(), err.str()};
 }
 
-class CliTest : public testing::Test
-{
+class CliTest : public testing::Test {
 protected:
-    void SetUp() override
-    {
+    void SetUp() override {
         m_dir = std::filesystem::temp_directory_path()
                 / ("yalta-cli-" + std::to_string(::getpid()) + "-"
                    + testing::UnitTest::GetInstance()->current_test_info()->name());
@@ -38,8 +33,7 @@ protected:
     }
     void TearDown() override { std::filesystem::remove_all(m_dir); }
 
-    std::string write(const std::string &name, const std::string &text)
-    {
+    std::string write(const std::string &name, const std::string &text) {
         std::filesystem::path path = m_dir / name;
         std::ofstream(path, std::ios::binary) << text;
         return path.string();
@@ -53,8 +47,7 @@ const char *const kValid = "(class step (kind atomic))\n(action a step)\n"
 
 } // namespace
 
-TEST_F(CliTest, helpAndVersion)
-{
+TEST_F(CliTest, helpAndVersion) {
     CliRun help = yaltaCli({"--help"});
     EXPECT_EQ(help.status, 0);
     EXPECT_NE(help.out.find("yalta check FILE"), std::string::npos);
@@ -63,19 +56,21 @@ TEST_F(CliTest, helpAndVersion)
     EXPECT_EQ(version.out, std::string("yalta ") + YALTA_VERSION + "\n");
 }
 
-TEST_F(CliTest, usageErrorsExitTwoWithAUsageLine)
-{
-    for (const auto &args : std::vector<std::vector<std::string>>{
-             {}, {"frobnicate"}, {"check"}, {"fmt"}, {"fmt", "--bogus", "x"}, {"graph"},
-             {"fmt", "--check", "-i", "x"}}) {
+TEST_F(CliTest, usageErrorsExitTwoWithAUsageLine) {
+    for (const auto &args : std::vector<std::vector<std::string>>{{},
+                                                                  {"frobnicate"},
+                                                                  {"check"},
+                                                                  {"fmt"},
+                                                                  {"fmt", "--bogus", "x"},
+                                                                  {"graph"},
+                                                                  {"fmt", "--check", "-i", "x"}}) {
         CliRun r = yaltaCli(args);
         EXPECT_EQ(r.status, 2);
         EXPECT_NE(r.err.find("usage: yalta"), std::string::npos);
     }
 }
 
-TEST_F(CliTest, checkExitStatusesAndDiagnosticForm)
-{
+TEST_F(CliTest, checkExitStatusesAndDiagnosticForm) {
     std::string good = write("good.yalta", kValid);
     std::string bad = write("bad.yalta", "(plan p (params) (seq (act ActAtom ghost)))");
     EXPECT_EQ(yaltaCli({"check", good}).status, 0);
@@ -87,16 +82,14 @@ TEST_F(CliTest, checkExitStatusesAndDiagnosticForm)
     EXPECT_NE(missing.err.find("cannot open"), std::string::npos);
 }
 
-TEST_F(CliTest, warningsAloneExitZero)
-{
+TEST_F(CliTest, warningsAloneExitZero) {
     std::string path = write("w.yalta", std::string(kValid) + "\n(event unused_event \"x\")");
     CliRun r = yaltaCli({"check", path});
     EXPECT_EQ(r.status, 0);
     EXPECT_NE(r.err.find("warning: unused event 'unused_event'"), std::string::npos);
 }
 
-TEST_F(CliTest, aFileOverSixtyFourMebibytesIsRefusedWithAPosition)
-{
+TEST_F(CliTest, aFileOverSixtyFourMebibytesIsRefusedWithAPosition) {
     std::string path = (m_dir / "huge.yalta").string();
     {
         std::ofstream out(path, std::ios::binary);
@@ -109,8 +102,7 @@ TEST_F(CliTest, aFileOverSixtyFourMebibytesIsRefusedWithAPosition)
     EXPECT_EQ(r.err, path + ":1:1: error: file larger than 64 MiB: the file is refused\n");
 }
 
-TEST_F(CliTest, fmtPrintsChecksAndRewritesAtomically)
-{
+TEST_F(CliTest, fmtPrintsChecksAndRewritesAtomically) {
     std::string path = write("p.yalta", kValid);
     CliRun printed = yaltaCli({"fmt", path});
     EXPECT_EQ(printed.status, 0);
@@ -127,8 +119,7 @@ TEST_F(CliTest, fmtPrintsChecksAndRewritesAtomically)
     EXPECT_EQ(entries, 1);
 }
 
-TEST_F(CliTest, fmtRefusesASyntaxErrorAndLeavesTheFileAlone)
-{
+TEST_F(CliTest, fmtRefusesASyntaxErrorAndLeavesTheFileAlone) {
     std::string text = "(plan p (params) (seq (act ActAtom a))";
     std::string path = write("broken.yalta", text);
     CliRun r = yaltaCli({"fmt", "-i", path});
@@ -138,13 +129,13 @@ TEST_F(CliTest, fmtRefusesASyntaxErrorAndLeavesTheFileAlone)
     EXPECT_TRUE(yaltaCli({"fmt", path}).out.empty());
 }
 
-TEST_F(CliTest, graphDrawsEachParWithUndirectedWithEdges)
-{
+TEST_F(CliTest, graphDrawsEachParWithUndirectedWithEdges) {
     CliRun r = yaltaCli({"graph", (sourceDir() / "plans" / "synchronisation.yalta").string()});
     EXPECT_EQ(r.status, 0) << r.err;
     EXPECT_EQ(r.out.rfind("digraph \"synchronisation\" {", 0), 0u);
     EXPECT_NE(r.out.find("\"plan 0.0/act1\" -> \"plan 0.0/act2\";"), std::string::npos);
-    EXPECT_NE(r.out.find("\"plan 0.0/act1\" -> \"plan 0.0/act5\" [style=dashed"), std::string::npos);
+    EXPECT_NE(r.out.find("\"plan 0.0/act1\" -> \"plan 0.0/act5\" [style=dashed"),
+              std::string::npos);
     EXPECT_NE(r.out.find("\"plan 0.0/act2\" -> \"plan 0.0/act4\" [dir=none"), std::string::npos);
     EXPECT_EQ(r.out.find("\"plan 0.0/act4\" -> \"plan 0.0/act2\""), std::string::npos);
     std::string bad = write("dl.yalta", "(class s (kind atomic)) (action a s) (action b s)"
@@ -155,15 +146,13 @@ TEST_F(CliTest, graphDrawsEachParWithUndirectedWithEdges)
     EXPECT_NE(dl.err.find("deadlock: a -> b -> a"), std::string::npos);
 }
 
-TEST_F(CliTest, graphCoversParsInsideCompositeBodies)
-{
+TEST_F(CliTest, graphCoversParsInsideCompositeBodies) {
     CliRun r = yaltaCli({"graph", (sourceDir() / "plans" / "nested_composites.yalta").string()});
     EXPECT_EQ(r.status, 0) << r.err;
     EXPECT_NE(r.out.find("subgraph \"cluster class "), std::string::npos);
 }
 
-TEST(Files, atomicWriteReplacesAndKeepsTheModeOnFailureNothingChanges)
-{
+TEST(Files, atomicWriteReplacesAndKeepsTheModeOnFailureNothingChanges) {
     std::filesystem::path dir = std::filesystem::temp_directory_path() / "yalta-files-test";
     std::filesystem::create_directories(dir);
     std::string path = (dir / "a.txt").string();

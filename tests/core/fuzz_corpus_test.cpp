@@ -13,10 +13,10 @@
 using namespace yalta;
 using namespace yalta::test;
 
-TEST(FuzzCorpus, everyInputKeepsThePrinterLaws)
-{
+TEST(FuzzCorpus, everyInputKeepsThePrinterLaws) {
     std::vector<std::filesystem::path> inputs;
-    for (const auto &entry : std::filesystem::directory_iterator(sourceDir() / "tests" / "fuzz" / "corpus"))
+    for (const auto &entry :
+         std::filesystem::directory_iterator(sourceDir() / "tests" / "fuzz" / "corpus"))
         if (entry.is_regular_file())
             inputs.push_back(entry.path());
     ASSERT_GE(inputs.size(), 1000u);

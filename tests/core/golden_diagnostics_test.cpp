@@ -9,7 +9,6 @@
 #include "util/large_stack.h"
 
 #include <gtest/gtest.h>
-
 #include <sstream>
 
 using namespace yalta;
@@ -17,15 +16,13 @@ using namespace yalta::test;
 
 namespace {
 
-struct Expectation
-{
+struct Expectation {
     lang::Severity severity;
     int line;
     std::string text;
 };
 
-std::vector<Expectation> expectationsIn(const std::string &text)
-{
+std::vector<Expectation> expectationsIn(const std::string &text) {
     std::vector<Expectation> found;
     std::istringstream lines(text);
     std::string line;
@@ -44,13 +41,11 @@ std::vector<Expectation> expectationsIn(const std::string &text)
     return found;
 }
 
-class GoldenDiagnostics : public testing::TestWithParam<std::filesystem::path>
-{};
+class GoldenDiagnostics : public testing::TestWithParam<std::filesystem::path> {};
 
 } // namespace
 
-TEST_P(GoldenDiagnostics, reportsExactlyTheExpectedDiagnostics)
-{
+TEST_P(GoldenDiagnostics, reportsExactlyTheExpectedDiagnostics) {
     std::string text = readText(GetParam());
     std::vector<Expectation> expected = expectationsIn(text);
     ASSERT_FALSE(expected.empty()) << "a golden plan must expect at least one diagnostic";
@@ -82,13 +77,11 @@ TEST_P(GoldenDiagnostics, reportsExactlyTheExpectedDiagnostics)
 
 namespace {
 
-std::vector<std::filesystem::path> goldenPlans()
-{
+std::vector<std::filesystem::path> goldenPlans() {
     return filesIn(sourceDir() / "tests" / "golden" / "diagnostics", ".yalta");
 }
 
-std::string caseName(const testing::TestParamInfo<std::filesystem::path> &info)
-{
+std::string caseName(const testing::TestParamInfo<std::filesystem::path> &info) {
     std::string name = info.param.parent_path().filename().string();
     for (char &c : name)
         if (!std::isalnum(static_cast<unsigned char>(c)))
@@ -98,10 +91,11 @@ std::string caseName(const testing::TestParamInfo<std::filesystem::path> &info)
 
 } // namespace
 
-INSTANTIATE_TEST_SUITE_P(LanguageSection5, GoldenDiagnostics, testing::ValuesIn(goldenPlans()),
+INSTANTIATE_TEST_SUITE_P(LanguageSection5,
+                         GoldenDiagnostics,
+                         testing::ValuesIn(goldenPlans()),
                          caseName);
 
-TEST(GoldenDiagnosticsFolder, holdsOneCasePerDiagnostic)
-{
+TEST(GoldenDiagnosticsFolder, holdsOneCasePerDiagnostic) {
     EXPECT_GE(goldenPlans().size(), 60u);
 }

@@ -1,22 +1,19 @@
 #include "lang/lexer.h"
 
 #include <gtest/gtest.h>
-
 #include <vector>
 
 using namespace yalta::lang;
 
 namespace {
 
-struct Lexed
-{
+struct Lexed {
     std::vector<Token> tokens;
     Diagnostics diagnostics;
     std::vector<SourceComment> comments;
 };
 
-Lexed lex(std::string_view text)
-{
+Lexed lex(std::string_view text) {
     Lexed out;
     Lexer lexer(text, out.diagnostics);
     for (Token t = lexer.next(); t.kind != TokenKind::End; t = lexer.next())
@@ -25,8 +22,7 @@ Lexed lex(std::string_view text)
     return out;
 }
 
-void expectAt(const Token &t, TokenKind kind, int line, int column)
-{
+void expectAt(const Token &t, TokenKind kind, int line, int column) {
     EXPECT_EQ(t.kind, kind) << "token '" << t.text << "'";
     EXPECT_EQ(t.pos.line, line) << "token '" << t.text << "'";
     EXPECT_EQ(t.pos.column, column) << "token '" << t.text << "'";
@@ -34,8 +30,7 @@ void expectAt(const Token &t, TokenKind kind, int line, int column)
 
 } // namespace
 
-TEST(Lexer, positionsOfEveryTokenKind)
-{
+TEST(Lexer, positionsOfEveryTokenKind) {
     Lexed l = lex("(act ActAtom a1)\n  12 -3 0.25 1e-3 \"s\" *bras1.position <= ; note\n)");
     ASSERT_TRUE(l.diagnostics.empty());
     ASSERT_EQ(l.tokens.size(), 13u);
@@ -61,8 +56,7 @@ TEST(Lexer, positionsOfEveryTokenKind)
     EXPECT_EQ(l.comments[0].pos.column, 42);
 }
 
-TEST(Lexer, columnsCountCodePointsNotBytes)
-{
+TEST(Lexer, columnsCountCodePointsNotBytes) {
     Lexed l = lex("\"où\" é");
     ASSERT_EQ(l.tokens.size(), 1u);
     EXPECT_EQ(l.tokens[0].value, "où");
@@ -71,24 +65,21 @@ TEST(Lexer, columnsCountCodePointsNotBytes)
     EXPECT_NE(l.diagnostics[0].message.find("unexpected"), std::string::npos);
 }
 
-TEST(Lexer, stringEscapes)
-{
+TEST(Lexer, stringEscapes) {
     Lexed l = lex(R"("a\"b\\c\nd\te")");
     ASSERT_TRUE(l.diagnostics.empty());
     ASSERT_EQ(l.tokens.size(), 1u);
     EXPECT_EQ(l.tokens[0].value, "a\"b\\c\nd\te");
 }
 
-TEST(Lexer, unknownEscapeIsReportedAtTheBackslash)
-{
+TEST(Lexer, unknownEscapeIsReportedAtTheBackslash) {
     Lexed l = lex(R"(  "a\qb")");
     ASSERT_EQ(l.diagnostics.size(), 1u);
     EXPECT_EQ(l.diagnostics[0].pos.column, 5);
     EXPECT_NE(l.diagnostics[0].message.find("unknown escape '\\q'"), std::string::npos);
 }
 
-TEST(Lexer, unterminatedStringIsReportedAtItsStart)
-{
+TEST(Lexer, unterminatedStringIsReportedAtItsStart) {
     Lexed l = lex("(event e\n  \"open door)\n");
     ASSERT_EQ(l.diagnostics.size(), 1u);
     EXPECT_EQ(l.diagnostics[0].message, "unterminated string");
@@ -96,8 +87,7 @@ TEST(Lexer, unterminatedStringIsReportedAtItsStart)
     EXPECT_EQ(l.diagnostics[0].pos.column, 3);
 }
 
-TEST(Lexer, malformedAndOutOfRangeNumbers)
-{
+TEST(Lexer, malformedAndOutOfRangeNumbers) {
     Lexed l = lex("1.2.3 12abc 1e999 +3 .5");
     ASSERT_EQ(l.diagnostics.size(), 5u);
     EXPECT_NE(l.diagnostics[0].message.find("malformed number '1.2.3'"), std::string::npos);
@@ -108,8 +98,7 @@ TEST(Lexer, malformedAndOutOfRangeNumbers)
         EXPECT_TRUE(t.malformed);
 }
 
-TEST(Lexer, nulByteAndInvalidUtf8)
-{
+TEST(Lexer, nulByteAndInvalidUtf8) {
     std::string text = std::string("(a") + '\0' + "b) ; x\xff\n\"\xc3\x28\"";
     Lexed l = lex(text);
     ASSERT_EQ(l.diagnostics.size(), 3u);
@@ -125,8 +114,7 @@ TEST(Lexer, nulByteAndInvalidUtf8)
     EXPECT_EQ(l.tokens[2].text, "b");
 }
 
-TEST(Lexer, overlongAndSurrogateEncodingsAreInvalid)
-{
+TEST(Lexer, overlongAndSurrogateEncodingsAreInvalid) {
     Lexed overlong = lex("\"\xc0\xaf\"");
     ASSERT_FALSE(overlong.diagnostics.empty());
     Lexed surrogate = lex("\"\xed\xa0\x80\"");
@@ -135,8 +123,7 @@ TEST(Lexer, overlongAndSurrogateEncodingsAreInvalid)
     EXPECT_TRUE(fine.diagnostics.empty());
 }
 
-TEST(Lexer, operatorsAndDataReferences)
-{
+TEST(Lexer, operatorsAndDataReferences) {
     Lexed l = lex("+ - * / < <= = != >= > *x *a.b.c");
     ASSERT_TRUE(l.diagnostics.empty());
     ASSERT_EQ(l.tokens.size(), 12u);
@@ -148,8 +135,7 @@ TEST(Lexer, operatorsAndDataReferences)
     EXPECT_EQ(bad.diagnostics.size(), 2u);
 }
 
-TEST(Lexer, manyBadAtomsDoNotExhaustTheStack)
-{
+TEST(Lexer, manyBadAtomsDoNotExhaustTheStack) {
     std::string text;
     for (int i = 0; i < 200000; ++i)
         text += "@ ";
@@ -158,8 +144,7 @@ TEST(Lexer, manyBadAtomsDoNotExhaustTheStack)
     EXPECT_TRUE(l.tokens.empty());
 }
 
-TEST(Lexer, aControlCharacterIsPartOfAnAtomAndTheLexerMovesOn)
-{
+TEST(Lexer, aControlCharacterIsPartOfAnAtomAndTheLexerMovesOn) {
     Lexed l = lex("\x08\x08 (a\x01b)");
     ASSERT_EQ(l.diagnostics.size(), 2u);
     EXPECT_NE(l.diagnostics[0].message.find("unexpected"), std::string::npos);

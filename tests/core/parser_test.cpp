@@ -3,22 +3,19 @@
 #include "test_support.h"
 #include "util/large_stack.h"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
+#include <gtest/gtest.h>
 
 using namespace yalta::lang;
 using yalta::test::describe;
 
 namespace {
 
-const Node &planBody(const ParseResult &r)
-{
+const Node &planBody(const ParseResult &r) {
     return r.program.plan->body;
 }
 
-ParseResult parseOk(const std::string &text)
-{
+ParseResult parseOk(const std::string &text) {
     ParseResult r = parse(text);
     EXPECT_TRUE(r.diagnostics.empty()) << describe(r.diagnostics);
     EXPECT_TRUE(r.program.plan.has_value());
@@ -27,8 +24,7 @@ ParseResult parseOk(const std::string &text)
 
 } // namespace
 
-TEST(Parser, everyTopLevelForm)
-{
+TEST(Parser, everyTopLevelForm) {
     ParseResult r = parseOk(R"((yalta 1)
 (relation holds 2)
 (event door_open "the door opened")
@@ -69,8 +65,7 @@ TEST(Parser, everyTopLevelForm)
     EXPECT_EQ(p.plan->params[0].value.number, 0.5);
 }
 
-TEST(Parser, positionsOfDeclarationsAndNodes)
-{
+TEST(Parser, positionsOfDeclarationsAndNodes) {
     ParseResult r = parseOk("(class step (kind atomic))\n(action a1 step)\n"
                             "(plan p (params)\n  (seq\n    (act ActAtom a1)))");
     EXPECT_EQ(r.program.classes[0].pos.line, 1);
@@ -82,8 +77,7 @@ TEST(Parser, positionsOfDeclarationsAndNodes)
     EXPECT_EQ(act.name.pos.column, 18);
 }
 
-TEST(Parser, statesOfEveryConstruct)
-{
+TEST(Parser, statesOfEveryConstruct) {
     ParseResult r = parseOk(R"((plan p (params) (seq
   (act ActAtom a delay) (act ActAtom b await) (act ActAtom c armed) (act ActAtom d exec)
   (act ActAtom e final) (act ActAtom f trap) (act ActAtom g nil)
@@ -110,19 +104,19 @@ TEST(Parser, statesOfEveryConstruct)
     EXPECT_EQ(i[11].guards[0].state, State::Nil);
 }
 
-TEST(Parser, aStateWordAloneIsTheNumberOrTheSyncName)
-{
+TEST(Parser, aStateWordAloneIsTheNumberOrTheSyncName) {
     // `begin` followed by a branch is the alternative's (symbolic) number, not a state.
-    ParseResult r = parseOk("(plan p (params) (seq (alt begin (seq nothing)) (par exec (seq nothing))))");
+    ParseResult r =
+        parseOk("(plan p (params) (seq (alt begin (seq nothing)) (par exec (seq nothing))))");
     EXPECT_EQ(planBody(r).children[0].name.text, "begin");
     EXPECT_EQ(planBody(r).children[0].state, State::Begin);
     EXPECT_EQ(planBody(r).children[1].name.text, "exec");
     EXPECT_EQ(planBody(r).children[1].state, State::Begin);
 }
 
-TEST(Parser, grammarSpellingsOfActionTypesAreAliases)
-{
-    ParseResult r = parseOk("(plan p (params) (seq (act Act_Atom a) (act Act_Cont b) (act Act_Comp c)))");
+TEST(Parser, grammarSpellingsOfActionTypesAreAliases) {
+    ParseResult r =
+        parseOk("(plan p (params) (seq (act Act_Atom a) (act Act_Cont b) (act Act_Comp c)))");
     const auto &i = planBody(r).children;
     EXPECT_EQ(i[0].actType, ActType::Atom);
     EXPECT_EQ(i[1].actType, ActType::Cont);
@@ -130,8 +124,7 @@ TEST(Parser, grammarSpellingsOfActionTypesAreAliases)
     EXPECT_NE(print(r.program).find("(act ActCont b)"), std::string::npos);
 }
 
-TEST(Parser, aSingleInstructionBranchIsWrappedInASeq)
-{
+TEST(Parser, aSingleInstructionBranchIsWrappedInASeq) {
     ParseResult r = parseOk("(plan p (params) (par none (act ActAtom a) (seq (act ActAtom b))))");
     const Node &par = planBody(r).children[0];
     ASSERT_EQ(par.children.size(), 2u);
@@ -140,8 +133,7 @@ TEST(Parser, aSingleInstructionBranchIsWrappedInASeq)
     EXPECT_EQ(planBody(r).kind, NodeKind::Seq); // the plan term itself too
 }
 
-TEST(Parser, nestedSeqsAreFlattenedAndIdsFollowTheFlatTerm)
-{
+TEST(Parser, nestedSeqsAreFlattenedAndIdsFollowTheFlatTerm) {
     ParseResult r = parseOk("(plan p (params) (seq (act ActAtom a) (seq (act ActAtom b) "
                             "(seq (act ActAtom c))) (act ActAtom d)))");
     const Node &body = planBody(r);
@@ -152,8 +144,7 @@ TEST(Parser, nestedSeqsAreFlattenedAndIdsFollowTheFlatTerm)
     EXPECT_EQ(body.children[3].id, "0.3");
 }
 
-TEST(Parser, idsArePathsOfSubTerms)
-{
+TEST(Parser, idsArePathsOfSubTerms) {
     ParseResult r = parseOk("(plan p (params) (seq (par none (seq (act ActAtom a)) "
                             "(seq (cond (condition c) (seq (act ActAtom b)) (condition T) "
                             "(seq (tq (condition d) (seq (act ActAtom e)))))))))");
@@ -166,8 +157,7 @@ TEST(Parser, idsArePathsOfSubTerms)
     EXPECT_EQ(cond.children[1].children[0].children[0].children[0].id, "0.0.1.0.1.0.0.0");
 }
 
-TEST(Parser, aCheckpointKeepsNestedSeqsAndInstancePaths)
-{
+TEST(Parser, aCheckpointKeepsNestedSeqsAndInstancePaths) {
     ParseResult r = parse("(plan p (params) (seq (seq (act ActAtom cm.go exec) "
                           "(act ActComp cm final))))\n(checkpoint (step 3) (time 1.5))");
     ASSERT_TRUE(r.diagnostics.empty()) << describe(r.diagnostics);
@@ -179,8 +169,7 @@ TEST(Parser, aCheckpointKeepsNestedSeqsAndInstancePaths)
     EXPECT_EQ(r.program.checkpoint->items[1].items[1].number, 1.5);
 }
 
-TEST(Parser, commentsAttachToTheNextForm)
-{
+TEST(Parser, commentsAttachToTheNextForm) {
     ParseResult r = parseOk("; about the class\n(class step (kind atomic)\n  ; the duration\n"
                             "  (duration 1 2))\n(action a step)\n(plan p (params)\n  (seq\n"
                             "    ; first\n    (act ActAtom a)\n    ; at the end\n  ))\n; bye\n");
@@ -193,8 +182,7 @@ TEST(Parser, commentsAttachToTheNextForm)
     EXPECT_EQ(r.program.trailing, Comments{"; bye"});
 }
 
-TEST(Parser, errorsAreReportedAndParsingGoesOn)
-{
+TEST(Parser, errorsAreReportedAndParsingGoesOn) {
     ParseResult r = parse("(relation r)\n(bogus 1)\n(event e \"x\" \"y\")\n"
                           "(plan p (params) (seq (act ActAtom a) (frobnicate) (act ActAtom b)))");
     ASSERT_EQ(r.diagnostics.size(), 4u) << describe(r.diagnostics);
@@ -207,24 +195,21 @@ TEST(Parser, errorsAreReportedAndParsingGoesOn)
     EXPECT_EQ(planBody(r).children.size(), 2u); // a and b survive
 }
 
-TEST(Parser, unclosedListNamesTheLineOfItsParenthesis)
-{
+TEST(Parser, unclosedListNamesTheLineOfItsParenthesis) {
     ParseResult r = parse("(plan p (params)\n  (seq (act ActAtom a)\n");
     ASSERT_EQ(r.diagnostics.size(), 1u) << describe(r.diagnostics);
     EXPECT_NE(r.diagnostics[0].message.find("to close '(' at line 2"), std::string::npos);
     EXPECT_EQ(r.diagnostics[0].pos.line, 3);
 }
 
-TEST(Parser, strayClosingParenthesis)
-{
+TEST(Parser, strayClosingParenthesis) {
     ParseResult r = parse("(plan p (params) (seq nothing)))\n");
     ASSERT_EQ(r.diagnostics.size(), 1u);
     EXPECT_EQ(r.diagnostics[0].message, "unbalanced parentheses: unexpected ')'");
     EXPECT_EQ(r.diagnostics[0].pos.column, 32);
 }
 
-TEST(Parser, nestingAtTheLimitIsReadAndPastItRefused)
-{
+TEST(Parser, nestingAtTheLimitIsReadAndPastItRefused) {
     auto nested = [](int depth) {
         std::string text = "(plan p (params) ";
         int lists = 2; // plan, and the seq below

@@ -4,7 +4,6 @@
 #include "util/large_stack.h"
 
 #include <gtest/gtest.h>
-
 #include <sstream>
 
 using namespace yalta::lang;
@@ -13,8 +12,7 @@ using namespace yalta::test;
 // fmt(fmt(x)) == fmt(x) and parse(fmt(x)) == parse(x), over every plan of the project
 // that parses (the golden folders hold broken ones too: those are skipped here and
 // checked by the diagnostics test).
-TEST(Printer, idempotentAndFaithfulOnEveryPlanFile)
-{
+TEST(Printer, idempotentAndFaithfulOnEveryPlanFile) {
     std::vector<std::filesystem::path> files = allPlanFiles();
     ASSERT_GE(files.size(), 6u);
     int printed = 0;
@@ -36,8 +34,7 @@ TEST(Printer, idempotentAndFaithfulOnEveryPlanFile)
     EXPECT_GE(printed, 6);
 }
 
-TEST(Printer, plansInTheRepositoryAreCanonical)
-{
+TEST(Printer, plansInTheRepositoryAreCanonical) {
     for (const auto &path : filesIn(sourceDir() / "plans", ".yalta")) {
         SCOPED_TRACE(path.string());
         std::string text = readText(path);
@@ -45,8 +42,7 @@ TEST(Printer, plansInTheRepositoryAreCanonical)
     }
 }
 
-TEST(Printer, canonicalLayout)
-{
+TEST(Printer, canonicalLayout) {
     std::string text = "(plan synchronisation (params) (seq (par G1 (seq (act ActAtom act1) "
                        "(act ActAtom act2)) (seq (act ActAtom act3) (act ActAtom act4)))))"
                        "(sync G1 (with act2 act4)) (action act1 step) (class step (kind atomic) "
@@ -68,8 +64,7 @@ TEST(Printer, canonicalLayout)
 )");
 }
 
-TEST(Printer, shortListsStayOnOneLineUpToOneHundredColumns)
-{
+TEST(Printer, shortListsStayOnOneLineUpToOneHundredColumns) {
     // (condition c (free "xx...x")) padded to a given width, closing parentheses included.
     auto condition = [](std::size_t width) {
         std::string head = "(condition c (free \"";
@@ -83,16 +78,15 @@ TEST(Printer, shortListsStayOnOneLineUpToOneHundredColumns)
     std::string broken = print(parse(over).program);
     EXPECT_EQ(broken.substr(0, 14), "(condition c\n ");
     // The last line of a broken list carries its closers: they count too.
-    std::string plan = "(plan p (params) (seq (act ActAtom " + std::string(60, 'a') + ") (act ActAtom "
-                       + std::string(9, 'b') + ")))";
+    std::string plan = "(plan p (params) (seq (act ActAtom " + std::string(60, 'a')
+                       + ") (act ActAtom " + std::string(9, 'b') + ")))";
     std::string text = print(parse(plan).program);
     std::istringstream lines(text);
     for (std::string line; std::getline(lines, line);)
         EXPECT_LE(line.size(), 100u) << line;
 }
 
-TEST(Printer, commentsSurviveWhereTheyStand)
-{
+TEST(Printer, commentsSurviveWhereTheyStand) {
     std::string text = "; header comment\n(yalta 1)\n\n; the class\n(class step\n  (kind atomic)\n"
                        "  ; why this duration\n  (duration 1 3))\n\n(action a step)\n\n"
                        "(plan p\n  (params)\n  (seq\n    ; first the action\n"
@@ -102,8 +96,7 @@ TEST(Printer, commentsSurviveWhereTheyStand)
     EXPECT_EQ(print(r.program), text);
 }
 
-TEST(Printer, statesAreWrittenOnlyWhenNotInitial)
-{
+TEST(Printer, statesAreWrittenOnlyWhenNotInitial) {
     ParseResult r = parse("(plan p (params) (seq (act ActAtom a nil) (act ActAtom b exec) "
                           "(alt begin 1 (seq nothing)) (alt await 2 (seq nothing))))");
     std::string text = print(r.program);
@@ -113,8 +106,7 @@ TEST(Printer, statesAreWrittenOnlyWhenNotInitial)
     EXPECT_NE(text.find("(alt await 2 (seq nothing))"), std::string::npos);
 }
 
-TEST(Printer, numbersAndStringsReadBackTheSame)
-{
+TEST(Printer, numbersAndStringsReadBackTheSame) {
     ParseResult r = parse("(plan p (params (a 0.0005) (b 1e-12) (c -3) (d 2.5e20) (e 0.1) "
                           "(f \"tab\\there \\\"q\\\" \\\\ \\n\")) (seq nothing))");
     ASSERT_TRUE(r.diagnostics.empty());
@@ -125,8 +117,7 @@ TEST(Printer, numbersAndStringsReadBackTheSame)
     EXPECT_TRUE(parse(text).program == r.program);
 }
 
-TEST(Printer, printNodeGivesOneSubtree)
-{
+TEST(Printer, printNodeGivesOneSubtree) {
     ParseResult r = parse("(plan p (params) (seq (par none ; both arms\n (seq (act ActAtom a)) "
                           "(seq (act ActAtom b)))))");
     EXPECT_EQ(printNode(r.program.plan->body.children[0]),

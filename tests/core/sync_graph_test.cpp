@@ -2,23 +2,20 @@
 #include "lang/sync_graph.h"
 #include "test_support.h"
 
-#include <gtest/gtest.h>
-
 #include <algorithm>
+#include <gtest/gtest.h>
 
 using namespace yalta::lang;
 
 namespace {
 
-struct Built
-{
+struct Built {
     ParseResult parsed;
     SyncGraph graph;
 };
 
 // The graph of the first instruction of the plan, a par using sync G (if declared).
-Built build(const std::string &text)
-{
+Built build(const std::string &text) {
     Built b{parse(text), {}};
     EXPECT_TRUE(b.parsed.diagnostics.empty()) << yalta::test::describe(b.parsed.diagnostics);
     const Node &par = b.parsed.program.plan->body.children.at(0);
@@ -26,17 +23,16 @@ Built build(const std::string &text)
     return b;
 }
 
-bool hasEdge(const SyncGraph &g, const std::string &a, const std::string &b)
-{
+bool hasEdge(const SyncGraph &g, const std::string &a, const std::string &b) {
     auto e = std::make_pair(g.find(a), g.find(b));
     return std::find(g.edges().begin(), g.edges().end(), e) != g.edges().end();
 }
 
 } // namespace
 
-TEST(SyncGraph, reportExampleSection42)
-{
-    Built b = build(yalta::test::readText(yalta::test::sourceDir() / "plans" / "synchronisation.yalta"));
+TEST(SyncGraph, reportExampleSection42) {
+    Built b =
+        build(yalta::test::readText(yalta::test::sourceDir() / "plans" / "synchronisation.yalta"));
     const SyncGraph &g = b.graph;
     EXPECT_EQ(g.size(), 6u);
     EXPECT_TRUE(hasEdge(g, "act1", "act2"));
@@ -52,12 +48,12 @@ TEST(SyncGraph, reportExampleSection42)
     EXPECT_FALSE(g.findDeadlock());
 }
 
-TEST(SyncGraph, sequenceEdgesPassThroughCondAltTqReactAndNestedPars)
-{
-    Built b = build("(plan p (params) (seq (par none (seq (act ActAtom a) (react e) "
-                    "(cond (condition c) (seq (act ActAtom b)) (condition T) (seq (act ActAtom c))) "
-                    "(tq (condition d) (seq (act ActAtom x) (act ActAtom y))) "
-                    "(par none (seq (act ActAtom inner))) (act ActAtom z)))))");
+TEST(SyncGraph, sequenceEdgesPassThroughCondAltTqReactAndNestedPars) {
+    Built b =
+        build("(plan p (params) (seq (par none (seq (act ActAtom a) (react e) "
+              "(cond (condition c) (seq (act ActAtom b)) (condition T) (seq (act ActAtom c))) "
+              "(tq (condition d) (seq (act ActAtom x) (act ActAtom y))) "
+              "(par none (seq (act ActAtom inner))) (act ActAtom z)))))");
     const SyncGraph &g = b.graph;
     EXPECT_EQ(g.find("inner"), -1); // a nested par has its own graph
     EXPECT_TRUE(hasEdge(g, "a", "b"));
@@ -73,8 +69,7 @@ TEST(SyncGraph, sequenceEdgesPassThroughCondAltTqReactAndNestedPars)
     EXPECT_FALSE(g.vertex(g.find("x")).conditional);
 }
 
-TEST(SyncGraph, aCycleThroughBeforeRulesIsADeadlock)
-{
+TEST(SyncGraph, aCycleThroughBeforeRulesIsADeadlock) {
     Built b = build("(sync G (before b a)) (plan p (params) (seq (par G "
                     "(seq (act ActAtom a) (act ActAtom b)))))");
     auto deadlock = b.graph.findDeadlock();
@@ -82,18 +77,17 @@ TEST(SyncGraph, aCycleThroughBeforeRulesIsADeadlock)
     EXPECT_EQ(deadlock->description, "deadlock: a -> b -> a");
 }
 
-TEST(SyncGraph, aCycleThroughAWithGroupNamesBothPartners)
-{
+TEST(SyncGraph, aCycleThroughAWithGroupNamesBothPartners) {
     // a -> b (seq), b with c, c -> d (seq), d before a: b and c start together.
-    Built b = build("(sync G (with b c) (before d a)) (plan p (params) (seq (par G "
-                    "(seq (act ActAtom a) (act ActAtom b)) (seq (act ActAtom c) (act ActAtom d)))))");
+    Built b =
+        build("(sync G (with b c) (before d a)) (plan p (params) (seq (par G "
+              "(seq (act ActAtom a) (act ActAtom b)) (seq (act ActAtom c) (act ActAtom d)))))");
     auto deadlock = b.graph.findDeadlock();
     ASSERT_TRUE(deadlock);
     EXPECT_EQ(deadlock->description, "deadlock: a -> b (with c) -> d -> a");
 }
 
-TEST(SyncGraph, anOrderInsideAWithGroupIsADeadlock)
-{
+TEST(SyncGraph, anOrderInsideAWithGroupIsADeadlock) {
     Built b = build("(sync G (with a b)) (plan p (params) (seq (par G "
                     "(seq (act ActAtom a) (act ActAtom b)))))");
     auto deadlock = b.graph.findDeadlock();
@@ -101,15 +95,14 @@ TEST(SyncGraph, anOrderInsideAWithGroupIsADeadlock)
     EXPECT_NE(deadlock->description.find("must start together"), std::string::npos);
 }
 
-TEST(SyncGraph, unresolvedRuleNamesAreListed)
-{
-    Built b = build("(sync G (before a ghost)) (plan p (params) (seq (par G (seq (act ActAtom a)))))");
+TEST(SyncGraph, unresolvedRuleNamesAreListed) {
+    Built b =
+        build("(sync G (before a ghost)) (plan p (params) (seq (par G (seq (act ActAtom a)))))");
     ASSERT_EQ(b.graph.unresolvedRules().size(), 1u);
     EXPECT_EQ(b.graph.unresolvedRules()[0]->second.text, "ghost");
 }
 
-TEST(SyncGraph, aLongChainIsCheckedWithoutRecursion)
-{
+TEST(SyncGraph, aLongChainIsCheckedWithoutRecursion) {
     // 20,000 before rules chaining 20,001 branches, then one closing the cycle.
     std::string sync = "(sync G";
     std::string par = "(plan p (params) (seq (par G";

@@ -8,8 +8,7 @@
 
 namespace yalta::test {
 
-std::string readText(const std::filesystem::path &path)
-{
+std::string readText(const std::filesystem::path &path) {
     std::ifstream in(path, std::ios::binary);
     std::ostringstream text;
     text << in.rdbuf();
@@ -17,8 +16,7 @@ std::string readText(const std::filesystem::path &path)
 }
 
 std::vector<std::filesystem::path> filesIn(const std::filesystem::path &folder,
-                                           const std::string &extension)
-{
+                                           const std::string &extension) {
     std::vector<std::filesystem::path> files;
     if (!std::filesystem::exists(folder))
         return files;
@@ -29,16 +27,14 @@ std::vector<std::filesystem::path> filesIn(const std::filesystem::path &folder,
     return files;
 }
 
-std::vector<std::filesystem::path> allPlanFiles()
-{
+std::vector<std::filesystem::path> allPlanFiles() {
     std::vector<std::filesystem::path> files = filesIn(sourceDir() / "plans", ".yalta");
     for (const auto &f : filesIn(sourceDir() / "tests" / "golden", ".yalta"))
         files.push_back(f);
     return files;
 }
 
-std::string describe(const lang::Diagnostics &diagnostics)
-{
+std::string describe(const lang::Diagnostics &diagnostics) {
     std::string text;
     for (const lang::Diagnostic &d : diagnostics)
         text += lang::formatDiagnostic("", d) + "\n";

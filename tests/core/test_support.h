@@ -10,8 +10,7 @@
 namespace yalta::test {
 
 // The project's source folder (plans/, tests/golden/), set by CMake.
-inline std::filesystem::path sourceDir()
-{
+inline std::filesystem::path sourceDir() {
     return YALTA_SOURCE_DIR;
 }
 

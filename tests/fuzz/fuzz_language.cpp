@@ -15,14 +15,12 @@
 
 namespace {
 
-void fail(const char *law, const std::string &text)
-{
+void fail(const char *law, const std::string &text) {
     std::fprintf(stderr, "printer law broken: %s\n--- printed:\n%s\n", law, text.c_str());
     std::abort();
 }
 
-int exercise(std::string_view text)
-{
+int exercise(std::string_view text) {
     yalta::lang::Analysis analysis = yalta::lang::analyze(text);
     if (!analysis.syntaxOk)
         return 0;
@@ -43,8 +41,7 @@ int exercise(std::string_view text)
 
 } // namespace
 
-extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size)
-{
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size) {
     std::string_view text(reinterpret_cast<const char *>(data), size);
     // Deep nesting needs a deep stack: run.sh raises the main thread's limit (the
     // programs use util/large_stack.h; a thread per input would slow fuzzing tenfold).
