@@ -19,6 +19,19 @@ add_library(yalta_core STATIC
     lang/term_parser.cpp
     lang/token_cursor.cpp
     lang/text_writer.cpp
+    control/environment_script.cpp
+    control/scripted_environment.cpp
+    control/scripted_run.cpp
+    control/trace_writer.cpp
+    exec/act_runner.cpp
+    exec/choice_runners.cpp
+    exec/evaluator.cpp
+    exec/flow_runners.cpp
+    exec/graph_runtime.cpp
+    exec/interpreter.cpp
+    exec/node_status.cpp
+    exec/signal.cpp
+    exec/value.cpp
 )
 add_library(yalta::core ALIAS yalta_core)
 target_include_directories(yalta_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,6 +1,7 @@
 #include "cli/cli_commands.h"
 
 #include "cli/dot_writer.h"
+#include "cli/run_command.h"
 #include "lang/analysis.h"
 #include "lang/parser.h"
 #include "lang/printer.h"
@@ -13,7 +14,7 @@ namespace yalta::cli {
 namespace {
 
 const char *const kUsage = "usage: yalta check FILE... | fmt [--check|-i] FILE | graph FILE"
-                           " | --help | --version";
+                           " | run FILE --no-world [--script S] ... | --help | --version";
 
 const char *const kHelp =
     R"(yalta - the headless YALTA tool (plans for computer-assisted teleoperation)
@@ -24,10 +25,13 @@ usage:
   yalta fmt --check FILE       exit 1 if FILE is not in canonical form
   yalta fmt -i FILE            rewrite FILE in canonical form (atomically)
   yalta graph FILE             every par's synchronisation graph, in Graphviz DOT
+  yalta run FILE --no-world [--script S] [--trace T.jsonl] [--max-steps N] [--max-time SECONDS]
+                               run the plan against an environment script; the JSONL
+                               trace on stdout (or T); exit 3 if it does not complete
   yalta --help | --version
 
-exit status: 0 success, 1 errors in a file, 2 usage error.
-(`run` and `simulate` arrive with the interpreter and the simulator.)
+exit status: 0 success, 1 errors in a file, 2 usage error, 3 (run) not completed.
+(The embedded world, checkpoints and `simulate` arrive with their issues.)
 )";
 
 int usageError(std::ostream &err, const std::string &message) {
@@ -155,8 +159,10 @@ int runYalta(const std::vector<std::string> &args, std::ostream &out, std::ostre
         return fmt(rest, out, err);
     if (command == "graph")
         return graph(rest, out, err);
-    if (command == "run" || command == "simulate")
-        return usageError(err, "'" + command + "' is not available in this version yet");
+    if (command == "run")
+        return runCommand(rest, out, err);
+    if (command == "simulate")
+        return usageError(err, "'simulate' is not available in this version yet");
     return usageError(err, "unknown command '" + command + "'");
 }
 

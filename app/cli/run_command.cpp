@@ -1,0 +1,134 @@
+#include "cli/run_command.h"
+
+#include "cli/cli_commands.h"
+#include "control/environment_script.h"
+#include "control/scripted_run.h"
+#include "lang/analysis.h"
+#include "util/files.h"
+
+#include <charconv>
+#include <fstream>
+#include <optional>
+#include <ostream>
+
+namespace yalta::cli {
+
+namespace {
+
+struct RunOptions
+{
+    std::string file;
+    std::optional<std::string> script;
+    std::optional<std::string> trace;
+    bool noWorld = false;
+    control::RunLimits limits;
+};
+
+int usage(std::ostream &err, const std::string &message)
+{
+    err << "yalta: " << message << "\n"
+        << "usage: yalta run FILE --no-world [--script S] [--trace T.jsonl] [--max-steps N] "
+           "[--max-time SECONDS]\n";
+    return kExitUsage;
+}
+
+template<class Number>
+bool parseNumber(const std::string &text, Number &out)
+{
+    auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), out);
+    return ec == std::errc() && end == text.data() + text.size();
+}
+
+} // namespace
+
+int runCommand(const std::vector<std::string> &args, std::ostream &out, std::ostream &err)
+{
+    RunOptions options;
+    for (std::size_t i = 0; i < args.size(); ++i) {
+        const std::string &arg = args[i];
+        auto value = [&](std::string &into) {
+            if (i + 1 >= args.size())
+                return false;
+            into = args[++i];
+            return true;
+        };
+        std::string v;
+        if (arg == "--no-world") {
+            options.noWorld = true;
+        } else if (arg == "--script" || arg == "--trace") {
+            if (!value(v))
+                return usage(err, arg + " needs a file");
+            (arg == "--script" ? options.script : options.trace) = v;
+        } else if (arg == "--max-steps") {
+            if (!value(v) || !parseNumber(v, options.limits.maxSteps) || options.limits.maxSteps < 1)
+                return usage(err, "--max-steps needs a positive whole number");
+        } else if (arg == "--max-time") {
+            double seconds = 0;
+            if (!value(v) || !parseNumber(v, seconds) || seconds < 0)
+                return usage(err, "--max-time needs a number of seconds, 0 or more");
+            options.limits.maxTime = seconds;
+        } else if (arg == "--world" || arg == "--checkpoint" || arg == "--stop-at-step") {
+            return usage(err, arg + " is not available in this version yet (the knowledge base, "
+                                    "the world and checkpoints come with their issues)");
+        } else if (!arg.empty() && arg[0] == '-') {
+            return usage(err, "unknown option '" + arg + "' for run");
+        } else if (options.file.empty()) {
+            options.file = arg;
+        } else {
+            return usage(err, "run takes one FILE");
+        }
+    }
+    if (options.file.empty())
+        return usage(err, "run needs a FILE");
+    if (!options.noWorld)
+        return usage(err, "the embedded knowledge base and simulated world are not available in "
+                          "this version yet: run with --no-world (and --script S)");
+
+    Result<std::string> text = readFile(options.file);
+    if (!text) {
+        err << "yalta: " << text.error() << "\n";
+        return kExitErrors;
+    }
+    lang::Analysis analysis = lang::analyze(text.value());
+    for (const lang::Diagnostic &d : analysis.diagnostics)
+        err << lang::formatDiagnostic(options.file, d) << "\n";
+    if (lang::hasErrors(analysis.diagnostics))
+        return kExitErrors;
+
+    control::EnvironmentScript script;
+    if (options.script) {
+        Result<std::string> scriptText = readFile(*options.script);
+        if (!scriptText) {
+            err << "yalta: " << scriptText.error() << "\n";
+            return kExitErrors;
+        }
+        Result<control::EnvironmentScript> parsed = control::parseEnvironmentScript(scriptText.value());
+        if (!parsed) {
+            err << *options.script << ":" << parsed.error().substr(0, parsed.error().find(": "))
+                << ": error: " << parsed.error().substr(parsed.error().find(": ") + 2) << "\n";
+            return kExitErrors;
+        }
+        script = parsed.value();
+    }
+
+    std::ofstream traceFile;
+    if (options.trace) {
+        traceFile.open(*options.trace, std::ios::binary | std::ios::trunc);
+        if (!traceFile) {
+            err << "yalta: cannot write the trace to '" << *options.trace << "'\n";
+            return kExitErrors;
+        }
+    }
+    control::TraceWriter trace(options.trace ? static_cast<std::ostream &>(traceFile) : out);
+    control::ScriptedEnvironment environment(std::move(script));
+    control::RunResult result = control::runScripted(analysis.program, environment, options.limits, trace);
+    if (result.outcome == control::Outcome::ScriptError) {
+        std::string where = result.error.substr(0, result.error.find(": "));
+        err << options.script.value_or("script") << ":" << where
+            << ": error: " << result.error.substr(result.error.find(": ") + 2) << "\n";
+        return kExitErrors;
+    }
+    return result.outcome == control::Outcome::Completed ? kExitOk : kExitNotCompleted;
+}
+
+} // namespace yalta::cli

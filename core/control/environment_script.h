@@ -1,0 +1,60 @@
+#pragma once
+
+#include "exec/signal.h"
+#include "util/result.h"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace yalta::control {
+
+// One argument of a pattern or of a signal to send, as written.
+struct ScriptArg
+{
+    enum class Kind { Any, Literal, Match }; // *, a literal, $N
+    Kind kind = Kind::Literal;
+    std::string text; // the literal's text (a string without its quotes)
+    bool quoted = false;
+    int match = 0; // $N
+    int line = 0;
+    int column = 0;
+};
+
+struct ScriptSignal
+{
+    exec::SignalKind kind = exec::SignalKind::Ract;
+    std::vector<ScriptArg> args;
+    int line = 0;
+    int column = 0;
+};
+
+// `on PATTERN [after S] send SIGNAL, ... [times N]` or `at S send SIGNAL, ...`.
+struct ScriptRule
+{
+    bool isAt = false;
+    ScriptSignal pattern; // on: an output signal with literal or * arguments
+    double delay = 0.0;   // on: after S; at: the time
+    std::vector<ScriptSignal> send;
+    std::optional<int> times;
+    int line = 0;
+};
+
+// An environment script (cli.md §2), parsed: one rule a line, `#` comments.
+struct EnvironmentScript
+{
+    std::vector<ScriptRule> rules;
+};
+
+// "LINE:COL: message" on a malformed line.
+Result<EnvironmentScript> parseEnvironmentScript(const std::string &text);
+
+// Whether output matches pattern: same name; each pattern argument * or the same text as
+// the output's argument there (7 matches 7 and "7"); arguments past the pattern's free.
+bool matches(const ScriptSignal &pattern, const exec::Signal &output);
+
+// The input signal a rule sends for the output it matched ($N replaced by the output's
+// N-th argument); an error "LINE:COL: ..." if $N is past the output's last argument.
+Result<exec::Signal> instantiate(const ScriptSignal &signal, const exec::Signal &matched);
+
+} // namespace yalta::control

@@ -1,0 +1,39 @@
+#pragma once
+
+#include "control/environment_script.h"
+#include "exec/signal.h"
+#include "util/result.h"
+
+#include <map>
+#include <optional>
+#include <utility>
+#include <vector>
+
+namespace yalta::control {
+
+// The environment of `yalta run --script` (cli.md §2): answers each output with the first
+// `on` rule that matches it and is not used up, `after` its delay, and sends the `at`
+// rules at their times. Keeps the simulated clock's schedule of inputs.
+class ScriptedEnvironment
+{
+public:
+    explicit ScriptedEnvironment(EnvironmentScript script);
+
+    // Schedules the answers to a reaction's outputs, emitted at time now.
+    Status respond(const std::vector<exec::Signal> &outputs, double now);
+    bool hasDue(double now) const;
+    std::optional<double> nextTime() const;
+    // The inputs due at now, in the order they were scheduled.
+    std::vector<exec::Signal> takeDue(double now);
+    std::size_t undelivered() const { return m_queue.size(); }
+
+private:
+    void schedule(double time, exec::Signal signal);
+
+    EnvironmentScript m_script;
+    std::vector<int> m_uses;
+    std::multimap<std::pair<double, long long>, exec::Signal> m_queue;
+    long long m_order = 0;
+};
+
+} // namespace yalta::control

@@ -1,0 +1,334 @@
+#include "exec/act_runner.h"
+
+namespace yalta::exec::detail {
+
+ActRunner::ActRunner(Machine &machine, const lang::Node &node, Frame frame)
+    : Runner(machine, node, std::move(frame))
+{
+    // In a checkpoint the name may already be a path; otherwise the body's prefix makes it one.
+    m_path = m_frame.pathPrefix + m_node.name.text;
+    auto it = m_frame.actions->find(m_node.name.text);
+    if (it != m_frame.actions->end()) {
+        m_decl = it->second;
+        m_class = m_machine.program().findClass(m_decl->className.text);
+    }
+}
+
+int ActRunner::vertex() const
+{
+    return m_frame.graphPar ? m_frame.graphPar->runtime.vertexOf(m_node.name.text) : -1;
+}
+
+bool ActRunner::ready() const
+{
+    int v = vertex();
+    return v < 0 || m_frame.graphPar->runtime.ready(v);
+}
+
+void ActRunner::setState(State state)
+{
+    m_state = state;
+    switch (state) {
+    case State::Nil: m_machine.setStatus(id(), NodeStatus::Pending); break;
+    case State::Delay: m_machine.setStatus(id(), NodeStatus::Delayed); break;
+    case State::Reading:
+    case State::Asking:
+    case State::Await: m_machine.setStatus(id(), NodeStatus::Checking); break;
+    case State::Armed: m_machine.setStatus(id(), NodeStatus::Armed); break;
+    case State::Exec:
+    case State::Body: m_machine.setStatus(id(), NodeStatus::Running); break;
+    case State::Trap: m_machine.setStatus(id(), NodeStatus::Trapped); break;
+    case State::Final: break;
+    case State::Done:
+        // A continuous action stays running once launched, until it is stopped.
+        if (!m_class || m_class->kind != lang::ClassKind::Continuous)
+            m_machine.setStatus(id(), NodeStatus::Done);
+        break;
+    }
+}
+
+Params ActRunner::evaluatedParams(std::string &error) const
+{
+    Params params;
+    for (const lang::Binding &actual : m_decl->actuals) {
+        Result<Value> v = evaluate(actual.value, *m_frame.scope, m_reader.values());
+        if (!v) {
+            error = actual.name.text + ": " + v.error();
+            return {};
+        }
+        params.push_back({actual.name.text, std::move(v).value()});
+    }
+    return params;
+}
+
+bool ActRunner::sweep()
+{
+    switch (m_state) {
+    case State::Nil: {
+        // ActAtom 1: ready? Qact(a, pre, prem ρ), await : delay.
+        if (!ready()) {
+            setState(State::Delay);
+            m_frame.graphPar->delayed.push_back(this);
+            return true;
+        }
+        std::vector<std::string> paths;
+        for (const lang::Binding &actual : m_decl->actuals)
+            collectDataPaths(actual.value, *m_frame.scope, paths);
+        if (m_reader.start(std::move(paths))) {
+            // §3.3: the data the parameters read are asked first, once per path.
+            m_askedAt = m_machine.nextAskOrder();
+            for (const std::string &path : m_reader.paths()) {
+                Signal q;
+                q.kind = SignalKind::Qval;
+                q.subject = path;
+                m_machine.emit(std::move(q));
+            }
+            setState(State::Reading);
+            return true;
+        }
+        [[fallthrough]]; // one rule: nil -> Qact(a, pre, prem ρ), await
+    }
+    case State::Asking: {
+        std::string error;
+        m_params = evaluatedParams(error);
+        if (!error.empty()) {
+            Signal alarm;
+            alarm.kind = SignalKind::Qalarm;
+            alarm.subject = m_path;
+            alarm.word = "pre";
+            alarm.reason = error;
+            m_machine.emit(std::move(alarm));
+            m_trapped = Trapped::ByPrecondition;
+            setState(State::Trap);
+            return true;
+        }
+        m_machine.emit(Signal::qact(m_path, "pre", m_params));
+        m_askedAt = m_machine.nextAskOrder();
+        setState(State::Await);
+        return true;
+    }
+    case State::Body:
+        // ActComp: (seq BODY (act ActComp a final)).
+        if (m_body->sweep()) {
+            if (m_body->finished())
+                setState(State::Final);
+            return true;
+        }
+        if (m_body->finished()) {
+            setState(State::Final);
+            return true;
+        }
+        return false;
+    case State::Final:
+        finish();
+        return true;
+    default: return false;
+    }
+}
+
+// ActAtom 7 / ActComp 8: final -> Qact(a, effet, prem ρ), leave G, again to the delayed.
+void ActRunner::finish()
+{
+    m_machine.emit(Signal::qact(m_path, "effet", m_params));
+    setState(State::Done);
+    m_machine.leaveGraph(m_frame.graphPar, m_node.name.text);
+}
+
+void ActRunner::passed()
+{
+    int v = vertex();
+    if (v >= 0 && m_frame.graphPar->runtime.inGraph(v)) {
+        std::vector<int> members = m_frame.graphPar->runtime.groupMembers(v);
+        if (members.size() > 1) {
+            // Decision (simultaneous start): wait armed until every partner has passed.
+            ParState &par = *m_frame.graphPar;
+            par.armed[v] = this;
+            for (int m : members)
+                if (!par.armed.count(m)) {
+                    setState(State::Armed);
+                    return;
+                }
+            std::vector<ActRunner *> group;
+            for (int m : members) {
+                group.push_back(par.armed[m]);
+                par.armed.erase(m);
+            }
+            for (ActRunner *member : group)
+                member->startNow();
+            return;
+        }
+    }
+    startNow();
+}
+
+void ActRunner::startNow()
+{
+    if (!m_class)
+        return;
+    switch (*m_class->kind) {
+    case lang::ClassKind::Atomic:
+        // ActAtom 2: Qact(a, start, prem ρ), exec.
+        m_machine.emit(Signal::qact(m_path, "start", m_params));
+        setState(State::Exec);
+        return;
+    case lang::ClassKind::Continuous: {
+        // ActCont: start, then its effects at once; it leaves the graph and joins γ.
+        m_machine.emit(Signal::qact(m_path, "start", m_params));
+        m_machine.emit(Signal::qact(m_path, "effet", m_params));
+        setState(State::Done);
+        m_machine.setStatus(id(), NodeStatus::Running);
+        (m_frame.gammaPar ? m_frame.gammaPar->gamma : m_machine.planGamma()).push_back(m_path);
+        m_machine.leaveGraph(m_frame.graphPar, m_node.name.text);
+        return;
+    }
+    case lang::ClassKind::Composite: {
+        // ActComp 3: push the class's parameter set, expand the body; no start signal.
+        m_bodyScope = m_machine.newScope();
+        for (const lang::Binding &actual : m_decl->actuals)
+            m_bodyScope->bind(actual.name.text, &actual.value, m_frame.scope);
+        Frame body;
+        body.scope = m_bodyScope;
+        body.graphPar = nullptr; // the body's actions are no vertices of the outer graph
+        body.gammaPar = m_frame.gammaPar;
+        body.pathPrefix = m_path + ".";
+        body.idPrefix = id() + ":";
+        body.actions = m_machine.localActions(m_class);
+        body.owner = m_class;
+        m_body = makeRunner(m_machine, *m_class->body, body);
+        setState(State::Body);
+        return;
+    }
+    }
+}
+
+void ActRunner::trap(Trapped cause, const std::string &word, const std::optional<std::string> &reason)
+{
+    Signal alarm;
+    alarm.kind = SignalKind::Qalarm;
+    alarm.subject = m_path;
+    alarm.word = word;
+    alarm.reason = reason;
+    m_machine.emit(std::move(alarm));
+    m_trapped = cause;
+    setState(State::Trap);
+}
+
+void ActRunner::wake()
+{
+    m_machine.emitInternal(Signal::ract(m_path, "again"));
+    setState(State::Nil);
+}
+
+void ActRunner::collectWaiting(std::vector<Runner *> &out)
+{
+    if (m_state == State::Body) {
+        m_body->collectWaiting(out);
+        return;
+    }
+    if (waitKind() != WaitKind::None || m_state == State::Delay || m_state == State::Armed)
+        out.push_back(this);
+}
+
+WaitKind ActRunner::waitKind() const
+{
+    switch (m_state) {
+    case State::Reading: return WaitKind::Values;
+    case State::Await:
+    case State::Exec:
+    case State::Trap: return WaitKind::Action;
+    default: return WaitKind::None;
+    }
+}
+
+bool ActRunner::expectsValue(const std::string &path) const
+{
+    return m_state == State::Reading && m_reader.expects(path);
+}
+
+bool ActRunner::accepts(const Signal &input, std::string &reason) const
+{
+    if (input.kind == SignalKind::Rval)
+        return expectsValue(input.subject);
+    const std::string &w = input.word;
+    bool composite = m_class && m_class->kind == lang::ClassKind::Composite;
+    if (w == "ok" || w == "nok") {
+        if (m_state == State::Await)
+            return true;
+        reason = "'" + m_path + "' is not checking its preconditions";
+    } else if (w == "end" || w == "stop") {
+        if (m_state == State::Exec)
+            return true;
+        reason = "'" + m_path + "' is not running";
+    } else if (w == "redo" || w == "terminate") {
+        if (m_state == State::Trap)
+            return true;
+        reason = "'" + m_path + "' is not trapped";
+    } else if (w == "back") {
+        if (m_state != State::Trap)
+            reason = "'" + m_path + "' is not trapped";
+        else if (m_trapped == Trapped::ByPrecondition)
+            reason = "back is refused after a precondition failure of '" + m_path
+                     + "' (redo or terminate it)";
+        else if (composite)
+            reason = "a composite action cannot go back";
+        else
+            return true;
+    } else {
+        reason = "'" + w + "' is no answer to an action";
+    }
+    return false;
+}
+
+void ActRunner::take(const Signal &input)
+{
+    if (input.kind == SignalKind::Rval) {
+        m_reader.receive(input.subject, input.value);
+        if (m_reader.complete())
+            setState(State::Asking); // goes on in this reaction (§3.3)
+        return;
+    }
+    const std::string &w = input.word;
+    if (w == "ok") {
+        passed();
+    } else if (w == "nok") {
+        trap(Trapped::ByPrecondition, "pre", input.reason); // ActAtom 3
+    } else if (w == "end") {
+        setState(State::Final); // ActAtom 5
+    } else if (w == "stop") {
+        trap(Trapped::ByStop, "interrupt", input.reason); // ActAtom 6
+    } else if (w == "redo") {
+        m_reader.reset();
+        setState(State::Nil); // ActAtom 8
+    } else if (w == "back") {
+        m_machine.emit(Signal::qact(m_path, "back", m_params)); // ActAtom 9
+        setState(State::Exec);
+    } else if (w == "terminate") {
+        if (m_class && m_class->kind == lang::ClassKind::Continuous) {
+            // ActCont: reduces as if launched: effects applied, into γ, no start signal.
+            m_machine.emit(Signal::qact(m_path, "effet", m_params));
+            setState(State::Done);
+            m_machine.setStatus(id(), NodeStatus::Running);
+            (m_frame.gammaPar ? m_frame.gammaPar->gamma : m_machine.planGamma()).push_back(m_path);
+            m_machine.leaveGraph(m_frame.graphPar, m_node.name.text);
+        } else {
+            setState(State::Final); // ActAtom 10
+        }
+    }
+}
+
+Waiting ActRunner::describeWait() const
+{
+    const char *state = "nil";
+    switch (m_state) {
+    case State::Delay: state = "delay"; break;
+    case State::Reading:
+    case State::Await: state = "await"; break;
+    case State::Armed: state = "armed"; break;
+    case State::Exec: state = "exec"; break;
+    case State::Trap: state = "trap"; break;
+    default: break;
+    }
+    return {id(), "action", m_path, state};
+}
+
+} // namespace yalta::exec::detail

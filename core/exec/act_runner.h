@@ -1,0 +1,54 @@
+#pragma once
+
+#include "exec/machine.h"
+
+namespace yalta::exec::detail {
+
+// An action instance through the rules ActAtom 1-11, ActCont 1-7 and ActComp 1-8:
+// readiness in its par's graph, the precondition query, the start (together with its
+// `with` partners), the end, traps and the operator's answers, and for a composite its
+// expanded body with its own parameter scope.
+class ActRunner : public Runner
+{
+public:
+    ActRunner(Machine &machine, const lang::Node &node, Frame frame);
+
+    bool sweep() override;
+    bool finished() const override { return m_state == State::Done; }
+    void collectWaiting(std::vector<Runner *> &out) override;
+    WaitKind waitKind() const override;
+    std::string waitName() const override { return m_path; }
+    bool accepts(const Signal &input, std::string &reason) const override;
+    void take(const Signal &input) override;
+    Waiting describeWait() const override;
+    bool expectsValue(const std::string &path) const override;
+
+    // Called by the machine when the last member of the group passed.
+    void startNow();
+    bool isDelayed() const { return m_state == State::Delay; }
+    void wake(); // Ract(a, again): delay -> nil
+
+private:
+    enum class State { Nil, Reading, Asking, Delay, Await, Armed, Exec, Body, Final, Trap, Done };
+    enum class Trapped { ByPrecondition, ByStop };
+
+    bool ready() const;
+    int vertex() const;
+    void passed(); // the preconditions hold: start now, or wait armed for the partners
+    void trap(Trapped cause, const std::string &word, const std::optional<std::string> &reason);
+    void finish();
+    void setState(State state);
+    Params evaluatedParams(std::string &error) const;
+
+    std::string m_path; // instance path
+    const lang::ActionDecl *m_decl = nullptr;
+    const lang::ClassDecl *m_class = nullptr;
+    State m_state = State::Nil;
+    Trapped m_trapped = Trapped::ByPrecondition;
+    ParamReader m_reader;
+    Params m_params;
+    EvalScope *m_bodyScope = nullptr;
+    std::unique_ptr<Runner> m_body;
+};
+
+} // namespace yalta::exec::detail

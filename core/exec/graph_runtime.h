@@ -1,0 +1,39 @@
+#pragma once
+
+#include "lang/sync_graph.h"
+
+#include <string_view>
+#include <vector>
+
+namespace yalta::exec {
+
+// The live state of one running par's synchronisation graph (semantics.md §4): which
+// vertices are still in it, and for each `with` group how many in-graph predecessors
+// outside the group hold it back. ready() is O(1); a vertex leaving costs its out-degree.
+class GraphRuntime
+{
+public:
+    explicit GraphRuntime(lang::SyncGraph graph);
+
+    int vertexOf(std::string_view action) const { return m_graph.find(action); }
+    bool inGraph(int v) const { return v >= 0 && m_inGraph[static_cast<std::size_t>(v)]; }
+    // ready(G, a): no member of a's group has a predecessor outside the group in G.
+    bool ready(int v) const;
+    // supp(G, v); true if v was in the graph.
+    bool remove(int v);
+
+    // The group's members still in the graph, in term order.
+    std::vector<int> groupMembers(int v) const;
+    const lang::SyncGraph &graph() const { return m_graph; }
+
+private:
+    lang::SyncGraph m_graph;
+    std::vector<char> m_inGraph;
+    std::vector<std::vector<int>> m_successors;
+    std::vector<std::vector<int>> m_predecessors;
+    // by group: edges into the group from outside, both ends still in the graph
+    std::vector<int> m_blocking;
+    std::vector<std::vector<int>> m_members; // by group, in term order
+};
+
+} // namespace yalta::exec

@@ -1,0 +1,442 @@
+#include "exec/interpreter.h"
+
+#include "exec/act_runner.h"
+#include "exec/machine.h"
+
+#include <algorithm>
+
+namespace yalta::exec {
+
+namespace detail {
+
+// --- Runner
+
+Runner::Runner(Machine &machine, const lang::Node &node, Frame frame)
+    : m_machine(machine)
+    , m_node(node)
+    , m_frame(std::move(frame))
+{}
+
+void Runner::collectWaiting(std::vector<Runner *> &out)
+{
+    if (waitKind() != WaitKind::None)
+        out.push_back(this);
+}
+
+bool Runner::accepts(const Signal &, std::string &reason) const
+{
+    reason = "nothing waits for it";
+    return false;
+}
+
+void Runner::take(const Signal &) {}
+
+Waiting Runner::describeWait() const
+{
+    return {id(), "", "", ""};
+}
+
+bool Runner::expectsValue(const std::string &) const
+{
+    return false;
+}
+
+// --- ParamReader
+
+bool ParamReader::start(std::vector<std::string> paths)
+{
+    m_paths = std::move(paths);
+    m_values.clear();
+    return !m_paths.empty();
+}
+
+bool ParamReader::expects(const std::string &path) const
+{
+    return std::find(m_paths.begin(), m_paths.end(), path) != m_paths.end() && !m_values.count(path);
+}
+
+void ParamReader::receive(const std::string &path, const Value &value)
+{
+    m_values[path] = value;
+}
+
+void ParamReader::reset()
+{
+    m_paths.clear();
+    m_values.clear();
+}
+
+// --- Machine
+
+Machine::Machine(const lang::Program &program) : m_program(program)
+{
+    for (const lang::ActionDecl &a : program.actions)
+        m_planActions.emplace(a.name.text, &a);
+    for (const lang::ClassDecl &c : program.classes) {
+        ActionTable &table = m_classActions[&c];
+        for (const lang::ActionDecl &a : c.actions)
+            table.emplace(a.name.text, &a);
+    }
+    m_planScope = newScope();
+    if (program.plan) {
+        for (const lang::Binding &param : program.plan->params)
+            m_planScope->bind(param.name.text, &param.value, newScope());
+        Frame root;
+        root.scope = m_planScope;
+        root.actions = &m_planActions;
+        m_root = makeRunner(*this, program.plan->body, root);
+    }
+}
+
+EvalScope *Machine::newScope()
+{
+    m_scopes.push_back(std::make_unique<EvalScope>());
+    return m_scopes.back().get();
+}
+
+const ActionTable *Machine::localActions(const lang::ClassDecl *cls) const
+{
+    auto it = m_classActions.find(cls);
+    return it == m_classActions.end() ? nullptr : &it->second;
+}
+
+const lang::SyncDecl *Machine::syncFor(const lang::Node &par, const lang::ClassDecl *owner) const
+{
+    if (par.name.text == "none")
+        return nullptr;
+    if (!owner)
+        return m_program.findSync(par.name.text);
+    for (const lang::SyncDecl &s : owner->syncs)
+        if (s.name.text == par.name.text)
+            return &s;
+    return nullptr;
+}
+
+void Machine::emit(Signal signal)
+{
+    if (m_observer)
+        m_observer->signalEmitted(signal);
+    m_current->outputs.push_back(std::move(signal));
+}
+
+void Machine::emitInternal(Signal signal)
+{
+    m_current->internal.push_back(std::move(signal));
+}
+
+void Machine::ignore(const Signal &signal, std::string reason)
+{
+    m_current->ignored.push_back({signal, std::move(reason)});
+}
+
+void Machine::setStatus(const std::string &id, NodeStatus status)
+{
+    auto [it, fresh] = m_status.try_emplace(id, status);
+    if (!fresh && it->second == status)
+        return;
+    it->second = status;
+    if (m_observer)
+        m_observer->statusChanged(id, status);
+}
+
+void Machine::setIterations(const std::string &id, int count)
+{
+    m_iterations[id] = count;
+    if (m_observer)
+        m_observer->loopIteration(id, count);
+}
+
+NodeStatus Machine::status(const std::string &id) const
+{
+    auto it = m_status.find(id);
+    return it == m_status.end() ? NodeStatus::Pending : it->second;
+}
+
+int Machine::iterations(const std::string &id) const
+{
+    auto it = m_iterations.find(id);
+    return it == m_iterations.end() ? 0 : it->second;
+}
+
+void Machine::wakeDelayed(ParState &par)
+{
+    // Each removal sends Ract(b, again) to every delayed action of the graph.
+    std::vector<ActRunner *> delayed = std::move(par.delayed);
+    par.delayed.clear();
+    for (ActRunner *runner : delayed)
+        if (runner->isDelayed())
+            runner->wake();
+}
+
+void Machine::startArmedIfComplete(ParState &par)
+{
+    // A member that left the graph no longer counts: its armed partners may now start.
+    std::vector<int> ready;
+    for (const auto &[v, runner] : par.armed) {
+        std::vector<int> members = par.runtime.groupMembers(v);
+        bool all = std::all_of(members.begin(), members.end(),
+                               [&](int m) { return par.armed.count(m) > 0; });
+        if (all)
+            ready.push_back(v);
+    }
+    for (int v : ready) {
+        auto it = par.armed.find(v);
+        if (it == par.armed.end())
+            continue;
+        ActRunner *runner = it->second;
+        par.armed.erase(it);
+        runner->startNow();
+    }
+}
+
+void Machine::leaveGraph(ParState *par, const std::string &action)
+{
+    if (!par)
+        return;
+    int v = par->runtime.vertexOf(action);
+    if (!par->runtime.remove(v))
+        return; // an action that was no vertex sends nothing
+    wakeDelayed(*par);
+    startArmedIfComplete(*par);
+}
+
+void Machine::leaveGraphAll(const lang::Node &subtree, const Frame &frame)
+{
+    if (subtree.kind == lang::NodeKind::Act) {
+        leaveGraph(frame.graphPar, subtree.name.text);
+        return;
+    }
+    if (subtree.kind == lang::NodeKind::Par)
+        return; // its actions belong to its own graph
+    for (const lang::Node &child : subtree.children)
+        leaveGraphAll(child, frame);
+}
+
+void Machine::skip(const lang::Node &subtree, const Frame &frame)
+{
+    setStatus(frame.idPrefix + subtree.id, NodeStatus::Skipped);
+    if (subtree.kind == lang::NodeKind::Act)
+        leaveGraph(frame.graphPar, subtree.name.text);
+    Frame inner = frame;
+    if (subtree.kind == lang::NodeKind::Par)
+        inner.graphPar = nullptr;
+    for (const lang::Node &child : subtree.children)
+        skip(child, inner);
+}
+
+void Machine::route(const std::vector<Signal> &inputs, std::vector<Runner *> &waiting,
+                    std::unordered_map<Runner *, std::vector<Signal>> &assigned)
+{
+    auto find = [&](WaitKind kind, const std::string &name) -> Runner * {
+        for (Runner *r : waiting)
+            if (r->waitKind() == kind && r->waitName() == name)
+                return r;
+        return nullptr;
+    };
+    for (const Signal &input : inputs) {
+        std::string reason;
+        switch (input.kind) {
+        case SignalKind::Ract: {
+            if (input.word == "again") {
+                ignore(input, "Ract(a, again) is internal to the plan");
+                break;
+            }
+            Runner *r = find(WaitKind::Action, input.subject);
+            if (!r) {
+                ignore(input, "action '" + input.subject + "' waits for no answer");
+                break;
+            }
+            if (!r->accepts(input, reason)) {
+                ignore(input, reason);
+                break;
+            }
+            std::vector<Signal> &mine = assigned[r];
+            if (!mine.empty()) {
+                if (input.word == "stop" && mine.front().word == "end") {
+                    ignore(mine.front(), "stop wins over end in one reaction");
+                    mine.front() = input;
+                } else {
+                    ignore(input, "an earlier input of this reaction answered '" + input.subject
+                                      + "'");
+                }
+                break;
+            }
+            mine.push_back(input);
+            break;
+        }
+        case SignalKind::Rcond: {
+            // Replies go to the nodes asking the same condition in the order they asked.
+            Runner *best = nullptr;
+            for (Runner *r : waiting)
+                if (r->waitKind() == WaitKind::Condition && r->waitName() == input.subject
+                    && assigned[r].empty() && (!best || r->askedAt() < best->askedAt()))
+                    best = r;
+            if (!best) {
+                ignore(input, "no node waits for condition '" + input.subject + "'");
+                break;
+            }
+            if (!best->accepts(input, reason)) {
+                ignore(input, reason);
+                break;
+            }
+            assigned[best].push_back(input);
+            break;
+        }
+        case SignalKind::Revent: {
+            bool any = false;
+            for (Runner *r : waiting)
+                if (r->waitKind() == WaitKind::Event && r->waitName() == input.subject
+                    && assigned[r].empty()) {
+                    assigned[r].push_back(input);
+                    any = true;
+                }
+            if (!any)
+                ignore(input, "no branch awaits event '" + input.subject + "'");
+            break;
+        }
+        case SignalKind::Ralt: {
+            Runner *r = find(WaitKind::Alt, input.subject);
+            if (!r) {
+                ignore(input, "alternative '" + input.subject + "' was not asked");
+                break;
+            }
+            if (!r->accepts(input, reason)) {
+                ignore(input, reason);
+                break;
+            }
+            if (!assigned[r].empty()) {
+                ignore(input, "an earlier input of this reaction chose for alternative '"
+                                  + input.subject + "'");
+                break;
+            }
+            assigned[r].push_back(input);
+            break;
+        }
+        case SignalKind::Rval: {
+            Runner *best = nullptr;
+            for (Runner *r : waiting) {
+                if (r->waitKind() != WaitKind::Values || !r->expectsValue(input.subject))
+                    continue;
+                bool taken = false;
+                for (const Signal &s : assigned[r])
+                    taken = taken || s.subject == input.subject;
+                if (!taken && (!best || r->askedAt() < best->askedAt()))
+                    best = r;
+            }
+            if (!best) {
+                ignore(input, "nobody asked for *" + input.subject);
+                break;
+            }
+            assigned[best].push_back(input);
+            break;
+        }
+        default: ignore(input, std::string(signalName(input.kind)) + " is an output, not an input");
+        }
+    }
+}
+
+Reaction Machine::react(const std::vector<Signal> &inputs)
+{
+    Reaction reaction;
+    m_current = &reaction;
+    ++m_reactionNumber;
+    m_moveWithoutInput = false;
+    if (m_root && !m_completed) {
+        // Phase 1: the inputs go to the nodes waiting when the reaction began, in term order.
+        std::vector<Runner *> waiting;
+        m_root->collectWaiting(waiting);
+        std::unordered_map<Runner *, std::vector<Signal>> assigned;
+        route(inputs, waiting, assigned);
+        for (Runner *r : waiting) {
+            auto it = assigned.find(r);
+            if (it == assigned.end())
+                continue;
+            for (const Signal &s : it->second)
+                r->take(s);
+        }
+        // Phase 2: the rules that need no input, until nothing more fires.
+        while (m_root->sweep()) {
+        }
+        if (m_root->finished()) {
+            // Decision: continuous actions launched outside any par stop with the plan.
+            for (const std::string &action : m_planGamma)
+                emit(Signal::qact(action, "end"));
+            m_planGamma.clear();
+            m_completed = true;
+        }
+    } else {
+        for (const Signal &input : inputs)
+            ignore(input, m_completed ? "the plan has completed" : "there is no plan");
+    }
+    m_current = nullptr;
+    return reaction;
+}
+
+std::vector<Waiting> Machine::waiting() const
+{
+    std::vector<Waiting> out;
+    if (!m_root || m_completed)
+        return out;
+    std::vector<Runner *> runners;
+    m_root->collectWaiting(runners);
+    for (Runner *r : runners)
+        out.push_back(r->describeWait());
+    return out;
+}
+
+} // namespace detail
+
+Interpreter::Interpreter(const lang::Program &program)
+    : m_machine(std::make_unique<detail::Machine>(program))
+{}
+
+Interpreter::~Interpreter() = default;
+
+Reaction Interpreter::react(const std::vector<Signal> &inputs)
+{
+    return m_machine->react(inputs);
+}
+
+bool Interpreter::completed() const
+{
+    return m_machine->completed();
+}
+
+bool Interpreter::canMoveWithoutInput() const
+{
+    return m_machine->canMoveWithoutInput();
+}
+
+std::vector<Waiting> Interpreter::waiting() const
+{
+    return m_machine->waiting();
+}
+
+bool Interpreter::deadlocked() const
+{
+    std::vector<Waiting> all = waiting();
+    bool anyDelayed = false;
+    for (const Waiting &w : all) {
+        if (w.state != "delay" && w.state != "armed")
+            return false;
+        anyDelayed = anyDelayed || w.state == "delay";
+    }
+    return anyDelayed;
+}
+
+NodeStatus Interpreter::status(const std::string &nodeId) const
+{
+    return m_machine->status(nodeId);
+}
+
+int Interpreter::iterations(const std::string &tqNodeId) const
+{
+    return m_machine->iterations(tqNodeId);
+}
+
+void Interpreter::setObserver(InterpreterObserver *observer)
+{
+    m_machine->setObserver(observer);
+}
+
+} // namespace yalta::exec

@@ -1,0 +1,72 @@
+#pragma once
+
+#include "exec/node_status.h"
+#include "exec/signal.h"
+#include "lang/program.h"
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace yalta::exec {
+
+// An input that no node could consume, and why (semantics.md §3: never lost silently).
+struct IgnoredInput
+{
+    Signal signal;
+    std::string reason;
+};
+
+struct Reaction
+{
+    std::vector<Signal> outputs;  // in firing order
+    std::vector<Signal> internal; // Ract(b, again) sent by the plan to its delayed actions
+    std::vector<IgnoredInput> ignored;
+};
+
+// A node that waits for the environment, for the end-of-run report (cli.md §3).
+struct Waiting
+{
+    std::string node;  // stable id
+    std::string what;  // action, condition, event, alt
+    std::string name;  // instance path, condition, event, alternative number
+    std::string state; // delay, await, armed, exec, trap
+};
+
+namespace detail {
+class Machine;
+}
+
+// The plan as a pure reactive machine (semantics.md): react(inputs) rewrites the
+// residual term by the report's rules and returns the outputs; it reads no clock, file,
+// knowledge base or robot. Owns its run-time state; the program it runs must outlive it
+// and must have passed the checker without error.
+class Interpreter
+{
+public:
+    explicit Interpreter(const lang::Program &program);
+    ~Interpreter();
+    Interpreter(const Interpreter &) = delete;
+    Interpreter &operator=(const Interpreter &) = delete;
+
+    // One reaction: external inputs first, to the nodes waiting when it began (in term
+    // order), then every input-free rule until nothing more can fire.
+    Reaction react(const std::vector<Signal> &inputs);
+
+    bool completed() const;
+    // A (tq T ...) loop can start another iteration with no input: the next reaction
+    // runs at the same time (semantics.md §3).
+    bool canMoveWithoutInput() const;
+    std::vector<Waiting> waiting() const;
+    // A stall in which every waiting node is delayed or armed, and one at least delayed.
+    bool deadlocked() const;
+
+    NodeStatus status(const std::string &nodeId) const;
+    int iterations(const std::string &tqNodeId) const;
+    void setObserver(InterpreterObserver *observer);
+
+private:
+    std::unique_ptr<detail::Machine> m_machine;
+};
+
+} // namespace yalta::exec

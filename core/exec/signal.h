@@ -1,0 +1,57 @@
+#pragma once
+
+#include "exec/value.h"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace yalta::exec {
+
+enum class SignalKind {
+    // outputs, plan -> environment (semantics.md §2)
+    Qact,
+    Qalarm,
+    Qcond,
+    Qevent,
+    Qalt,
+    Qval,
+    // inputs, environment -> plan
+    Ract,
+    Rcond,
+    Revent,
+    Ralt,
+    Rval,
+};
+
+// One signal of semantics.md §2. `subject` is what it is about (an action's instance
+// path, a condition, an event, an alternative's number, a data path); `word` the verb
+// (pre, start, effet, end, back / ok, nok, stop, redo, terminate, again / interrupt,
+// late). The JSON form is ["Name", subject, word, params | reason...].
+struct Signal
+{
+    SignalKind kind = SignalKind::Qact;
+    std::string subject;
+    std::string word;
+    std::optional<Params> params;
+    std::optional<std::string> reason;
+    long long branch = 0; // Ralt: the branch chosen, from 1
+    Value value;          // Rval
+
+    bool operator==(const Signal &) const = default;
+
+    static Signal qact(std::string action, std::string word, std::optional<Params> params = {});
+    static Signal ract(std::string action, std::string word, std::optional<std::string> reason = {});
+};
+
+const char *signalName(SignalKind kind);
+std::optional<SignalKind> signalKindFromName(const std::string &name);
+bool isOutput(SignalKind kind);
+
+// The arguments as text, for matching script patterns (cli.md §2) and for $1..$9: the
+// subject, the word or branch or value, then params (as {k: v}) and the reason.
+std::vector<std::string> argumentTexts(const Signal &signal);
+// "Qact(a, pre, {who: left})", for messages.
+std::string toText(const Signal &signal);
+
+} // namespace yalta::exec
