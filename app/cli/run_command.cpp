@@ -15,8 +15,7 @@ namespace yalta::cli {
 
 namespace {
 
-struct RunOptions
-{
+struct RunOptions {
     std::string file;
     std::optional<std::string> script;
     std::optional<std::string> trace;
@@ -24,8 +23,7 @@ struct RunOptions
     control::RunLimits limits;
 };
 
-int usage(std::ostream &err, const std::string &message)
-{
+int usage(std::ostream &err, const std::string &message) {
     err << "yalta: " << message << "\n"
         << "usage: yalta run FILE --no-world [--script S] [--trace T.jsonl] [--max-steps N] "
            "[--max-time SECONDS]\n";
@@ -33,16 +31,14 @@ int usage(std::ostream &err, const std::string &message)
 }
 
 template<class Number>
-bool parseNumber(const std::string &text, Number &out)
-{
+bool parseNumber(const std::string &text, Number &out) {
     auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), out);
     return ec == std::errc() && end == text.data() + text.size();
 }
 
 } // namespace
 
-int runCommand(const std::vector<std::string> &args, std::ostream &out, std::ostream &err)
-{
+int runCommand(const std::vector<std::string> &args, std::ostream &out, std::ostream &err) {
     RunOptions options;
     for (std::size_t i = 0; i < args.size(); ++i) {
         const std::string &arg = args[i];
@@ -60,7 +56,8 @@ int runCommand(const std::vector<std::string> &args, std::ostream &out, std::ost
                 return usage(err, arg + " needs a file");
             (arg == "--script" ? options.script : options.trace) = v;
         } else if (arg == "--max-steps") {
-            if (!value(v) || !parseNumber(v, options.limits.maxSteps) || options.limits.maxSteps < 1)
+            if (!value(v) || !parseNumber(v, options.limits.maxSteps)
+                || options.limits.maxSteps < 1)
                 return usage(err, "--max-steps needs a positive whole number");
         } else if (arg == "--max-time") {
             double seconds = 0;
@@ -68,7 +65,8 @@ int runCommand(const std::vector<std::string> &args, std::ostream &out, std::ost
                 return usage(err, "--max-time needs a number of seconds, 0 or more");
             options.limits.maxTime = seconds;
         } else if (arg == "--world" || arg == "--checkpoint" || arg == "--stop-at-step") {
-            return usage(err, arg + " is not available in this version yet (the knowledge base, "
+            return usage(err, arg
+                                  + " is not available in this version yet (the knowledge base, "
                                     "the world and checkpoints come with their issues)");
         } else if (!arg.empty() && arg[0] == '-') {
             return usage(err, "unknown option '" + arg + "' for run");
@@ -102,7 +100,8 @@ int runCommand(const std::vector<std::string> &args, std::ostream &out, std::ost
             err << "yalta: " << scriptText.error() << "\n";
             return kExitErrors;
         }
-        Result<control::EnvironmentScript> parsed = control::parseEnvironmentScript(scriptText.value());
+        Result<control::EnvironmentScript> parsed =
+            control::parseEnvironmentScript(scriptText.value());
         if (!parsed) {
             err << *options.script << ":" << parsed.error().substr(0, parsed.error().find(": "))
                 << ": error: " << parsed.error().substr(parsed.error().find(": ") + 2) << "\n";
@@ -121,7 +120,8 @@ int runCommand(const std::vector<std::string> &args, std::ostream &out, std::ost
     }
     control::TraceWriter trace(options.trace ? static_cast<std::ostream &>(traceFile) : out);
     control::ScriptedEnvironment environment(std::move(script));
-    control::RunResult result = control::runScripted(analysis.program, environment, options.limits, trace);
+    control::RunResult result =
+        control::runScripted(analysis.program, environment, options.limits, trace);
     if (result.outcome == control::Outcome::ScriptError) {
         std::string where = result.error.substr(0, result.error.find(": "));
         err << options.script.value_or("script") << ":" << where

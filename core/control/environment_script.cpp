@@ -12,37 +12,34 @@ namespace {
 using exec::SignalKind;
 
 // Reads one script line, character by character, with its column.
-class LineReader
-{
+class LineReader {
 public:
-    LineReader(std::string_view text, int line) : m_text(text), m_line(line) {}
+    LineReader(std::string_view text, int line)
+        : m_text(text)
+        , m_line(line) {}
 
-    void skipBlanks()
-    {
-        while (m_at < m_text.size() && (m_text[m_at] == ' ' || m_text[m_at] == '\t' || m_text[m_at] == '\r'))
+    void skipBlanks() {
+        while (m_at < m_text.size()
+               && (m_text[m_at] == ' ' || m_text[m_at] == '\t' || m_text[m_at] == '\r'))
             ++m_at;
     }
-    bool atEnd()
-    {
+    bool atEnd() {
         skipBlanks();
         return m_at >= m_text.size();
     }
     int column() const { return static_cast<int>(m_at) + 1; }
-    char peek()
-    {
+    char peek() {
         skipBlanks();
         return m_at < m_text.size() ? m_text[m_at] : '\0';
     }
-    bool accept(char c)
-    {
+    bool accept(char c) {
         if (peek() != c)
             return false;
         ++m_at;
         return true;
     }
     // A word: letters, digits, _ . - + (a name, a keyword or a number).
-    std::string word()
-    {
+    std::string word() {
         skipBlanks();
         std::size_t start = m_at;
         while (m_at < m_text.size()
@@ -51,8 +48,7 @@ public:
             ++m_at;
         return std::string(m_text.substr(start, m_at - start));
     }
-    Result<std::string> quoted()
-    {
+    Result<std::string> quoted() {
         int col = column();
         ++m_at; // the opening quote
         std::string value;
@@ -70,8 +66,7 @@ public:
         ++m_at;
         return Result<std::string>::success(value);
     }
-    std::string error(int col, const std::string &message) const
-    {
+    std::string error(int col, const std::string &message) const {
         return std::to_string(m_line) + ":" + std::to_string(col) + ": " + message;
     }
     int line() const { return m_line; }
@@ -82,16 +77,14 @@ private:
     std::size_t m_at = 0;
 };
 
-bool parseNumber(const std::string &text, double &out)
-{
+bool parseNumber(const std::string &text, double &out) {
     if (text.empty())
         return false;
     auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), out);
     return ec == std::errc() && end == text.data() + text.size() && std::isfinite(out);
 }
 
-std::string normalized(const ScriptArg &arg)
-{
+std::string normalized(const ScriptArg &arg) {
     double number = 0;
     if (!arg.quoted && parseNumber(arg.text, number))
         return exec::numberText(number);
@@ -99,8 +92,7 @@ std::string normalized(const ScriptArg &arg)
 }
 
 // Name(ARG, ...), where ARG is a literal, `*` (patterns) or `$N` (signals to send).
-Result<ScriptSignal> readSignal(LineReader &in, bool pattern)
-{
+Result<ScriptSignal> readSignal(LineReader &in, bool pattern) {
     ScriptSignal signal;
     signal.line = in.line();
     signal.column = in.column();
@@ -111,8 +103,12 @@ Result<ScriptSignal> readSignal(LineReader &in, bool pattern)
             in.error(signal.column, "unknown signal '" + name + "'"));
     if (pattern != exec::isOutput(*kind))
         return Result<ScriptSignal>::failure(in.error(
-            signal.column, pattern ? "'" + name + "' is an input: a pattern matches an output signal (Qact, Qcond, ...)"
-                                   : "'" + name + "' is an output: only inputs (Ract, Rcond, Revent, Ralt, Rval) can be sent"));
+            signal.column,
+            pattern ? "'" + name
+                          + "' is an input: a pattern matches an output signal (Qact, Qcond, ...)"
+                    : "'" + name
+                          + "' is an output: only inputs (Ract, Rcond, Revent, Ralt, Rval) can be "
+                            "sent"));
     signal.kind = *kind;
     if (!in.accept('('))
         return Result<ScriptSignal>::failure(in.error(in.column(), "expected '(' after " + name));
@@ -142,21 +138,22 @@ Result<ScriptSignal> readSignal(LineReader &in, bool pattern)
         } else {
             arg.text = in.word();
             if (arg.text.empty())
-                return Result<ScriptSignal>::failure(
-                    in.error(arg.column, std::string("unexpected '") + (c ? std::string(1, c) : "end of line") + "' in " + name));
+                return Result<ScriptSignal>::failure(in.error(
+                    arg.column, std::string("unexpected '")
+                                    + (c ? std::string(1, c) : "end of line") + "' in " + name));
         }
         signal.args.push_back(arg);
         if (in.accept(')'))
             break;
         if (!in.accept(','))
-            return Result<ScriptSignal>::failure(in.error(in.column(), "expected ',' or ')' in " + name));
+            return Result<ScriptSignal>::failure(
+                in.error(in.column(), "expected ',' or ')' in " + name));
     }
     return Result<ScriptSignal>::success(signal);
 }
 
 // The shapes of the inputs (semantics.md §2), checked when the script is read.
-std::optional<std::string> checkInput(const ScriptSignal &s)
-{
+std::optional<std::string> checkInput(const ScriptSignal &s) {
     auto literal = [&](std::size_t i) {
         return i < s.args.size() && s.args[i].kind == ScriptArg::Kind::Literal;
     };
@@ -169,7 +166,8 @@ std::optional<std::string> checkInput(const ScriptSignal &s)
             const std::string &w = s.args[1].text;
             if (w != "ok" && w != "nok" && w != "end" && w != "stop" && w != "redo" && w != "back"
                 && w != "terminate")
-                return "Ract's answer is ok, nok, end, stop, redo, back or terminate, not '" + w + "'";
+                return "Ract's answer is ok, nok, end, stop, redo, back or terminate, not '" + w
+                       + "'";
         }
         return std::nullopt;
     case SignalKind::Rcond:
@@ -194,12 +192,12 @@ std::optional<std::string> checkInput(const ScriptSignal &s)
         if (n != 2)
             return "Rval takes a path and a value";
         return std::nullopt;
-    default: return std::nullopt;
+    default:
+        return std::nullopt;
     }
 }
 
-Result<ScriptRule> readRule(LineReader &in)
-{
+Result<ScriptRule> readRule(LineReader &in) {
     ScriptRule rule;
     rule.line = in.line();
     int keywordColumn = in.column();
@@ -268,8 +266,7 @@ Result<ScriptRule> readRule(LineReader &in)
 
 } // namespace
 
-Result<EnvironmentScript> parseEnvironmentScript(const std::string &text)
-{
+Result<EnvironmentScript> parseEnvironmentScript(const std::string &text) {
     EnvironmentScript script;
     std::istringstream lines(text);
     std::string line;
@@ -295,8 +292,7 @@ Result<EnvironmentScript> parseEnvironmentScript(const std::string &text)
     return Result<EnvironmentScript>::success(script);
 }
 
-bool matches(const ScriptSignal &pattern, const exec::Signal &output)
-{
+bool matches(const ScriptSignal &pattern, const exec::Signal &output) {
     if (pattern.kind != output.kind)
         return false;
     std::vector<std::string> args = exec::argumentTexts(output);
@@ -314,8 +310,7 @@ bool matches(const ScriptSignal &pattern, const exec::Signal &output)
     return true;
 }
 
-Result<exec::Signal> instantiate(const ScriptSignal &signal, const exec::Signal &matched)
-{
+Result<exec::Signal> instantiate(const ScriptSignal &signal, const exec::Signal &matched) {
     std::vector<std::string> given = exec::argumentTexts(matched);
     std::vector<std::string> args;
     for (const ScriptArg &arg : signal.args) {
@@ -339,13 +334,15 @@ Result<exec::Signal> instantiate(const ScriptSignal &signal, const exec::Signal 
         if (args.size() > 2)
             s.reason = args[2];
         break;
-    case SignalKind::Rcond: s.word = args[1]; break;
+    case SignalKind::Rcond:
+        s.word = args[1];
+        break;
     case SignalKind::Ralt: {
         double b = 0;
         if (!parseNumber(args[1], b) || b != std::floor(b))
-            return Result<exec::Signal>::failure(std::to_string(signal.line) + ":"
-                                                 + std::to_string(signal.column)
-                                                 + ": Ralt's branch is an integer, not '" + args[1] + "'");
+            return Result<exec::Signal>::failure(
+                std::to_string(signal.line) + ":" + std::to_string(signal.column)
+                + ": Ralt's branch is an integer, not '" + args[1] + "'");
         s.branch = static_cast<long long>(b);
         break;
     }
@@ -362,7 +359,8 @@ Result<exec::Signal> instantiate(const ScriptSignal &signal, const exec::Signal 
             s.value = args[1];
         break;
     }
-    default: break;
+    default:
+        break;
     }
     return Result<exec::Signal>::success(s);
 }

@@ -10,8 +10,7 @@
 namespace yalta::control {
 
 // One argument of a pattern or of a signal to send, as written.
-struct ScriptArg
-{
+struct ScriptArg {
     enum class Kind { Any, Literal, Match }; // *, a literal, $N
     Kind kind = Kind::Literal;
     std::string text; // the literal's text (a string without its quotes)
@@ -21,8 +20,7 @@ struct ScriptArg
     int column = 0;
 };
 
-struct ScriptSignal
-{
+struct ScriptSignal {
     exec::SignalKind kind = exec::SignalKind::Ract;
     std::vector<ScriptArg> args;
     int line = 0;
@@ -30,8 +28,7 @@ struct ScriptSignal
 };
 
 // `on PATTERN [after S] send SIGNAL, ... [times N]` or `at S send SIGNAL, ...`.
-struct ScriptRule
-{
+struct ScriptRule {
     bool isAt = false;
     ScriptSignal pattern; // on: an output signal with literal or * arguments
     double delay = 0.0;   // on: after S; at: the time
@@ -41,8 +38,7 @@ struct ScriptRule
 };
 
 // An environment script (cli.md §2), parsed: one rule a line, `#` comments.
-struct EnvironmentScript
-{
+struct EnvironmentScript {
     std::vector<ScriptRule> rules;
 };
 

@@ -4,8 +4,7 @@ namespace yalta::control {
 
 ScriptedEnvironment::ScriptedEnvironment(EnvironmentScript script)
     : m_script(std::move(script))
-    , m_uses(m_script.rules.size(), 0)
-{
+    , m_uses(m_script.rules.size(), 0) {
     for (const ScriptRule &rule : m_script.rules) {
         if (!rule.isAt)
             continue;
@@ -18,17 +17,16 @@ ScriptedEnvironment::ScriptedEnvironment(EnvironmentScript script)
     }
 }
 
-void ScriptedEnvironment::schedule(double time, exec::Signal signal)
-{
+void ScriptedEnvironment::schedule(double time, exec::Signal signal) {
     m_queue.emplace(std::make_pair(time, m_order++), std::move(signal));
 }
 
-Status ScriptedEnvironment::respond(const std::vector<exec::Signal> &outputs, double now)
-{
+Status ScriptedEnvironment::respond(const std::vector<exec::Signal> &outputs, double now) {
     for (const exec::Signal &output : outputs) {
         for (std::size_t r = 0; r < m_script.rules.size(); ++r) {
             const ScriptRule &rule = m_script.rules[r];
-            if (rule.isAt || (rule.times && m_uses[r] >= *rule.times) || !matches(rule.pattern, output))
+            if (rule.isAt || (rule.times && m_uses[r] >= *rule.times)
+                || !matches(rule.pattern, output))
                 continue;
             ++m_uses[r];
             for (const ScriptSignal &signal : rule.send) {
@@ -43,20 +41,17 @@ Status ScriptedEnvironment::respond(const std::vector<exec::Signal> &outputs, do
     return succeeded();
 }
 
-bool ScriptedEnvironment::hasDue(double now) const
-{
+bool ScriptedEnvironment::hasDue(double now) const {
     return !m_queue.empty() && m_queue.begin()->first.first <= now;
 }
 
-std::optional<double> ScriptedEnvironment::nextTime() const
-{
+std::optional<double> ScriptedEnvironment::nextTime() const {
     if (m_queue.empty())
         return std::nullopt;
     return m_queue.begin()->first.first;
 }
 
-std::vector<exec::Signal> ScriptedEnvironment::takeDue(double now)
-{
+std::vector<exec::Signal> ScriptedEnvironment::takeDue(double now) {
     std::vector<exec::Signal> due;
     while (!m_queue.empty() && m_queue.begin()->first.first <= now) {
         due.push_back(std::move(m_queue.begin()->second));

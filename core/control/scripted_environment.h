@@ -14,8 +14,7 @@ namespace yalta::control {
 // The environment of `yalta run --script` (cli.md §2): answers each output with the first
 // `on` rule that matches it and is not used up, `after` its delay, and sends the `at`
 // rules at their times. Keeps the simulated clock's schedule of inputs.
-class ScriptedEnvironment
-{
+class ScriptedEnvironment {
 public:
     explicit ScriptedEnvironment(EnvironmentScript script);
 

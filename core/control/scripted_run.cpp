@@ -4,21 +4,26 @@
 
 namespace yalta::control {
 
-const char *outcomeName(Outcome outcome)
-{
+const char *outcomeName(Outcome outcome) {
     switch (outcome) {
-    case Outcome::Completed: return "completed";
-    case Outcome::Stalled: return "stalled";
-    case Outcome::Deadlock: return "deadlock";
-    case Outcome::Limit: return "limit";
-    case Outcome::ScriptError: return "error";
+    case Outcome::Completed:
+        return "completed";
+    case Outcome::Stalled:
+        return "stalled";
+    case Outcome::Deadlock:
+        return "deadlock";
+    case Outcome::Limit:
+        return "limit";
+    case Outcome::ScriptError:
+        return "error";
     }
     return "?";
 }
 
-RunResult runScripted(const lang::Program &program, ScriptedEnvironment &environment,
-                      const RunLimits &limits, TraceWriter &trace)
-{
+RunResult runScripted(const lang::Program &program,
+                      ScriptedEnvironment &environment,
+                      const RunLimits &limits,
+                      TraceWriter &trace) {
     exec::Interpreter interpreter(program);
     RunResult result;
     std::vector<exec::Signal> inputs;

@@ -9,8 +9,7 @@
 
 namespace yalta::control {
 
-struct RunLimits
-{
+struct RunLimits {
     long long maxSteps = 1'000'000;
     std::optional<double> maxTime;
 };
@@ -19,8 +18,7 @@ enum class Outcome { Completed, Stalled, Deadlock, Limit, ScriptError };
 
 const char *outcomeName(Outcome outcome);
 
-struct RunResult
-{
+struct RunResult {
     Outcome outcome = Outcome::Completed;
     long long step = 0;
     double time = 0.0;
@@ -31,7 +29,9 @@ struct RunResult
 // §1-§3): the first reaction at time 0 with no input; then, while the plan can move
 // without input, reactions at the same time; otherwise the clock jumps to the next
 // scheduled input. Every reaction and the end go to the trace.
-RunResult runScripted(const lang::Program &program, ScriptedEnvironment &environment,
-                      const RunLimits &limits, TraceWriter &trace);
+RunResult runScripted(const lang::Program &program,
+                      ScriptedEnvironment &environment,
+                      const RunLimits &limits,
+                      TraceWriter &trace);
 
 } // namespace yalta::control

@@ -3,8 +3,7 @@
 namespace yalta::exec::detail {
 
 ActRunner::ActRunner(Machine &machine, const lang::Node &node, Frame frame)
-    : Runner(machine, node, std::move(frame))
-{
+    : Runner(machine, node, std::move(frame)) {
     // In a checkpoint the name may already be a path; otherwise the body's prefix makes it one.
     m_path = m_frame.pathPrefix + m_node.name.text;
     auto it = m_frame.actions->find(m_node.name.text);
@@ -14,31 +13,41 @@ ActRunner::ActRunner(Machine &machine, const lang::Node &node, Frame frame)
     }
 }
 
-int ActRunner::vertex() const
-{
+int ActRunner::vertex() const {
     return m_frame.graphPar ? m_frame.graphPar->runtime.vertexOf(m_node.name.text) : -1;
 }
 
-bool ActRunner::ready() const
-{
+bool ActRunner::ready() const {
     int v = vertex();
     return v < 0 || m_frame.graphPar->runtime.ready(v);
 }
 
-void ActRunner::setState(State state)
-{
+void ActRunner::setState(State state) {
     m_state = state;
     switch (state) {
-    case State::Nil: m_machine.setStatus(id(), NodeStatus::Pending); break;
-    case State::Delay: m_machine.setStatus(id(), NodeStatus::Delayed); break;
+    case State::Nil:
+        m_machine.setStatus(id(), NodeStatus::Pending);
+        break;
+    case State::Delay:
+        m_machine.setStatus(id(), NodeStatus::Delayed);
+        break;
     case State::Reading:
     case State::Asking:
-    case State::Await: m_machine.setStatus(id(), NodeStatus::Checking); break;
-    case State::Armed: m_machine.setStatus(id(), NodeStatus::Armed); break;
+    case State::Await:
+        m_machine.setStatus(id(), NodeStatus::Checking);
+        break;
+    case State::Armed:
+        m_machine.setStatus(id(), NodeStatus::Armed);
+        break;
     case State::Exec:
-    case State::Body: m_machine.setStatus(id(), NodeStatus::Running); break;
-    case State::Trap: m_machine.setStatus(id(), NodeStatus::Trapped); break;
-    case State::Final: break;
+    case State::Body:
+        m_machine.setStatus(id(), NodeStatus::Running);
+        break;
+    case State::Trap:
+        m_machine.setStatus(id(), NodeStatus::Trapped);
+        break;
+    case State::Final:
+        break;
     case State::Done:
         // A continuous action stays running once launched, until it is stopped.
         if (!m_class || m_class->kind != lang::ClassKind::Continuous)
@@ -47,8 +56,7 @@ void ActRunner::setState(State state)
     }
 }
 
-Params ActRunner::evaluatedParams(std::string &error) const
-{
+Params ActRunner::evaluatedParams(std::string &error) const {
     Params params;
     for (const lang::Binding &actual : m_decl->actuals) {
         Result<Value> v = evaluate(actual.value, *m_frame.scope, m_reader.values());
@@ -61,11 +69,10 @@ Params ActRunner::evaluatedParams(std::string &error) const
     return params;
 }
 
-bool ActRunner::sweep()
-{
+bool ActRunner::sweep() {
     switch (m_state) {
     case State::Nil: {
-        // ActAtom 1: ready? Qact(a, pre, prem ρ), await : delay.
+        // ActAtom 1 / 2: ready? Qact(a, pre, prem ρ), await : delay.
         if (!ready()) {
             setState(State::Delay);
             m_frame.graphPar->delayed.push_back(this);
@@ -122,20 +129,19 @@ bool ActRunner::sweep()
     case State::Final:
         finish();
         return true;
-    default: return false;
+    default:
+        return false;
     }
 }
 
-// ActAtom 7 / ActComp 8: final -> Qact(a, effet, prem ρ), leave G, again to the delayed.
-void ActRunner::finish()
-{
+// ActAtom 7 / ActComp 5: final -> Qact(a, effet, prem ρ), leave G, again to the delayed.
+void ActRunner::finish() {
     m_machine.emit(Signal::qact(m_path, "effet", m_params));
     setState(State::Done);
     m_machine.leaveGraph(m_frame.graphPar, m_node.name.text);
 }
 
-void ActRunner::passed()
-{
+void ActRunner::passed() {
     int v = vertex();
     if (v >= 0 && m_frame.graphPar->runtime.inGraph(v)) {
         std::vector<int> members = m_frame.graphPar->runtime.groupMembers(v);
@@ -161,13 +167,12 @@ void ActRunner::passed()
     startNow();
 }
 
-void ActRunner::startNow()
-{
+void ActRunner::startNow() {
     if (!m_class)
         return;
     switch (*m_class->kind) {
     case lang::ClassKind::Atomic:
-        // ActAtom 2: Qact(a, start, prem ρ), exec.
+        // ActAtom 3: Qact(a, start, prem ρ), exec.
         m_machine.emit(Signal::qact(m_path, "start", m_params));
         setState(State::Exec);
         return;
@@ -201,8 +206,9 @@ void ActRunner::startNow()
     }
 }
 
-void ActRunner::trap(Trapped cause, const std::string &word, const std::optional<std::string> &reason)
-{
+void ActRunner::trap(Trapped cause,
+                     const std::string &word,
+                     const std::optional<std::string> &reason) {
     Signal alarm;
     alarm.kind = SignalKind::Qalarm;
     alarm.subject = m_path;
@@ -213,14 +219,12 @@ void ActRunner::trap(Trapped cause, const std::string &word, const std::optional
     setState(State::Trap);
 }
 
-void ActRunner::wake()
-{
+void ActRunner::wake() {
     m_machine.emitInternal(Signal::ract(m_path, "again"));
     setState(State::Nil);
 }
 
-void ActRunner::collectWaiting(std::vector<Runner *> &out)
-{
+void ActRunner::collectWaiting(std::vector<Runner *> &out) {
     if (m_state == State::Body) {
         m_body->collectWaiting(out);
         return;
@@ -229,24 +233,24 @@ void ActRunner::collectWaiting(std::vector<Runner *> &out)
         out.push_back(this);
 }
 
-WaitKind ActRunner::waitKind() const
-{
+WaitKind ActRunner::waitKind() const {
     switch (m_state) {
-    case State::Reading: return WaitKind::Values;
+    case State::Reading:
+        return WaitKind::Values;
     case State::Await:
     case State::Exec:
-    case State::Trap: return WaitKind::Action;
-    default: return WaitKind::None;
+    case State::Trap:
+        return WaitKind::Action;
+    default:
+        return WaitKind::None;
     }
 }
 
-bool ActRunner::expectsValue(const std::string &path) const
-{
+bool ActRunner::expectsValue(const std::string &path) const {
     return m_state == State::Reading && m_reader.expects(path);
 }
 
-bool ActRunner::accepts(const Signal &input, std::string &reason) const
-{
+bool ActRunner::accepts(const Signal &input, std::string &reason) const {
     if (input.kind == SignalKind::Rval)
         return expectsValue(input.subject);
     const std::string &w = input.word;
@@ -279,8 +283,7 @@ bool ActRunner::accepts(const Signal &input, std::string &reason) const
     return false;
 }
 
-void ActRunner::take(const Signal &input)
-{
+void ActRunner::take(const Signal &input) {
     if (input.kind == SignalKind::Rval) {
         m_reader.receive(input.subject, input.value);
         if (m_reader.complete())
@@ -291,7 +294,7 @@ void ActRunner::take(const Signal &input)
     if (w == "ok") {
         passed();
     } else if (w == "nok") {
-        trap(Trapped::ByPrecondition, "pre", input.reason); // ActAtom 3
+        trap(Trapped::ByPrecondition, "pre", input.reason); // ActAtom 4
     } else if (w == "end") {
         setState(State::Final); // ActAtom 5
     } else if (w == "stop") {
@@ -316,17 +319,27 @@ void ActRunner::take(const Signal &input)
     }
 }
 
-Waiting ActRunner::describeWait() const
-{
+Waiting ActRunner::describeWait() const {
     const char *state = "nil";
     switch (m_state) {
-    case State::Delay: state = "delay"; break;
+    case State::Delay:
+        state = "delay";
+        break;
     case State::Reading:
-    case State::Await: state = "await"; break;
-    case State::Armed: state = "armed"; break;
-    case State::Exec: state = "exec"; break;
-    case State::Trap: state = "trap"; break;
-    default: break;
+    case State::Await:
+        state = "await";
+        break;
+    case State::Armed:
+        state = "armed";
+        break;
+    case State::Exec:
+        state = "exec";
+        break;
+    case State::Trap:
+        state = "trap";
+        break;
+    default:
+        break;
     }
     return {id(), "action", m_path, state};
 }

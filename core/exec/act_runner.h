@@ -8,8 +8,7 @@ namespace yalta::exec::detail {
 // readiness in its par's graph, the precondition query, the start (together with its
 // `with` partners), the end, traps and the operator's answers, and for a composite its
 // expanded body with its own parameter scope.
-class ActRunner : public Runner
-{
+class ActRunner : public Runner {
 public:
     ActRunner(Machine &machine, const lang::Node &node, Frame frame);
 

@@ -4,8 +4,7 @@ namespace yalta::exec::detail {
 
 // --- AskingRunner
 
-Params AskingRunner::scopeParams()
-{
+Params AskingRunner::scopeParams() {
     Params params;
     for (const EvalScope::Bound &bound : m_frame.scope->params()) {
         Result<Value> v = evaluate(*bound.expr, *bound.scope, m_reader.values());
@@ -25,8 +24,7 @@ Params AskingRunner::scopeParams()
     return params;
 }
 
-void AskingRunner::ask()
-{
+void AskingRunner::ask() {
     std::vector<std::string> paths;
     if (question().kind != SignalKind::Qalt)
         for (const EvalScope::Bound &bound : m_frame.scope->params())
@@ -45,8 +43,7 @@ void AskingRunner::ask()
     m_phase = Phase::Reading;
 }
 
-bool AskingRunner::sendQuestion()
-{
+bool AskingRunner::sendQuestion() {
     Signal q = question();
     if (q.kind != SignalKind::Qalt)
         q.params = scopeParams();
@@ -57,28 +54,24 @@ bool AskingRunner::sendQuestion()
     return true;
 }
 
-void AskingRunner::collectWaiting(std::vector<Runner *> &out)
-{
+void AskingRunner::collectWaiting(std::vector<Runner *> &out) {
     if (m_phase == Phase::Branch && m_branch)
         m_branch->collectWaiting(out);
     else if (m_phase == Phase::Await || m_phase == Phase::Reading)
         out.push_back(this);
 }
 
-WaitKind AskingRunner::waitKind() const
-{
+WaitKind AskingRunner::waitKind() const {
     if (m_phase == Phase::Reading)
         return WaitKind::Values;
     return m_phase == Phase::Await ? answerKind() : WaitKind::None;
 }
 
-bool AskingRunner::expectsValue(const std::string &path) const
-{
+bool AskingRunner::expectsValue(const std::string &path) const {
     return m_phase == Phase::Reading && m_reader.expects(path);
 }
 
-void AskingRunner::take(const Signal &input)
-{
+void AskingRunner::take(const Signal &input) {
     if (input.kind == SignalKind::Rval) {
         m_reader.receive(input.subject, input.value);
         if (m_reader.complete())
@@ -91,26 +84,22 @@ void AskingRunner::take(const Signal &input)
 // --- CondRunner
 
 CondRunner::CondRunner(Machine &machine, const lang::Node &node, Frame frame)
-    : AskingRunner(machine, node, std::move(frame))
-{
+    : AskingRunner(machine, node, std::move(frame)) {
     m_machine.setStatus(id(), NodeStatus::Running);
 }
 
-Signal CondRunner::question() const
-{
+Signal CondRunner::question() const {
     Signal q;
     q.kind = SignalKind::Qcond;
     q.subject = m_node.guards[m_guard].condition.text;
     return q;
 }
 
-std::string CondRunner::waitName() const
-{
+std::string CondRunner::waitName() const {
     return m_node.guards[m_guard].condition.text;
 }
 
-void CondRunner::choose(std::size_t branch)
-{
+void CondRunner::choose(std::size_t branch) {
     // The other branches can no longer run: skipped, their actions out of the graph.
     for (std::size_t j = m_guard; j < m_node.children.size(); ++j)
         if (j != branch)
@@ -119,17 +108,16 @@ void CondRunner::choose(std::size_t branch)
     m_phase = Phase::Branch;
 }
 
-bool CondRunner::sweep()
-{
+bool CondRunner::sweep() {
     switch (m_phase) {
     case Phase::Next:
         if (m_guard == m_node.children.size()) {
-            m_phase = Phase::Done; // Cond 4: the default empty otherwise branch
+            m_phase = Phase::Done; // the default empty otherwise branch (Cond 4)
             m_machine.setStatus(id(), NodeStatus::Done);
             return true;
         }
         if (m_node.guards[m_guard].isOtherwise()) {
-            choose(m_guard); // Cond 3
+            choose(m_guard); // Cond 4: (condition T) runs its branch at once
             m_branch->sweep();
             return true;
         }
@@ -137,7 +125,8 @@ bool CondRunner::sweep()
         if (m_phase == Phase::Asking)
             sendQuestion();
         return true;
-    case Phase::Asking: return sendQuestion();
+    case Phase::Asking:
+        return sendQuestion();
     case Phase::Branch: {
         bool changed = m_branch->sweep();
         if (m_branch->finished()) {
@@ -147,12 +136,12 @@ bool CondRunner::sweep()
         }
         return changed;
     }
-    default: return false;
+    default:
+        return false;
     }
 }
 
-bool CondRunner::accepts(const Signal &input, std::string &reason) const
-{
+bool CondRunner::accepts(const Signal &input, std::string &reason) const {
     if (input.kind == SignalKind::Rval)
         return expectsValue(input.subject);
     if (input.word == "ok" || input.word == "nok")
@@ -161,48 +150,43 @@ bool CondRunner::accepts(const Signal &input, std::string &reason) const
     return false;
 }
 
-void CondRunner::answered(const Signal &input)
-{
+void CondRunner::answered(const Signal &input) {
     if (input.word == "ok") {
         choose(m_guard); // Cond 2 (ok)
         return;
     }
-    m_machine.skip(m_node.children[m_guard], m_frame); // Cond 2 (nok): try the next
+    m_machine.skip(m_node.children[m_guard],
+                   m_frame); // Cond 3: nok drops the branch, the next condition is asked
     ++m_guard;
     m_phase = Phase::Next;
 }
 
-Waiting CondRunner::describeWait() const
-{
+Waiting CondRunner::describeWait() const {
     return {id(), "condition", waitName(), "await"};
 }
 
 // --- TqRunner
 
 TqRunner::TqRunner(Machine &machine, const lang::Node &node, Frame frame)
-    : AskingRunner(machine, node, std::move(frame))
-{
+    : AskingRunner(machine, node, std::move(frame)) {
     m_machine.setStatus(id(), NodeStatus::Running);
 }
 
-Signal TqRunner::question() const
-{
+Signal TqRunner::question() const {
     Signal q;
     q.kind = SignalKind::Qcond;
     q.subject = m_node.guards.front().condition.text;
     return q;
 }
 
-void TqRunner::startIteration()
-{
+void TqRunner::startIteration() {
     m_machine.setIterations(id(), ++m_iterations);
     m_lastStart = m_machine.reactionNumber();
     m_branch = makeRunner(m_machine, m_node.children.front(), m_frame);
     m_phase = Phase::Branch;
 }
 
-bool TqRunner::sweep()
-{
+bool TqRunner::sweep() {
     switch (m_phase) {
     case Phase::Next:
         if (m_node.guards.front().isOtherwise()) {
@@ -217,7 +201,8 @@ bool TqRunner::sweep()
         if (m_phase == Phase::Asking)
             sendQuestion();
         return true;
-    case Phase::Asking: return sendQuestion();
+    case Phase::Asking:
+        return sendQuestion();
     case Phase::Branch: {
         bool changed = m_branch->sweep();
         if (m_branch->finished()) {
@@ -227,12 +212,12 @@ bool TqRunner::sweep()
         }
         return changed;
     }
-    default: return false;
+    default:
+        return false;
     }
 }
 
-bool TqRunner::accepts(const Signal &input, std::string &reason) const
-{
+bool TqRunner::accepts(const Signal &input, std::string &reason) const {
     if (input.kind == SignalKind::Rval)
         return expectsValue(input.subject);
     if (input.word == "ok" || input.word == "nok")
@@ -241,8 +226,7 @@ bool TqRunner::accepts(const Signal &input, std::string &reason) const
     return false;
 }
 
-void TqRunner::answered(const Signal &input)
-{
+void TqRunner::answered(const Signal &input) {
     if (input.word == "ok") {
         startIteration(); // Tq 2
         return;
@@ -256,8 +240,7 @@ void TqRunner::answered(const Signal &input)
     m_machine.setStatus(id(), NodeStatus::Done);
 }
 
-Waiting TqRunner::describeWait() const
-{
+Waiting TqRunner::describeWait() const {
     return {id(), "condition", waitName(), "await"};
 }
 
@@ -265,21 +248,18 @@ Waiting TqRunner::describeWait() const
 
 AltRunner::AltRunner(Machine &machine, const lang::Node &node, Frame frame)
     : AskingRunner(machine, node, std::move(frame))
-    , m_path(m_frame.pathPrefix + node.name.text)
-{
+    , m_path(m_frame.pathPrefix + node.name.text) {
     m_machine.setStatus(id(), NodeStatus::Running);
 }
 
-Signal AltRunner::question() const
-{
+Signal AltRunner::question() const {
     Signal q;
     q.kind = SignalKind::Qalt;
     q.subject = m_path;
     return q;
 }
 
-bool AltRunner::sweep()
-{
+bool AltRunner::sweep() {
     switch (m_phase) {
     case Phase::Next:
         m_phase = Phase::Asking;
@@ -293,12 +273,12 @@ bool AltRunner::sweep()
         }
         return changed;
     }
-    default: return false;
+    default:
+        return false;
     }
 }
 
-bool AltRunner::accepts(const Signal &input, std::string &reason) const
-{
+bool AltRunner::accepts(const Signal &input, std::string &reason) const {
     long long n = static_cast<long long>(m_node.children.size());
     if (input.branch >= 1 && input.branch <= n)
         return true;
@@ -307,8 +287,7 @@ bool AltRunner::accepts(const Signal &input, std::string &reason) const
     return false;
 }
 
-void AltRunner::answered(const Signal &input)
-{
+void AltRunner::answered(const Signal &input) {
     std::size_t chosen = static_cast<std::size_t>(input.branch - 1);
     for (std::size_t j = 0; j < m_node.children.size(); ++j)
         if (j != chosen)
@@ -317,54 +296,49 @@ void AltRunner::answered(const Signal &input)
     m_phase = Phase::Branch;
 }
 
-Waiting AltRunner::describeWait() const
-{
+Waiting AltRunner::describeWait() const {
     return {id(), "alt", m_path, "await"};
 }
 
 // --- ReactRunner
 
 ReactRunner::ReactRunner(Machine &machine, const lang::Node &node, Frame frame)
-    : AskingRunner(machine, node, std::move(frame))
-{}
+    : AskingRunner(machine, node, std::move(frame)) {}
 
-Signal ReactRunner::question() const
-{
+Signal ReactRunner::question() const {
     Signal q;
     q.kind = SignalKind::Qevent;
     q.subject = m_node.name.text;
     return q;
 }
 
-bool ReactRunner::sweep()
-{
+bool ReactRunner::sweep() {
     switch (m_phase) {
     case Phase::Next:
         ask(); // React 1
         if (m_phase == Phase::Asking)
             sendQuestion();
         return true;
-    case Phase::Asking: return sendQuestion();
-    default: return false;
+    case Phase::Asking:
+        return sendQuestion();
+    default:
+        return false;
     }
 }
 
-bool ReactRunner::accepts(const Signal &input, std::string &reason) const
-{
+bool ReactRunner::accepts(const Signal &input, std::string &reason) const {
     if (input.kind == SignalKind::Rval)
         return expectsValue(input.subject);
     (void)reason;
     return true;
 }
 
-void ReactRunner::answered(const Signal &)
-{
+void ReactRunner::answered(const Signal &) {
     m_phase = Phase::Done; // React 2
     m_machine.setStatus(id(), NodeStatus::Done);
 }
 
-Waiting ReactRunner::describeWait() const
-{
+Waiting ReactRunner::describeWait() const {
     return {id(), "event", m_node.name.text, "await"};
 }
 

@@ -6,8 +6,7 @@ namespace yalta::exec::detail {
 
 // A runner that asks the environment a question carrying the scope's parameters
 // (Qcond, Qevent), reading the data they need first (semantics.md §3.3).
-class AskingRunner : public Runner
-{
+class AskingRunner : public Runner {
 public:
     using Runner::Runner;
 
@@ -35,8 +34,7 @@ protected:
 
 // Cond 1-4: each condition in turn is asked; ok runs its branch, nok drops it and tries
 // the next, T runs at once; with none, the cond reduces to nothing.
-class CondRunner : public AskingRunner
-{
+class CondRunner : public AskingRunner {
 public:
     CondRunner(Machine &machine, const lang::Node &node, Frame frame);
     bool sweep() override;
@@ -56,8 +54,7 @@ private:
 
 // Tq 1-3: before each iteration Qcond; ok gives (seq S (tq c S)), nok ends the loop. A
 // loop on T starts at most one iteration per reaction.
-class TqRunner : public AskingRunner
-{
+class TqRunner : public AskingRunner {
 public:
     TqRunner(Machine &machine, const lang::Node &node, Frame frame);
     bool sweep() override;
@@ -77,8 +74,7 @@ private:
 };
 
 // Alt 1-2: Qalt(num), then the operator's Ralt(num, i) gives branch i.
-class AltRunner : public AskingRunner
-{
+class AltRunner : public AskingRunner {
 public:
     AltRunner(Machine &machine, const lang::Node &node, Frame frame);
     bool sweep() override;
@@ -96,8 +92,7 @@ private:
 };
 
 // React 1-2: Qevent(ev, prem ρ), then the first Revent(ev) reduces it.
-class ReactRunner : public AskingRunner
-{
+class ReactRunner : public AskingRunner {
 public:
     ReactRunner(Machine &machine, const lang::Node &node, Frame frame);
     bool sweep() override;

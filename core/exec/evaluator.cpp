@@ -11,80 +11,82 @@ namespace {
 using lang::Expr;
 using lang::ExprKind;
 
-const char *typeName(const Value &v)
-{
+const char *typeName(const Value &v) {
     switch (v.index()) {
-    case 0: return "null";
-    case 1: return "a truth value";
-    case 2: return "a number";
-    case 3: return "a string";
-    default: return "a vector";
+    case 0:
+        return "null";
+    case 1:
+        return "a truth value";
+    case 2:
+        return "a number";
+    case 3:
+        return "a string";
+    default:
+        return "a vector";
     }
 }
 
-void addPath(std::vector<std::string> &paths, std::string path)
-{
+void addPath(std::vector<std::string> &paths, std::string path) {
     if (std::find(paths.begin(), paths.end(), path) == paths.end())
         paths.push_back(std::move(path));
 }
 
 // The object name an `attr`/`dist` argument stands for, when it can be known without
 // reading the knowledge base.
-std::optional<std::string> objectName(const Expr &e, const EvalScope &scope)
-{
+std::optional<std::string> objectName(const Expr &e, const EvalScope &scope) {
     Result<Value> v = evaluate(e, scope, {});
     if (v && std::holds_alternative<std::string>(v.value()))
         return std::get<std::string>(v.value());
     return std::nullopt;
 }
 
-Result<Value> fail(std::string message)
-{
+Result<Value> fail(std::string message) {
     return Result<Value>::failure(std::move(message));
 }
 
-Result<double> number(const Value &v, const std::string &op)
-{
+Result<double> number(const Value &v, const std::string &op) {
     if (const double *d = std::get_if<double>(&v))
         return Result<double>::success(*d);
     return Result<double>::failure("'" + op + "' needs a number, found " + typeName(v) + " "
                                    + valueText(v));
 }
 
-class Evaluator
-{
+class Evaluator {
 public:
-    Evaluator(const DataValues &data) : m_data(data) {}
+    Evaluator(const DataValues &data)
+        : m_data(data) {}
 
-    Result<Value> eval(const Expr &e, const EvalScope &scope)
-    {
+    Result<Value> eval(const Expr &e, const EvalScope &scope) {
         switch (e.kind) {
-        case ExprKind::Number: return Result<Value>::success(e.number);
-        case ExprKind::String: return Result<Value>::success(e.text);
-        case ExprKind::Boolean: return Result<Value>::success(e.boolean);
+        case ExprKind::Number:
+            return Result<Value>::success(e.number);
+        case ExprKind::String:
+            return Result<Value>::success(e.text);
+        case ExprKind::Boolean:
+            return Result<Value>::success(e.boolean);
         case ExprKind::Param: {
             const EvalScope::Bound *b = scope.find(e.text);
             if (!b)
                 return fail("unknown parameter '" + e.text + "'");
             return eval(*b->expr, *b->scope);
         }
-        case ExprKind::DataRef: return data(e.text);
-        case ExprKind::Call: return call(e, scope);
+        case ExprKind::DataRef:
+            return data(e.text);
+        case ExprKind::Call:
+            return call(e, scope);
         }
         return fail("unknown expression");
     }
 
 private:
-    Result<Value> data(const std::string &path)
-    {
+    Result<Value> data(const std::string &path) {
         auto it = m_data.find(path);
         if (it == m_data.end())
             return fail("no value for *" + path);
         return Result<Value>::success(it->second);
     }
 
-    Result<Vec3> position(const Expr &e, const EvalScope &scope, const std::string &op)
-    {
+    Result<Vec3> position(const Expr &e, const EvalScope &scope, const std::string &op) {
         Result<Value> v = eval(e, scope);
         if (!v)
             return Result<Vec3>::failure(v.error());
@@ -100,8 +102,7 @@ private:
                                      + typeName(v.value()));
     }
 
-    Result<Value> call(const Expr &e, const EvalScope &scope)
-    {
+    Result<Value> call(const Expr &e, const EvalScope &scope) {
         const std::string &op = e.text;
         if (op == "dist") {
             Result<Vec3> a = position(e.args[0], scope, op);
@@ -177,7 +178,8 @@ private:
             return Result<Value>::success(r);
         }
         if (op == "-")
-            return Result<Value>::success(numbers.size() == 1 ? -numbers[0] : numbers[0] - numbers[1]);
+            return Result<Value>::success(numbers.size() == 1 ? -numbers[0]
+                                                              : numbers[0] - numbers[1]);
         if (op == "/") {
             if (numbers[1] == 0.0)
                 return fail("division by zero");
@@ -197,10 +199,11 @@ private:
 
 } // namespace
 
-void collectDataPaths(const Expr &expr, const EvalScope &scope, std::vector<std::string> &paths)
-{
+void collectDataPaths(const Expr &expr, const EvalScope &scope, std::vector<std::string> &paths) {
     switch (expr.kind) {
-    case ExprKind::DataRef: addPath(paths, expr.text); return;
+    case ExprKind::DataRef:
+        addPath(paths, expr.text);
+        return;
     case ExprKind::Param:
         if (const EvalScope::Bound *b = scope.find(expr.text))
             collectDataPaths(*b->expr, *b->scope, paths);
@@ -220,12 +223,12 @@ void collectDataPaths(const Expr &expr, const EvalScope &scope, std::vector<std:
                     addPath(paths, *object + ".position");
         }
         return;
-    default: return;
+    default:
+        return;
     }
 }
 
-Result<Value> evaluate(const Expr &expr, const EvalScope &scope, const DataValues &data)
-{
+Result<Value> evaluate(const Expr &expr, const EvalScope &scope, const DataValues &data) {
     return Evaluator(data).eval(expr, scope);
 }
 

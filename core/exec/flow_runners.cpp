@@ -8,12 +8,10 @@ namespace yalta::exec::detail {
 namespace {
 
 // `nothing` reduces at once.
-class NothingRunner : public Runner
-{
+class NothingRunner : public Runner {
 public:
     using Runner::Runner;
-    bool sweep() override
-    {
+    bool sweep() override {
         if (m_done)
             return false;
         m_done = true;
@@ -27,17 +25,14 @@ private:
 };
 
 // Seq 1/2: the head runs; when it reduces, the rest follows.
-class SeqRunner : public Runner
-{
+class SeqRunner : public Runner {
 public:
     SeqRunner(Machine &machine, const lang::Node &node, Frame frame)
-        : Runner(machine, node, std::move(frame))
-    {
+        : Runner(machine, node, std::move(frame)) {
         m_machine.setStatus(id(), NodeStatus::Running);
     }
 
-    bool sweep() override
-    {
+    bool sweep() override {
         bool changed = false;
         while (m_next <= m_node.children.size()) {
             if (!m_current) {
@@ -57,8 +52,7 @@ public:
         return changed;
     }
     bool finished() const override { return m_next > m_node.children.size(); }
-    void collectWaiting(std::vector<Runner *> &out) override
-    {
+    void collectWaiting(std::vector<Runner *> &out) override {
         if (m_current)
             m_current->collectWaiting(out);
     }
@@ -70,13 +64,11 @@ private:
 
 // Par 1-6: begin -> exec pushes the par's graph and an empty γ; the branches run side by
 // side; when the last one finishes, every continuous action of γ is stopped.
-class ParRunner : public Runner
-{
+class ParRunner : public Runner {
 public:
     ParRunner(Machine &machine, const lang::Node &node, Frame frame)
         : Runner(machine, node, std::move(frame))
-        , m_state(lang::SyncGraph::build(node, machine.syncFor(node, m_frame.owner)))
-    {
+        , m_state(lang::SyncGraph::build(node, machine.syncFor(node, m_frame.owner))) {
         m_machine.setStatus(id(), NodeStatus::Running);
         Frame inner = m_frame;
         inner.graphPar = &m_state;
@@ -85,8 +77,7 @@ public:
             m_branches.push_back(makeRunner(m_machine, branch, inner));
     }
 
-    bool sweep() override
-    {
+    bool sweep() override {
         if (m_done)
             return false;
         bool changed = false;
@@ -107,8 +98,7 @@ public:
         return changed;
     }
     bool finished() const override { return m_done; }
-    void collectWaiting(std::vector<Runner *> &out) override
-    {
+    void collectWaiting(std::vector<Runner *> &out) override {
         for (auto &branch : m_branches)
             if (!branch->finished())
                 branch->collectWaiting(out);
@@ -122,17 +112,24 @@ private:
 
 } // namespace
 
-std::unique_ptr<Runner> makeRunner(Machine &machine, const lang::Node &node, const Frame &frame)
-{
+std::unique_ptr<Runner> makeRunner(Machine &machine, const lang::Node &node, const Frame &frame) {
     switch (node.kind) {
-    case lang::NodeKind::Seq: return std::make_unique<SeqRunner>(machine, node, frame);
-    case lang::NodeKind::Par: return std::make_unique<ParRunner>(machine, node, frame);
-    case lang::NodeKind::Act: return std::make_unique<ActRunner>(machine, node, frame);
-    case lang::NodeKind::Cond: return std::make_unique<CondRunner>(machine, node, frame);
-    case lang::NodeKind::Tq: return std::make_unique<TqRunner>(machine, node, frame);
-    case lang::NodeKind::Alt: return std::make_unique<AltRunner>(machine, node, frame);
-    case lang::NodeKind::React: return std::make_unique<ReactRunner>(machine, node, frame);
-    case lang::NodeKind::Nothing: break;
+    case lang::NodeKind::Seq:
+        return std::make_unique<SeqRunner>(machine, node, frame);
+    case lang::NodeKind::Par:
+        return std::make_unique<ParRunner>(machine, node, frame);
+    case lang::NodeKind::Act:
+        return std::make_unique<ActRunner>(machine, node, frame);
+    case lang::NodeKind::Cond:
+        return std::make_unique<CondRunner>(machine, node, frame);
+    case lang::NodeKind::Tq:
+        return std::make_unique<TqRunner>(machine, node, frame);
+    case lang::NodeKind::Alt:
+        return std::make_unique<AltRunner>(machine, node, frame);
+    case lang::NodeKind::React:
+        return std::make_unique<ReactRunner>(machine, node, frame);
+    case lang::NodeKind::Nothing:
+        break;
     }
     return std::make_unique<NothingRunner>(machine, node, frame);
 }

@@ -8,8 +8,7 @@ GraphRuntime::GraphRuntime(lang::SyncGraph graph)
     , m_successors(m_graph.size())
     , m_predecessors(m_graph.size())
     , m_blocking(m_graph.size(), 0)
-    , m_members(m_graph.size())
-{
+    , m_members(m_graph.size()) {
     for (auto [a, b] : m_graph.edges()) {
         m_successors[static_cast<std::size_t>(a)].push_back(b);
         m_predecessors[static_cast<std::size_t>(b)].push_back(a);
@@ -21,15 +20,13 @@ GraphRuntime::GraphRuntime(lang::SyncGraph graph)
             static_cast<int>(v));
 }
 
-bool GraphRuntime::ready(int v) const
-{
+bool GraphRuntime::ready(int v) const {
     if (!inGraph(v))
         return true;
     return m_blocking[static_cast<std::size_t>(m_graph.group(v))] == 0;
 }
 
-bool GraphRuntime::remove(int v)
-{
+bool GraphRuntime::remove(int v) {
     if (!inGraph(v))
         return false;
     m_inGraph[static_cast<std::size_t>(v)] = 0;
@@ -44,8 +41,7 @@ bool GraphRuntime::remove(int v)
     return true;
 }
 
-std::vector<int> GraphRuntime::groupMembers(int v) const
-{
+std::vector<int> GraphRuntime::groupMembers(int v) const {
     std::vector<int> members;
     for (int m : m_members[static_cast<std::size_t>(m_graph.group(v))])
         if (inGraph(m))

@@ -10,8 +10,7 @@ namespace yalta::exec {
 // The live state of one running par's synchronisation graph (semantics.md §4): which
 // vertices are still in it, and for each `with` group how many in-graph predecessors
 // outside the group hold it back. ready() is O(1); a vertex leaving costs its out-degree.
-class GraphRuntime
-{
+class GraphRuntime {
 public:
     explicit GraphRuntime(lang::SyncGraph graph);
 

@@ -14,62 +14,54 @@ namespace detail {
 Runner::Runner(Machine &machine, const lang::Node &node, Frame frame)
     : m_machine(machine)
     , m_node(node)
-    , m_frame(std::move(frame))
-{}
+    , m_frame(std::move(frame)) {}
 
-void Runner::collectWaiting(std::vector<Runner *> &out)
-{
+void Runner::collectWaiting(std::vector<Runner *> &out) {
     if (waitKind() != WaitKind::None)
         out.push_back(this);
 }
 
-bool Runner::accepts(const Signal &, std::string &reason) const
-{
+bool Runner::accepts(const Signal &, std::string &reason) const {
     reason = "nothing waits for it";
     return false;
 }
 
 void Runner::take(const Signal &) {}
 
-Waiting Runner::describeWait() const
-{
+Waiting Runner::describeWait() const {
     return {id(), "", "", ""};
 }
 
-bool Runner::expectsValue(const std::string &) const
-{
+bool Runner::expectsValue(const std::string &) const {
     return false;
 }
 
 // --- ParamReader
 
-bool ParamReader::start(std::vector<std::string> paths)
-{
+bool ParamReader::start(std::vector<std::string> paths) {
     m_paths = std::move(paths);
     m_values.clear();
     return !m_paths.empty();
 }
 
-bool ParamReader::expects(const std::string &path) const
-{
-    return std::find(m_paths.begin(), m_paths.end(), path) != m_paths.end() && !m_values.count(path);
+bool ParamReader::expects(const std::string &path) const {
+    return std::find(m_paths.begin(), m_paths.end(), path) != m_paths.end()
+           && !m_values.count(path);
 }
 
-void ParamReader::receive(const std::string &path, const Value &value)
-{
+void ParamReader::receive(const std::string &path, const Value &value) {
     m_values[path] = value;
 }
 
-void ParamReader::reset()
-{
+void ParamReader::reset() {
     m_paths.clear();
     m_values.clear();
 }
 
 // --- Machine
 
-Machine::Machine(const lang::Program &program) : m_program(program)
-{
+Machine::Machine(const lang::Program &program)
+    : m_program(program) {
     for (const lang::ActionDecl &a : program.actions)
         m_planActions.emplace(a.name.text, &a);
     for (const lang::ClassDecl &c : program.classes) {
@@ -88,20 +80,17 @@ Machine::Machine(const lang::Program &program) : m_program(program)
     }
 }
 
-EvalScope *Machine::newScope()
-{
+EvalScope *Machine::newScope() {
     m_scopes.push_back(std::make_unique<EvalScope>());
     return m_scopes.back().get();
 }
 
-const ActionTable *Machine::localActions(const lang::ClassDecl *cls) const
-{
+const ActionTable *Machine::localActions(const lang::ClassDecl *cls) const {
     auto it = m_classActions.find(cls);
     return it == m_classActions.end() ? nullptr : &it->second;
 }
 
-const lang::SyncDecl *Machine::syncFor(const lang::Node &par, const lang::ClassDecl *owner) const
-{
+const lang::SyncDecl *Machine::syncFor(const lang::Node &par, const lang::ClassDecl *owner) const {
     if (par.name.text == "none")
         return nullptr;
     if (!owner)
@@ -112,25 +101,21 @@ const lang::SyncDecl *Machine::syncFor(const lang::Node &par, const lang::ClassD
     return nullptr;
 }
 
-void Machine::emit(Signal signal)
-{
+void Machine::emit(Signal signal) {
     if (m_observer)
         m_observer->signalEmitted(signal);
     m_current->outputs.push_back(std::move(signal));
 }
 
-void Machine::emitInternal(Signal signal)
-{
+void Machine::emitInternal(Signal signal) {
     m_current->internal.push_back(std::move(signal));
 }
 
-void Machine::ignore(const Signal &signal, std::string reason)
-{
+void Machine::ignore(const Signal &signal, std::string reason) {
     m_current->ignored.push_back({signal, std::move(reason)});
 }
 
-void Machine::setStatus(const std::string &id, NodeStatus status)
-{
+void Machine::setStatus(const std::string &id, NodeStatus status) {
     auto [it, fresh] = m_status.try_emplace(id, status);
     if (!fresh && it->second == status)
         return;
@@ -139,27 +124,23 @@ void Machine::setStatus(const std::string &id, NodeStatus status)
         m_observer->statusChanged(id, status);
 }
 
-void Machine::setIterations(const std::string &id, int count)
-{
+void Machine::setIterations(const std::string &id, int count) {
     m_iterations[id] = count;
     if (m_observer)
         m_observer->loopIteration(id, count);
 }
 
-NodeStatus Machine::status(const std::string &id) const
-{
+NodeStatus Machine::status(const std::string &id) const {
     auto it = m_status.find(id);
     return it == m_status.end() ? NodeStatus::Pending : it->second;
 }
 
-int Machine::iterations(const std::string &id) const
-{
+int Machine::iterations(const std::string &id) const {
     auto it = m_iterations.find(id);
     return it == m_iterations.end() ? 0 : it->second;
 }
 
-void Machine::wakeDelayed(ParState &par)
-{
+void Machine::wakeDelayed(ParState &par) {
     // Each removal sends Ract(b, again) to every delayed action of the graph.
     std::vector<ActRunner *> delayed = std::move(par.delayed);
     par.delayed.clear();
@@ -168,8 +149,7 @@ void Machine::wakeDelayed(ParState &par)
             runner->wake();
 }
 
-void Machine::startArmedIfComplete(ParState &par)
-{
+void Machine::startArmedIfComplete(ParState &par) {
     // A member that left the graph no longer counts: its armed partners may now start.
     std::vector<int> ready;
     for (const auto &[v, runner] : par.armed) {
@@ -189,8 +169,7 @@ void Machine::startArmedIfComplete(ParState &par)
     }
 }
 
-void Machine::leaveGraph(ParState *par, const std::string &action)
-{
+void Machine::leaveGraph(ParState *par, const std::string &action) {
     if (!par)
         return;
     int v = par->runtime.vertexOf(action);
@@ -200,8 +179,7 @@ void Machine::leaveGraph(ParState *par, const std::string &action)
     startArmedIfComplete(*par);
 }
 
-void Machine::leaveGraphAll(const lang::Node &subtree, const Frame &frame)
-{
+void Machine::leaveGraphAll(const lang::Node &subtree, const Frame &frame) {
     if (subtree.kind == lang::NodeKind::Act) {
         leaveGraph(frame.graphPar, subtree.name.text);
         return;
@@ -212,8 +190,7 @@ void Machine::leaveGraphAll(const lang::Node &subtree, const Frame &frame)
         leaveGraphAll(child, frame);
 }
 
-void Machine::skip(const lang::Node &subtree, const Frame &frame)
-{
+void Machine::skip(const lang::Node &subtree, const Frame &frame) {
     setStatus(frame.idPrefix + subtree.id, NodeStatus::Skipped);
     if (subtree.kind == lang::NodeKind::Act)
         leaveGraph(frame.graphPar, subtree.name.text);
@@ -224,9 +201,9 @@ void Machine::skip(const lang::Node &subtree, const Frame &frame)
         skip(child, inner);
 }
 
-void Machine::route(const std::vector<Signal> &inputs, std::vector<Runner *> &waiting,
-                    std::unordered_map<Runner *, std::vector<Signal>> &assigned)
-{
+void Machine::route(const std::vector<Signal> &inputs,
+                    std::vector<Runner *> &waiting,
+                    std::unordered_map<Runner *, std::vector<Signal>> &assigned) {
     auto find = [&](WaitKind kind, const std::string &name) -> Runner * {
         for (Runner *r : waiting)
             if (r->waitKind() == kind && r->waitName() == name)
@@ -256,8 +233,8 @@ void Machine::route(const std::vector<Signal> &inputs, std::vector<Runner *> &wa
                     ignore(mine.front(), "stop wins over end in one reaction");
                     mine.front() = input;
                 } else {
-                    ignore(input, "an earlier input of this reaction answered '" + input.subject
-                                      + "'");
+                    ignore(input,
+                           "an earlier input of this reaction answered '" + input.subject + "'");
                 }
                 break;
             }
@@ -330,13 +307,13 @@ void Machine::route(const std::vector<Signal> &inputs, std::vector<Runner *> &wa
             assigned[best].push_back(input);
             break;
         }
-        default: ignore(input, std::string(signalName(input.kind)) + " is an output, not an input");
+        default:
+            ignore(input, std::string(signalName(input.kind)) + " is an output, not an input");
         }
     }
 }
 
-Reaction Machine::react(const std::vector<Signal> &inputs)
-{
+Reaction Machine::react(const std::vector<Signal> &inputs) {
     Reaction reaction;
     m_current = &reaction;
     ++m_reactionNumber;
@@ -372,8 +349,7 @@ Reaction Machine::react(const std::vector<Signal> &inputs)
     return reaction;
 }
 
-std::vector<Waiting> Machine::waiting() const
-{
+std::vector<Waiting> Machine::waiting() const {
     std::vector<Waiting> out;
     if (!m_root || m_completed)
         return out;
@@ -387,33 +363,27 @@ std::vector<Waiting> Machine::waiting() const
 } // namespace detail
 
 Interpreter::Interpreter(const lang::Program &program)
-    : m_machine(std::make_unique<detail::Machine>(program))
-{}
+    : m_machine(std::make_unique<detail::Machine>(program)) {}
 
 Interpreter::~Interpreter() = default;
 
-Reaction Interpreter::react(const std::vector<Signal> &inputs)
-{
+Reaction Interpreter::react(const std::vector<Signal> &inputs) {
     return m_machine->react(inputs);
 }
 
-bool Interpreter::completed() const
-{
+bool Interpreter::completed() const {
     return m_machine->completed();
 }
 
-bool Interpreter::canMoveWithoutInput() const
-{
+bool Interpreter::canMoveWithoutInput() const {
     return m_machine->canMoveWithoutInput();
 }
 
-std::vector<Waiting> Interpreter::waiting() const
-{
+std::vector<Waiting> Interpreter::waiting() const {
     return m_machine->waiting();
 }
 
-bool Interpreter::deadlocked() const
-{
+bool Interpreter::deadlocked() const {
     std::vector<Waiting> all = waiting();
     bool anyDelayed = false;
     for (const Waiting &w : all) {
@@ -424,18 +394,15 @@ bool Interpreter::deadlocked() const
     return anyDelayed;
 }
 
-NodeStatus Interpreter::status(const std::string &nodeId) const
-{
+NodeStatus Interpreter::status(const std::string &nodeId) const {
     return m_machine->status(nodeId);
 }
 
-int Interpreter::iterations(const std::string &tqNodeId) const
-{
+int Interpreter::iterations(const std::string &tqNodeId) const {
     return m_machine->iterations(tqNodeId);
 }
 
-void Interpreter::setObserver(InterpreterObserver *observer)
-{
+void Interpreter::setObserver(InterpreterObserver *observer) {
     m_machine->setObserver(observer);
 }
 

@@ -11,22 +11,19 @@
 namespace yalta::exec {
 
 // An input that no node could consume, and why (semantics.md §3: never lost silently).
-struct IgnoredInput
-{
+struct IgnoredInput {
     Signal signal;
     std::string reason;
 };
 
-struct Reaction
-{
+struct Reaction {
     std::vector<Signal> outputs;  // in firing order
     std::vector<Signal> internal; // Ract(b, again) sent by the plan to its delayed actions
     std::vector<IgnoredInput> ignored;
 };
 
 // A node that waits for the environment, for the end-of-run report (cli.md §3).
-struct Waiting
-{
+struct Waiting {
     std::string node;  // stable id
     std::string what;  // action, condition, event, alt
     std::string name;  // instance path, condition, event, alternative number
@@ -41,8 +38,7 @@ class Machine;
 // residual term by the report's rules and returns the outputs; it reads no clock, file,
 // knowledge base or robot. Owns its run-time state; the program it runs must outlive it
 // and must have passed the checker without error.
-class Interpreter
-{
+class Interpreter {
 public:
     explicit Interpreter(const lang::Program &program);
     ~Interpreter();

@@ -25,9 +25,9 @@ using ActionTable = std::unordered_map<std::string, const lang::ActionDecl *>;
 // A running par: its synchronisation graph, the actions it holds delayed, the `with`
 // members armed and waiting for their partners, and γ, the continuous actions launched in
 // its branches.
-struct ParState
-{
-    explicit ParState(lang::SyncGraph graph) : runtime(std::move(graph)) {}
+struct ParState {
+    explicit ParState(lang::SyncGraph graph)
+        : runtime(std::move(graph)) {}
 
     GraphRuntime runtime;
     std::vector<ActRunner *> delayed;
@@ -38,8 +38,7 @@ struct ParState
 // Where a runner stands: its parameters (prem ρ), the par whose graph its actions belong
 // to (prem G; none at the top of a composite body), the par whose γ collects its
 // continuous actions, and how its names and ids are prefixed inside composite bodies.
-struct Frame
-{
+struct Frame {
     const EvalScope *scope = nullptr;
     ParState *graphPar = nullptr;
     ParState *gammaPar = nullptr;
@@ -52,8 +51,7 @@ struct Frame
 // What a waiting runner can consume, for routing the inputs of a reaction.
 enum class WaitKind { None, Action, Condition, Event, Alt, Values };
 
-class Runner
-{
+class Runner {
 public:
     Runner(Machine &machine, const lang::Node &node, Frame frame);
     virtual ~Runner() = default;
@@ -87,8 +85,7 @@ protected:
 };
 
 // Reads the values a signal's parameters need (Qval, then Rval), then evaluates them.
-class ParamReader
-{
+class ParamReader {
 public:
     // Sets up the reading of these paths; true if there are any to ask for.
     bool start(std::vector<std::string> paths);
@@ -108,8 +105,7 @@ std::unique_ptr<Runner> makeRunner(Machine &machine, const lang::Node &node, con
 
 // Owns the run: the program's tables, the root runner, the statuses, and the signals of
 // the reaction in progress.
-class Machine
-{
+class Machine {
 public:
     explicit Machine(const lang::Program &program);
 
@@ -147,7 +143,8 @@ public:
     EvalScope *newScope();
 
 private:
-    void route(const std::vector<Signal> &inputs, std::vector<Runner *> &waiting,
+    void route(const std::vector<Signal> &inputs,
+               std::vector<Runner *> &waiting,
                std::unordered_map<Runner *, std::vector<Signal>> &assigned);
     void ignore(const Signal &signal, std::string reason);
     void wakeDelayed(ParState &par);

@@ -2,17 +2,24 @@
 
 namespace yalta::exec {
 
-const char *statusName(NodeStatus status)
-{
+const char *statusName(NodeStatus status) {
     switch (status) {
-    case NodeStatus::Pending: return "pending";
-    case NodeStatus::Delayed: return "delayed";
-    case NodeStatus::Checking: return "checking";
-    case NodeStatus::Armed: return "armed";
-    case NodeStatus::Running: return "running";
-    case NodeStatus::Trapped: return "trapped";
-    case NodeStatus::Done: return "done";
-    case NodeStatus::Skipped: return "skipped";
+    case NodeStatus::Pending:
+        return "pending";
+    case NodeStatus::Delayed:
+        return "delayed";
+    case NodeStatus::Checking:
+        return "checking";
+    case NodeStatus::Armed:
+        return "armed";
+    case NodeStatus::Running:
+        return "running";
+    case NodeStatus::Trapped:
+        return "trapped";
+    case NodeStatus::Done:
+        return "done";
+    case NodeStatus::Skipped:
+        return "skipped";
     }
     return "?";
 }

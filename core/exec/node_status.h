@@ -13,12 +13,13 @@ const char *statusName(NodeStatus status);
 
 // What the interpreter reports as it rewrites the plan: the trace writer and the monitor
 // listen to it. Calls come from inside react(), in firing order.
-class InterpreterObserver
-{
+class InterpreterObserver {
 public:
     virtual ~InterpreterObserver() = default;
     virtual void statusChanged(const std::string &nodeId, NodeStatus status) = 0;
-    virtual void loopIteration(const std::string &nodeId, int iteration) { (void)nodeId, (void)iteration; }
+    virtual void loopIteration(const std::string &nodeId, int iteration) {
+        (void)nodeId, (void)iteration;
+    }
     virtual void signalEmitted(const Signal &signal) { (void)signal; }
 };
 

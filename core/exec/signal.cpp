@@ -4,11 +4,10 @@ namespace yalta::exec {
 
 namespace {
 
-constexpr const char *kNames[] = {"Qact", "Qalarm", "Qcond", "Qevent", "Qalt", "Qval",
-                                  "Ract", "Rcond",  "Revent", "Ralt", "Rval"};
+constexpr const char *kNames[] = {"Qact", "Qalarm", "Qcond",  "Qevent", "Qalt", "Qval",
+                                  "Ract", "Rcond",  "Revent", "Ralt",   "Rval"};
 
-std::string paramsText(const Params &params)
-{
+std::string paramsText(const Params &params) {
     std::string text = "{";
     for (std::size_t i = 0; i < params.size(); ++i) {
         if (i > 0)
@@ -20,8 +19,7 @@ std::string paramsText(const Params &params)
 
 } // namespace
 
-Signal Signal::qact(std::string action, std::string word, std::optional<Params> params)
-{
+Signal Signal::qact(std::string action, std::string word, std::optional<Params> params) {
     Signal s;
     s.kind = SignalKind::Qact;
     s.subject = std::move(action);
@@ -30,8 +28,7 @@ Signal Signal::qact(std::string action, std::string word, std::optional<Params> 
     return s;
 }
 
-Signal Signal::ract(std::string action, std::string word, std::optional<std::string> reason)
-{
+Signal Signal::ract(std::string action, std::string word, std::optional<std::string> reason) {
     Signal s;
     s.kind = SignalKind::Ract;
     s.subject = std::move(action);
@@ -40,39 +37,42 @@ Signal Signal::ract(std::string action, std::string word, std::optional<std::str
     return s;
 }
 
-const char *signalName(SignalKind kind)
-{
+const char *signalName(SignalKind kind) {
     return kNames[static_cast<int>(kind)];
 }
 
-std::optional<SignalKind> signalKindFromName(const std::string &name)
-{
+std::optional<SignalKind> signalKindFromName(const std::string &name) {
     for (int k = 0; k <= static_cast<int>(SignalKind::Rval); ++k)
         if (name == kNames[k])
             return static_cast<SignalKind>(k);
     return std::nullopt;
 }
 
-bool isOutput(SignalKind kind)
-{
+bool isOutput(SignalKind kind) {
     return static_cast<int>(kind) <= static_cast<int>(SignalKind::Qval);
 }
 
-std::vector<std::string> argumentTexts(const Signal &signal)
-{
+std::vector<std::string> argumentTexts(const Signal &signal) {
     std::vector<std::string> args{signal.subject};
     switch (signal.kind) {
     case SignalKind::Qact:
     case SignalKind::Qalarm:
     case SignalKind::Ract:
-    case SignalKind::Rcond: args.push_back(signal.word); break;
-    case SignalKind::Ralt: args.push_back(std::to_string(signal.branch)); break;
-    case SignalKind::Rval: args.push_back(valueText(signal.value)); break;
+    case SignalKind::Rcond:
+        args.push_back(signal.word);
+        break;
+    case SignalKind::Ralt:
+        args.push_back(std::to_string(signal.branch));
+        break;
+    case SignalKind::Rval:
+        args.push_back(valueText(signal.value));
+        break;
     case SignalKind::Qcond:
     case SignalKind::Qevent:
     case SignalKind::Qalt:
     case SignalKind::Qval:
-    case SignalKind::Revent: break;
+    case SignalKind::Revent:
+        break;
     }
     if (signal.params)
         args.push_back(paramsText(*signal.params));
@@ -81,8 +81,7 @@ std::vector<std::string> argumentTexts(const Signal &signal)
     return args;
 }
 
-std::string toText(const Signal &signal)
-{
+std::string toText(const Signal &signal) {
     std::string text = std::string(signalName(signal.kind)) + "(";
     std::vector<std::string> args = argumentTexts(signal);
     for (std::size_t i = 0; i < args.size(); ++i)

@@ -28,8 +28,7 @@ enum class SignalKind {
 // path, a condition, an event, an alternative's number, a data path); `word` the verb
 // (pre, start, effet, end, back / ok, nok, stop, redo, terminate, again / interrupt,
 // late). The JSON form is ["Name", subject, word, params | reason...].
-struct Signal
-{
+struct Signal {
     SignalKind kind = SignalKind::Qact;
     std::string subject;
     std::string word;
@@ -41,7 +40,8 @@ struct Signal
     bool operator==(const Signal &) const = default;
 
     static Signal qact(std::string action, std::string word, std::optional<Params> params = {});
-    static Signal ract(std::string action, std::string word, std::optional<std::string> reason = {});
+    static Signal
+    ract(std::string action, std::string word, std::optional<std::string> reason = {});
 };
 
 const char *signalName(SignalKind kind);

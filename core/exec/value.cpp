@@ -5,8 +5,7 @@
 
 namespace yalta::exec {
 
-std::string numberText(double number)
-{
+std::string numberText(double number) {
     if (std::isfinite(number) && number == std::floor(number) && std::fabs(number) < 1e15)
         return std::to_string(static_cast<long long>(number));
     char buffer[64];
@@ -14,16 +13,13 @@ std::string numberText(double number)
     return std::string(buffer, result.ptr);
 }
 
-std::string valueText(const Value &value)
-{
-    struct Visitor
-    {
+std::string valueText(const Value &value) {
+    struct Visitor {
         std::string operator()(std::monostate) const { return "null"; }
         std::string operator()(bool b) const { return b ? "true" : "false"; }
         std::string operator()(double d) const { return numberText(d); }
         std::string operator()(const std::string &s) const { return s; }
-        std::string operator()(const Vec3 &v) const
-        {
+        std::string operator()(const Vec3 &v) const {
             return "(" + numberText(v.x) + " " + numberText(v.y) + " " + numberText(v.z) + ")";
         }
     };

@@ -6,8 +6,7 @@
 
 namespace yalta::exec {
 
-struct Vec3
-{
+struct Vec3 {
     double x = 0.0;
     double y = 0.0;
     double z = 0.0;
@@ -18,8 +17,7 @@ struct Vec3
 // for a parameter whose evaluation failed (semantics.md §3.3: the query goes out with it).
 using Value = std::variant<std::monostate, bool, double, std::string, Vec3>;
 
-struct Param
-{
+struct Param {
     std::string name;
     Value value;
     bool operator==(const Param &) const = default;

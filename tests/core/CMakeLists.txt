@@ -8,6 +8,7 @@ add_executable(yalta_core_tests
     golden_diagnostics_test.cpp
     cli_test.cpp
     fuzz_corpus_test.cpp
+    interpreter_rules_test.cpp
 )
 target_link_libraries(yalta_core_tests PRIVATE yalta::core yalta::cli yalta::warnings
                       GTest::gtest GTest::gtest_main)
