@@ -27,7 +27,11 @@ public:
         skipBlanks();
         return m_at >= m_text.size();
     }
-    int column() const { return static_cast<int>(m_at) + 1; }
+    // The column of the next character that is not a blank.
+    int column() {
+        skipBlanks();
+        return static_cast<int>(m_at) + 1;
+    }
     char peek() {
         skipBlanks();
         return m_at < m_text.size() ? m_text[m_at] : '\0';

@@ -182,7 +182,7 @@ void ActRunner::startNow() {
         m_machine.emit(Signal::qact(m_path, "effet", m_params));
         setState(State::Done);
         m_machine.setStatus(id(), NodeStatus::Running);
-        (m_frame.gammaPar ? m_frame.gammaPar->gamma : m_machine.planGamma()).push_back(m_path);
+        m_machine.launched(m_frame.gammaPar, m_path);
         m_machine.leaveGraph(m_frame.graphPar, m_node.name.text);
         return;
     }
@@ -311,7 +311,7 @@ void ActRunner::take(const Signal &input) {
             m_machine.emit(Signal::qact(m_path, "effet", m_params));
             setState(State::Done);
             m_machine.setStatus(id(), NodeStatus::Running);
-            (m_frame.gammaPar ? m_frame.gammaPar->gamma : m_machine.planGamma()).push_back(m_path);
+            m_machine.launched(m_frame.gammaPar, m_path);
             m_machine.leaveGraph(m_frame.graphPar, m_node.name.text);
         } else {
             setState(State::Final); // ActAtom 10

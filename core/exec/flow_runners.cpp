@@ -88,9 +88,7 @@ public:
             all = all && branch->finished();
         }
         if (all) {
-            for (const std::string &action : m_state.gamma)
-                m_machine.emit(Signal::qact(action, "end")); // Par 6
-            m_state.gamma.clear();
+            m_machine.stopAll(m_state.gamma); // Par 6
             m_done = true;
             m_machine.setStatus(id(), NodeStatus::Done);
             return true;

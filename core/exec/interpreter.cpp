@@ -140,6 +140,20 @@ int Machine::iterations(const std::string &id) const {
     return it == m_iterations.end() ? 0 : it->second;
 }
 
+void Machine::launched(ParState *gammaPar, const std::string &action) {
+    (gammaPar ? gammaPar->gamma : m_planGamma).push_back(action);
+    ++m_running[action];
+}
+
+void Machine::stopAll(std::vector<std::string> &gamma) {
+    for (const std::string &action : gamma) {
+        emit(Signal::qact(action, "end"));
+        if (--m_running[action] == 0)
+            m_running.erase(action);
+    }
+    gamma.clear();
+}
+
 void Machine::wakeDelayed(ParState &par) {
     // Each removal sends Ract(b, again) to every delayed action of the graph.
     std::vector<ActRunner *> delayed = std::move(par.delayed);
@@ -220,7 +234,11 @@ void Machine::route(const std::vector<Signal> &inputs,
             }
             Runner *r = find(WaitKind::Action, input.subject);
             if (!r) {
-                ignore(input, "action '" + input.subject + "' waits for no answer");
+                ignore(input, m_running.count(input.subject)
+                                  ? "'" + input.subject
+                                        + "' is a continuous action already "
+                                          "launched: the plan stops it itself"
+                                  : "action '" + input.subject + "' waits for no answer");
                 break;
             }
             if (!r->accepts(input, reason)) {
@@ -336,9 +354,7 @@ Reaction Machine::react(const std::vector<Signal> &inputs) {
         }
         if (m_root->finished()) {
             // Decision: continuous actions launched outside any par stop with the plan.
-            for (const std::string &action : m_planGamma)
-                emit(Signal::qact(action, "end"));
-            m_planGamma.clear();
+            stopAll(m_planGamma);
             m_completed = true;
         }
     } else {

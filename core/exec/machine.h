@@ -127,8 +127,10 @@ public:
     const lang::Program &program() const { return m_program; }
     const ActionTable *localActions(const lang::ClassDecl *cls) const;
     const lang::SyncDecl *syncFor(const lang::Node &par, const lang::ClassDecl *owner) const;
-    // Continuous actions launched outside any par: stopped when the plan ends.
-    std::vector<std::string> &planGamma() { return m_planGamma; }
+    // A continuous action launched into gamma (the plan's when gamma is null).
+    void launched(ParState *gammaPar, const std::string &action);
+    // Stops the continuous actions of gamma (Par 6, or the end of the plan).
+    void stopAll(std::vector<std::string> &gamma);
     // A runner asks to run again in the next reaction without input (tq T).
     void wantsAnotherReaction() { m_moveWithoutInput = true; }
 
@@ -158,7 +160,8 @@ private:
     std::unique_ptr<Runner> m_root;
     std::unordered_map<std::string, NodeStatus> m_status;
     std::unordered_map<std::string, int> m_iterations;
-    std::vector<std::string> m_planGamma;
+    std::vector<std::string> m_planGamma;           // continuous actions launched outside any par
+    std::unordered_map<std::string, int> m_running; // launched continuous actions, by path
     InterpreterObserver *m_observer = nullptr;
     Reaction *m_current = nullptr;
     long long m_askOrder = 0;

@@ -9,6 +9,8 @@ add_executable(yalta_core_tests
     cli_test.cpp
     fuzz_corpus_test.cpp
     interpreter_rules_test.cpp
+    golden_trace_test.cpp
+    scripted_run_test.cpp
 )
 target_link_libraries(yalta_core_tests PRIVATE yalta::core yalta::cli yalta::warnings
                       GTest::gtest GTest::gtest_main)

@@ -1,0 +1,62 @@
+// Golden traces (tests/golden/traces/<case>/plan.yalta, script.env, expected.jsonl): the
+// JSONL trace of `yalta run --no-world --script` must be exactly the expected one, and
+// the same on every run.
+
+#include "control/scripted_run.h"
+#include "lang/analysis.h"
+#include "test_support.h"
+
+#include <gtest/gtest.h>
+#include <sstream>
+
+using namespace yalta;
+using namespace yalta::test;
+
+namespace {
+
+std::string traceOf(const std::filesystem::path &folder) {
+    lang::Analysis analysis = lang::analyze(readText(folder / "plan.yalta"));
+    EXPECT_FALSE(lang::hasErrors(analysis.diagnostics)) << describe(analysis.diagnostics);
+    Result<control::EnvironmentScript> script =
+        control::parseEnvironmentScript(readText(folder / "script.env"));
+    EXPECT_TRUE(script) << (script ? "" : script.error());
+    control::ScriptedEnvironment environment(script ? script.value()
+                                                    : control::EnvironmentScript{});
+    std::ostringstream out;
+    control::TraceWriter trace(out);
+    control::runScripted(analysis.program, environment, {}, trace);
+    return out.str();
+}
+
+class GoldenTrace : public testing::TestWithParam<std::filesystem::path> {};
+
+std::vector<std::filesystem::path> goldenFolders() {
+    std::vector<std::filesystem::path> folders;
+    for (const auto &plan : filesIn(sourceDir() / "tests" / "golden" / "traces", ".yalta"))
+        folders.push_back(plan.parent_path());
+    return folders;
+}
+
+std::string caseName(const testing::TestParamInfo<std::filesystem::path> &info) {
+    std::string name = info.param.filename().string();
+    for (char &c : name)
+        if (!std::isalnum(static_cast<unsigned char>(c)))
+            c = '_';
+    return name;
+}
+
+} // namespace
+
+TEST_P(GoldenTrace, traceIsTheExpectedOne) {
+    EXPECT_EQ(traceOf(GetParam()), readText(GetParam() / "expected.jsonl"));
+}
+
+TEST_P(GoldenTrace, traceIsDeterministic) {
+    EXPECT_EQ(traceOf(GetParam()), traceOf(GetParam()));
+}
+
+INSTANTIATE_TEST_SUITE_P(Traces, GoldenTrace, testing::ValuesIn(goldenFolders()), caseName);
+
+TEST(GoldenTraceFolder, holdsTheCasesOfTheInterpreterIssue) {
+    EXPECT_GE(goldenFolders().size(), 7u);
+}
