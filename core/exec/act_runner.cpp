@@ -144,21 +144,21 @@ void ActRunner::finish() {
 void ActRunner::passed() {
     int v = vertex();
     if (v >= 0 && m_frame.graphPar->runtime.inGraph(v)) {
-        std::vector<int> members = m_frame.graphPar->runtime.groupMembers(v);
-        if (members.size() > 1) {
+        GraphRuntime &graph = m_frame.graphPar->runtime;
+        if (graph.membersInGraph(v) > 1) {
             // Decision (simultaneous start): wait armed until every partner has passed.
             ParState &par = *m_frame.graphPar;
             par.armed[v] = this;
-            for (int m : members)
-                if (!par.armed.count(m)) {
-                    setState(State::Armed);
-                    return;
-                }
+            if (++par.armedIn[graph.group(v)] < graph.membersInGraph(v)) {
+                setState(State::Armed);
+                return;
+            }
             std::vector<ActRunner *> group;
-            for (int m : members) {
+            for (int m : graph.groupMembers(v)) {
                 group.push_back(par.armed[m]);
                 par.armed.erase(m);
             }
+            par.armedIn.erase(graph.group(v));
             for (ActRunner *member : group)
                 member->startNow();
             return;

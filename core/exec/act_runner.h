@@ -16,7 +16,7 @@ public:
     bool finished() const override { return m_state == State::Done; }
     void collectWaiting(std::vector<Runner *> &out) override;
     WaitKind waitKind() const override;
-    std::string waitName() const override { return m_path; }
+    const std::string &waitName() const override { return m_path; }
     bool accepts(const Signal &input, std::string &reason) const override;
     void take(const Signal &input) override;
     Waiting describeWait() const override;

@@ -95,7 +95,7 @@ Signal CondRunner::question() const {
     return q;
 }
 
-std::string CondRunner::waitName() const {
+const std::string &CondRunner::waitName() const {
     return m_node.guards[m_guard].condition.text;
 }
 

@@ -39,7 +39,7 @@ public:
     CondRunner(Machine &machine, const lang::Node &node, Frame frame);
     bool sweep() override;
     bool finished() const override { return m_phase == Phase::Done; }
-    std::string waitName() const override;
+    const std::string &waitName() const override;
     bool accepts(const Signal &input, std::string &reason) const override;
     Waiting describeWait() const override;
 
@@ -59,7 +59,7 @@ public:
     TqRunner(Machine &machine, const lang::Node &node, Frame frame);
     bool sweep() override;
     bool finished() const override { return m_phase == Phase::Done; }
-    std::string waitName() const override { return m_node.guards.front().condition.text; }
+    const std::string &waitName() const override { return m_node.guards.front().condition.text; }
     bool accepts(const Signal &input, std::string &reason) const override;
     Waiting describeWait() const override;
 
@@ -79,7 +79,7 @@ public:
     AltRunner(Machine &machine, const lang::Node &node, Frame frame);
     bool sweep() override;
     bool finished() const override { return m_phase == Phase::Done; }
-    std::string waitName() const override { return m_path; }
+    const std::string &waitName() const override { return m_path; }
     bool accepts(const Signal &input, std::string &reason) const override;
     Waiting describeWait() const override;
 
@@ -97,7 +97,7 @@ public:
     ReactRunner(Machine &machine, const lang::Node &node, Frame frame);
     bool sweep() override;
     bool finished() const override { return m_phase == Phase::Done; }
-    std::string waitName() const override { return m_node.name.text; }
+    const std::string &waitName() const override { return m_node.name.text; }
     bool accepts(const Signal &input, std::string &reason) const override;
     Waiting describeWait() const override;
 

@@ -8,16 +8,19 @@ GraphRuntime::GraphRuntime(lang::SyncGraph graph)
     , m_successors(m_graph.size())
     , m_predecessors(m_graph.size())
     , m_blocking(m_graph.size(), 0)
-    , m_members(m_graph.size()) {
+    , m_members(m_graph.size())
+    , m_inGraphCount(m_graph.size(), 0) {
     for (auto [a, b] : m_graph.edges()) {
         m_successors[static_cast<std::size_t>(a)].push_back(b);
         m_predecessors[static_cast<std::size_t>(b)].push_back(a);
         if (m_graph.group(a) != m_graph.group(b))
             ++m_blocking[static_cast<std::size_t>(m_graph.group(b))];
     }
-    for (std::size_t v = 0; v < m_graph.size(); ++v)
-        m_members[static_cast<std::size_t>(m_graph.group(static_cast<int>(v)))].push_back(
-            static_cast<int>(v));
+    for (std::size_t v = 0; v < m_graph.size(); ++v) {
+        std::size_t g = static_cast<std::size_t>(m_graph.group(static_cast<int>(v)));
+        m_members[g].push_back(static_cast<int>(v));
+        ++m_inGraphCount[g];
+    }
 }
 
 bool GraphRuntime::ready(int v) const {
@@ -31,6 +34,7 @@ bool GraphRuntime::remove(int v) {
         return false;
     m_inGraph[static_cast<std::size_t>(v)] = 0;
     int group = m_graph.group(v);
+    --m_inGraphCount[static_cast<std::size_t>(group)];
     for (int w : m_successors[static_cast<std::size_t>(v)])
         if (inGraph(w) && m_graph.group(w) != group)
             --m_blocking[static_cast<std::size_t>(m_graph.group(w))];

@@ -21,8 +21,12 @@ public:
     // supp(G, v); true if v was in the graph.
     bool remove(int v);
 
-    // The group's members still in the graph, in term order.
+    // The group's members still in the graph, in term order, and how many there are.
     std::vector<int> groupMembers(int v) const;
+    int membersInGraph(int v) const {
+        return m_inGraphCount[static_cast<std::size_t>(m_graph.group(v))];
+    }
+    int group(int v) const { return m_graph.group(v); }
     const lang::SyncGraph &graph() const { return m_graph; }
 
 private:
@@ -33,6 +37,7 @@ private:
     // by group: edges into the group from outside, both ends still in the graph
     std::vector<int> m_blocking;
     std::vector<std::vector<int>> m_members; // by group, in term order
+    std::vector<int> m_inGraphCount;         // by group
 };
 
 } // namespace yalta::exec

@@ -163,24 +163,25 @@ void Machine::wakeDelayed(ParState &par) {
             runner->wake();
 }
 
-void Machine::startArmedIfComplete(ParState &par) {
+void Machine::startArmedIfComplete(ParState &par, int group) {
     // A member that left the graph no longer counts: its armed partners may now start.
-    std::vector<int> ready;
-    for (const auto &[v, runner] : par.armed) {
-        std::vector<int> members = par.runtime.groupMembers(v);
-        bool all = std::all_of(members.begin(), members.end(),
-                               [&](int m) { return par.armed.count(m) > 0; });
-        if (all)
-            ready.push_back(v);
+    auto armed = par.armedIn.find(group);
+    if (armed == par.armedIn.end() || armed->second == 0)
+        return;
+    std::vector<int> members;
+    for (const auto &[v, runner] : par.armed)
+        if (par.runtime.group(v) == group)
+            members.push_back(v);
+    if (static_cast<int>(members.size()) < par.runtime.membersInGraph(members.front()))
+        return;
+    par.armedIn.erase(armed);
+    std::vector<ActRunner *> starting;
+    for (int v : members) {
+        starting.push_back(par.armed[v]);
+        par.armed.erase(v);
     }
-    for (int v : ready) {
-        auto it = par.armed.find(v);
-        if (it == par.armed.end())
-            continue;
-        ActRunner *runner = it->second;
-        par.armed.erase(it);
+    for (ActRunner *runner : starting)
         runner->startNow();
-    }
 }
 
 void Machine::leaveGraph(ParState *par, const std::string &action) {
@@ -190,7 +191,7 @@ void Machine::leaveGraph(ParState *par, const std::string &action) {
     if (!par->runtime.remove(v))
         return; // an action that was no vertex sends nothing
     wakeDelayed(*par);
-    startArmedIfComplete(*par);
+    startArmedIfComplete(*par, par->runtime.group(v));
 }
 
 void Machine::leaveGraphAll(const lang::Node &subtree, const Frame &frame) {
@@ -218,11 +219,28 @@ void Machine::skip(const lang::Node &subtree, const Frame &frame) {
 void Machine::route(const std::vector<Signal> &inputs,
                     std::vector<Runner *> &waiting,
                     std::unordered_map<Runner *, std::vector<Signal>> &assigned) {
-    auto find = [&](WaitKind kind, const std::string &name) -> Runner * {
+    // The waiting runners by what they wait for. A reaction with a handful of inputs scans
+    // the list (cheaper than building a table); one with many, such as the ok of every
+    // member of a large `with` group, indexes it first so that routing stays linear.
+    const bool indexed = inputs.size() > 8;
+    std::unordered_map<std::string_view, std::vector<Runner *>> index[6];
+    if (indexed)
+        for (Runner *r : waiting)
+            index[static_cast<int>(r->waitKind())][r->waitName()].push_back(r);
+    auto named = [&](WaitKind kind, const std::string &name) {
+        if (indexed) {
+            auto it = index[static_cast<int>(kind)].find(name);
+            return it == index[static_cast<int>(kind)].end() ? std::vector<Runner *>{} : it->second;
+        }
+        std::vector<Runner *> found;
         for (Runner *r : waiting)
             if (r->waitKind() == kind && r->waitName() == name)
-                return r;
-        return nullptr;
+                found.push_back(r);
+        return found;
+    };
+    auto find = [&](WaitKind kind, const std::string &name) -> Runner * {
+        std::vector<Runner *> found = named(kind, name);
+        return found.empty() ? nullptr : found.front();
     };
     for (const Signal &input : inputs) {
         std::string reason;
@@ -262,9 +280,8 @@ void Machine::route(const std::vector<Signal> &inputs,
         case SignalKind::Rcond: {
             // Replies go to the nodes asking the same condition in the order they asked.
             Runner *best = nullptr;
-            for (Runner *r : waiting)
-                if (r->waitKind() == WaitKind::Condition && r->waitName() == input.subject
-                    && assigned[r].empty() && (!best || r->askedAt() < best->askedAt()))
+            for (Runner *r : named(WaitKind::Condition, input.subject))
+                if (assigned[r].empty() && (!best || r->askedAt() < best->askedAt()))
                     best = r;
             if (!best) {
                 ignore(input, "no node waits for condition '" + input.subject + "'");
@@ -279,9 +296,8 @@ void Machine::route(const std::vector<Signal> &inputs,
         }
         case SignalKind::Revent: {
             bool any = false;
-            for (Runner *r : waiting)
-                if (r->waitKind() == WaitKind::Event && r->waitName() == input.subject
-                    && assigned[r].empty()) {
+            for (Runner *r : named(WaitKind::Event, input.subject))
+                if (assigned[r].empty()) {
                     assigned[r].push_back(input);
                     any = true;
                 }

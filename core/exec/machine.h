@@ -31,7 +31,8 @@ struct ParState {
 
     GraphRuntime runtime;
     std::vector<ActRunner *> delayed;
-    std::map<int, ActRunner *> armed; // by vertex, so term order
+    std::map<int, ActRunner *> armed;     // by vertex, so term order
+    std::unordered_map<int, int> armedIn; // by group: how many members are armed
     std::vector<std::string> gamma;
 };
 
@@ -63,7 +64,7 @@ public:
     virtual void collectWaiting(std::vector<Runner *> &out);
     virtual WaitKind waitKind() const { return WaitKind::None; }
     // For routing: the name an input must carry to reach this runner.
-    virtual std::string waitName() const { return {}; }
+    virtual const std::string &waitName() const { return m_node.name.text; }
     // Whether this runner would take the input; if not, why.
     virtual bool accepts(const Signal &input, std::string &reason) const;
     virtual void take(const Signal &input);
@@ -150,7 +151,7 @@ private:
                std::unordered_map<Runner *, std::vector<Signal>> &assigned);
     void ignore(const Signal &signal, std::string reason);
     void wakeDelayed(ParState &par);
-    void startArmedIfComplete(ParState &par);
+    void startArmedIfComplete(ParState &par, int group);
 
     const lang::Program &m_program;
     ActionTable m_planActions;

@@ -1,0 +1,119 @@
+// The interpreter against the interpreter issue's targets (in-process, no trace): a
+// sequence of 100,000 atomic actions answered at once; end events in a par of many
+// running branches; a `with` group of many actions starting in one reaction.
+
+#include "exec/interpreter.h"
+#include "lang/analysis.h"
+
+#include <benchmark/benchmark.h>
+#include <chrono>
+
+using namespace yalta;
+
+namespace {
+
+std::string sequencePlan(int actions) {
+    std::string text = "(class step (kind atomic))\n";
+    std::string seq = "(plan p (params) (seq";
+    for (int i = 0; i < actions; ++i) {
+        text += "(action a" + std::to_string(i) + " step)\n";
+        seq += " (act ActAtom a" + std::to_string(i) + ")";
+    }
+    return text + seq + "))";
+}
+
+// branches branches of `depth` actions each, every branch in one par, with or without a
+// `with` rule joining the first action of every branch.
+std::string parPlan(int branches, int depth, bool withGroup) {
+    std::string text = "(class step (kind atomic))\n";
+    std::string sync = "(sync G";
+    std::string par = "(plan p (params) (seq (par " + std::string(withGroup ? "G" : "none");
+    for (int b = 0; b < branches; ++b) {
+        par += " (seq";
+        for (int k = 0; k < depth; ++k) {
+            std::string name = "a" + std::to_string(b) + "_" + std::to_string(k);
+            text += "(action " + name + " step)\n";
+            par += " (act ActAtom " + name + ")";
+        }
+        par += ")";
+        if (withGroup && b > 0)
+            sync += " (with a0_0 a" + std::to_string(b) + "_0)";
+    }
+    return text + (withGroup ? sync + ")\n" : "") + par + ")))";
+}
+
+// The answers an environment that replies at once gives to outputs.
+std::vector<exec::Signal> answers(const std::vector<exec::Signal> &outputs) {
+    std::vector<exec::Signal> in;
+    for (const exec::Signal &s : outputs) {
+        if (s.kind != exec::SignalKind::Qact)
+            continue;
+        if (s.word == "pre")
+            in.push_back(exec::Signal::ract(s.subject, "ok"));
+        else if (s.word == "start")
+            in.push_back(exec::Signal::ract(s.subject, "end"));
+    }
+    return in;
+}
+
+void BM_SequenceOfAtomicActions(benchmark::State &state) {
+    lang::Analysis analysis = lang::analyze(sequencePlan(static_cast<int>(state.range(0))));
+    long long reactions = 0;
+    for (auto _ : state) {
+        exec::Interpreter interpreter(analysis.program);
+        std::vector<exec::Signal> inputs;
+        while (!interpreter.completed()) {
+            exec::Reaction r = interpreter.react(inputs);
+            inputs = answers(r.outputs);
+            ++reactions;
+        }
+    }
+    state.counters["ns_per_action"] = benchmark::Counter(
+        static_cast<double>(state.range(0)) * static_cast<double>(state.iterations()),
+        benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+    state.counters["reactions"] =
+        static_cast<double>(reactions) / static_cast<double>(state.iterations());
+}
+
+// Every branch runs its first action; then one branch's action ends per reaction.
+void BM_EndEventInAParOfRunningBranches(benchmark::State &state) {
+    int branches = static_cast<int>(state.range(0));
+    lang::Analysis analysis = lang::analyze(parPlan(branches, 2, false));
+    for (auto _ : state) {
+        state.PauseTiming();
+        exec::Interpreter interpreter(analysis.program);
+        std::vector<exec::Signal> inputs = answers(interpreter.react({}).outputs);
+        interpreter.react(inputs); // every first action is running now
+        state.ResumeTiming();
+        for (int b = 0; b < branches; ++b)
+            interpreter.react({exec::Signal::ract("a" + std::to_string(b) + "_0", "end")});
+    }
+    state.counters["us_per_end_event"] =
+        benchmark::Counter(static_cast<double>(branches) * static_cast<double>(state.iterations()),
+                           benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+
+// A `with` group across all branches: the reaction in which the last member passes
+// starts them all.
+void BM_WithGroupStartsInOneReaction(benchmark::State &state) {
+    int branches = static_cast<int>(state.range(0));
+    lang::Analysis analysis = lang::analyze(parPlan(branches, 1, true));
+    for (auto _ : state) {
+        state.PauseTiming();
+        exec::Interpreter interpreter(analysis.program);
+        std::vector<exec::Signal> inputs = answers(interpreter.react({}).outputs);
+        state.ResumeTiming();
+        exec::Reaction r = interpreter.react(inputs);
+        benchmark::DoNotOptimize(r.outputs.size());
+    }
+}
+
+} // namespace
+
+BENCHMARK(BM_SequenceOfAtomicActions)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_EndEventInAParOfRunningBranches)
+    ->Arg(100)
+    ->Arg(1000)
+    ->Arg(10000)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_WithGroupStartsInOneReaction)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond);
