@@ -104,6 +104,7 @@ void CondRunner::choose(std::size_t branch) {
     for (std::size_t j = m_guard; j < m_node.children.size(); ++j)
         if (j != branch)
             m_machine.skip(m_node.children[j], m_frame);
+    m_machine.setStatus(id(), NodeStatus::Running);
     m_branch = makeRunner(m_machine, m_node.children[branch], m_frame);
     m_phase = Phase::Branch;
 }
@@ -182,6 +183,7 @@ Signal TqRunner::question() const {
 void TqRunner::startIteration() {
     m_machine.setIterations(id(), ++m_iterations);
     m_lastStart = m_machine.reactionNumber();
+    m_machine.setStatus(id(), NodeStatus::Running);
     m_branch = makeRunner(m_machine, m_node.children.front(), m_frame);
     m_phase = Phase::Branch;
 }
@@ -292,6 +294,7 @@ void AltRunner::answered(const Signal &input) {
     for (std::size_t j = 0; j < m_node.children.size(); ++j)
         if (j != chosen)
             m_machine.skip(m_node.children[j], m_frame);
+    m_machine.setStatus(id(), NodeStatus::Running);
     m_branch = makeRunner(m_machine, m_node.children[chosen], m_frame); // Alt 2
     m_phase = Phase::Branch;
 }

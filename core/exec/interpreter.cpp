@@ -70,14 +70,18 @@ Machine::Machine(const lang::Program &program)
             table.emplace(a.name.text, &a);
     }
     m_planScope = newScope();
-    if (program.plan) {
+    if (program.plan)
         for (const lang::Binding &param : program.plan->params)
             m_planScope->bind(param.name.text, &param.value, newScope());
-        Frame root;
-        root.scope = m_planScope;
-        root.actions = &m_planActions;
-        m_root = makeRunner(*this, program.plan->body, root);
-    }
+}
+
+void Machine::start()
+{
+    // Par 1 and Seq 1 start with the first reaction, where an observer sees them.
+    Frame root;
+    root.scope = m_planScope;
+    root.actions = &m_planActions;
+    m_root = makeRunner(*this, m_program.plan->body, root);
 }
 
 EvalScope *Machine::newScope() {
@@ -352,6 +356,8 @@ Reaction Machine::react(const std::vector<Signal> &inputs) {
     m_current = &reaction;
     ++m_reactionNumber;
     m_moveWithoutInput = false;
+    if (!m_root && m_program.plan && !m_completed)
+        start();
     if (m_root && !m_completed) {
         // Phase 1: the inputs go to the nodes waiting when the reaction began, in term order.
         std::vector<Runner *> waiting;

@@ -146,6 +146,7 @@ public:
     EvalScope *newScope();
 
 private:
+    void start();
     void route(const std::vector<Signal> &inputs,
                std::vector<Runner *> &waiting,
                std::unordered_map<Runner *, std::vector<Signal>> &assigned);

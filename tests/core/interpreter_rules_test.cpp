@@ -406,3 +406,41 @@ TEST(Rules, IgnoredInputs_stopWinsOverEndInOneReaction) {
     EXPECT_EQ(run.react("Ract(a, end), Ract(a, stop)"), Texts{"Qalarm(a, interrupt)"});
     EXPECT_EQ(run.ignoredReasons(), Texts{"stop wins over end in one reaction"});
 }
+
+namespace {
+
+class RecordingObserver : public exec::InterpreterObserver
+{
+public:
+    void statusChanged(const std::string &id, exec::NodeStatus status) override
+    {
+        events.push_back(id + " " + exec::statusName(status));
+    }
+    void loopIteration(const std::string &id, int iteration) override
+    {
+        events.push_back(id + " iteration " + std::to_string(iteration));
+    }
+    void signalEmitted(const exec::Signal &signal) override { events.push_back(exec::toText(signal)); }
+    std::vector<std::string> events;
+};
+
+} // namespace
+
+TEST(Observer, reportsStatusChangesAndSignalsInFiringOrder)
+{
+    PlanRun run(planOf("(condition more (< *n 1)) (action a step (who \"w\"))",
+                       "(seq (tq (condition more) (seq (act ActAtom a))))"));
+    RecordingObserver observer;
+    run.interpreter().setObserver(&observer);
+    run.react();
+    run.react("Rcond(more, ok)");
+    run.react("Ract(a, ok)");
+    run.react("Ract(a, end)");
+    run.react("Rcond(more, nok)");
+    EXPECT_EQ(observer.events,
+              (Texts{"0 running", "0.0 running", "Qcond(more, {})", "0.0 checking",
+                     "0.0 iteration 1", "0.0 running", "0.0.0 running", "Qact(a, pre, {who: w})", "0.0.0.0 checking",
+                     "Qact(a, start, {who: w})", "0.0.0.0 running", "Qact(a, effet, {who: w})",
+                     "0.0.0.0 done", "0.0.0 done", "Qcond(more, {})", "0.0 checking", "0.0 done",
+                     "0 done"}));
+}
