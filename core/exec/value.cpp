@@ -20,7 +20,10 @@ std::string valueText(const Value &value) {
         std::string operator()(double d) const { return numberText(d); }
         std::string operator()(const std::string &s) const { return s; }
         std::string operator()(const Vec3 &v) const {
-            return "(" + numberText(v.x) + " " + numberText(v.y) + " " + numberText(v.z) + ")";
+            // Appended, not concatenated: GCC 12 warns falsely (-Wrestrict) on "(" + string.
+            std::string text = "(";
+            text.append(numberText(v.x)).append(" ").append(numberText(v.y)).append(" ");
+            return text.append(numberText(v.z)).append(")");
         }
     };
     return std::visit(Visitor{}, value);
