@@ -2,8 +2,9 @@
 
 namespace yalta::exec::detail {
 
-ActRunner::ActRunner(Machine &machine, const lang::Node &node, Frame frame)
-    : Runner(machine, node, std::move(frame)) {
+ActRunner::ActRunner(Machine &machine, const lang::Node &node, Frame frame, Runner *parent,
+                     TermKey key)
+    : Runner(machine, node, std::move(frame), parent, std::move(key)) {
     // In a checkpoint the name may already be a path; otherwise the body's prefix makes it one.
     m_path = m_frame.pathPrefix + m_node.name.text;
     auto it = m_frame.actions->find(m_node.name.text);
@@ -24,6 +25,7 @@ bool ActRunner::ready() const {
 
 void ActRunner::setState(State state) {
     m_state = state;
+    waitChanged();
     switch (state) {
     case State::Nil:
         m_machine.setStatus(id(), NodeStatus::Pending);
@@ -69,14 +71,14 @@ Params ActRunner::evaluatedParams(std::string &error) const {
     return params;
 }
 
-bool ActRunner::sweep() {
+void ActRunner::step() {
     switch (m_state) {
     case State::Nil: {
         // ActAtom 1 / 2: ready? Qact(a, pre, prem ρ), await : delay.
         if (!ready()) {
             setState(State::Delay);
             m_frame.graphPar->delayed.push_back(this);
-            return true;
+            return;
         }
         std::vector<std::string> paths;
         for (const lang::Binding &actual : m_decl->actuals)
@@ -91,7 +93,7 @@ bool ActRunner::sweep() {
                 m_machine.emit(std::move(q));
             }
             setState(State::Reading);
-            return true;
+            return;
         }
         [[fallthrough]]; // one rule: nil -> Qact(a, pre, prem ρ), await
     }
@@ -107,38 +109,31 @@ bool ActRunner::sweep() {
             m_machine.emit(std::move(alarm));
             m_trapped = Trapped::ByPrecondition;
             setState(State::Trap);
-            return true;
+            return;
         }
         m_machine.emit(Signal::qact(m_path, "pre", m_params));
         m_askedAt = m_machine.nextAskOrder();
         setState(State::Await);
-        return true;
+        return;
     }
-    case State::Body:
-        // ActComp: (seq BODY (act ActComp a final)).
-        if (m_body->sweep()) {
-            if (m_body->finished())
-                setState(State::Final);
-            return true;
-        }
-        if (m_body->finished()) {
-            setState(State::Final);
-            return true;
-        }
-        return false;
-    case State::Final:
-        finish();
-        return true;
-    default:
-        return false;
+    case State::Final: finishAction(); return;
+    default: return;
     }
 }
 
+void ActRunner::childFinished(Runner &) {
+    // ActComp: (seq BODY (act ActComp a final)): final fires when the agenda comes back.
+    m_machine.bury(std::move(m_body));
+    setState(State::Final);
+    schedule();
+}
+
 // ActAtom 7 / ActComp 5: final -> Qact(a, effet, prem ρ), leave G, again to the delayed.
-void ActRunner::finish() {
+void ActRunner::finishAction() {
     m_machine.emit(Signal::qact(m_path, "effet", m_params));
     setState(State::Done);
     m_machine.leaveGraph(m_frame.graphPar, m_node.name.text);
+    finish();
 }
 
 void ActRunner::passed() {
@@ -180,10 +175,7 @@ void ActRunner::startNow() {
         // ActCont: start, then its effects at once; it leaves the graph and joins γ.
         m_machine.emit(Signal::qact(m_path, "start", m_params));
         m_machine.emit(Signal::qact(m_path, "effet", m_params));
-        setState(State::Done);
-        m_machine.setStatus(id(), NodeStatus::Running);
-        m_machine.launched(m_frame.gammaPar, m_path);
-        m_machine.leaveGraph(m_frame.graphPar, m_node.name.text);
+        launch();
         return;
     }
     case lang::ClassKind::Composite: {
@@ -199,8 +191,9 @@ void ActRunner::startNow() {
         body.idPrefix = id() + ":";
         body.actions = m_machine.localActions(m_class);
         body.owner = m_class;
-        m_body = makeRunner(m_machine, *m_class->body, body);
+        m_body = makeRunner(m_machine, *m_class->body, body, this, childKey(0));
         setState(State::Body);
+        m_body->begin();
         return;
     }
     }
@@ -219,18 +212,32 @@ void ActRunner::trap(Trapped cause,
     setState(State::Trap);
 }
 
+void ActRunner::launch() {
+    // A continuous action reduces once launched: it leaves the graph and joins γ.
+    setState(State::Done);
+    m_machine.setStatus(id(), NodeStatus::Running);
+    m_machine.launched(m_frame.gammaPar, m_path);
+    m_machine.leaveGraph(m_frame.graphPar, m_node.name.text);
+    finish();
+}
+
 void ActRunner::wake() {
     m_machine.emitInternal(Signal::ract(m_path, "again"));
     setState(State::Nil);
+    schedule();
 }
 
-void ActRunner::collectWaiting(std::vector<Runner *> &out) {
-    if (m_state == State::Body) {
-        m_body->collectWaiting(out);
-        return;
-    }
-    if (waitKind() != WaitKind::None || m_state == State::Delay || m_state == State::Armed)
-        out.push_back(this);
+bool ActRunner::listedAsWaiting() const {
+    return waitKind() != WaitKind::None || m_state == State::Delay || m_state == State::Armed;
+}
+
+std::vector<std::string> ActRunner::expectedPaths() const {
+    std::vector<std::string> paths;
+    if (m_state == State::Reading)
+        for (const std::string &path : m_reader.paths())
+            if (m_reader.expects(path))
+                paths.push_back(path);
+    return paths;
 }
 
 WaitKind ActRunner::waitKind() const {
@@ -246,13 +253,9 @@ WaitKind ActRunner::waitKind() const {
     }
 }
 
-bool ActRunner::expectsValue(const std::string &path) const {
-    return m_state == State::Reading && m_reader.expects(path);
-}
-
 bool ActRunner::accepts(const Signal &input, std::string &reason) const {
     if (input.kind == SignalKind::Rval)
-        return expectsValue(input.subject);
+        return m_state == State::Reading && m_reader.expects(input.subject);
     const std::string &w = input.word;
     bool composite = m_class && m_class->kind == lang::ClassKind::Composite;
     if (w == "ok" || w == "nok") {
@@ -286,8 +289,12 @@ bool ActRunner::accepts(const Signal &input, std::string &reason) const {
 void ActRunner::take(const Signal &input) {
     if (input.kind == SignalKind::Rval) {
         m_reader.receive(input.subject, input.value);
-        if (m_reader.complete())
+        if (m_reader.complete()) {
             setState(State::Asking); // goes on in this reaction (§3.3)
+            schedule();
+        } else {
+            waitChanged();
+        }
         return;
     }
     const std::string &w = input.word;
@@ -297,24 +304,24 @@ void ActRunner::take(const Signal &input) {
         trap(Trapped::ByPrecondition, "pre", input.reason); // ActAtom 4
     } else if (w == "end") {
         setState(State::Final); // ActAtom 5
+        schedule();
     } else if (w == "stop") {
         trap(Trapped::ByStop, "interrupt", input.reason); // ActAtom 6
     } else if (w == "redo") {
         m_reader.reset();
         setState(State::Nil); // ActAtom 8
+        schedule();
     } else if (w == "back") {
         m_machine.emit(Signal::qact(m_path, "back", m_params)); // ActAtom 9
         setState(State::Exec);
     } else if (w == "terminate") {
         if (m_class && m_class->kind == lang::ClassKind::Continuous) {
-            // ActCont: reduces as if launched: effects applied, into γ, no start signal.
+            // ActCont 6: reduces as if launched: effects applied, into γ, no start signal.
             m_machine.emit(Signal::qact(m_path, "effet", m_params));
-            setState(State::Done);
-            m_machine.setStatus(id(), NodeStatus::Running);
-            m_machine.launched(m_frame.gammaPar, m_path);
-            m_machine.leaveGraph(m_frame.graphPar, m_node.name.text);
+            launch();
         } else {
             setState(State::Final); // ActAtom 10
+            schedule();
         }
     }
 }

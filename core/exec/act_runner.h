@@ -10,17 +10,18 @@ namespace yalta::exec::detail {
 // expanded body with its own parameter scope.
 class ActRunner : public Runner {
 public:
-    ActRunner(Machine &machine, const lang::Node &node, Frame frame);
+    ActRunner(Machine &machine, const lang::Node &node, Frame frame, Runner *parent, TermKey key);
 
-    bool sweep() override;
-    bool finished() const override { return m_state == State::Done; }
-    void collectWaiting(std::vector<Runner *> &out) override;
+    void begin() override { schedule(); }
+    void step() override;
+    void childFinished(Runner &body) override;
     WaitKind waitKind() const override;
+    bool listedAsWaiting() const override;
+    std::vector<std::string> expectedPaths() const override;
     const std::string &waitName() const override { return m_path; }
     bool accepts(const Signal &input, std::string &reason) const override;
     void take(const Signal &input) override;
     Waiting describeWait() const override;
-    bool expectsValue(const std::string &path) const override;
 
     // Called by the machine when the last member of the group passed.
     void startNow();
@@ -35,7 +36,8 @@ private:
     int vertex() const;
     void passed(); // the preconditions hold: start now, or wait armed for the partners
     void trap(Trapped cause, const std::string &word, const std::optional<std::string> &reason);
-    void finish();
+    void finishAction();
+    void launch();
     void setState(State state);
     Params evaluatedParams(std::string &error) const;
 

@@ -30,7 +30,7 @@ void AskingRunner::ask() {
         for (const EvalScope::Bound &bound : m_frame.scope->params())
             collectDataPaths(*bound.expr, *bound.scope, paths);
     if (!m_reader.start(std::move(paths))) {
-        m_phase = Phase::Asking;
+        sendQuestion();
         return;
     }
     m_askedAt = m_machine.nextAskOrder();
@@ -40,25 +40,40 @@ void AskingRunner::ask() {
         q.subject = path;
         m_machine.emit(std::move(q));
     }
-    m_phase = Phase::Reading;
+    setPhase(Phase::Reading);
 }
 
-bool AskingRunner::sendQuestion() {
+void AskingRunner::sendQuestion() {
     Signal q = question();
     if (q.kind != SignalKind::Qalt)
         q.params = scopeParams();
     m_machine.emit(std::move(q));
     m_askedAt = m_machine.nextAskOrder();
-    m_phase = Phase::Await;
+    setPhase(Phase::Await);
     m_machine.setStatus(id(), NodeStatus::Checking);
-    return true;
 }
 
-void AskingRunner::collectWaiting(std::vector<Runner *> &out) {
-    if (m_phase == Phase::Branch && m_branch)
-        m_branch->collectWaiting(out);
-    else if (m_phase == Phase::Await || m_phase == Phase::Reading)
-        out.push_back(this);
+void AskingRunner::setPhase(Phase phase) {
+    m_phase = phase;
+    waitChanged();
+}
+
+void AskingRunner::runBranch(const lang::Node &branch, std::uint32_t slot) {
+    m_machine.setStatus(id(), NodeStatus::Running);
+    setPhase(Phase::Branch);
+    m_branch = makeRunner(m_machine, branch, m_frame, this, childKey(slot));
+    m_branch->begin();
+}
+
+void AskingRunner::childFinished(Runner &) {
+    m_machine.bury(std::move(m_branch));
+    branchDone();
+}
+
+void AskingRunner::branchDone() {
+    setPhase(Phase::Done);
+    m_machine.setStatus(id(), NodeStatus::Done);
+    finish();
 }
 
 WaitKind AskingRunner::waitKind() const {
@@ -67,15 +82,24 @@ WaitKind AskingRunner::waitKind() const {
     return m_phase == Phase::Await ? answerKind() : WaitKind::None;
 }
 
-bool AskingRunner::expectsValue(const std::string &path) const {
-    return m_phase == Phase::Reading && m_reader.expects(path);
+std::vector<std::string> AskingRunner::expectedPaths() const {
+    std::vector<std::string> paths;
+    if (m_phase == Phase::Reading)
+        for (const std::string &path : m_reader.paths())
+            if (m_reader.expects(path))
+                paths.push_back(path);
+    return paths;
 }
 
 void AskingRunner::take(const Signal &input) {
     if (input.kind == SignalKind::Rval) {
         m_reader.receive(input.subject, input.value);
-        if (m_reader.complete())
-            m_phase = Phase::Asking;
+        if (m_reader.complete()) {
+            setPhase(Phase::Asking); // goes on in this reaction (§3.3)
+            schedule();
+        } else {
+            waitChanged();
+        }
         return;
     }
     answered(input);
@@ -83,8 +107,9 @@ void AskingRunner::take(const Signal &input) {
 
 // --- CondRunner
 
-CondRunner::CondRunner(Machine &machine, const lang::Node &node, Frame frame)
-    : AskingRunner(machine, node, std::move(frame)) {
+CondRunner::CondRunner(Machine &machine, const lang::Node &node, Frame frame, Runner *parent,
+                       TermKey key)
+    : AskingRunner(machine, node, std::move(frame), parent, std::move(key)) {
     m_machine.setStatus(id(), NodeStatus::Running);
 }
 
@@ -104,47 +129,30 @@ void CondRunner::choose(std::size_t branch) {
     for (std::size_t j = m_guard; j < m_node.children.size(); ++j)
         if (j != branch)
             m_machine.skip(m_node.children[j], m_frame);
-    m_machine.setStatus(id(), NodeStatus::Running);
-    m_branch = makeRunner(m_machine, m_node.children[branch], m_frame);
-    m_phase = Phase::Branch;
+    runBranch(m_node.children[branch], static_cast<std::uint32_t>(branch));
 }
 
-bool CondRunner::sweep() {
+void CondRunner::step() {
     switch (m_phase) {
     case Phase::Next:
         if (m_guard == m_node.children.size()) {
-            m_phase = Phase::Done; // the default empty otherwise branch (Cond 4)
-            m_machine.setStatus(id(), NodeStatus::Done);
-            return true;
+            branchDone(); // the default empty otherwise branch (Cond 4)
+            return;
         }
         if (m_node.guards[m_guard].isOtherwise()) {
             choose(m_guard); // Cond 4: (condition T) runs its branch at once
-            m_branch->sweep();
-            return true;
+            return;
         }
         ask(); // Cond 1
-        if (m_phase == Phase::Asking)
-            sendQuestion();
-        return true;
-    case Phase::Asking:
-        return sendQuestion();
-    case Phase::Branch: {
-        bool changed = m_branch->sweep();
-        if (m_branch->finished()) {
-            m_phase = Phase::Done;
-            m_machine.setStatus(id(), NodeStatus::Done);
-            return true;
-        }
-        return changed;
-    }
-    default:
-        return false;
+        return;
+    case Phase::Asking: sendQuestion(); return;
+    default: return;
     }
 }
 
 bool CondRunner::accepts(const Signal &input, std::string &reason) const {
     if (input.kind == SignalKind::Rval)
-        return expectsValue(input.subject);
+        return m_phase == Phase::Reading && m_reader.expects(input.subject);
     if (input.word == "ok" || input.word == "nok")
         return true;
     reason = "a condition is answered ok or nok";
@@ -153,13 +161,14 @@ bool CondRunner::accepts(const Signal &input, std::string &reason) const {
 
 void CondRunner::answered(const Signal &input) {
     if (input.word == "ok") {
-        choose(m_guard); // Cond 2 (ok)
+        choose(m_guard); // Cond 2
         return;
     }
-    m_machine.skip(m_node.children[m_guard],
-                   m_frame); // Cond 3: nok drops the branch, the next condition is asked
+    // Cond 3: nok drops the branch; the next condition is asked.
+    m_machine.skip(m_node.children[m_guard], m_frame);
     ++m_guard;
-    m_phase = Phase::Next;
+    setPhase(Phase::Next);
+    schedule();
 }
 
 Waiting CondRunner::describeWait() const {
@@ -168,8 +177,9 @@ Waiting CondRunner::describeWait() const {
 
 // --- TqRunner
 
-TqRunner::TqRunner(Machine &machine, const lang::Node &node, Frame frame)
-    : AskingRunner(machine, node, std::move(frame)) {
+TqRunner::TqRunner(Machine &machine, const lang::Node &node, Frame frame, Runner *parent,
+                   TermKey key)
+    : AskingRunner(machine, node, std::move(frame), parent, std::move(key)) {
     m_machine.setStatus(id(), NodeStatus::Running);
 }
 
@@ -183,45 +193,36 @@ Signal TqRunner::question() const {
 void TqRunner::startIteration() {
     m_machine.setIterations(id(), ++m_iterations);
     m_lastStart = m_machine.reactionNumber();
-    m_machine.setStatus(id(), NodeStatus::Running);
-    m_branch = makeRunner(m_machine, m_node.children.front(), m_frame);
-    m_phase = Phase::Branch;
+    runBranch(m_node.children.front(), 0);
 }
 
-bool TqRunner::sweep() {
+void TqRunner::step() {
     switch (m_phase) {
     case Phase::Next:
         if (m_node.guards.front().isOtherwise()) {
             if (m_lastStart == m_machine.reactionNumber()) {
-                m_machine.wantsAnotherReaction(); // one iteration of (tq T) per reaction
-                return false;
+                m_machine.defer(this); // one iteration of (tq T) per reaction
+                return;
             }
             startIteration();
-            return true;
+            return;
         }
         ask(); // Tq 1
-        if (m_phase == Phase::Asking)
-            sendQuestion();
-        return true;
-    case Phase::Asking:
-        return sendQuestion();
-    case Phase::Branch: {
-        bool changed = m_branch->sweep();
-        if (m_branch->finished()) {
-            m_branch.reset();
-            m_phase = Phase::Next;
-            return true;
-        }
-        return changed;
+        return;
+    case Phase::Asking: sendQuestion(); return;
+    default: return;
     }
-    default:
-        return false;
-    }
+}
+
+void TqRunner::branchDone() {
+    // (seq S (tq c S)): the loop asks again when the agenda comes back to it.
+    setPhase(Phase::Next);
+    schedule();
 }
 
 bool TqRunner::accepts(const Signal &input, std::string &reason) const {
     if (input.kind == SignalKind::Rval)
-        return expectsValue(input.subject);
+        return m_phase == Phase::Reading && m_reader.expects(input.subject);
     if (input.word == "ok" || input.word == "nok")
         return true;
     reason = "a condition is answered ok or nok";
@@ -238,8 +239,7 @@ void TqRunner::answered(const Signal &input) {
         m_machine.skip(m_node.children.front(), m_frame);
     else
         m_machine.leaveGraphAll(m_node.children.front(), m_frame);
-    m_phase = Phase::Done;
-    m_machine.setStatus(id(), NodeStatus::Done);
+    AskingRunner::branchDone();
 }
 
 Waiting TqRunner::describeWait() const {
@@ -248,8 +248,9 @@ Waiting TqRunner::describeWait() const {
 
 // --- AltRunner
 
-AltRunner::AltRunner(Machine &machine, const lang::Node &node, Frame frame)
-    : AskingRunner(machine, node, std::move(frame))
+AltRunner::AltRunner(Machine &machine, const lang::Node &node, Frame frame, Runner *parent,
+                     TermKey key)
+    : AskingRunner(machine, node, std::move(frame), parent, std::move(key))
     , m_path(m_frame.pathPrefix + node.name.text) {
     m_machine.setStatus(id(), NodeStatus::Running);
 }
@@ -261,23 +262,9 @@ Signal AltRunner::question() const {
     return q;
 }
 
-bool AltRunner::sweep() {
-    switch (m_phase) {
-    case Phase::Next:
-        m_phase = Phase::Asking;
-        return sendQuestion(); // Alt 1
-    case Phase::Branch: {
-        bool changed = m_branch->sweep();
-        if (m_branch->finished()) {
-            m_phase = Phase::Done;
-            m_machine.setStatus(id(), NodeStatus::Done);
-            return true;
-        }
-        return changed;
-    }
-    default:
-        return false;
-    }
+void AltRunner::step() {
+    if (m_phase == Phase::Next)
+        sendQuestion(); // Alt 1
 }
 
 bool AltRunner::accepts(const Signal &input, std::string &reason) const {
@@ -294,9 +281,7 @@ void AltRunner::answered(const Signal &input) {
     for (std::size_t j = 0; j < m_node.children.size(); ++j)
         if (j != chosen)
             m_machine.skip(m_node.children[j], m_frame);
-    m_machine.setStatus(id(), NodeStatus::Running);
-    m_branch = makeRunner(m_machine, m_node.children[chosen], m_frame); // Alt 2
-    m_phase = Phase::Branch;
+    runBranch(m_node.children[chosen], static_cast<std::uint32_t>(chosen)); // Alt 2
 }
 
 Waiting AltRunner::describeWait() const {
@@ -305,8 +290,9 @@ Waiting AltRunner::describeWait() const {
 
 // --- ReactRunner
 
-ReactRunner::ReactRunner(Machine &machine, const lang::Node &node, Frame frame)
-    : AskingRunner(machine, node, std::move(frame)) {}
+ReactRunner::ReactRunner(Machine &machine, const lang::Node &node, Frame frame, Runner *parent,
+                         TermKey key)
+    : AskingRunner(machine, node, std::move(frame), parent, std::move(key)) {}
 
 Signal ReactRunner::question() const {
     Signal q;
@@ -315,30 +301,23 @@ Signal ReactRunner::question() const {
     return q;
 }
 
-bool ReactRunner::sweep() {
+void ReactRunner::step() {
     switch (m_phase) {
-    case Phase::Next:
-        ask(); // React 1
-        if (m_phase == Phase::Asking)
-            sendQuestion();
-        return true;
-    case Phase::Asking:
-        return sendQuestion();
-    default:
-        return false;
+    case Phase::Next: ask(); return; // React 1
+    case Phase::Asking: sendQuestion(); return;
+    default: return;
     }
 }
 
 bool ReactRunner::accepts(const Signal &input, std::string &reason) const {
     if (input.kind == SignalKind::Rval)
-        return expectsValue(input.subject);
+        return m_phase == Phase::Reading && m_reader.expects(input.subject);
     (void)reason;
     return true;
 }
 
 void ReactRunner::answered(const Signal &) {
-    m_phase = Phase::Done; // React 2
-    m_machine.setStatus(id(), NodeStatus::Done);
+    branchDone(); // React 2
 }
 
 Waiting ReactRunner::describeWait() const {

@@ -10,9 +10,10 @@ class AskingRunner : public Runner {
 public:
     using Runner::Runner;
 
-    void collectWaiting(std::vector<Runner *> &out) override;
+    void begin() override { schedule(); }
+    void childFinished(Runner &branch) override;
     WaitKind waitKind() const override;
-    bool expectsValue(const std::string &path) const override;
+    std::vector<std::string> expectedPaths() const override;
     void take(const Signal &input) override;
 
 protected:
@@ -24,8 +25,13 @@ protected:
     virtual WaitKind answerKind() const = 0;
     virtual void answered(const Signal &input) = 0;
     // Sends the question once its parameters are read.
-    bool sendQuestion();
+    void sendQuestion();
     Params scopeParams();
+    void setPhase(Phase phase);
+    // The branch chosen: the node runs it (its status back to running).
+    void runBranch(const lang::Node &branch, std::uint32_t slot);
+    // What follows the end of the branch: the node reduces, or (tq) asks again.
+    virtual void branchDone();
 
     Phase m_phase = Phase::Next;
     ParamReader m_reader;
@@ -36,9 +42,8 @@ protected:
 // the next, T runs at once; with none, the cond reduces to nothing.
 class CondRunner : public AskingRunner {
 public:
-    CondRunner(Machine &machine, const lang::Node &node, Frame frame);
-    bool sweep() override;
-    bool finished() const override { return m_phase == Phase::Done; }
+    CondRunner(Machine &machine, const lang::Node &node, Frame frame, Runner *parent, TermKey key);
+    void step() override;
     const std::string &waitName() const override;
     bool accepts(const Signal &input, std::string &reason) const override;
     Waiting describeWait() const override;
@@ -56,9 +61,8 @@ private:
 // loop on T starts at most one iteration per reaction.
 class TqRunner : public AskingRunner {
 public:
-    TqRunner(Machine &machine, const lang::Node &node, Frame frame);
-    bool sweep() override;
-    bool finished() const override { return m_phase == Phase::Done; }
+    TqRunner(Machine &machine, const lang::Node &node, Frame frame, Runner *parent, TermKey key);
+    void step() override;
     const std::string &waitName() const override { return m_node.guards.front().condition.text; }
     bool accepts(const Signal &input, std::string &reason) const override;
     Waiting describeWait() const override;
@@ -67,6 +71,7 @@ private:
     Signal question() const override;
     WaitKind answerKind() const override { return WaitKind::Condition; }
     void answered(const Signal &input) override;
+    void branchDone() override;
     void startIteration();
 
     int m_iterations = 0;
@@ -76,9 +81,8 @@ private:
 // Alt 1-2: Qalt(num), then the operator's Ralt(num, i) gives branch i.
 class AltRunner : public AskingRunner {
 public:
-    AltRunner(Machine &machine, const lang::Node &node, Frame frame);
-    bool sweep() override;
-    bool finished() const override { return m_phase == Phase::Done; }
+    AltRunner(Machine &machine, const lang::Node &node, Frame frame, Runner *parent, TermKey key);
+    void step() override;
     const std::string &waitName() const override { return m_path; }
     bool accepts(const Signal &input, std::string &reason) const override;
     Waiting describeWait() const override;
@@ -94,9 +98,8 @@ private:
 // React 1-2: Qevent(ev, prem ρ), then the first Revent(ev) reduces it.
 class ReactRunner : public AskingRunner {
 public:
-    ReactRunner(Machine &machine, const lang::Node &node, Frame frame);
-    bool sweep() override;
-    bool finished() const override { return m_phase == Phase::Done; }
+    ReactRunner(Machine &machine, const lang::Node &node, Frame frame, Runner *parent, TermKey key);
+    void step() override;
     const std::string &waitName() const override { return m_node.name.text; }
     bool accepts(const Signal &input, std::string &reason) const override;
     Waiting describeWait() const override;

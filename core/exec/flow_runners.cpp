@@ -11,125 +11,114 @@ namespace {
 class NothingRunner : public Runner {
 public:
     using Runner::Runner;
-    bool sweep() override {
-        if (m_done)
-            return false;
-        m_done = true;
+    void begin() override {
         m_machine.setStatus(id(), NodeStatus::Done);
-        return true;
+        finish();
     }
-    bool finished() const override { return m_done; }
-
-private:
-    bool m_done = false;
 };
 
-// Seq 1/2: the head runs; when it reduces, the rest follows.
+// Seq 1/2: the head runs; when it reduces, the rest follows. A finished instruction's
+// runner is freed, so that a long sequence costs only its current instruction.
 class SeqRunner : public Runner {
 public:
-    SeqRunner(Machine &machine, const lang::Node &node, Frame frame)
-        : Runner(machine, node, std::move(frame)) {
-        m_machine.setStatus(id(), NodeStatus::Running);
-    }
+    using Runner::Runner;
 
-    bool sweep() override {
-        bool changed = false;
-        while (m_next <= m_node.children.size()) {
-            if (!m_current) {
-                if (m_next == m_node.children.size()) {
-                    m_next = m_node.children.size() + 1;
-                    m_machine.setStatus(id(), NodeStatus::Done);
-                    return true;
-                }
-                m_current = makeRunner(m_machine, m_node.children[m_next++], m_frame);
-                changed = true;
-            }
-            changed = m_current->sweep() || changed;
-            if (!m_current->finished())
-                return changed;
-            m_current.reset();
-        }
-        return changed;
+    void begin() override {
+        m_machine.setStatus(id(), NodeStatus::Running);
+        advance();
     }
-    bool finished() const override { return m_next > m_node.children.size(); }
-    void collectWaiting(std::vector<Runner *> &out) override {
-        if (m_current)
-            m_current->collectWaiting(out);
+    void childFinished(Runner &) override {
+        m_machine.bury(std::move(m_current));
+        if (!m_starting)
+            advance();
     }
 
 private:
+    // A loop, not recursion: a thousand instructions that reduce at once must not nest
+    // a thousand calls.
+    void advance() {
+        while (m_next < m_node.children.size()) {
+            std::uint32_t slot = static_cast<std::uint32_t>(m_next++);
+            m_current = makeRunner(m_machine, m_node.children[slot], m_frame, this, childKey(slot));
+            m_starting = true;
+            m_current->begin();
+            m_starting = false;
+            if (m_current)
+                return; // it runs on; childFinished continues
+        }
+        m_machine.setStatus(id(), NodeStatus::Done);
+        finish();
+    }
+
     std::size_t m_next = 0;
     std::unique_ptr<Runner> m_current;
+    bool m_starting = false;
 };
 
 // Par 1-6: begin -> exec pushes the par's graph and an empty γ; the branches run side by
 // side; when the last one finishes, every continuous action of γ is stopped.
 class ParRunner : public Runner {
 public:
-    ParRunner(Machine &machine, const lang::Node &node, Frame frame)
-        : Runner(machine, node, std::move(frame))
-        , m_state(lang::SyncGraph::build(node, machine.syncFor(node, m_frame.owner))) {
+    ParRunner(Machine &machine, const lang::Node &node, Frame frame, Runner *parent, TermKey key)
+        : Runner(machine, node, std::move(frame), parent, std::move(key))
+        , m_state(lang::SyncGraph::build(node, machine.syncFor(node, m_frame.owner))) {}
+
+    void begin() override {
         m_machine.setStatus(id(), NodeStatus::Running);
         Frame inner = m_frame;
         inner.graphPar = &m_state;
         inner.gammaPar = &m_state;
-        for (const lang::Node &branch : m_node.children)
-            m_branches.push_back(makeRunner(m_machine, branch, inner));
-    }
-
-    bool sweep() override {
-        if (m_done)
-            return false;
-        bool changed = false;
-        bool all = true;
-        for (auto &branch : m_branches) {
-            if (!branch->finished())
-                changed = branch->sweep() || changed;
-            all = all && branch->finished();
-        }
-        if (all) {
-            m_machine.stopAll(m_state.gamma); // Par 6
-            m_done = true;
-            m_machine.setStatus(id(), NodeStatus::Done);
-            return true;
-        }
-        return changed;
-    }
-    bool finished() const override { return m_done; }
-    void collectWaiting(std::vector<Runner *> &out) override {
+        for (std::size_t b = 0; b < m_node.children.size(); ++b)
+            m_branches.push_back(makeRunner(m_machine, m_node.children[b], inner, this,
+                                            childKey(static_cast<std::uint32_t>(b))));
+        m_remaining = m_branches.size();
+        m_starting = true;
         for (auto &branch : m_branches)
-            if (!branch->finished())
-                branch->collectWaiting(out);
+            branch->begin();
+        m_starting = false;
+        if (m_remaining == 0)
+            complete();
+    }
+    void childFinished(Runner &) override {
+        if (--m_remaining == 0 && !m_starting)
+            complete();
     }
 
 private:
+    void complete() {
+        m_machine.stopAll(m_state.gamma); // Par 6
+        m_machine.setStatus(id(), NodeStatus::Done);
+        finish();
+    }
+
     ParState m_state;
     std::vector<std::unique_ptr<Runner>> m_branches;
-    bool m_done = false;
+    std::size_t m_remaining = 0;
+    bool m_starting = false;
 };
 
 } // namespace
 
-std::unique_ptr<Runner> makeRunner(Machine &machine, const lang::Node &node, const Frame &frame) {
+std::unique_ptr<Runner> makeRunner(Machine &machine, const lang::Node &node, const Frame &frame,
+                                   Runner *parent, TermKey key) {
     switch (node.kind) {
     case lang::NodeKind::Seq:
-        return std::make_unique<SeqRunner>(machine, node, frame);
+        return std::make_unique<SeqRunner>(machine, node, frame, parent, std::move(key));
     case lang::NodeKind::Par:
-        return std::make_unique<ParRunner>(machine, node, frame);
+        return std::make_unique<ParRunner>(machine, node, frame, parent, std::move(key));
     case lang::NodeKind::Act:
-        return std::make_unique<ActRunner>(machine, node, frame);
+        return std::make_unique<ActRunner>(machine, node, frame, parent, std::move(key));
     case lang::NodeKind::Cond:
-        return std::make_unique<CondRunner>(machine, node, frame);
+        return std::make_unique<CondRunner>(machine, node, frame, parent, std::move(key));
     case lang::NodeKind::Tq:
-        return std::make_unique<TqRunner>(machine, node, frame);
+        return std::make_unique<TqRunner>(machine, node, frame, parent, std::move(key));
     case lang::NodeKind::Alt:
-        return std::make_unique<AltRunner>(machine, node, frame);
+        return std::make_unique<AltRunner>(machine, node, frame, parent, std::move(key));
     case lang::NodeKind::React:
-        return std::make_unique<ReactRunner>(machine, node, frame);
-    case lang::NodeKind::Nothing:
-        break;
+        return std::make_unique<ReactRunner>(machine, node, frame, parent, std::move(key));
+    case lang::NodeKind::Nothing: break;
     }
-    return std::make_unique<NothingRunner>(machine, node, frame);
+    return std::make_unique<NothingRunner>(machine, node, frame, parent, std::move(key));
 }
 
 } // namespace yalta::exec::detail

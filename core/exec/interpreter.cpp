@@ -11,14 +11,38 @@ namespace detail {
 
 // --- Runner
 
-Runner::Runner(Machine &machine, const lang::Node &node, Frame frame)
+Runner::Runner(Machine &machine, const lang::Node &node, Frame frame, Runner *parent, TermKey key)
     : m_machine(machine)
     , m_node(node)
-    , m_frame(std::move(frame)) {}
+    , m_frame(std::move(frame))
+    , m_parent(parent)
+    , m_key(std::move(key)) {}
 
-void Runner::collectWaiting(std::vector<Runner *> &out) {
-    if (waitKind() != WaitKind::None)
-        out.push_back(this);
+Runner::~Runner() {
+    m_machine.forget(this);
+}
+
+void Runner::finish() {
+    m_finished = true;
+    waitChanged();
+    if (m_parent)
+        m_parent->childFinished(*this);
+    else
+        m_machine.rootFinished();
+}
+
+void Runner::schedule() {
+    m_machine.enqueue(this);
+}
+
+void Runner::waitChanged() {
+    m_machine.updateWaiting(this);
+}
+
+TermKey Runner::childKey(std::uint32_t slot) const {
+    TermKey key = m_key;
+    key.push_back(slot);
+    return key;
 }
 
 bool Runner::accepts(const Signal &, std::string &reason) const {
@@ -30,10 +54,6 @@ void Runner::take(const Signal &) {}
 
 Waiting Runner::describeWait() const {
     return {id(), "", "", ""};
-}
-
-bool Runner::expectsValue(const std::string &) const {
-    return false;
 }
 
 // --- ParamReader
@@ -81,7 +101,103 @@ void Machine::start()
     Frame root;
     root.scope = m_planScope;
     root.actions = &m_planActions;
-    m_root = makeRunner(*this, m_program.plan->body, root);
+    m_root = makeRunner(*this, m_program.plan->body, root, nullptr, TermKey{});
+    m_root->begin();
+}
+
+void Machine::enqueue(Runner *runner) {
+    if (runner->finished())
+        return;
+    // An agenda worked in term order (semantics.md §3): behind the cursor is next round.
+    bool ahead = !m_inRound || m_cursor < runner->key();
+    (ahead ? m_round : m_nextRound).emplace(runner->key(), runner);
+}
+
+void Machine::updateWaiting(Runner *runner) {
+    Runner::Registration &was = runner->registration();
+    auto unlist = [runner](std::vector<Runner *> &list) {
+        list.erase(std::remove(list.begin(), list.end(), runner), list.end());
+    };
+    if (was.kind != WaitKind::None && was.kind != WaitKind::Values) {
+        auto it = m_byName[static_cast<int>(was.kind)].find(was.name);
+        if (it != m_byName[static_cast<int>(was.kind)].end()) {
+            unlist(it->second);
+            if (it->second.empty())
+                m_byName[static_cast<int>(was.kind)].erase(it);
+        }
+    }
+    for (const std::string &path : was.paths) {
+        auto it = m_byPath.find(path);
+        if (it != m_byPath.end()) {
+            unlist(it->second);
+            if (it->second.empty())
+                m_byPath.erase(it);
+        }
+    }
+    if (was.listed)
+        m_waiting.erase(runner->key());
+    Runner::Registration now;
+    if (!runner->finished()) {
+        now.listed = runner->listedAsWaiting();
+        now.kind = runner->waitKind();
+        if (now.kind != WaitKind::None && now.kind != WaitKind::Values)
+            now.name = runner->waitName();
+        now.paths = runner->expectedPaths();
+    }
+    if (now.listed)
+        m_waiting.emplace(runner->key(), runner);
+    if (now.kind != WaitKind::None && now.kind != WaitKind::Values)
+        m_byName[static_cast<int>(now.kind)][now.name].push_back(runner);
+    for (const std::string &path : now.paths)
+        m_byPath[path].push_back(runner);
+    was = std::move(now);
+}
+
+void Machine::forget(Runner *runner) {
+    for (auto *round : {&m_round, &m_nextRound}) {
+        auto it = round->find(runner->key());
+        if (it != round->end() && it->second == runner)
+            round->erase(it);
+    }
+    m_deferred.erase(std::remove(m_deferred.begin(), m_deferred.end(), runner), m_deferred.end());
+    Runner::Registration &was = runner->registration();
+    if (was.listed || was.kind != WaitKind::None || !was.paths.empty()) {
+        // As if it waited for nothing now.
+        auto it = m_waiting.find(runner->key());
+        if (it != m_waiting.end() && it->second == runner)
+            m_waiting.erase(it);
+        was.listed = false;
+        for (auto &table : m_byName)
+            for (auto &[name, list] : table)
+                list.erase(std::remove(list.begin(), list.end(), runner), list.end());
+        for (auto &[path, list] : m_byPath)
+            list.erase(std::remove(list.begin(), list.end(), runner), list.end());
+        was = {};
+    }
+}
+
+const std::vector<Runner *> &Machine::waitingFor(WaitKind kind, const std::string &name) const {
+    static const std::vector<Runner *> kNone;
+    const auto &table = kind == WaitKind::Values ? m_byPath : m_byName[static_cast<int>(kind)];
+    auto it = table.find(name);
+    return it == table.end() ? kNone : it->second;
+}
+
+void Machine::runAgenda() {
+    // Rounds until nothing more fires; each round in term order.
+    while (!m_round.empty()) {
+        m_inRound = true;
+        while (!m_round.empty()) {
+            auto first = m_round.begin();
+            m_cursor = first->first;
+            Runner *runner = first->second;
+            m_round.erase(first);
+            if (!runner->finished())
+                runner->step();
+        }
+        m_inRound = false;
+        std::swap(m_round, m_nextRound);
+    }
 }
 
 EvalScope *Machine::newScope() {
@@ -221,30 +337,15 @@ void Machine::skip(const lang::Node &subtree, const Frame &frame) {
 }
 
 void Machine::route(const std::vector<Signal> &inputs,
-                    std::vector<Runner *> &waiting,
                     std::unordered_map<Runner *, std::vector<Signal>> &assigned) {
-    // The waiting runners by what they wait for. A reaction with a handful of inputs scans
-    // the list (cheaper than building a table); one with many, such as the ok of every
-    // member of a large `with` group, indexes it first so that routing stays linear.
-    const bool indexed = inputs.size() > 8;
-    std::unordered_map<std::string_view, std::vector<Runner *>> index[6];
-    if (indexed)
-        for (Runner *r : waiting)
-            index[static_cast<int>(r->waitKind())][r->waitName()].push_back(r);
-    auto named = [&](WaitKind kind, const std::string &name) {
-        if (indexed) {
-            auto it = index[static_cast<int>(kind)].find(name);
-            return it == index[static_cast<int>(kind)].end() ? std::vector<Runner *>{} : it->second;
-        }
-        std::vector<Runner *> found;
-        for (Runner *r : waiting)
-            if (r->waitKind() == kind && r->waitName() == name)
-                found.push_back(r);
-        return found;
-    };
-    auto find = [&](WaitKind kind, const std::string &name) -> Runner * {
-        std::vector<Runner *> found = named(kind, name);
-        return found.empty() ? nullptr : found.front();
+    // Routing goes through the waiting registry: an input costs what it reaches.
+    auto first = [&](WaitKind kind, const std::string &name) -> Runner * {
+        const std::vector<Runner *> &runners = waitingFor(kind, name);
+        Runner *best = nullptr;
+        for (Runner *r : runners)
+            if (!best || r->key() < best->key())
+                best = r;
+        return best;
     };
     for (const Signal &input : inputs) {
         std::string reason;
@@ -254,12 +355,12 @@ void Machine::route(const std::vector<Signal> &inputs,
                 ignore(input, "Ract(a, again) is internal to the plan");
                 break;
             }
-            Runner *r = find(WaitKind::Action, input.subject);
+            Runner *r = first(WaitKind::Action, input.subject);
             if (!r) {
                 ignore(input, m_running.count(input.subject)
-                                  ? "'" + input.subject
-                                        + "' is a continuous action already "
-                                          "launched: the plan stops it itself"
+                                  ? "'" + input.subject +
+                                        "' is a continuous action already launched: the plan "
+                                        "stops it itself"
                                   : "action '" + input.subject + "' waits for no answer");
                 break;
             }
@@ -273,8 +374,7 @@ void Machine::route(const std::vector<Signal> &inputs,
                     ignore(mine.front(), "stop wins over end in one reaction");
                     mine.front() = input;
                 } else {
-                    ignore(input,
-                           "an earlier input of this reaction answered '" + input.subject + "'");
+                    ignore(input, "an earlier input of this reaction answered '" + input.subject + "'");
                 }
                 break;
             }
@@ -284,7 +384,7 @@ void Machine::route(const std::vector<Signal> &inputs,
         case SignalKind::Rcond: {
             // Replies go to the nodes asking the same condition in the order they asked.
             Runner *best = nullptr;
-            for (Runner *r : named(WaitKind::Condition, input.subject))
+            for (Runner *r : waitingFor(WaitKind::Condition, input.subject))
                 if (assigned[r].empty() && (!best || r->askedAt() < best->askedAt()))
                     best = r;
             if (!best) {
@@ -300,7 +400,7 @@ void Machine::route(const std::vector<Signal> &inputs,
         }
         case SignalKind::Revent: {
             bool any = false;
-            for (Runner *r : named(WaitKind::Event, input.subject))
+            for (Runner *r : waitingFor(WaitKind::Event, input.subject))
                 if (assigned[r].empty()) {
                     assigned[r].push_back(input);
                     any = true;
@@ -310,7 +410,7 @@ void Machine::route(const std::vector<Signal> &inputs,
             break;
         }
         case SignalKind::Ralt: {
-            Runner *r = find(WaitKind::Alt, input.subject);
+            Runner *r = first(WaitKind::Alt, input.subject);
             if (!r) {
                 ignore(input, "alternative '" + input.subject + "' was not asked");
                 break;
@@ -320,8 +420,8 @@ void Machine::route(const std::vector<Signal> &inputs,
                 break;
             }
             if (!assigned[r].empty()) {
-                ignore(input, "an earlier input of this reaction chose for alternative '"
-                                  + input.subject + "'");
+                ignore(input, "an earlier input of this reaction chose for alternative '" +
+                                  input.subject + "'");
                 break;
             }
             assigned[r].push_back(input);
@@ -329,9 +429,7 @@ void Machine::route(const std::vector<Signal> &inputs,
         }
         case SignalKind::Rval: {
             Runner *best = nullptr;
-            for (Runner *r : waiting) {
-                if (r->waitKind() != WaitKind::Values || !r->expectsValue(input.subject))
-                    continue;
+            for (Runner *r : waitingFor(WaitKind::Values, input.subject)) {
                 bool taken = false;
                 for (const Signal &s : assigned[r])
                     taken = taken || s.subject == input.subject;
@@ -355,26 +453,28 @@ Reaction Machine::react(const std::vector<Signal> &inputs) {
     Reaction reaction;
     m_current = &reaction;
     ++m_reactionNumber;
-    m_moveWithoutInput = false;
     if (!m_root && m_program.plan && !m_completed)
         start();
     if (m_root && !m_completed) {
         // Phase 1: the inputs go to the nodes waiting when the reaction began, in term order.
-        std::vector<Runner *> waiting;
-        m_root->collectWaiting(waiting);
         std::unordered_map<Runner *, std::vector<Signal>> assigned;
-        route(inputs, waiting, assigned);
-        for (Runner *r : waiting) {
-            auto it = assigned.find(r);
-            if (it == assigned.end())
-                continue;
-            for (const Signal &s : it->second)
+        route(inputs, assigned);
+        std::vector<Runner *> receivers;
+        for (const auto &[runner, signals] : assigned)
+            if (!signals.empty())
+                receivers.push_back(runner);
+        std::sort(receivers.begin(), receivers.end(),
+                  [](Runner *a, Runner *b) { return a->key() < b->key(); });
+        for (Runner *r : receivers)
+            for (const Signal &s : assigned[r])
                 r->take(s);
-        }
         // Phase 2: the rules that need no input, until nothing more fires.
-        while (m_root->sweep()) {
-        }
-        if (m_root->finished()) {
+        std::vector<Runner *> deferred = std::move(m_deferred);
+        m_deferred.clear();
+        for (Runner *r : deferred)
+            enqueue(r);
+        runAgenda();
+        if (m_rootFinished) {
             // Decision: continuous actions launched outside any par stop with the plan.
             stopAll(m_planGamma);
             m_completed = true;
@@ -383,18 +483,17 @@ Reaction Machine::react(const std::vector<Signal> &inputs) {
         for (const Signal &input : inputs)
             ignore(input, m_completed ? "the plan has completed" : "there is no plan");
     }
+    m_graveyard.clear();
     m_current = nullptr;
     return reaction;
 }
 
 std::vector<Waiting> Machine::waiting() const {
     std::vector<Waiting> out;
-    if (!m_root || m_completed)
+    if (m_completed)
         return out;
-    std::vector<Runner *> runners;
-    m_root->collectWaiting(runners);
-    for (Runner *r : runners)
-        out.push_back(r->describeWait());
+    for (const auto &[key, runner] : m_waiting)
+        out.push_back(runner->describeWait());
     return out;
 }
 

@@ -9,6 +9,7 @@
 #include "exec/interpreter.h"
 #include "lang/program.h"
 
+#include <cstdint>
 #include <map>
 #include <memory>
 #include <string>
@@ -51,38 +52,78 @@ struct Frame {
 
 // What a waiting runner can consume, for routing the inputs of a reaction.
 enum class WaitKind { None, Action, Condition, Event, Alt, Values };
+constexpr int kWaitKinds = 6;
 
+// A runner's place in term order: the indices of the sub-terms leading to it from the
+// root (depth first, branches left to right). The agenda and the delivery of inputs
+// follow it (semantics.md §3).
+using TermKey = std::vector<std::uint32_t>;
+
+// The run-time counterpart of one plan-term node. Its parent owns it. A runner fires its
+// own input-free rule when the agenda reaches it (step), consumes the inputs routed to
+// it (take), and tells its parent when it reduces (finish).
 class Runner {
 public:
-    Runner(Machine &machine, const lang::Node &node, Frame frame);
-    virtual ~Runner() = default;
+    Runner(Machine &machine, const lang::Node &node, Frame frame, Runner *parent, TermKey key);
+    virtual ~Runner();
+    Runner(const Runner &) = delete;
+    Runner &operator=(const Runner &) = delete;
 
-    // Input-free rules; true if anything fired.
-    virtual bool sweep() = 0;
-    virtual bool finished() const = 0;
-    // The runners waiting for an input, in term order (this one, or its active children).
-    virtual void collectWaiting(std::vector<Runner *> &out);
+    // Called once, right after construction: starts the node's children, or puts the node
+    // on the agenda when it has a rule to fire.
+    virtual void begin() = 0;
+    // Its input-free rule, when the agenda reaches it.
+    virtual void step() {}
+    // A child reduced; called from within that child's transition.
+    virtual void childFinished(Runner &child) { (void)child; }
+    bool finished() const { return m_finished; }
+
+    // What it waits for now (None when it waits for no input).
     virtual WaitKind waitKind() const { return WaitKind::None; }
+    // Whether the end-of-run report lists it (waiting for an input, or delayed or armed).
+    virtual bool listedAsWaiting() const { return waitKind() != WaitKind::None; }
     // For routing: the name an input must carry to reach this runner.
     virtual const std::string &waitName() const { return m_node.name.text; }
+    // For Qval routing: the data paths it still expects.
+    virtual std::vector<std::string> expectedPaths() const { return {}; }
     // Whether this runner would take the input; if not, why.
     virtual bool accepts(const Signal &input, std::string &reason) const;
     virtual void take(const Signal &input);
     virtual Waiting describeWait() const;
     // The order in which this runner asked its question (first asked, first answered).
     long long askedAt() const { return m_askedAt; }
-    // For Qval routing: the data paths still expected.
-    virtual bool expectsValue(const std::string &path) const;
 
     std::string id() const { return m_frame.idPrefix + m_node.id; }
     const lang::Node &node() const { return m_node; }
     const Frame &frame() const { return m_frame; }
+    const TermKey &key() const { return m_key; }
+
+    // The machine's record of how this runner is registered as waiting.
+    struct Registration
+    {
+        bool listed = false;
+        WaitKind kind = WaitKind::None;
+        std::string name;
+        std::vector<std::string> paths;
+    };
+    Registration &registration() { return m_registration; }
 
 protected:
+    // Reduces: the parent is told (or the machine, for the root).
+    void finish();
+    void schedule();
+    // To call after every change of what it waits for.
+    void waitChanged();
+    TermKey childKey(std::uint32_t slot) const;
+
     Machine &m_machine;
     const lang::Node &m_node;
     Frame m_frame;
+    Runner *m_parent;
+    TermKey m_key;
     long long m_askedAt = 0;
+    bool m_finished = false;
+    Registration m_registration;
 };
 
 // Reads the values a signal's parameters need (Qval, then Rval), then evaluates them.
@@ -102,7 +143,8 @@ private:
     DataValues m_values;
 };
 
-std::unique_ptr<Runner> makeRunner(Machine &machine, const lang::Node &node, const Frame &frame);
+std::unique_ptr<Runner> makeRunner(Machine &machine, const lang::Node &node, const Frame &frame,
+                                   Runner *parent, TermKey key);
 
 // Owns the run: the program's tables, the root runner, the statuses, and the signals of
 // the reaction in progress.
@@ -132,11 +174,20 @@ public:
     void launched(ParState *gammaPar, const std::string &action);
     // Stops the continuous actions of gamma (Par 6, or the end of the plan).
     void stopAll(std::vector<std::string> &gamma);
-    // A runner asks to run again in the next reaction without input (tq T).
-    void wantsAnotherReaction() { m_moveWithoutInput = true; }
+    // A runner that will fire in the next reaction without input (a tq T loop).
+    void defer(Runner *runner) { m_deferred.push_back(runner); }
+    // The agenda (semantics.md §3): a runner ahead of the cursor fires in this round, one
+    // behind it (or at it) in the next.
+    void enqueue(Runner *runner);
+    // Waiting registry: where inputs are routed, and what the run reports as waiting.
+    void updateWaiting(Runner *runner);
+    void forget(Runner *runner);
+    // A finished child, freed once the reaction is over (it may still be on the stack).
+    void bury(std::unique_ptr<Runner> runner) { m_graveyard.push_back(std::move(runner)); }
+    void rootFinished() { m_rootFinished = true; }
 
     bool completed() const { return m_completed; }
-    bool canMoveWithoutInput() const { return m_moveWithoutInput && !m_completed; }
+    bool canMoveWithoutInput() const { return !m_deferred.empty() && !m_completed; }
     std::vector<Waiting> waiting() const;
     NodeStatus status(const std::string &id) const;
     int iterations(const std::string &id) const;
@@ -148,8 +199,9 @@ public:
 private:
     void start();
     void route(const std::vector<Signal> &inputs,
-               std::vector<Runner *> &waiting,
                std::unordered_map<Runner *, std::vector<Signal>> &assigned);
+    void runAgenda();
+    const std::vector<Runner *> &waitingFor(WaitKind kind, const std::string &name) const;
     void ignore(const Signal &signal, std::string reason);
     void wakeDelayed(ParState &par);
     void startArmedIfComplete(ParState &par, int group);
@@ -169,7 +221,18 @@ private:
     long long m_askOrder = 0;
     long long m_reactionNumber = 0;
     bool m_completed = false;
-    bool m_moveWithoutInput = false;
+    bool m_rootFinished = false;
+
+    std::map<TermKey, Runner *> m_round;
+    std::map<TermKey, Runner *> m_nextRound;
+    TermKey m_cursor;
+    bool m_inRound = false;
+    std::vector<Runner *> m_deferred;
+    std::vector<std::unique_ptr<Runner>> m_graveyard;
+
+    std::map<TermKey, Runner *> m_waiting; // term order
+    std::unordered_map<std::string, std::vector<Runner *>> m_byName[kWaitKinds];
+    std::unordered_map<std::string, std::vector<Runner *>> m_byPath;
 };
 
 } // namespace yalta::exec::detail
