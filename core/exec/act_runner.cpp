@@ -2,8 +2,8 @@
 
 namespace yalta::exec::detail {
 
-ActRunner::ActRunner(Machine &machine, const lang::Node &node, Frame frame, Runner *parent,
-                     TermKey key)
+ActRunner::ActRunner(
+    Machine &machine, const lang::Node &node, Frame frame, Runner *parent, TermKey key)
     : Runner(machine, node, std::move(frame), parent, std::move(key)) {
     // In a checkpoint the name may already be a path; otherwise the body's prefix makes it one.
     m_path = m_frame.pathPrefix + m_node.name.text;
@@ -116,8 +116,11 @@ void ActRunner::step() {
         setState(State::Await);
         return;
     }
-    case State::Final: finishAction(); return;
-    default: return;
+    case State::Final:
+        finishAction();
+        return;
+    default:
+        return;
     }
 }
 

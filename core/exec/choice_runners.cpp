@@ -107,8 +107,8 @@ void AskingRunner::take(const Signal &input) {
 
 // --- CondRunner
 
-CondRunner::CondRunner(Machine &machine, const lang::Node &node, Frame frame, Runner *parent,
-                       TermKey key)
+CondRunner::CondRunner(
+    Machine &machine, const lang::Node &node, Frame frame, Runner *parent, TermKey key)
     : AskingRunner(machine, node, std::move(frame), parent, std::move(key)) {
     m_machine.setStatus(id(), NodeStatus::Running);
 }
@@ -145,8 +145,11 @@ void CondRunner::step() {
         }
         ask(); // Cond 1
         return;
-    case Phase::Asking: sendQuestion(); return;
-    default: return;
+    case Phase::Asking:
+        sendQuestion();
+        return;
+    default:
+        return;
     }
 }
 
@@ -177,8 +180,8 @@ Waiting CondRunner::describeWait() const {
 
 // --- TqRunner
 
-TqRunner::TqRunner(Machine &machine, const lang::Node &node, Frame frame, Runner *parent,
-                   TermKey key)
+TqRunner::TqRunner(
+    Machine &machine, const lang::Node &node, Frame frame, Runner *parent, TermKey key)
     : AskingRunner(machine, node, std::move(frame), parent, std::move(key)) {
     m_machine.setStatus(id(), NodeStatus::Running);
 }
@@ -209,8 +212,11 @@ void TqRunner::step() {
         }
         ask(); // Tq 1
         return;
-    case Phase::Asking: sendQuestion(); return;
-    default: return;
+    case Phase::Asking:
+        sendQuestion();
+        return;
+    default:
+        return;
     }
 }
 
@@ -248,8 +254,8 @@ Waiting TqRunner::describeWait() const {
 
 // --- AltRunner
 
-AltRunner::AltRunner(Machine &machine, const lang::Node &node, Frame frame, Runner *parent,
-                     TermKey key)
+AltRunner::AltRunner(
+    Machine &machine, const lang::Node &node, Frame frame, Runner *parent, TermKey key)
     : AskingRunner(machine, node, std::move(frame), parent, std::move(key))
     , m_path(m_frame.pathPrefix + node.name.text) {
     m_machine.setStatus(id(), NodeStatus::Running);
@@ -290,8 +296,8 @@ Waiting AltRunner::describeWait() const {
 
 // --- ReactRunner
 
-ReactRunner::ReactRunner(Machine &machine, const lang::Node &node, Frame frame, Runner *parent,
-                         TermKey key)
+ReactRunner::ReactRunner(
+    Machine &machine, const lang::Node &node, Frame frame, Runner *parent, TermKey key)
     : AskingRunner(machine, node, std::move(frame), parent, std::move(key)) {}
 
 Signal ReactRunner::question() const {
@@ -303,9 +309,14 @@ Signal ReactRunner::question() const {
 
 void ReactRunner::step() {
     switch (m_phase) {
-    case Phase::Next: ask(); return; // React 1
-    case Phase::Asking: sendQuestion(); return;
-    default: return;
+    case Phase::Next:
+        ask();
+        return; // React 1
+    case Phase::Asking:
+        sendQuestion();
+        return;
+    default:
+        return;
     }
 }
 

@@ -99,8 +99,8 @@ private:
 
 } // namespace
 
-std::unique_ptr<Runner> makeRunner(Machine &machine, const lang::Node &node, const Frame &frame,
-                                   Runner *parent, TermKey key) {
+std::unique_ptr<Runner> makeRunner(
+    Machine &machine, const lang::Node &node, const Frame &frame, Runner *parent, TermKey key) {
     switch (node.kind) {
     case lang::NodeKind::Seq:
         return std::make_unique<SeqRunner>(machine, node, frame, parent, std::move(key));
@@ -116,7 +116,8 @@ std::unique_ptr<Runner> makeRunner(Machine &machine, const lang::Node &node, con
         return std::make_unique<AltRunner>(machine, node, frame, parent, std::move(key));
     case lang::NodeKind::React:
         return std::make_unique<ReactRunner>(machine, node, frame, parent, std::move(key));
-    case lang::NodeKind::Nothing: break;
+    case lang::NodeKind::Nothing:
+        break;
     }
     return std::make_unique<NothingRunner>(machine, node, frame, parent, std::move(key));
 }

@@ -95,8 +95,7 @@ Machine::Machine(const lang::Program &program)
             m_planScope->bind(param.name.text, &param.value, newScope());
 }
 
-void Machine::start()
-{
+void Machine::start() {
     // Par 1 and Seq 1 start with the first reaction, where an observer sees them.
     Frame root;
     root.scope = m_planScope;
@@ -109,21 +108,22 @@ void Machine::enqueue(Runner *runner) {
     if (runner->finished())
         return;
     // An agenda worked in term order (semantics.md §3): behind the cursor is next round.
-    bool ahead = !m_inRound || m_cursor < runner->key();
-    (ahead ? m_round : m_nextRound).emplace(runner->key(), runner);
+    bool ahead = !m_inRound || *m_cursor < runner->key();
+    (ahead ? m_round : m_nextRound).emplace(&runner->key(), runner);
 }
 
-void Machine::updateWaiting(Runner *runner) {
+void Machine::unregisterWaiting(Runner *runner) {
     Runner::Registration &was = runner->registration();
     auto unlist = [runner](std::vector<Runner *> &list) {
         list.erase(std::remove(list.begin(), list.end(), runner), list.end());
     };
     if (was.kind != WaitKind::None && was.kind != WaitKind::Values) {
-        auto it = m_byName[static_cast<int>(was.kind)].find(was.name);
-        if (it != m_byName[static_cast<int>(was.kind)].end()) {
+        auto &table = m_byName[static_cast<int>(was.kind)];
+        auto it = table.find(was.name);
+        if (it != table.end()) {
             unlist(it->second);
             if (it->second.empty())
-                m_byName[static_cast<int>(was.kind)].erase(it);
+                table.erase(it);
         }
     }
     for (const std::string &path : was.paths) {
@@ -135,50 +135,47 @@ void Machine::updateWaiting(Runner *runner) {
         }
     }
     if (was.listed)
-        m_waiting.erase(runner->key());
-    Runner::Registration now;
-    if (!runner->finished()) {
-        now.listed = runner->listedAsWaiting();
-        now.kind = runner->waitKind();
-        if (now.kind != WaitKind::None && now.kind != WaitKind::Values)
-            now.name = runner->waitName();
-        now.paths = runner->expectedPaths();
-    }
+        m_waiting.erase(&runner->key());
+    was = {};
+}
+
+void Machine::updateWaiting(Runner *runner) {
+    unregisterWaiting(runner);
+    if (runner->finished())
+        return;
+    Runner::Registration &now = runner->registration();
+    now.listed = runner->listedAsWaiting();
+    now.kind = runner->waitKind();
+    if (now.kind != WaitKind::None && now.kind != WaitKind::Values)
+        now.name = runner->waitName();
+    now.paths = runner->expectedPaths();
     if (now.listed)
-        m_waiting.emplace(runner->key(), runner);
+        m_waiting.emplace(&runner->key(), runner);
     if (now.kind != WaitKind::None && now.kind != WaitKind::Values)
         m_byName[static_cast<int>(now.kind)][now.name].push_back(runner);
     for (const std::string &path : now.paths)
         m_byPath[path].push_back(runner);
-    was = std::move(now);
 }
 
 void Machine::forget(Runner *runner) {
     for (auto *round : {&m_round, &m_nextRound}) {
-        auto it = round->find(runner->key());
+        auto it = round->find(&runner->key());
         if (it != round->end() && it->second == runner)
             round->erase(it);
     }
-    m_deferred.erase(std::remove(m_deferred.begin(), m_deferred.end(), runner), m_deferred.end());
-    Runner::Registration &was = runner->registration();
-    if (was.listed || was.kind != WaitKind::None || !was.paths.empty()) {
-        // As if it waited for nothing now.
-        auto it = m_waiting.find(runner->key());
-        if (it != m_waiting.end() && it->second == runner)
-            m_waiting.erase(it);
-        was.listed = false;
-        for (auto &table : m_byName)
-            for (auto &[name, list] : table)
-                list.erase(std::remove(list.begin(), list.end(), runner), list.end());
-        for (auto &[path, list] : m_byPath)
-            list.erase(std::remove(list.begin(), list.end(), runner), list.end());
-        was = {};
-    }
+    if (!m_deferred.empty())
+        m_deferred.erase(std::remove(m_deferred.begin(), m_deferred.end(), runner),
+                         m_deferred.end());
+    unregisterWaiting(runner);
 }
 
 const std::vector<Runner *> &Machine::waitingFor(WaitKind kind, const std::string &name) const {
     static const std::vector<Runner *> kNone;
-    const auto &table = kind == WaitKind::Values ? m_byPath : m_byName[static_cast<int>(kind)];
+    if (kind == WaitKind::Values) {
+        auto it = m_byPath.find(name);
+        return it == m_byPath.end() ? kNone : it->second;
+    }
+    const auto &table = m_byName[static_cast<int>(kind)];
     auto it = table.find(name);
     return it == table.end() ? kNone : it->second;
 }
@@ -198,6 +195,11 @@ void Machine::runAgenda() {
         m_inRound = false;
         std::swap(m_round, m_nextRound);
     }
+}
+
+Machine::~Machine() {
+    m_graveyard.clear();
+    m_root.reset();
 }
 
 EvalScope *Machine::newScope() {
@@ -358,9 +360,9 @@ void Machine::route(const std::vector<Signal> &inputs,
             Runner *r = first(WaitKind::Action, input.subject);
             if (!r) {
                 ignore(input, m_running.count(input.subject)
-                                  ? "'" + input.subject +
-                                        "' is a continuous action already launched: the plan "
-                                        "stops it itself"
+                                  ? "'" + input.subject
+                                        + "' is a continuous action already launched: the plan "
+                                          "stops it itself"
                                   : "action '" + input.subject + "' waits for no answer");
                 break;
             }
@@ -374,7 +376,8 @@ void Machine::route(const std::vector<Signal> &inputs,
                     ignore(mine.front(), "stop wins over end in one reaction");
                     mine.front() = input;
                 } else {
-                    ignore(input, "an earlier input of this reaction answered '" + input.subject + "'");
+                    ignore(input,
+                           "an earlier input of this reaction answered '" + input.subject + "'");
                 }
                 break;
             }
@@ -420,8 +423,8 @@ void Machine::route(const std::vector<Signal> &inputs,
                 break;
             }
             if (!assigned[r].empty()) {
-                ignore(input, "an earlier input of this reaction chose for alternative '" +
-                                  input.subject + "'");
+                ignore(input, "an earlier input of this reaction chose for alternative '"
+                                  + input.subject + "'");
                 break;
             }
             assigned[r].push_back(input);

@@ -59,6 +59,12 @@ constexpr int kWaitKinds = 6;
 // follow it (semantics.md §3).
 using TermKey = std::vector<std::uint32_t>;
 
+// Orders runners by their keys, held by pointer: a runner outlives its entries (it is
+// freed only after the reaction, and forgets itself then).
+struct ByTermOrder {
+    bool operator()(const TermKey *a, const TermKey *b) const { return *a < *b; }
+};
+
 // The run-time counterpart of one plan-term node. Its parent owns it. A runner fires its
 // own input-free rule when the agenda reaches it (step), consumes the inputs routed to
 // it (take), and tells its parent when it reduces (finish).
@@ -99,11 +105,10 @@ public:
     const TermKey &key() const { return m_key; }
 
     // The machine's record of how this runner is registered as waiting.
-    struct Registration
-    {
+    struct Registration {
         bool listed = false;
         WaitKind kind = WaitKind::None;
-        std::string name;
+        std::string_view name; // views the runner's own name, stable while it lives
         std::vector<std::string> paths;
     };
     Registration &registration() { return m_registration; }
@@ -143,14 +148,16 @@ private:
     DataValues m_values;
 };
 
-std::unique_ptr<Runner> makeRunner(Machine &machine, const lang::Node &node, const Frame &frame,
-                                   Runner *parent, TermKey key);
+std::unique_ptr<Runner> makeRunner(
+    Machine &machine, const lang::Node &node, const Frame &frame, Runner *parent, TermKey key);
 
 // Owns the run: the program's tables, the root runner, the statuses, and the signals of
 // the reaction in progress.
 class Machine {
 public:
     explicit Machine(const lang::Program &program);
+    // The runners go first: each forgets itself in the tables declared after them.
+    ~Machine();
 
     Reaction react(const std::vector<Signal> &inputs);
 
@@ -203,6 +210,7 @@ private:
     void runAgenda();
     const std::vector<Runner *> &waitingFor(WaitKind kind, const std::string &name) const;
     void ignore(const Signal &signal, std::string reason);
+    void unregisterWaiting(Runner *runner);
     void wakeDelayed(ParState &par);
     void startArmedIfComplete(ParState &par, int group);
 
@@ -223,15 +231,15 @@ private:
     bool m_completed = false;
     bool m_rootFinished = false;
 
-    std::map<TermKey, Runner *> m_round;
-    std::map<TermKey, Runner *> m_nextRound;
-    TermKey m_cursor;
+    std::map<const TermKey *, Runner *, ByTermOrder> m_round;
+    std::map<const TermKey *, Runner *, ByTermOrder> m_nextRound;
+    const TermKey *m_cursor = nullptr;
     bool m_inRound = false;
     std::vector<Runner *> m_deferred;
     std::vector<std::unique_ptr<Runner>> m_graveyard;
 
-    std::map<TermKey, Runner *> m_waiting; // term order
-    std::unordered_map<std::string, std::vector<Runner *>> m_byName[kWaitKinds];
+    std::map<const TermKey *, Runner *, ByTermOrder> m_waiting; // term order
+    std::unordered_map<std::string_view, std::vector<Runner *>> m_byName[kWaitKinds];
     std::unordered_map<std::string, std::vector<Runner *>> m_byPath;
 };
 
