@@ -31,9 +31,10 @@ std::string parPlan(int branches, int depth, bool withGroup) {
     for (int b = 0; b < branches; ++b) {
         par += " (seq";
         for (int k = 0; k < depth; ++k) {
-            std::string name = "a" + std::to_string(b) + "_" + std::to_string(k);
-            text += "(action " + name + " step)\n";
-            par += " (act ActAtom " + name + ")";
+            std::string name = "a";
+            name.append(std::to_string(b)).append("_").append(std::to_string(k));
+            text.append("(action ").append(name).append(" step)\n");
+            par.append(" (act ActAtom ").append(name).append(")");
         }
         par += ")";
         if (withGroup && b > 0)
@@ -79,6 +80,9 @@ void BM_SequenceOfAtomicActions(benchmark::State &state) {
 void BM_EndEventInAParOfRunningBranches(benchmark::State &state) {
     int branches = static_cast<int>(state.range(0));
     lang::Analysis analysis = lang::analyze(parPlan(branches, 2, false));
+    std::vector<std::string> names;
+    for (int b = 0; b < branches; ++b)
+        names.push_back(std::string("a").append(std::to_string(b)).append("_0"));
     for (auto _ : state) {
         state.PauseTiming();
         exec::Interpreter interpreter(analysis.program);
@@ -86,7 +90,7 @@ void BM_EndEventInAParOfRunningBranches(benchmark::State &state) {
         interpreter.react(inputs); // every first action is running now
         state.ResumeTiming();
         for (int b = 0; b < branches; ++b)
-            interpreter.react({exec::Signal::ract("a" + std::to_string(b) + "_0", "end")});
+            interpreter.react({exec::Signal::ract(names[static_cast<std::size_t>(b)], "end")});
     }
     state.counters["us_per_end_event"] =
         benchmark::Counter(static_cast<double>(branches) * static_cast<double>(state.iterations()),
