@@ -20,6 +20,7 @@ add_library(yalta_core STATIC
     lang/token_cursor.cpp
     lang/text_writer.cpp
     control/environment_script.cpp
+    control/json_text.cpp
     control/scripted_environment.cpp
     control/scripted_run.cpp
     control/trace_writer.cpp

@@ -32,6 +32,8 @@ RunResult runScripted(const lang::Program &program,
         if (outcome != Outcome::ScriptError)
             trace.end(outcomeName(outcome), result.step, result.time, interpreter.waiting(),
                       environment.undelivered());
+        else
+            trace.flush(); // the trace so far is kept
         return result;
     };
     for (;;) {

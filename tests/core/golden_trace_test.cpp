@@ -7,6 +7,7 @@
 #include "test_support.h"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 using namespace yalta;
@@ -59,4 +60,22 @@ INSTANTIATE_TEST_SUITE_P(Traces, GoldenTrace, testing::ValuesIn(goldenFolders())
 
 TEST(GoldenTraceFolder, holdsTheCasesOfTheInterpreterIssue) {
     EXPECT_GE(goldenFolders().size(), 7u);
+}
+
+TEST(TraceJson, everyLineIsValidJsonAndStringsAreEscaped)
+{
+    for (const auto &folder : goldenFolders()) {
+        std::istringstream lines(readText(folder / "expected.jsonl"));
+        for (std::string line; std::getline(lines, line);)
+            EXPECT_TRUE(nlohmann::json::accept(line)) << folder << ": " << line;
+    }
+    exec::Reaction reaction;
+    exec::Signal nok = exec::Signal::ract("a", "nok", std::string("say \"no\"\n\\ \x01 é"));
+    reaction.outputs.push_back(nok);
+    std::ostringstream out;
+    control::TraceWriter trace(out);
+    trace.reaction(1, 0.25, {nok}, reaction);
+    nlohmann::json parsed = nlohmann::json::parse(out.str());
+    EXPECT_EQ(parsed["in"][0][3], "say \"no\"\n\\ \x01 é");
+    EXPECT_EQ(parsed["time"], 0.25);
 }

@@ -7,3 +7,7 @@ endif()
 add_executable(yalta_fuzz_language fuzz_language.cpp)
 target_link_libraries(yalta_fuzz_language PRIVATE yalta::core yalta::cli yalta::warnings)
 target_link_options(yalta_fuzz_language PRIVATE -fsanitize=fuzzer)
+
+add_executable(yalta_fuzz_script fuzz_script.cpp)
+target_link_libraries(yalta_fuzz_script PRIVATE yalta::core yalta::warnings)
+target_link_options(yalta_fuzz_script PRIVATE -fsanitize=fuzzer)

@@ -1,18 +1,26 @@
 #!/usr/bin/env bash
-# Builds the fuzz target with clang (ASan+UBSan+coverage) and runs it for SECONDS
-# (default 600), growing tests/fuzz/corpus/ from the example and golden plans.
+# Builds a fuzz target with clang (ASan+UBSan+coverage) and runs it for SECONDS
+# (default 600): `language` (the default) grows tests/fuzz/corpus/ from the example and
+# golden plans; `script` grows tests/fuzz/script-corpus/ from the golden scripts.
 set -euo pipefail
 root="$(cd "$(dirname "$0")/../.." && pwd)"
 seconds="${1:-600}"
+target="${2:-language}"
 CC=clang CXX=clang++ cmake -S "$root" -B "$root/build-fuzz" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
     -DYALTA_FUZZ=ON -DYALTA_SANITIZE=ON -DYALTA_CORE_ONLY=ON -DYALTA_BENCHMARKS=OFF >/dev/null
-cmake --build "$root/build-fuzz" -j2 --target yalta_fuzz_language
-mkdir -p "$root/tests/fuzz/corpus"
-seeds=("$root/plans")
-while IFS= read -r dir; do seeds+=("$dir"); done < <(find "$root/tests/golden" -mindepth 2 -maxdepth 2 -type d)
+cmake --build "$root/build-fuzz" -j2 --target "yalta_fuzz_$target"
 cd "$root/build-fuzz"
 ulimit -s 1048576 # the main thread's stack, for inputs nested thousands deep
-ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
+export ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
+if [ "$target" = language ]; then
+    mkdir -p "$root/tests/fuzz/corpus"
+    seeds=("$root/plans")
+    while IFS= read -r dir; do seeds+=("$dir"); done < <(find "$root/tests/golden" -mindepth 2 -maxdepth 2 -type d)
     ./tests/fuzz/yalta_fuzz_language -max_total_time="$seconds" -max_len=16384 \
-    -dict="$root/tests/fuzz/yalta.dict" -print_final_stats=1 \
-    "$root/tests/fuzz/corpus" "${seeds[@]}"
+        -dict="$root/tests/fuzz/yalta.dict" -print_final_stats=1 \
+        "$root/tests/fuzz/corpus" "${seeds[@]}"
+else
+    mkdir -p "$root/tests/fuzz/script-corpus"
+    ./tests/fuzz/yalta_fuzz_script -max_total_time="$seconds" -max_len=4096 -print_final_stats=1 \
+        "$root/tests/fuzz/script-corpus"
+fi
