@@ -188,7 +188,8 @@ std::optional<std::string> checkInput(const ScriptSignal &s) {
         if (n != 2)
             return "Ralt takes an alternative and a branch number";
         double b = 0;
-        if (literal(1) && (!parseNumber(s.args[1].text, b) || b != std::floor(b)))
+        if (literal(1)
+            && (!parseNumber(s.args[1].text, b) || b != std::floor(b) || std::fabs(b) > 1e15))
             return "Ralt's branch is an integer, not '" + s.args[1].text + "'";
         return std::nullopt;
     }
@@ -262,6 +263,8 @@ Result<ScriptRule> readRule(LineReader &in) {
         return Result<ScriptRule>::failure(*e);
     if (times < 1 || times != std::floor(times))
         return fail(col, "times needs a count of at least 1");
+    if (times > 1e9)
+        return fail(col, "times is at most 1000000000");
     rule.times = static_cast<int>(times);
     if (!in.atEnd())
         return fail(in.column(), "unexpected text after the rule");
@@ -343,7 +346,7 @@ Result<exec::Signal> instantiate(const ScriptSignal &signal, const exec::Signal 
         break;
     case SignalKind::Ralt: {
         double b = 0;
-        if (!parseNumber(args[1], b) || b != std::floor(b))
+        if (!parseNumber(args[1], b) || b != std::floor(b) || std::fabs(b) > 1e15)
             return Result<exec::Signal>::failure(
                 std::to_string(signal.line) + ":" + std::to_string(signal.column)
                 + ": Ralt's branch is an integer, not '" + args[1] + "'");

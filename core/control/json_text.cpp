@@ -9,11 +9,21 @@ void appendJsonString(std::string &out, const std::string &text) {
     out += '"';
     for (char c : text) {
         switch (c) {
-        case '"': out += "\\\""; break;
-        case '\\': out += "\\\\"; break;
-        case '\n': out += "\\n"; break;
-        case '\t': out += "\\t"; break;
-        case '\r': out += "\\r"; break;
+        case '"':
+            out += "\\\"";
+            break;
+        case '\\':
+            out += "\\\\";
+            break;
+        case '\n':
+            out += "\\n";
+            break;
+        case '\t':
+            out += "\\t";
+            break;
+        case '\r':
+            out += "\\r";
+            break;
         default:
             if (static_cast<unsigned char>(c) < 0x20) {
                 char escaped[8];
@@ -36,8 +46,7 @@ void appendJsonNumber(std::string &out, double number) {
 }
 
 void appendJsonValue(std::string &out, const exec::Value &value) {
-    struct Visitor
-    {
+    struct Visitor {
         std::string &out;
         void operator()(std::monostate) const { out += "null"; }
         void operator()(bool b) const { out += b ? "true" : "false"; }
@@ -77,7 +86,8 @@ void appendJsonSignal(std::string &out, const exec::Signal &s) {
         out += ',';
         appendJsonValue(out, s.value);
         break;
-    default: break;
+    default:
+        break;
     }
     if (s.params) {
         out += ",{";

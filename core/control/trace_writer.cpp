@@ -26,7 +26,9 @@ void TraceWriter::flushLine() {
     m_line.clear();
 }
 
-void TraceWriter::reaction(long long step, double time, const std::vector<exec::Signal> &inputs,
+void TraceWriter::reaction(long long step,
+                           double time,
+                           const std::vector<exec::Signal> &inputs,
                            const exec::Reaction &reaction) {
     m_line += "{\"kind\":\"reaction\",\"step\":";
     m_line += std::to_string(step);
@@ -49,8 +51,11 @@ void TraceWriter::reaction(long long step, double time, const std::vector<exec::
     flushLine();
 }
 
-void TraceWriter::end(const std::string &outcome, long long step, double time,
-                      const std::vector<exec::Waiting> &waiting, std::size_t undelivered) {
+void TraceWriter::end(const std::string &outcome,
+                      long long step,
+                      double time,
+                      const std::vector<exec::Waiting> &waiting,
+                      std::size_t undelivered) {
     m_line += "{\"kind\":\"end\",\"outcome\":";
     appendJsonString(m_line, outcome);
     m_line += ",\"step\":";

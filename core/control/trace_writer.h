@@ -13,12 +13,18 @@ namespace yalta::control {
 // flushes, and a run that stops on a script error flushes what it has written.
 class TraceWriter {
 public:
-    explicit TraceWriter(std::ostream &out) : m_out(out) {}
+    explicit TraceWriter(std::ostream &out)
+        : m_out(out) {}
 
-    void reaction(long long step, double time, const std::vector<exec::Signal> &inputs,
+    void reaction(long long step,
+                  double time,
+                  const std::vector<exec::Signal> &inputs,
                   const exec::Reaction &reaction);
-    void end(const std::string &outcome, long long step, double time,
-             const std::vector<exec::Waiting> &waiting, std::size_t undelivered);
+    void end(const std::string &outcome,
+             long long step,
+             double time,
+             const std::vector<exec::Waiting> &waiting,
+             std::size_t undelivered);
     void flush() { m_out.flush(); }
 
 private:

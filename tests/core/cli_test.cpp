@@ -168,8 +168,7 @@ TEST(Files, atomicWriteReplacesAndKeepsTheModeOnFailureNothingChanges) {
     std::filesystem::remove_all(dir);
 }
 
-TEST_F(CliTest, runWithAScriptCompletesAndWritesTheTrace)
-{
+TEST_F(CliTest, runWithAScriptCompletesAndWritesTheTrace) {
     std::string plan = write("p.yalta", kValid);
     std::string script = write("s.env", "on Qact(*, pre) send Ract($1, ok)\n"
                                         "on Qact(*, start) after 1 send Ract($1, end)\n");
@@ -177,25 +176,28 @@ TEST_F(CliTest, runWithAScriptCompletesAndWritesTheTrace)
     CliRun r = yaltaCli({"run", plan, "--no-world", "--script", script, "--trace", trace});
     EXPECT_EQ(r.status, 0) << r.err;
     std::string text = readText(trace);
-    EXPECT_EQ(text.rfind(R"({"kind":"reaction","step":1,"time":0,"in":[],"out":[["Qact","a","pre",{}]])", 0), 0u);
-    EXPECT_NE(text.find(R"({"kind":"end","outcome":"completed","step":3,"time":1,"waiting":[],"undelivered":0})"),
-              std::string::npos);
+    EXPECT_EQ(
+        text.rfind(R"({"kind":"reaction","step":1,"time":0,"in":[],"out":[["Qact","a","pre",{}]])",
+                   0),
+        0u);
+    EXPECT_NE(
+        text.find(
+            R"({"kind":"end","outcome":"completed","step":3,"time":1,"waiting":[],"undelivered":0})"),
+        std::string::npos);
 }
 
-TEST_F(CliTest, runThatDoesNotCompleteExitsThreeWithTheTraceOnStdout)
-{
+TEST_F(CliTest, runThatDoesNotCompleteExitsThreeWithTheTraceOnStdout) {
     std::string plan = write("p.yalta", kValid);
     CliRun r = yaltaCli({"run", plan, "--no-world"});
     EXPECT_EQ(r.status, 3);
     EXPECT_NE(r.out.find(R"("outcome":"stalled")"), std::string::npos);
-    CliRun limited = yaltaCli({"run", plan, "--no-world", "--max-steps", "1",
-                               "--script", write("s.env", "on Qact(*, pre) send Ract($1, ok)\n")});
+    CliRun limited = yaltaCli({"run", plan, "--no-world", "--max-steps", "1", "--script",
+                               write("s.env", "on Qact(*, pre) send Ract($1, ok)\n")});
     EXPECT_EQ(limited.status, 3);
     EXPECT_NE(limited.out.find(R"("outcome":"limit","step":1)"), std::string::npos);
 }
 
-TEST_F(CliTest, runReportsAMalformedScriptLineWithItsPosition)
-{
+TEST_F(CliTest, runReportsAMalformedScriptLineWithItsPosition) {
     std::string plan = write("p.yalta", kValid);
     std::string script = write("bad.env", "on Qact(*, pre) send Ract($1, ok)\non Qact(a send x\n");
     CliRun r = yaltaCli({"run", plan, "--no-world", "--script", script});
@@ -209,8 +211,7 @@ TEST_F(CliTest, runReportsAMalformedScriptLineWithItsPosition)
     EXPECT_NE(late.out.find(R"("step":1)"), std::string::npos); // the trace so far is kept
 }
 
-TEST_F(CliTest, runUsageErrors)
-{
+TEST_F(CliTest, runUsageErrors) {
     std::string plan = write("p.yalta", kValid);
     EXPECT_EQ(yaltaCli({"run"}).status, 2);
     EXPECT_EQ(yaltaCli({"run", plan, "--max-steps", "zero", "--no-world"}).status, 2);

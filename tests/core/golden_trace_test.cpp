@@ -62,8 +62,7 @@ TEST(GoldenTraceFolder, holdsTheCasesOfTheInterpreterIssue) {
     EXPECT_GE(goldenFolders().size(), 7u);
 }
 
-TEST(TraceJson, everyLineIsValidJsonAndStringsAreEscaped)
-{
+TEST(TraceJson, everyLineIsValidJsonAndStringsAreEscaped) {
     for (const auto &folder : goldenFolders()) {
         std::istringstream lines(readText(folder / "expected.jsonl"));
         for (std::string line; std::getline(lines, line);)

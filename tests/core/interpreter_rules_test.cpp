@@ -409,25 +409,23 @@ TEST(Rules, IgnoredInputs_stopWinsOverEndInOneReaction) {
 
 namespace {
 
-class RecordingObserver : public exec::InterpreterObserver
-{
+class RecordingObserver : public exec::InterpreterObserver {
 public:
-    void statusChanged(const std::string &id, exec::NodeStatus status) override
-    {
+    void statusChanged(const std::string &id, exec::NodeStatus status) override {
         events.push_back(id + " " + exec::statusName(status));
     }
-    void loopIteration(const std::string &id, int iteration) override
-    {
+    void loopIteration(const std::string &id, int iteration) override {
         events.push_back(id + " iteration " + std::to_string(iteration));
     }
-    void signalEmitted(const exec::Signal &signal) override { events.push_back(exec::toText(signal)); }
+    void signalEmitted(const exec::Signal &signal) override {
+        events.push_back(exec::toText(signal));
+    }
     std::vector<std::string> events;
 };
 
 } // namespace
 
-TEST(Observer, reportsStatusChangesAndSignalsInFiringOrder)
-{
+TEST(Observer, reportsStatusChangesAndSignalsInFiringOrder) {
     PlanRun run(planOf("(condition more (< *n 1)) (action a step (who \"w\"))",
                        "(seq (tq (condition more) (seq (act ActAtom a))))"));
     RecordingObserver observer;
@@ -439,8 +437,8 @@ TEST(Observer, reportsStatusChangesAndSignalsInFiringOrder)
     run.react("Rcond(more, nok)");
     EXPECT_EQ(observer.events,
               (Texts{"0 running", "0.0 running", "Qcond(more, {})", "0.0 checking",
-                     "0.0 iteration 1", "0.0 running", "0.0.0 running", "Qact(a, pre, {who: w})", "0.0.0.0 checking",
-                     "Qact(a, start, {who: w})", "0.0.0.0 running", "Qact(a, effet, {who: w})",
-                     "0.0.0.0 done", "0.0.0 done", "Qcond(more, {})", "0.0 checking", "0.0 done",
-                     "0 done"}));
+                     "0.0 iteration 1", "0.0 running", "0.0.0 running", "Qact(a, pre, {who: w})",
+                     "0.0.0.0 checking", "Qact(a, start, {who: w})", "0.0.0.0 running",
+                     "Qact(a, effet, {who: w})", "0.0.0.0 done", "0.0.0 done", "Qcond(more, {})",
+                     "0.0 checking", "0.0 done", "0 done"}));
 }
