@@ -44,19 +44,9 @@ private:
             walk(child, owner, scope);
     }
 
-    const lang::SyncDecl *rulesOf(const lang::Node &par, const lang::ClassDecl *owner) const {
-        if (par.name.text == "none")
-            return nullptr;
-        if (!owner)
-            return m_program.findSync(par.name.text);
-        for (const lang::SyncDecl &s : owner->syncs)
-            if (s.name.text == par.name.text)
-                return &s;
-        return nullptr;
-    }
-
     void par(const lang::Node &node, const lang::ClassDecl *owner, const std::string &scope) {
-        lang::SyncGraph graph = lang::SyncGraph::build(node, rulesOf(node, owner));
+        lang::SyncGraph graph =
+            lang::SyncGraph::build(node, lang::syncRulesOf(m_program, node, owner));
         std::string prefix = scope + " " + node.id + "/";
         m_out += "  subgraph " + quoted("cluster " + scope + " " + node.id) + " {\n";
         m_out += "    label="

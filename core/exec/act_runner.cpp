@@ -85,13 +85,7 @@ void ActRunner::step() {
             collectDataPaths(actual.value, *m_frame.scope, paths);
         if (m_reader.start(std::move(paths))) {
             // §3.3: the data the parameters read are asked first, once per path.
-            m_askedAt = m_machine.nextAskOrder();
-            for (const std::string &path : m_reader.paths()) {
-                Signal q;
-                q.kind = SignalKind::Qval;
-                q.subject = path;
-                m_machine.emit(std::move(q));
-            }
+            m_askedAt = m_reader.ask(m_machine);
             setState(State::Reading);
             return;
         }

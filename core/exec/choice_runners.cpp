@@ -33,13 +33,7 @@ void AskingRunner::ask() {
         sendQuestion();
         return;
     }
-    m_askedAt = m_machine.nextAskOrder();
-    for (const std::string &path : m_reader.paths()) {
-        Signal q;
-        q.kind = SignalKind::Qval;
-        q.subject = path;
-        m_machine.emit(std::move(q));
-    }
+    m_askedAt = m_reader.ask(m_machine);
     setPhase(Phase::Reading);
 }
 
@@ -51,6 +45,26 @@ void AskingRunner::sendQuestion() {
     m_askedAt = m_machine.nextAskOrder();
     setPhase(Phase::Await);
     m_machine.setStatus(id(), NodeStatus::Checking);
+}
+
+void AskingRunner::step() {
+    if (m_phase == Phase::Next)
+        next();
+    else if (m_phase == Phase::Asking)
+        sendQuestion();
+}
+
+bool AskingRunner::accepts(const Signal &input, std::string &reason) const {
+    if (input.kind == SignalKind::Rval)
+        return m_phase == Phase::Reading && m_reader.expects(input.subject);
+    return acceptsAnswer(input, reason);
+}
+
+bool AskingRunner::isConditionAnswer(const Signal &input, std::string &reason) {
+    if (input.word == "ok" || input.word == "nok")
+        return true;
+    reason = "a condition is answered ok or nok";
+    return false;
 }
 
 void AskingRunner::setPhase(Phase phase) {
@@ -132,34 +146,20 @@ void CondRunner::choose(std::size_t branch) {
     runBranch(m_node.children[branch], static_cast<std::uint32_t>(branch));
 }
 
-void CondRunner::step() {
-    switch (m_phase) {
-    case Phase::Next:
-        if (m_guard == m_node.children.size()) {
-            branchDone(); // the default empty otherwise branch (Cond 4)
-            return;
-        }
-        if (m_node.guards[m_guard].isOtherwise()) {
-            choose(m_guard); // Cond 4: (condition T) runs its branch at once
-            return;
-        }
-        ask(); // Cond 1
-        return;
-    case Phase::Asking:
-        sendQuestion();
-        return;
-    default:
+void CondRunner::next() {
+    if (m_guard == m_node.children.size()) {
+        branchDone(); // the default empty otherwise branch (Cond 4)
         return;
     }
+    if (m_node.guards[m_guard].isOtherwise()) {
+        choose(m_guard); // Cond 4: (condition T) runs its branch at once
+        return;
+    }
+    ask(); // Cond 1
 }
 
-bool CondRunner::accepts(const Signal &input, std::string &reason) const {
-    if (input.kind == SignalKind::Rval)
-        return m_phase == Phase::Reading && m_reader.expects(input.subject);
-    if (input.word == "ok" || input.word == "nok")
-        return true;
-    reason = "a condition is answered ok or nok";
-    return false;
+bool CondRunner::acceptsAnswer(const Signal &input, std::string &reason) const {
+    return isConditionAnswer(input, reason);
 }
 
 void CondRunner::answered(const Signal &input) {
@@ -199,25 +199,16 @@ void TqRunner::startIteration() {
     runBranch(m_node.children.front(), 0);
 }
 
-void TqRunner::step() {
-    switch (m_phase) {
-    case Phase::Next:
-        if (m_node.guards.front().isOtherwise()) {
-            if (m_lastStart == m_machine.reactionNumber()) {
-                m_machine.defer(this); // one iteration of (tq T) per reaction
-                return;
-            }
-            startIteration();
-            return;
-        }
+void TqRunner::next() {
+    if (!m_node.guards.front().isOtherwise()) {
         ask(); // Tq 1
         return;
-    case Phase::Asking:
-        sendQuestion();
-        return;
-    default:
+    }
+    if (m_lastStart == m_machine.reactionNumber()) {
+        m_machine.defer(this); // one iteration of (tq T) per reaction
         return;
     }
+    startIteration();
 }
 
 void TqRunner::branchDone() {
@@ -226,13 +217,8 @@ void TqRunner::branchDone() {
     schedule();
 }
 
-bool TqRunner::accepts(const Signal &input, std::string &reason) const {
-    if (input.kind == SignalKind::Rval)
-        return m_phase == Phase::Reading && m_reader.expects(input.subject);
-    if (input.word == "ok" || input.word == "nok")
-        return true;
-    reason = "a condition is answered ok or nok";
-    return false;
+bool TqRunner::acceptsAnswer(const Signal &input, std::string &reason) const {
+    return isConditionAnswer(input, reason);
 }
 
 void TqRunner::answered(const Signal &input) {
@@ -268,12 +254,11 @@ Signal AltRunner::question() const {
     return q;
 }
 
-void AltRunner::step() {
-    if (m_phase == Phase::Next)
-        sendQuestion(); // Alt 1
+void AltRunner::next() {
+    sendQuestion(); // Alt 1
 }
 
-bool AltRunner::accepts(const Signal &input, std::string &reason) const {
+bool AltRunner::acceptsAnswer(const Signal &input, std::string &reason) const {
     long long n = static_cast<long long>(m_node.children.size());
     if (input.branch >= 1 && input.branch <= n)
         return true;
@@ -307,24 +292,12 @@ Signal ReactRunner::question() const {
     return q;
 }
 
-void ReactRunner::step() {
-    switch (m_phase) {
-    case Phase::Next:
-        ask();
-        return; // React 1
-    case Phase::Asking:
-        sendQuestion();
-        return;
-    default:
-        return;
-    }
+void ReactRunner::next() {
+    ask(); // React 1
 }
 
-bool ReactRunner::accepts(const Signal &input, std::string &reason) const {
-    if (input.kind == SignalKind::Rval)
-        return m_phase == Phase::Reading && m_reader.expects(input.subject);
-    (void)reason;
-    return true;
+bool ReactRunner::acceptsAnswer(const Signal &, std::string &) const {
+    return true; // the first occurrence of the event
 }
 
 void ReactRunner::answered(const Signal &) {

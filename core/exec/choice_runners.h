@@ -11,7 +11,9 @@ public:
     using Runner::Runner;
 
     void begin() override { schedule(); }
+    void step() override;
     void childFinished(Runner &branch) override;
+    bool accepts(const Signal &input, std::string &reason) const override;
     WaitKind waitKind() const override;
     std::vector<std::string> expectedPaths() const override;
     void take(const Signal &input) override;
@@ -24,6 +26,10 @@ protected:
     virtual Signal question() const = 0;
     virtual WaitKind answerKind() const = 0;
     virtual void answered(const Signal &input) = 0;
+    // Phase Next: the node's first rule (ask, or choose at once).
+    virtual void next() = 0;
+    virtual bool acceptsAnswer(const Signal &input, std::string &reason) const = 0;
+    static bool isConditionAnswer(const Signal &input, std::string &reason);
     // Sends the question once its parameters are read.
     void sendQuestion();
     Params scopeParams();
@@ -43,13 +49,13 @@ protected:
 class CondRunner : public AskingRunner {
 public:
     CondRunner(Machine &machine, const lang::Node &node, Frame frame, Runner *parent, TermKey key);
-    void step() override;
     const std::string &waitName() const override;
-    bool accepts(const Signal &input, std::string &reason) const override;
     Waiting describeWait() const override;
 
 private:
     Signal question() const override;
+    void next() override;
+    bool acceptsAnswer(const Signal &input, std::string &reason) const override;
     WaitKind answerKind() const override { return WaitKind::Condition; }
     void answered(const Signal &input) override;
     void choose(std::size_t branch);
@@ -62,13 +68,13 @@ private:
 class TqRunner : public AskingRunner {
 public:
     TqRunner(Machine &machine, const lang::Node &node, Frame frame, Runner *parent, TermKey key);
-    void step() override;
     const std::string &waitName() const override { return m_node.guards.front().condition.text; }
-    bool accepts(const Signal &input, std::string &reason) const override;
     Waiting describeWait() const override;
 
 private:
     Signal question() const override;
+    void next() override;
+    bool acceptsAnswer(const Signal &input, std::string &reason) const override;
     WaitKind answerKind() const override { return WaitKind::Condition; }
     void answered(const Signal &input) override;
     void branchDone() override;
@@ -82,13 +88,13 @@ private:
 class AltRunner : public AskingRunner {
 public:
     AltRunner(Machine &machine, const lang::Node &node, Frame frame, Runner *parent, TermKey key);
-    void step() override;
     const std::string &waitName() const override { return m_path; }
-    bool accepts(const Signal &input, std::string &reason) const override;
     Waiting describeWait() const override;
 
 private:
     Signal question() const override;
+    void next() override;
+    bool acceptsAnswer(const Signal &input, std::string &reason) const override;
     WaitKind answerKind() const override { return WaitKind::Alt; }
     void answered(const Signal &input) override;
 
@@ -99,13 +105,13 @@ private:
 class ReactRunner : public AskingRunner {
 public:
     ReactRunner(Machine &machine, const lang::Node &node, Frame frame, Runner *parent, TermKey key);
-    void step() override;
     const std::string &waitName() const override { return m_node.name.text; }
-    bool accepts(const Signal &input, std::string &reason) const override;
     Waiting describeWait() const override;
 
 private:
     Signal question() const override;
+    void next() override;
+    bool acceptsAnswer(const Signal &input, std::string &reason) const override;
     WaitKind answerKind() const override { return WaitKind::Event; }
     void answered(const Signal &input) override;
 };

@@ -64,6 +64,17 @@ bool ParamReader::start(std::vector<std::string> paths) {
     return !m_paths.empty();
 }
 
+long long ParamReader::ask(Machine &machine) const {
+    long long order = machine.nextAskOrder();
+    for (const std::string &path : m_paths) {
+        Signal q;
+        q.kind = SignalKind::Qval;
+        q.subject = path;
+        machine.emit(std::move(q));
+    }
+    return order;
+}
+
 bool ParamReader::expects(const std::string &path) const {
     return std::find(m_paths.begin(), m_paths.end(), path) != m_paths.end()
            && !m_values.count(path);
@@ -213,14 +224,7 @@ const ActionTable *Machine::localActions(const lang::ClassDecl *cls) const {
 }
 
 const lang::SyncDecl *Machine::syncFor(const lang::Node &par, const lang::ClassDecl *owner) const {
-    if (par.name.text == "none")
-        return nullptr;
-    if (!owner)
-        return m_program.findSync(par.name.text);
-    for (const lang::SyncDecl &s : owner->syncs)
-        if (s.name.text == par.name.text)
-            return &s;
-    return nullptr;
+    return lang::syncRulesOf(m_program, par, owner);
 }
 
 void Machine::emit(Signal signal) {

@@ -136,6 +136,8 @@ class ParamReader {
 public:
     // Sets up the reading of these paths; true if there are any to ask for.
     bool start(std::vector<std::string> paths);
+    // Emits Qval for each path, once, in order; returns the order of the asking.
+    long long ask(Machine &machine) const;
     const std::vector<std::string> &paths() const { return m_paths; }
     bool expects(const std::string &path) const;
     void receive(const std::string &path, const Value &value);

@@ -201,4 +201,15 @@ std::optional<SyncGraph::Deadlock> SyncGraph::findDeadlock() const {
     return std::nullopt;
 }
 
+const SyncDecl *syncRulesOf(const Program &program, const Node &par, const ClassDecl *owner) {
+    if (par.name.text == "none")
+        return nullptr;
+    if (!owner)
+        return program.findSync(par.name.text);
+    for (const SyncDecl &s : owner->syncs)
+        if (s.name.text == par.name.text)
+            return &s;
+    return nullptr;
+}
+
 } // namespace yalta::lang

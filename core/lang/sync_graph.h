@@ -2,6 +2,7 @@
 
 #include "lang/declarations.h"
 #include "lang/plan_node.h"
+#include "lang/program.h"
 
 #include <optional>
 #include <string>
@@ -72,5 +73,9 @@ private:
     std::vector<const SyncRule *> m_unresolved;
     std::vector<int> m_group;
 };
+
+// The rules of a par: its `sync` declared in the program (main plan) or in owner (a
+// composite class body); null for `none` or a name that is not declared there.
+const SyncDecl *syncRulesOf(const Program &program, const Node &par, const ClassDecl *owner);
 
 } // namespace yalta::lang
