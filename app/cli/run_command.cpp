@@ -92,6 +92,8 @@ int runCommand(const std::vector<std::string> &args, std::ostream &out, std::ost
         err << lang::formatDiagnostic(options.file, d) << "\n";
     if (lang::hasErrors(analysis.diagnostics))
         return kExitErrors;
+    if (analysis.program.isCheckpoint())
+        return usage(err, "running a checkpoint is not available in this version yet");
 
     control::EnvironmentScript script;
     if (options.script) {

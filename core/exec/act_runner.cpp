@@ -74,6 +74,14 @@ Params ActRunner::evaluatedParams(std::string &error) const {
 void ActRunner::step() {
     switch (m_state) {
     case State::Nil: {
+        if (!m_decl || !m_class || !m_class->kind
+            || (m_class->kind == lang::ClassKind::Composite && !m_class->body)) {
+            // Only a program the checker refused gets here (the interpreter trusts it):
+            // the action traps with the reason instead of running undefined.
+            trap(Trapped::ByPrecondition, "pre",
+                 "'" + m_path + "' has no declaration with a known class (or no body)");
+            return;
+        }
         // ActAtom 1 / 2: ready? Qact(a, pre, prem ρ), await : delay.
         if (!ready()) {
             setState(State::Delay);

@@ -220,4 +220,6 @@ TEST_F(CliTest, runUsageErrors) {
     EXPECT_EQ(world.status, 2);
     EXPECT_NE(world.err.find("--no-world"), std::string::npos);
     EXPECT_EQ(yaltaCli({"run", write("bad.yalta", "(plan"), "--no-world"}).status, 1);
+    std::string checkpoint = write("c.yalta", std::string(kValid) + "\n(checkpoint (step 1))");
+    EXPECT_EQ(yaltaCli({"run", checkpoint, "--no-world"}).status, 2);
 }

@@ -159,3 +159,12 @@ TEST(EnvironmentScript, commentsBlankLinesAndPatterns) {
     EXPECT_TRUE(control::matches(numbers.value().rules[0].pattern, alt7));
     EXPECT_TRUE(control::matches(numbers.value().rules[1].pattern, alt8));
 }
+
+TEST(ScriptedRun, anActionWithoutADeclarationTrapsInsteadOfCrashing) {
+    // The checker refuses this plan; fed to the interpreter anyway, it must not crash.
+    lang::ParseResult parsed = lang::parse("(plan p (params) (seq (act ActAtom ghost)))");
+    Outcome run = runText(parsed.program, "");
+    EXPECT_EQ(run.result.outcome, control::Outcome::Stalled);
+    EXPECT_NE(run.trace.find(R"(["Qalarm","ghost","pre","'ghost' has no declaration with a known class (or no body)"])"),
+              std::string::npos) << run.trace;
+}
