@@ -165,6 +165,9 @@ TEST(ScriptedRun, anActionWithoutADeclarationTrapsInsteadOfCrashing) {
     lang::ParseResult parsed = lang::parse("(plan p (params) (seq (act ActAtom ghost)))");
     Outcome run = runText(parsed.program, "");
     EXPECT_EQ(run.result.outcome, control::Outcome::Stalled);
-    EXPECT_NE(run.trace.find(R"(["Qalarm","ghost","pre","'ghost' has no declaration with a known class (or no body)"])"),
-              std::string::npos) << run.trace;
+    EXPECT_NE(
+        run.trace.find(
+            R"x(["Qalarm","ghost","pre","'ghost' has no declaration with a known class (or no body)"])x"),
+        std::string::npos)
+        << run.trace;
 }
