@@ -76,15 +76,6 @@ const ClassDecl *Program::findClass(const std::string &name) const {
 const ActionDecl *Program::findAction(const std::string &name) const {
     return findByName(actions, name);
 }
-const ConditionDecl *Program::findCondition(const std::string &name) const {
-    return findByName(conditions, name);
-}
-const EventDecl *Program::findEvent(const std::string &name) const {
-    return findByName(events, name);
-}
-const RelationDecl *Program::findRelation(const std::string &name) const {
-    return findByName(relations, name);
-}
 const SyncDecl *Program::findSync(const std::string &name) const {
     return findByName(syncs, name);
 }

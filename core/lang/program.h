@@ -26,9 +26,6 @@ struct Program {
     bool isCheckpoint() const { return checkpoint.has_value(); }
     const ClassDecl *findClass(const std::string &name) const;
     const ActionDecl *findAction(const std::string &name) const;
-    const ConditionDecl *findCondition(const std::string &name) const;
-    const EventDecl *findEvent(const std::string &name) const;
-    const RelationDecl *findRelation(const std::string &name) const;
     const SyncDecl *findSync(const std::string &name) const;
 
     bool operator==(const Program &other) const = default;
