@@ -31,6 +31,7 @@ add_library(yalta_core STATIC
     exec/graph_runtime.cpp
     exec/interpreter.cpp
     exec/node_status.cpp
+    exec/plan_edit.cpp
     exec/signal.cpp
     exec/value.cpp
 )

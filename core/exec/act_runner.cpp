@@ -232,6 +232,11 @@ void ActRunner::wake() {
     schedule();
 }
 
+void ActRunner::recheck() {
+    setState(State::Nil);
+    schedule();
+}
+
 bool ActRunner::listedAsWaiting() const {
     return waitKind() != WaitKind::None || m_state == State::Delay || m_state == State::Armed;
 }

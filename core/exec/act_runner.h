@@ -27,6 +27,8 @@ public:
     void startNow();
     bool isDelayed() const { return m_state == State::Delay; }
     void wake(); // Ract(a, again): delay -> nil
+    // After an online edit changed its graph: back to nil, to check readiness again.
+    void recheck();
 
 private:
     enum class State { Nil, Reading, Asking, Delay, Await, Armed, Exec, Body, Final, Trap, Done };

@@ -63,8 +63,12 @@ public:
         : Runner(machine, node, std::move(frame), parent, std::move(key))
         , m_state(lang::SyncGraph::build(node, machine.syncFor(node, m_frame.owner))) {}
 
+    ~ParRunner() override { m_machine.parEnded(&m_node); }
+
     void begin() override {
         m_machine.setStatus(id(), NodeStatus::Running);
+        if (m_frame.idPrefix.empty()) // the main plan's pars: those an edit can reach
+            m_machine.parStarted(&m_node, &m_state, m_frame.owner);
         Frame inner = m_frame;
         inner.graphPar = &m_state;
         inner.gammaPar = &m_state;
@@ -86,6 +90,7 @@ public:
 
 private:
     void complete() {
+        m_machine.parEnded(&m_node);
         m_machine.stopAll(m_state.gamma); // Par 6
         m_machine.setStatus(id(), NodeStatus::Done);
         finish();

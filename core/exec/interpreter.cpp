@@ -91,18 +91,18 @@ void ParamReader::reset() {
 
 // --- Machine
 
-Machine::Machine(const lang::Program &program)
-    : m_program(program) {
-    for (const lang::ActionDecl &a : program.actions)
+Machine::Machine(lang::Program program)
+    : m_program(std::move(program)) {
+    for (const lang::ActionDecl &a : m_program.actions)
         m_planActions.emplace(a.name.text, &a);
-    for (const lang::ClassDecl &c : program.classes) {
+    for (const lang::ClassDecl &c : m_program.classes) {
         ActionTable &table = m_classActions[&c];
         for (const lang::ActionDecl &a : c.actions)
             table.emplace(a.name.text, &a);
     }
     m_planScope = newScope();
-    if (program.plan)
-        for (const lang::Binding &param : program.plan->params)
+    if (m_program.plan)
+        for (const lang::Binding &param : m_program.plan->params)
             m_planScope->bind(param.name.text, &param.value, newScope());
 }
 
@@ -506,8 +506,16 @@ std::vector<Waiting> Machine::waiting() const {
 
 } // namespace detail
 
-Interpreter::Interpreter(const lang::Program &program)
-    : m_machine(std::make_unique<detail::Machine>(program)) {}
+Interpreter::Interpreter(lang::Program program)
+    : m_machine(std::make_unique<detail::Machine>(std::move(program))) {}
+
+EditVerdict Interpreter::verify(const PlanEdit &edit) const {
+    return m_machine->verifyEdit(edit);
+}
+
+EditVerdict Interpreter::apply(const PlanEdit &edit) {
+    return m_machine->applyEdit(edit);
+}
 
 Interpreter::~Interpreter() = default;
 

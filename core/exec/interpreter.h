@@ -30,6 +30,21 @@ struct Waiting {
     std::string state; // delay, await, armed, exec, trap
 };
 
+// An online modification (semantics.md §9): replace the node `nodeId` of the main plan's
+// term, and everything below it, by `replacement`. Only a node that has not left
+// pending can be replaced, and the edited plan must pass the checker.
+struct PlanEdit {
+    std::string nodeId;
+    lang::Node replacement;
+};
+
+struct EditVerdict {
+    bool accepted = false;
+    std::string node; // refused: the node that blocks the edit
+    NodeStatus status = NodeStatus::Pending;
+    std::string reason; // refused: why
+};
+
 namespace detail {
 class Machine;
 }
@@ -40,7 +55,8 @@ class Machine;
 // and must have passed the checker without error.
 class Interpreter {
 public:
-    explicit Interpreter(const lang::Program &program);
+    // The interpreter keeps its own copy of the program (online edits change it).
+    explicit Interpreter(lang::Program program);
     ~Interpreter();
     Interpreter(const Interpreter &) = delete;
     Interpreter &operator=(const Interpreter &) = delete;
@@ -60,6 +76,12 @@ public:
     NodeStatus status(const std::string &nodeId) const;
     int iterations(const std::string &tqNodeId) const;
     void setObserver(InterpreterObserver *observer);
+
+    // Between reactions: would the edit be accepted? If not, which node stops it.
+    EditVerdict verify(const PlanEdit &edit) const;
+    // Verifies, then swaps the pending part in and recomputes the graph of every running
+    // par that contains it; the next reaction runs the edited plan.
+    EditVerdict apply(const PlanEdit &edit);
 
 private:
     std::unique_ptr<detail::Machine> m_machine;

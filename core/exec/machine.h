@@ -157,7 +157,7 @@ std::unique_ptr<Runner> makeRunner(
 // the reaction in progress.
 class Machine {
 public:
-    explicit Machine(const lang::Program &program);
+    explicit Machine(lang::Program program);
     // The runners go first: each forgets itself in the tables declared after them.
     ~Machine();
 
@@ -195,6 +195,15 @@ public:
     void bury(std::unique_ptr<Runner> runner) { m_graveyard.push_back(std::move(runner)); }
     void rootFinished() { m_rootFinished = true; }
 
+    // Online modification (plan_edit.cpp).
+    EditVerdict verifyEdit(const PlanEdit &edit) const;
+    EditVerdict applyEdit(const PlanEdit &edit);
+    // The running pars, by their plan node, so that an edit recomputes their graphs.
+    void parStarted(const lang::Node *par, ParState *state, const lang::ClassDecl *owner) {
+        m_runningPars[par] = {state, owner};
+    }
+    void parEnded(const lang::Node *par) { m_runningPars.erase(par); }
+
     bool completed() const { return m_completed; }
     bool canMoveWithoutInput() const { return !m_deferred.empty() && !m_completed; }
     std::vector<Waiting> waiting() const;
@@ -216,7 +225,7 @@ private:
     void wakeDelayed(ParState &par);
     void startArmedIfComplete(ParState &par, int group);
 
-    const lang::Program &m_program;
+    lang::Program m_program; // its own copy: online edits change it (semantics.md §9)
     ActionTable m_planActions;
     std::unordered_map<const lang::ClassDecl *, ActionTable> m_classActions;
     std::vector<std::unique_ptr<EvalScope>> m_scopes;
@@ -239,6 +248,12 @@ private:
     bool m_inRound = false;
     std::vector<Runner *> m_deferred;
     std::vector<std::unique_ptr<Runner>> m_graveyard;
+
+    struct RunningPar {
+        ParState *state;
+        const lang::ClassDecl *owner;
+    };
+    std::unordered_map<const lang::Node *, RunningPar> m_runningPars;
 
     std::map<const TermKey *, Runner *, ByTermOrder> m_waiting; // term order
     std::unordered_map<std::string_view, std::vector<Runner *>> m_byName[kWaitKinds];
