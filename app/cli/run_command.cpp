@@ -123,7 +123,8 @@ int runCommand(const std::vector<std::string> &args, std::ostream &out, std::ost
     control::TraceWriter trace(options.trace ? static_cast<std::ostream &>(traceFile) : out);
     control::ScriptedEnvironment environment(std::move(script));
     control::RunResult result =
-        control::runScripted(analysis.program, environment, options.limits, trace);
+        control::runScripted(std::make_shared<lang::Program>(std::move(analysis.program)),
+                             environment, options.limits, trace);
     if (result.outcome == control::Outcome::ScriptError) {
         std::string where = result.error.substr(0, result.error.find(": "));
         err << options.script.value_or("script") << ":" << where

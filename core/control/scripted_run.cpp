@@ -20,11 +20,11 @@ const char *outcomeName(Outcome outcome) {
     return "?";
 }
 
-RunResult runScripted(const lang::Program &program,
+RunResult runScripted(std::shared_ptr<lang::Program> program,
                       ScriptedEnvironment &environment,
                       const RunLimits &limits,
                       TraceWriter &trace) {
-    exec::Interpreter interpreter(program);
+    exec::Interpreter interpreter(std::move(program));
     RunResult result;
     std::vector<exec::Signal> inputs;
     auto finish = [&](Outcome outcome) {

@@ -4,6 +4,7 @@
 #include "control/trace_writer.h"
 #include "lang/program.h"
 
+#include <memory>
 #include <optional>
 #include <string>
 
@@ -29,7 +30,7 @@ struct RunResult {
 // §1-§3): the first reaction at time 0 with no input; then, while the plan can move
 // without input, reactions at the same time; otherwise the clock jumps to the next
 // scheduled input. Every reaction and the end go to the trace.
-RunResult runScripted(const lang::Program &program,
+RunResult runScripted(std::shared_ptr<lang::Program> program,
                       ScriptedEnvironment &environment,
                       const RunLimits &limits,
                       TraceWriter &trace);

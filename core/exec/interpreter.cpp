@@ -91,8 +91,9 @@ void ParamReader::reset() {
 
 // --- Machine
 
-Machine::Machine(lang::Program program)
-    : m_program(std::move(program)) {
+Machine::Machine(std::shared_ptr<lang::Program> program)
+    : m_shared(std::move(program))
+    , m_program(*m_shared) {
     for (const lang::ActionDecl &a : m_program.actions)
         m_planActions.emplace(a.name.text, &a);
     for (const lang::ClassDecl &c : m_program.classes) {
@@ -506,8 +507,11 @@ std::vector<Waiting> Machine::waiting() const {
 
 } // namespace detail
 
-Interpreter::Interpreter(lang::Program program)
+Interpreter::Interpreter(std::shared_ptr<lang::Program> program)
     : m_machine(std::make_unique<detail::Machine>(std::move(program))) {}
+
+Interpreter::Interpreter(lang::Program program)
+    : Interpreter(std::make_shared<lang::Program>(std::move(program))) {}
 
 EditVerdict Interpreter::verify(const PlanEdit &edit) const {
     return m_machine->verifyEdit(edit);

@@ -55,7 +55,9 @@ class Machine;
 // and must have passed the checker without error.
 class Interpreter {
 public:
-    // The interpreter keeps its own copy of the program (online edits change it).
+    // The program is shared with whoever else holds it (a document, a test): online
+    // edits change it for them too; a plan that is only run need not be copied.
+    explicit Interpreter(std::shared_ptr<lang::Program> program);
     explicit Interpreter(lang::Program program);
     ~Interpreter();
     Interpreter(const Interpreter &) = delete;

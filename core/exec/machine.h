@@ -157,7 +157,7 @@ std::unique_ptr<Runner> makeRunner(
 // the reaction in progress.
 class Machine {
 public:
-    explicit Machine(lang::Program program);
+    explicit Machine(std::shared_ptr<lang::Program> program);
     // The runners go first: each forgets itself in the tables declared after them.
     ~Machine();
 
@@ -225,7 +225,8 @@ private:
     void wakeDelayed(ParState &par);
     void startArmedIfComplete(ParState &par, int group);
 
-    lang::Program m_program; // its own copy: online edits change it (semantics.md §9)
+    std::shared_ptr<lang::Program> m_shared; // online edits change it (semantics.md §9)
+    lang::Program &m_program;
     ActionTable m_planActions;
     std::unordered_map<const lang::ClassDecl *, ActionTable> m_classActions;
     std::vector<std::unique_ptr<EvalScope>> m_scopes;

@@ -58,10 +58,11 @@ std::vector<exec::Signal> answers(const std::vector<exec::Signal> &outputs) {
 }
 
 void BM_SequenceOfAtomicActions(benchmark::State &state) {
-    lang::Analysis analysis = lang::analyze(sequencePlan(static_cast<int>(state.range(0))));
+    auto program = std::make_shared<lang::Program>(
+        lang::analyze(sequencePlan(static_cast<int>(state.range(0)))).program);
     long long reactions = 0;
     for (auto _ : state) {
-        exec::Interpreter interpreter(analysis.program);
+        exec::Interpreter interpreter(program);
         std::vector<exec::Signal> inputs;
         while (!interpreter.completed()) {
             exec::Reaction r = interpreter.react(inputs);
@@ -79,13 +80,14 @@ void BM_SequenceOfAtomicActions(benchmark::State &state) {
 // Every branch runs its first action; then one branch's action ends per reaction.
 void BM_EndEventInAParOfRunningBranches(benchmark::State &state) {
     int branches = static_cast<int>(state.range(0));
-    lang::Analysis analysis = lang::analyze(parPlan(branches, 2, false));
+    auto program =
+        std::make_shared<lang::Program>(lang::analyze(parPlan(branches, 2, false)).program);
     std::vector<std::string> names;
     for (int b = 0; b < branches; ++b)
         names.push_back(std::string("a").append(std::to_string(b)).append("_0"));
     for (auto _ : state) {
         state.PauseTiming();
-        exec::Interpreter interpreter(analysis.program);
+        exec::Interpreter interpreter(program);
         std::vector<exec::Signal> inputs = answers(interpreter.react({}).outputs);
         interpreter.react(inputs); // every first action is running now
         state.ResumeTiming();
@@ -101,10 +103,11 @@ void BM_EndEventInAParOfRunningBranches(benchmark::State &state) {
 // starts them all.
 void BM_WithGroupStartsInOneReaction(benchmark::State &state) {
     int branches = static_cast<int>(state.range(0));
-    lang::Analysis analysis = lang::analyze(parPlan(branches, 1, true));
+    auto program =
+        std::make_shared<lang::Program>(lang::analyze(parPlan(branches, 1, true)).program);
     for (auto _ : state) {
         state.PauseTiming();
-        exec::Interpreter interpreter(analysis.program);
+        exec::Interpreter interpreter(program);
         std::vector<exec::Signal> inputs = answers(interpreter.react({}).outputs);
         state.ResumeTiming();
         exec::Reaction r = interpreter.react(inputs);

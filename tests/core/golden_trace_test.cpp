@@ -25,7 +25,7 @@ std::string traceOf(const std::filesystem::path &folder) {
                                                     : control::EnvironmentScript{});
     std::ostringstream out;
     control::TraceWriter trace(out);
-    control::runScripted(analysis.program, environment, {}, trace);
+    control::runScripted(std::make_shared<lang::Program>(analysis.program), environment, {}, trace);
     return out.str();
 }
 

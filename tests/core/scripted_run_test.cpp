@@ -22,7 +22,8 @@ runText(const lang::Program &program, const std::string &script, control::RunLim
                                                     : control::EnvironmentScript{});
     std::ostringstream out;
     control::TraceWriter trace(out);
-    control::RunResult result = control::runScripted(program, environment, limits, trace);
+    control::RunResult result =
+        control::runScripted(std::make_shared<lang::Program>(program), environment, limits, trace);
     return {result, out.str()};
 }
 
