@@ -47,6 +47,13 @@ void AskingRunner::sendQuestion() {
     m_machine.setStatus(id(), NodeStatus::Checking);
 }
 
+Signal AskingRunner::question() const {
+    Signal q;
+    q.kind = questionKind();
+    q.subject = waitName();
+    return q;
+}
+
 void AskingRunner::step() {
     if (m_phase == Phase::Next)
         next();
@@ -127,13 +134,6 @@ CondRunner::CondRunner(
     m_machine.setStatus(id(), NodeStatus::Running);
 }
 
-Signal CondRunner::question() const {
-    Signal q;
-    q.kind = SignalKind::Qcond;
-    q.subject = m_node.guards[m_guard].condition.text;
-    return q;
-}
-
 const std::string &CondRunner::waitName() const {
     return m_node.guards[m_guard].condition.text;
 }
@@ -184,13 +184,6 @@ TqRunner::TqRunner(
     Machine &machine, const lang::Node &node, Frame frame, Runner *parent, TermKey key)
     : AskingRunner(machine, node, std::move(frame), parent, std::move(key)) {
     m_machine.setStatus(id(), NodeStatus::Running);
-}
-
-Signal TqRunner::question() const {
-    Signal q;
-    q.kind = SignalKind::Qcond;
-    q.subject = m_node.guards.front().condition.text;
-    return q;
 }
 
 void TqRunner::startIteration() {
@@ -247,13 +240,6 @@ AltRunner::AltRunner(
     m_machine.setStatus(id(), NodeStatus::Running);
 }
 
-Signal AltRunner::question() const {
-    Signal q;
-    q.kind = SignalKind::Qalt;
-    q.subject = m_path;
-    return q;
-}
-
 void AltRunner::next() {
     sendQuestion(); // Alt 1
 }
@@ -284,13 +270,6 @@ Waiting AltRunner::describeWait() const {
 ReactRunner::ReactRunner(
     Machine &machine, const lang::Node &node, Frame frame, Runner *parent, TermKey key)
     : AskingRunner(machine, node, std::move(frame), parent, std::move(key)) {}
-
-Signal ReactRunner::question() const {
-    Signal q;
-    q.kind = SignalKind::Qevent;
-    q.subject = m_node.name.text;
-    return q;
-}
 
 void ReactRunner::next() {
     ask(); // React 1

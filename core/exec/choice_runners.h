@@ -23,7 +23,9 @@ protected:
 
     // Starts asking: Qval first if needed, else the question at once.
     void ask();
-    virtual Signal question() const = 0;
+    // The question it asks: Qcond(c), Qalt(num) or Qevent(ev), about what it waits for.
+    Signal question() const;
+    virtual SignalKind questionKind() const = 0;
     virtual WaitKind answerKind() const = 0;
     virtual void answered(const Signal &input) = 0;
     // Phase Next: the node's first rule (ask, or choose at once).
@@ -53,7 +55,7 @@ public:
     Waiting describeWait() const override;
 
 private:
-    Signal question() const override;
+    SignalKind questionKind() const override { return SignalKind::Qcond; }
     void next() override;
     bool acceptsAnswer(const Signal &input, std::string &reason) const override;
     WaitKind answerKind() const override { return WaitKind::Condition; }
@@ -72,7 +74,7 @@ public:
     Waiting describeWait() const override;
 
 private:
-    Signal question() const override;
+    SignalKind questionKind() const override { return SignalKind::Qcond; }
     void next() override;
     bool acceptsAnswer(const Signal &input, std::string &reason) const override;
     WaitKind answerKind() const override { return WaitKind::Condition; }
@@ -92,7 +94,7 @@ public:
     Waiting describeWait() const override;
 
 private:
-    Signal question() const override;
+    SignalKind questionKind() const override { return SignalKind::Qalt; }
     void next() override;
     bool acceptsAnswer(const Signal &input, std::string &reason) const override;
     WaitKind answerKind() const override { return WaitKind::Alt; }
@@ -109,7 +111,7 @@ public:
     Waiting describeWait() const override;
 
 private:
-    Signal question() const override;
+    SignalKind questionKind() const override { return SignalKind::Qevent; }
     void next() override;
     bool acceptsAnswer(const Signal &input, std::string &reason) const override;
     WaitKind answerKind() const override { return WaitKind::Event; }
