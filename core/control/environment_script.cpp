@@ -247,6 +247,11 @@ Result<ScriptRule> readRule(LineReader &in) {
             return Result<ScriptRule>::failure(signal.error());
         if (std::optional<std::string> problem = checkInput(signal.value()))
             return fail(signal.value().column, *problem);
+        if (rule.isAt)
+            for (const ScriptArg &arg : signal.value().args)
+                if (arg.kind == ScriptArg::Kind::Match)
+                    return fail(arg.column, "$" + std::to_string(arg.match)
+                                                + " in an 'at' rule: no output was matched");
         rule.send.push_back(signal.value());
         if (!in.accept(','))
             break;

@@ -9,7 +9,7 @@ ScriptedEnvironment::ScriptedEnvironment(EnvironmentScript script)
         if (!rule.isAt)
             continue;
         for (const ScriptSignal &signal : rule.send) {
-            // `at` rules send literal signals: $N has nothing to stand for.
+            // `at` rules send literal signals (the parser refuses $N there).
             Result<exec::Signal> s = instantiate(signal, exec::Signal{});
             if (s)
                 schedule(rule.delay, s.value());

@@ -125,6 +125,7 @@ TEST(EnvironmentScript, malformedLinesArePositionedErrors) {
              Case{"on Qact(a, pre send Ract(a, ok)", "1:16: expected ',' or ')'"},
              Case{"on Qact(a, pre) send Ract(a, \"ok)", "1:30: unterminated string"},
              Case{"on Qbogus(a) send Ract(a, ok)", "1:4: unknown signal 'Qbogus'"},
+             Case{"at 3 send Ract($1, ok)", "1:16: $1 in an 'at' rule"},
              // found by the script fuzzer: a count past int was undefined behaviour
              Case{"on Qact(a, pre) send Ract(a, ok) times 1e60", "1:40: times is at most"},
              Case{"on Qalt(1) send Ralt(1, 1e300)", "1:17: Ralt's branch is an integer"},
