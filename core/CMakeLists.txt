@@ -24,7 +24,12 @@ add_library(yalta_core STATIC
     control/scripted_environment.cpp
     control/scripted_run.cpp
     control/trace_writer.cpp
+    exec/act_checkpoint.cpp
     exec/act_runner.cpp
+    exec/checkpoint_in.cpp
+    exec/checkpoint_machine.cpp
+    exec/checkpoint_out.cpp
+    exec/choice_checkpoint.cpp
     exec/choice_runners.cpp
     exec/evaluator.cpp
     exec/flow_runners.cpp
@@ -32,6 +37,7 @@ add_library(yalta_core STATIC
     exec/interpreter.cpp
     exec/node_status.cpp
     exec/plan_edit.cpp
+    exec/sexpr_codec.cpp
     exec/signal.cpp
     exec/value.cpp
 )

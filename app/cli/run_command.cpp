@@ -4,6 +4,7 @@
 #include "control/environment_script.h"
 #include "control/scripted_run.h"
 #include "lang/analysis.h"
+#include "lang/printer.h"
 #include "util/files.h"
 
 #include <charconv>
@@ -19,6 +20,7 @@ struct RunOptions {
     std::string file;
     std::optional<std::string> script;
     std::optional<std::string> trace;
+    std::optional<std::string> checkpoint;
     bool noWorld = false;
     control::RunLimits limits;
 };
@@ -26,7 +28,7 @@ struct RunOptions {
 int usage(std::ostream &err, const std::string &message) {
     err << "yalta: " << message << "\n"
         << "usage: yalta run FILE --no-world [--script S] [--trace T.jsonl] [--max-steps N] "
-           "[--max-time SECONDS]\n";
+           "[--max-time SECONDS] [--checkpoint C.yalta [--stop-at-step N]]\n";
     return kExitUsage;
 }
 
@@ -51,10 +53,17 @@ int runCommand(const std::vector<std::string> &args, std::ostream &out, std::ost
         std::string v;
         if (arg == "--no-world") {
             options.noWorld = true;
-        } else if (arg == "--script" || arg == "--trace") {
+        } else if (arg == "--script" || arg == "--trace" || arg == "--checkpoint") {
             if (!value(v))
                 return usage(err, arg + " needs a file");
-            (arg == "--script" ? options.script : options.trace) = v;
+            (arg == "--script"  ? options.script
+             : arg == "--trace" ? options.trace
+                                : options.checkpoint) = v;
+        } else if (arg == "--stop-at-step") {
+            long long step = 0;
+            if (!value(v) || !parseNumber(v, step) || step < 0)
+                return usage(err, "--stop-at-step needs a whole number, 0 or more");
+            options.limits.stopAtStep = step;
         } else if (arg == "--max-steps") {
             if (!value(v) || !parseNumber(v, options.limits.maxSteps)
                 || options.limits.maxSteps < 1)
@@ -64,10 +73,9 @@ int runCommand(const std::vector<std::string> &args, std::ostream &out, std::ost
             if (!value(v) || !parseNumber(v, seconds) || seconds < 0)
                 return usage(err, "--max-time needs a number of seconds, 0 or more");
             options.limits.maxTime = seconds;
-        } else if (arg == "--world" || arg == "--checkpoint" || arg == "--stop-at-step") {
-            return usage(err, arg
-                                  + " is not available in this version yet (the knowledge base, "
-                                    "the world and checkpoints come with their issues)");
+        } else if (arg == "--world") {
+            return usage(err, "--world is not available in this version yet (the knowledge "
+                              "base and the world come with their issue)");
         } else if (!arg.empty() && arg[0] == '-') {
             return usage(err, "unknown option '" + arg + "' for run");
         } else if (options.file.empty()) {
@@ -78,6 +86,8 @@ int runCommand(const std::vector<std::string> &args, std::ostream &out, std::ost
     }
     if (options.file.empty())
         return usage(err, "run needs a FILE");
+    if (options.limits.stopAtStep && !options.checkpoint)
+        return usage(err, "--stop-at-step needs --checkpoint C.yalta (where to write the run)");
     if (!options.noWorld)
         return usage(err, "the embedded knowledge base and simulated world are not available in "
                           "this version yet: run with --no-world (and --script S)");
@@ -92,8 +102,6 @@ int runCommand(const std::vector<std::string> &args, std::ostream &out, std::ost
         err << lang::formatDiagnostic(options.file, d) << "\n";
     if (lang::hasErrors(analysis.diagnostics))
         return kExitErrors;
-    if (analysis.program.isCheckpoint())
-        return usage(err, "running a checkpoint is not available in this version yet");
 
     control::EnvironmentScript script;
     if (options.script) {
@@ -124,12 +132,26 @@ int runCommand(const std::vector<std::string> &args, std::ostream &out, std::ost
     control::ScriptedEnvironment environment(std::move(script));
     control::RunResult result =
         control::runScripted(std::make_shared<lang::Program>(std::move(analysis.program)),
-                             environment, options.limits, trace);
-    if (result.outcome == control::Outcome::ScriptError) {
-        std::string where = result.error.substr(0, result.error.find(": "));
-        err << options.script.value_or("script") << ":" << where
-            << ": error: " << result.error.substr(result.error.find(": ") + 2) << "\n";
+                             environment, options.limits, trace, options.checkpoint.has_value());
+    auto located = [&](const std::string &file, const std::string &error) {
+        std::string where = error.substr(0, error.find(": "));
+        err << file << ":" << where << ": error: " << error.substr(error.find(": ") + 2) << "\n";
         return kExitErrors;
+    };
+    if (result.outcome == control::Outcome::ScriptError)
+        return located(options.script.value_or("script"), result.error);
+    if (result.outcome == control::Outcome::BadCheckpoint)
+        return located(options.file, result.error);
+    if (result.recovered && result.step > 0)
+        err << "yalta: " << options.file
+            << ": the checkpoint holds no progress of this script: recovery, the waiting nodes "
+               "ask again (semantics.md §8)\n";
+    if (result.checkpoint) {
+        Status written = writeFileAtomically(*options.checkpoint, lang::print(*result.checkpoint));
+        if (!written) {
+            err << "yalta: " << written.error() << "\n";
+            return kExitErrors;
+        }
     }
     return result.outcome == control::Outcome::Completed ? kExitOk : kExitNotCompleted;
 }

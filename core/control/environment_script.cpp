@@ -3,6 +3,8 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <cstdint>
+#include <cstdio>
 #include <sstream>
 
 namespace yalta::control {
@@ -278,8 +280,20 @@ Result<ScriptRule> readRule(LineReader &in) {
 
 } // namespace
 
+std::string textHash(const std::string &text) {
+    std::uint64_t hash = 0xcbf29ce484222325ull;
+    for (unsigned char c : text) {
+        hash ^= c;
+        hash *= 0x100000001b3ull;
+    }
+    char digits[17];
+    std::snprintf(digits, sizeof digits, "%016llx", static_cast<unsigned long long>(hash));
+    return digits;
+}
+
 Result<EnvironmentScript> parseEnvironmentScript(const std::string &text) {
     EnvironmentScript script;
+    script.hash = textHash(text);
     std::istringstream lines(text);
     std::string line;
     for (int number = 1; std::getline(lines, line); ++number) {

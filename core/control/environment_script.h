@@ -9,6 +9,9 @@
 
 namespace yalta::control {
 
+// FNV-1a of a text, 16 hex digits.
+std::string textHash(const std::string &text);
+
 // One argument of a pattern or of a signal to send, as written.
 struct ScriptArg {
     enum class Kind { Any, Literal, Match }; // *, a literal, $N
@@ -40,6 +43,9 @@ struct ScriptRule {
 // An environment script (cli.md §2), parsed: one rule a line, `#` comments.
 struct EnvironmentScript {
     std::vector<ScriptRule> rules;
+    // FNV-1a of the file's text, in hex: a checkpoint resumes exactly only with the
+    // script it was written with (semantics.md §8).
+    std::string hash = textHash("");
 };
 
 // "LINE:COL: message" on a malformed line.

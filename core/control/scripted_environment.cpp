@@ -1,5 +1,7 @@
 #include "control/scripted_environment.h"
 
+#include "exec/sexpr_codec.h"
+
 namespace yalta::control {
 
 ScriptedEnvironment::ScriptedEnvironment(EnvironmentScript script)
@@ -58,6 +60,74 @@ std::vector<exec::Signal> ScriptedEnvironment::takeDue(double now) {
         m_queue.erase(m_queue.begin());
     }
     return due;
+}
+
+lang::SExpr ScriptedEnvironment::progress() const {
+    using namespace exec;
+    std::vector<lang::SExpr> uses;
+    for (int n : m_uses)
+        uses.push_back(numberExpr(n));
+    std::vector<lang::SExpr> items{formExpr("hash", {stringExpr(m_script.hash)}),
+                                   formExpr("uses", std::move(uses)),
+                                   formExpr("order", {numberExpr(static_cast<double>(m_order))})};
+    for (const auto &[when, signal] : m_queue)
+        items.push_back(formExpr("input", {numberExpr(when.first), signalExpr(signal)}));
+    return formExpr("script", std::move(items));
+}
+
+bool ScriptedEnvironment::sameScript(const lang::SExpr &progress) const {
+    for (const lang::SExpr &item : progress.items)
+        if (exec::isForm(item, "hash") && item.items.size() == 2)
+            return item.items[1].kind == lang::SExpr::Kind::String
+                   && item.items[1].text == m_script.hash;
+    return false;
+}
+
+Status ScriptedEnvironment::restore(const lang::SExpr &progress) {
+    using namespace exec;
+    std::vector<int> uses(m_script.rules.size(), 0);
+    std::multimap<std::pair<double, long long>, Signal> queue;
+    long long order = 0;
+    long long next = 0; // the order of each input, as it was scheduled
+    for (std::size_t i = 1; i < progress.items.size(); ++i) {
+        const lang::SExpr &item = progress.items[i];
+        if (isForm(item, "hash"))
+            continue;
+        if (isForm(item, "uses")) {
+            if (item.items.size() != uses.size() + 1)
+                return Status::failure(placeOf(item) + "expected a use count for each of the "
+                                       + std::to_string(uses.size()) + " rules of the script");
+            for (std::size_t r = 0; r < uses.size(); ++r) {
+                Result<long long> n = integerOf(item.items[r + 1], "a use count");
+                if (!n || n.value() < 0 || n.value() > 2'000'000'000)
+                    return Status::failure(placeOf(item.items[r + 1]) + "expected a use count");
+                uses[r] = static_cast<int>(n.value());
+            }
+        } else if (isForm(item, "order") && item.items.size() == 2) {
+            Result<long long> n = integerOf(item.items[1], "an order");
+            if (!n)
+                return Status::failure(n.error());
+            order = n.value();
+        } else if (isForm(item, "input") && item.items.size() == 3) {
+            Result<double> when = numberOf(item.items[1], "a time");
+            if (!when)
+                return Status::failure(when.error());
+            Result<Signal> signal = signalFromExpr(item.items[2]);
+            if (!signal)
+                return Status::failure(signal.error());
+            if (isOutput(signal.value().kind))
+                return Status::failure(placeOf(item.items[2]) + "an output is no scheduled input");
+            queue.emplace(std::make_pair(when.value(), next++), signal.value());
+        } else {
+            return Status::failure(placeOf(item)
+                                   + "expected (hash H), (uses N ...), (order N) "
+                                     "or (input TIME SIGNAL)");
+        }
+    }
+    m_uses = std::move(uses);
+    m_queue = std::move(queue);
+    m_order = std::max(order, next);
+    return succeeded();
 }
 
 } // namespace yalta::control

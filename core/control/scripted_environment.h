@@ -2,6 +2,7 @@
 
 #include "control/environment_script.h"
 #include "exec/signal.h"
+#include "lang/declarations.h"
 #include "util/result.h"
 
 #include <map>
@@ -25,6 +26,14 @@ public:
     // The inputs due at now, in the order they were scheduled.
     std::vector<exec::Signal> takeDue(double now);
     std::size_t undelivered() const { return m_queue.size(); }
+
+    // A checkpoint's (script (hash H) (uses N ...) (order N) (input TIME SIGNAL) ...): each
+    // rule's use count and the inputs scheduled, `at` lines not yet sent among them.
+    lang::SExpr progress() const;
+    // Whether a checkpoint's progress was written with this same script.
+    bool sameScript(const lang::SExpr &progress) const;
+    // Takes that progress back (only for the same script); a malformed one fails.
+    Status restore(const lang::SExpr &progress);
 
 private:
     void schedule(double time, exec::Signal signal);

@@ -5,9 +5,9 @@ namespace yalta::exec::detail {
 ActRunner::ActRunner(
     Machine &machine, const lang::Node &node, Frame frame, Runner *parent, TermKey key)
     : Runner(machine, node, std::move(frame), parent, std::move(key)) {
-    // In a checkpoint the name may already be a path; otherwise the body's prefix makes it one.
-    m_path = m_frame.pathPrefix + m_node.name.text;
-    auto it = m_frame.actions->find(m_node.name.text);
+    // In a checkpoint's body the name is already a path; otherwise the prefix makes it one.
+    m_path = m_frame.pathOf(m_node);
+    auto it = m_frame.actions->find(std::string(localName()));
     if (it != m_frame.actions->end()) {
         m_decl = it->second;
         m_class = m_machine.program().findClass(m_decl->className.text);
@@ -15,7 +15,7 @@ ActRunner::ActRunner(
 }
 
 int ActRunner::vertex() const {
-    return m_frame.graphPar ? m_frame.graphPar->runtime.vertexOf(m_node.name.text) : -1;
+    return m_frame.graphPar ? m_frame.graphPar->runtime.vertexOf(localName()) : -1;
 }
 
 bool ActRunner::ready() const {
@@ -103,14 +103,7 @@ void ActRunner::step() {
         std::string error;
         m_params = evaluatedParams(error);
         if (!error.empty()) {
-            Signal alarm;
-            alarm.kind = SignalKind::Qalarm;
-            alarm.subject = m_path;
-            alarm.word = "pre";
-            alarm.reason = error;
-            m_machine.emit(std::move(alarm));
-            m_trapped = Trapped::ByPrecondition;
-            setState(State::Trap);
+            trap(Trapped::ByPrecondition, "pre", error);
             return;
         }
         m_machine.emit(Signal::qact(m_path, "pre", m_params));
@@ -127,8 +120,11 @@ void ActRunner::step() {
 }
 
 void ActRunner::childFinished(Runner &) {
-    // ActComp: (seq BODY (act ActComp a final)): final fires when the agenda comes back.
+    // ActComp: (seq BODY (act ActComp a final)): final stands after BODY in term order,
+    // so it fires when the sweep reaches it, in this round (semantics.md §3).
     m_machine.bury(std::move(m_body));
+    m_machine.forget(this);
+    m_key = childKey(1);
     setState(State::Final);
     schedule();
 }
@@ -137,7 +133,7 @@ void ActRunner::childFinished(Runner &) {
 void ActRunner::finishAction() {
     m_machine.emit(Signal::qact(m_path, "effet", m_params));
     setState(State::Done);
-    m_machine.leaveGraph(m_frame.graphPar, m_node.name.text);
+    m_machine.leaveGraph(m_frame.graphPar, localName());
     finish();
 }
 
@@ -185,18 +181,7 @@ void ActRunner::startNow() {
     }
     case lang::ClassKind::Composite: {
         // ActComp 3: push the class's parameter set, expand the body; no start signal.
-        m_bodyScope = m_machine.newScope();
-        for (const lang::Binding &actual : m_decl->actuals)
-            m_bodyScope->bind(actual.name.text, &actual.value, m_frame.scope);
-        Frame body;
-        body.scope = m_bodyScope;
-        body.graphPar = nullptr; // the body's actions are no vertices of the outer graph
-        body.gammaPar = m_frame.gammaPar;
-        body.pathPrefix = m_path + ".";
-        body.idPrefix = id() + ":";
-        body.actions = m_machine.localActions(m_class);
-        body.owner = m_class;
-        m_body = makeRunner(m_machine, *m_class->body, body, this, childKey(0));
+        m_body = makeRunner(m_machine, *m_class->body, bodyFrame(), this, childKey(0));
         setState(State::Body);
         m_body->begin();
         return;
@@ -204,17 +189,37 @@ void ActRunner::startNow() {
     }
 }
 
+Frame ActRunner::bodyFrame() {
+    m_bodyScope = m_machine.newScope();
+    for (const lang::Binding &actual : m_decl->actuals)
+        m_bodyScope->bind(actual.name.text, &actual.value, m_frame.scope);
+    Frame body;
+    body.scope = m_bodyScope;
+    body.graphPar = nullptr; // the body's actions are no vertices of the outer graph
+    body.gammaPar = m_frame.gammaPar;
+    body.pathPrefix = m_path + ".";
+    body.idPrefix = id() + ":";
+    body.actions = m_machine.localActions(m_class);
+    body.owner = m_class;
+    return body;
+}
+
 void ActRunner::trap(Trapped cause,
                      const std::string &word,
                      const std::optional<std::string> &reason) {
+    alarm(word, reason);
+    m_trapped = cause;
+    m_trapReason = reason;
+    setState(State::Trap);
+}
+
+void ActRunner::alarm(const std::string &word, const std::optional<std::string> &reason) {
     Signal alarm;
     alarm.kind = SignalKind::Qalarm;
     alarm.subject = m_path;
     alarm.word = word;
     alarm.reason = reason;
     m_machine.emit(std::move(alarm));
-    m_trapped = cause;
-    setState(State::Trap);
 }
 
 void ActRunner::launch() {
@@ -222,7 +227,7 @@ void ActRunner::launch() {
     setState(State::Done);
     m_machine.setStatus(id(), NodeStatus::Running);
     m_machine.launched(m_frame.gammaPar, m_path);
-    m_machine.leaveGraph(m_frame.graphPar, m_node.name.text);
+    m_machine.leaveGraph(m_frame.graphPar, localName());
     finish();
 }
 

@@ -22,6 +22,12 @@ public:
     bool accepts(const Signal &input, std::string &reason) const override;
     void take(const Signal &input) override;
     Waiting describeWait() const override;
+    lang::Node residual(CheckpointOut &out) const override;
+    void restore(CheckpointIn &in) override;
+    // Before restore(): the action is a composite whose body runs, as that residual term.
+    void restoreRunningBody(const lang::Node &body) { m_runningBody = &body; }
+    // Its name in its par's graph.
+    std::string_view localName() const { return m_frame.localName(m_node); }
 
     // Called by the machine when the last member of the group passed.
     void startNow();
@@ -42,16 +48,22 @@ private:
     void launch();
     void setState(State state);
     Params evaluatedParams(std::string &error) const;
+    void alarm(const std::string &word, const std::optional<std::string> &reason);
+    Frame bodyFrame();
+    void restoreBody(CheckpointIn &in);
+    void restoreExtras(CheckpointIn &in);
 
     std::string m_path; // instance path
     const lang::ActionDecl *m_decl = nullptr;
     const lang::ClassDecl *m_class = nullptr;
     State m_state = State::Nil;
     Trapped m_trapped = Trapped::ByPrecondition;
+    std::optional<std::string> m_trapReason; // the alarm's, asked again on recovery
     ParamReader m_reader;
     Params m_params;
     EvalScope *m_bodyScope = nullptr;
     std::unique_ptr<Runner> m_body;
+    const lang::Node *m_runningBody = nullptr; // restoring: the body's residual term
 };
 
 } // namespace yalta::exec::detail

@@ -182,14 +182,17 @@ Waiting CondRunner::describeWait() const {
 
 TqRunner::TqRunner(
     Machine &machine, const lang::Node &node, Frame frame, Runner *parent, TermKey key)
-    : AskingRunner(machine, node, std::move(frame), parent, std::move(key)) {
+    : AskingRunner(machine, node, std::move(frame), parent, std::move(key))
+    , m_base(m_key) {
     m_machine.setStatus(id(), NodeStatus::Running);
 }
 
 void TqRunner::startIteration() {
     m_machine.setIterations(id(), ++m_iterations);
     m_lastStart = m_machine.reactionNumber();
-    runBranch(m_node.children.front(), 0);
+    m_machine.forget(this);
+    m_key = m_base;
+    runBranch(m_node.children.front(), bodySlot());
 }
 
 void TqRunner::next() {
@@ -205,8 +208,12 @@ void TqRunner::next() {
 }
 
 void TqRunner::branchDone() {
-    // (seq S (tq c S)): the loop asks again when the agenda comes back to it.
+    // (seq S (tq c S)): the loop stands after its iteration in term order, so it asks
+    // again when the sweep reaches it, in this round (semantics.md §3).
     setPhase(Phase::Next);
+    m_machine.forget(this);
+    m_key = m_base;
+    m_key.push_back(bodySlot() + 1);
     schedule();
 }
 
@@ -236,7 +243,7 @@ Waiting TqRunner::describeWait() const {
 AltRunner::AltRunner(
     Machine &machine, const lang::Node &node, Frame frame, Runner *parent, TermKey key)
     : AskingRunner(machine, node, std::move(frame), parent, std::move(key))
-    , m_path(m_frame.pathPrefix + node.name.text) {
+    , m_path(m_frame.pathOf(node)) {
     m_machine.setStatus(id(), NodeStatus::Running);
 }
 

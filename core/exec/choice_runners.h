@@ -17,6 +17,8 @@ public:
     WaitKind waitKind() const override;
     std::vector<std::string> expectedPaths() const override;
     void take(const Signal &input) override;
+    lang::Node residual(CheckpointOut &out) const override;
+    void restore(CheckpointIn &in) override;
 
 protected:
     enum class Phase { Next, Reading, Asking, Await, Branch, Done };
@@ -40,6 +42,18 @@ protected:
     void runBranch(const lang::Node &branch, std::uint32_t slot);
     // What follows the end of the branch: the node reduces, or (tq) asks again.
     virtual void branchDone();
+    // Checkpoints: the node asking (its state await written in), and the node whose
+    // branch runs (the branch in its place: the cond or alt reduced to it).
+    virtual lang::Node askingTerm() const = 0;
+    virtual lang::Node runningTerm(CheckpointOut &out) const;
+    // Restoring a node whose term says it awaits its answer; and one whose term says
+    // nothing of its state.
+    void restoreAwaiting(CheckpointIn &in);
+    virtual void restoreIdle(CheckpointIn &in) {
+        (void)in;
+        begin();
+    }
+    virtual bool awaitsInTerm() const = 0;
 
     Phase m_phase = Phase::Next;
     ParamReader m_reader;
@@ -61,6 +75,8 @@ private:
     WaitKind answerKind() const override { return WaitKind::Condition; }
     void answered(const Signal &input) override;
     void choose(std::size_t branch);
+    lang::Node askingTerm() const override;
+    bool awaitsInTerm() const override;
 
     std::size_t m_guard = 0;
 };
@@ -72,6 +88,8 @@ public:
     TqRunner(Machine &machine, const lang::Node &node, Frame frame, Runner *parent, TermKey key);
     const std::string &waitName() const override { return m_node.guards.front().condition.text; }
     Waiting describeWait() const override;
+    // Before restore(): an iteration runs, as that residual term.
+    void restoreRunningIteration(const lang::Node &body) { m_runningIteration = &body; }
 
 private:
     SignalKind questionKind() const override { return SignalKind::Qcond; }
@@ -81,9 +99,18 @@ private:
     void answered(const Signal &input) override;
     void branchDone() override;
     void startIteration();
+    void restore(CheckpointIn &in) override;
+    lang::Node askingTerm() const override;
+    lang::Node runningTerm(CheckpointOut &out) const override;
+    bool awaitsInTerm() const override;
+    void restoreIdle(CheckpointIn &in) override;
+    // Iteration i's body, then the loop asking again: term order (seq S (tq c S)).
+    std::uint32_t bodySlot() const { return static_cast<std::uint32_t>(2 * (m_iterations - 1)); }
 
     int m_iterations = 0;
     long long m_lastStart = -1;
+    TermKey m_base; // the loop's own place; its iterations and re-asks follow it
+    const lang::Node *m_runningIteration = nullptr;
 };
 
 // Alt 1-2: Qalt(num), then the operator's Ralt(num, i) gives branch i.
@@ -99,6 +126,8 @@ private:
     bool acceptsAnswer(const Signal &input, std::string &reason) const override;
     WaitKind answerKind() const override { return WaitKind::Alt; }
     void answered(const Signal &input) override;
+    lang::Node askingTerm() const override;
+    bool awaitsInTerm() const override;
 
     std::string m_path;
 };
@@ -116,6 +145,8 @@ private:
     bool acceptsAnswer(const Signal &input, std::string &reason) const override;
     WaitKind answerKind() const override { return WaitKind::Event; }
     void answered(const Signal &input) override;
+    lang::Node askingTerm() const override;
+    bool awaitsInTerm() const override;
 };
 
 } // namespace yalta::exec::detail

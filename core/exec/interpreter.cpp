@@ -243,6 +243,8 @@ void Machine::ignore(const Signal &signal, std::string reason) {
 }
 
 void Machine::setStatus(const std::string &id, NodeStatus status) {
+    if (id == kNoNode)
+        return; // a checkpoint's (seq nothing) for a finished branch, or a marker
     auto [it, fresh] = m_status.try_emplace(id, status);
     if (!fresh && it->second == status)
         return;
@@ -311,7 +313,7 @@ void Machine::startArmedIfComplete(ParState &par, int group) {
         runner->startNow();
 }
 
-void Machine::leaveGraph(ParState *par, const std::string &action) {
+void Machine::leaveGraph(ParState *par, std::string_view action) {
     if (!par)
         return;
     int v = par->runtime.vertexOf(action);
@@ -323,7 +325,7 @@ void Machine::leaveGraph(ParState *par, const std::string &action) {
 
 void Machine::leaveGraphAll(const lang::Node &subtree, const Frame &frame) {
     if (subtree.kind == lang::NodeKind::Act) {
-        leaveGraph(frame.graphPar, subtree.name.text);
+        leaveGraph(frame.graphPar, frame.localName(subtree));
         return;
     }
     if (subtree.kind == lang::NodeKind::Par)
@@ -335,7 +337,7 @@ void Machine::leaveGraphAll(const lang::Node &subtree, const Frame &frame) {
 void Machine::skip(const lang::Node &subtree, const Frame &frame) {
     setStatus(frame.idPrefix + subtree.id, NodeStatus::Skipped);
     if (subtree.kind == lang::NodeKind::Act)
-        leaveGraph(frame.graphPar, subtree.name.text);
+        leaveGraph(frame.graphPar, frame.localName(subtree));
     Frame inner = frame;
     if (subtree.kind == lang::NodeKind::Par)
         inner.graphPar = nullptr;
@@ -458,7 +460,8 @@ void Machine::route(const std::vector<Signal> &inputs,
 }
 
 Reaction Machine::react(const std::vector<Signal> &inputs) {
-    Reaction reaction;
+    Reaction reaction = std::move(m_restored); // recovery: the queries asked again
+    m_restored = {};
     m_current = &reaction;
     ++m_reactionNumber;
     if (!m_root && m_program.plan && !m_completed)
@@ -512,6 +515,23 @@ Interpreter::Interpreter(std::shared_ptr<lang::Program> program)
 
 Interpreter::Interpreter(lang::Program program)
     : Interpreter(std::make_shared<lang::Program>(std::move(program))) {}
+
+Result<std::unique_ptr<Interpreter>> Interpreter::resume(std::shared_ptr<lang::Program> checkpoint,
+                                                         ResumeMode mode) {
+    std::unique_ptr<Interpreter> interpreter(new Interpreter(std::move(checkpoint)));
+    Status restored = interpreter->m_machine->restore(mode == ResumeMode::Recovery);
+    if (!restored)
+        return Result<std::unique_ptr<Interpreter>>::failure(restored.error());
+    return Result<std::unique_ptr<Interpreter>>::success(std::move(interpreter));
+}
+
+lang::Program Interpreter::checkpoint(std::vector<lang::SExpr> extra) const {
+    return m_machine->checkpoint(std::move(extra));
+}
+
+long long Interpreter::step() const {
+    return m_machine->reactionNumber();
+}
 
 EditVerdict Interpreter::verify(const PlanEdit &edit) const {
     return m_machine->verifyEdit(edit);

@@ -3,6 +3,7 @@
 #include "exec/node_status.h"
 #include "exec/signal.h"
 #include "lang/program.h"
+#include "util/result.h"
 
 #include <memory>
 #include <string>
@@ -45,6 +46,10 @@ struct EditVerdict {
     std::string reason; // refused: why
 };
 
+// How a checkpoint is continued (semantics.md §8): exactly, with the environment's progress
+// restored beside it; or in recovery, every waiting node asking its question again.
+enum class ResumeMode { Exact, Recovery };
+
 namespace detail {
 class Machine;
 }
@@ -59,6 +64,11 @@ public:
     // edits change it for them too; a plan that is only run need not be copied.
     explicit Interpreter(std::shared_ptr<lang::Program> program);
     explicit Interpreter(lang::Program program);
+    // Continues the run a checkpoint holds (a program with `(checkpoint ...)`, which has
+    // passed the checker); a context that does not fit its term is a positioned error.
+    // The constructors run any program from its start, states ignored.
+    static Result<std::unique_ptr<Interpreter>> resume(std::shared_ptr<lang::Program> checkpoint,
+                                                       ResumeMode mode);
     ~Interpreter();
     Interpreter(const Interpreter &) = delete;
     Interpreter &operator=(const Interpreter &) = delete;
@@ -74,6 +84,13 @@ public:
     std::vector<Waiting> waiting() const;
     // A stall in which every waiting node is delayed or armed, and one at least delayed.
     bool deadlocked() const;
+
+    // Between reactions: the run as a checkpoint, a program whose printed text is a valid
+    // plan file: the residual term with its states, and `(checkpoint ...)` with the
+    // context and `extra`, the items of the run around the interpreter (time, script).
+    lang::Program checkpoint(std::vector<lang::SExpr> extra = {}) const;
+    // The reactions so far (a resumed run counts on from its checkpoint's step).
+    long long step() const;
 
     NodeStatus status(const std::string &nodeId) const;
     int iterations(const std::string &tqNodeId) const;

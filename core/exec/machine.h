@@ -4,6 +4,8 @@
 // the state of each running par, and the Machine that owns them and collects what a
 // reaction emits. Used by interpreter.cpp and the runner files only.
 
+#include "exec/checkpoint_in.h"
+#include "exec/checkpoint_out.h"
 #include "exec/evaluator.h"
 #include "exec/graph_runtime.h"
 #include "exec/interpreter.h"
@@ -48,6 +50,21 @@ struct Frame {
     std::string idPrefix;   // "" or "0.2:" for the body of the act node 0.2
     const ActionTable *actions = nullptr;
     const lang::ClassDecl *owner = nullptr; // null: the main plan
+    // A body restored from a checkpoint: its term names actions and alternatives by their
+    // paths already ("cm.go"), and its node ids are already the original ones.
+    bool namesArePaths = false;
+
+    // The node's name as its class body declares it ("go").
+    std::string_view localName(const lang::Node &node) const {
+        std::string_view name = node.name.text;
+        if (namesArePaths && name.substr(0, pathPrefix.size()) == pathPrefix)
+            name.remove_prefix(pathPrefix.size());
+        return name;
+    }
+    // Its run-time path ("cm.go").
+    std::string pathOf(const lang::Node &node) const {
+        return namesArePaths ? node.name.text : pathPrefix + node.name.text;
+    }
 };
 
 // What a waiting runner can consume, for routing the inputs of a reaction.
@@ -96,6 +113,12 @@ public:
     virtual bool accepts(const Signal &input, std::string &reason) const;
     virtual void take(const Signal &input);
     virtual Waiting describeWait() const;
+    // Checkpoints (semantics.md §8): the node's residual term, its states written in and
+    // what they do not say added to out; and, on resuming, the runner built on that
+    // residual term takes its state back from it (instead of begin()). A node that
+    // cannot be at a reaction boundary in that state makes in fail.
+    virtual lang::Node residual(CheckpointOut &out) const;
+    virtual void restore(CheckpointIn &in);
     // The order in which this runner asked its question (first asked, first answered).
     long long askedAt() const { return m_askedAt; }
 
@@ -144,6 +167,9 @@ public:
     bool complete() const { return m_values.size() == m_paths.size(); }
     const DataValues &values() const { return m_values; }
     void reset();
+    // (read (paths P ...) (values (P V) ...)) for a checkpoint, and back.
+    lang::SExpr toExpr() const;
+    void restore(const lang::SExpr *read, CheckpointIn &in);
 
 private:
     std::vector<std::string> m_paths;
@@ -152,6 +178,17 @@ private:
 
 std::unique_ptr<Runner> makeRunner(
     Machine &machine, const lang::Node &node, const Frame &frame, Runner *parent, TermKey key);
+// On resuming: the runner for a node of a checkpoint's residual term, to restore (as
+// makeRunner's is to begin). The forms (seq BODY (act ActComp a final)) and
+// (seq BODY (tq c S)), whose seq stands for no plan node, give the composite action a
+// running BODY and the loop running an iteration BODY.
+std::unique_ptr<Runner> residualRunner(
+    Machine &machine, const lang::Node &node, const Frame &frame, Runner *parent, TermKey key);
+// The residual term of a node that has not started: itself, with its ids and (in a
+// composite's body) its names as the checkpoint writes them.
+lang::Node pendingTerm(const lang::Node &node, const Frame &frame);
+// A node of the residual term that stands for no node of the plan.
+inline constexpr const char *kNoNode = "-";
 
 // Owns the run: the program's tables, the root runner, the statuses, and the signals of
 // the reaction in progress.
@@ -167,11 +204,18 @@ public:
     void emit(Signal signal);
     void emitInternal(Signal signal);
     void setStatus(const std::string &id, NodeStatus status);
+    // Resuming (checkpoint_machine.cpp): restores the run from the program's checkpoint.
+    Status restore(bool recovery);
+    // The program as a checkpoint of this run, `extra` (the run's own items) added.
+    lang::Program checkpoint(std::vector<lang::SExpr> extra) const;
+    bool resumed() const { return m_resumed; }
     void setIterations(const std::string &id, int count);
     // Every node of subtree, ids prefixed, marked skipped; its vertices leave graph.
     void skip(const lang::Node &subtree, const Frame &frame);
     // supp(G, v) for an action: leaves the graph and wakes the delayed (Ract again).
-    void leaveGraph(ParState *par, const std::string &action);
+    void leaveGraph(ParState *par, std::string_view action);
+    // The group's armed members start if every member still in the graph is armed.
+    void startArmedIfComplete(ParState &par, int group);
     // Every action of subtree still in the graph leaves it (a loop that ended).
     void leaveGraphAll(const lang::Node &subtree, const Frame &frame);
     long long nextAskOrder() { return ++m_askOrder; }
@@ -223,7 +267,6 @@ private:
     void ignore(const Signal &signal, std::string reason);
     void unregisterWaiting(Runner *runner);
     void wakeDelayed(ParState &par);
-    void startArmedIfComplete(ParState &par, int group);
 
     std::shared_ptr<lang::Program> m_shared; // online edits change it (semantics.md §9)
     lang::Program &m_program;
@@ -242,6 +285,9 @@ private:
     long long m_reactionNumber = 0;
     bool m_completed = false;
     bool m_rootFinished = false;
+    bool m_resumed = false;
+    // What restoring emitted (recovery: the queries asked again): the first reaction's.
+    Reaction m_restored;
 
     std::map<const TermKey *, Runner *, ByTermOrder> m_round;
     std::map<const TermKey *, Runner *, ByTermOrder> m_nextRound;

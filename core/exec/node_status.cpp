@@ -24,4 +24,11 @@ const char *statusName(NodeStatus status) {
     return "?";
 }
 
+std::optional<NodeStatus> statusFromName(std::string_view name) {
+    for (int s = 0; s <= static_cast<int>(NodeStatus::Skipped); ++s)
+        if (name == statusName(static_cast<NodeStatus>(s)))
+            return static_cast<NodeStatus>(s);
+    return std::nullopt;
+}
+
 } // namespace yalta::exec

@@ -2,7 +2,9 @@
 
 #include "exec/signal.h"
 
+#include <optional>
 #include <string>
+#include <string_view>
 
 namespace yalta::exec {
 
@@ -10,6 +12,7 @@ namespace yalta::exec {
 enum class NodeStatus { Pending, Delayed, Checking, Armed, Running, Trapped, Done, Skipped };
 
 const char *statusName(NodeStatus status);
+std::optional<NodeStatus> statusFromName(std::string_view name);
 
 // What the interpreter reports as it rewrites the plan: the trace writer and the monitor
 // listen to it. Calls come from inside react(), in firing order.

@@ -285,7 +285,8 @@ Diagnostics check(const Program &program, CheckOptions options) {
         ctx.error({1, 1}, empty ? "empty file: no plan (a file holds one (plan NAME ...))"
                                 : "no plan (a file holds one (plan NAME (params ...) (seq ...)))");
     }
-    if (options.warnUnused)
+    // A checkpoint's term has lost what already ran: nothing in it is "unused".
+    if (options.warnUnused && !program.isCheckpoint())
         warnUnused(ctx);
     sortByPlace(ctx.diagnostics);
     return std::move(ctx.diagnostics);

@@ -27,14 +27,17 @@ void SyncGraph::connect(const std::vector<int> &from, const std::vector<int> &to
             m_edges.emplace_back(a, b);
 }
 
-SyncGraph::Flow SyncGraph::flowOf(const Node &node, bool conditional) {
+SyncGraph::Flow SyncGraph::flowOf(const Node &node, bool conditional, std::string_view namePrefix) {
     Flow flow;
     switch (node.kind) {
     case NodeKind::Act: {
         int v = static_cast<int>(m_vertices.size());
-        m_vertices.push_back({&node, conditional});
+        std::string_view name = node.name.text;
+        if (name.substr(0, namePrefix.size()) == namePrefix)
+            name.remove_prefix(namePrefix.size());
+        m_vertices.push_back({&node, name, conditional});
         // An instance occurs once (checked); if not, the first occurrence names it.
-        m_index.emplace(node.name.text, v);
+        m_index.emplace(name, v);
         flow.first = {v};
         flow.last = {v};
         flow.nullable = false;
@@ -42,7 +45,7 @@ SyncGraph::Flow SyncGraph::flowOf(const Node &node, bool conditional) {
     }
     case NodeKind::Seq:
         for (const Node &child : node.children) {
-            Flow next = flowOf(child, conditional);
+            Flow next = flowOf(child, conditional, namePrefix);
             connect(flow.last, next.first);
             if (flow.nullable)
                 appendAll(flow.first, next.first);
@@ -59,7 +62,7 @@ SyncGraph::Flow SyncGraph::flowOf(const Node &node, bool conditional) {
         bool otherwise = false;
         bool anyNullable = false;
         for (const Node &branch : node.children) {
-            Flow inner = flowOf(branch, true);
+            Flow inner = flowOf(branch, true, namePrefix);
             appendAll(flow.first, inner.first);
             appendAll(flow.last, inner.last);
             anyNullable = anyNullable || inner.nullable;
@@ -72,7 +75,7 @@ SyncGraph::Flow SyncGraph::flowOf(const Node &node, bool conditional) {
     }
     case NodeKind::Tq: {
         // The body may run zero times; it gives no edge back to its start.
-        Flow body = flowOf(node.children.front(), conditional);
+        Flow body = flowOf(node.children.front(), conditional, namePrefix);
         flow.first = std::move(body.first);
         flow.last = std::move(body.last);
         flow.nullable = true;
@@ -86,10 +89,10 @@ SyncGraph::Flow SyncGraph::flowOf(const Node &node, bool conditional) {
     return flow;
 }
 
-SyncGraph SyncGraph::build(const Node &par, const SyncDecl *rules) {
+SyncGraph SyncGraph::build(const Node &par, const SyncDecl *rules, std::string_view namePrefix) {
     SyncGraph graph;
     for (const Node &branch : par.children)
-        graph.flowOf(branch, false);
+        graph.flowOf(branch, false, namePrefix);
     graph.m_sequenceEdges = graph.m_edges.size();
     if (rules) {
         for (const SyncRule &rule : rules->rules) {
@@ -105,6 +108,22 @@ SyncGraph SyncGraph::build(const Node &par, const SyncDecl *rules) {
                 graph.m_withPairs.push_back({a, b, &rule});
         }
     }
+    graph.computeGroups();
+    return graph;
+}
+
+SyncGraph SyncGraph::fromParts(std::vector<std::string_view> names,
+                               std::vector<std::pair<int, int>> edges,
+                               std::vector<std::pair<int, int>> withPairs) {
+    SyncGraph graph;
+    for (std::string_view name : names) {
+        graph.m_index.emplace(name, static_cast<int>(graph.m_vertices.size()));
+        graph.m_vertices.push_back({nullptr, name, false});
+    }
+    graph.m_edges = std::move(edges);
+    graph.m_sequenceEdges = graph.m_edges.size();
+    for (auto [a, b] : withPairs)
+        graph.m_withPairs.push_back({a, b, nullptr});
     graph.computeGroups();
     return graph;
 }

@@ -21,14 +21,15 @@ namespace yalta::lang {
 class SyncGraph {
 public:
     struct Vertex {
-        const Node *act = nullptr;
-        bool conditional = false; // inside a cond or alt branch of this par: may never run
+        const Node *act = nullptr; // null in a graph restored from a checkpoint
+        std::string_view name;     // the action's name, without a checkpoint's path prefix
+        bool conditional = false;  // inside a cond or alt branch of this par: may never run
     };
 
     struct WithPair {
         int first;
         int second;
-        const SyncRule *rule;
+        const SyncRule *rule; // null in a graph restored from a checkpoint
     };
 
     struct Deadlock {
@@ -37,12 +38,20 @@ public:
     };
 
     // rules may be null (a par with sync `none`). Rule names that are no vertex are
-    // listed by unresolvedRules() and otherwise ignored.
-    static SyncGraph build(const Node &par, const SyncDecl *rules);
+    // listed by unresolvedRules() and otherwise ignored. In a checkpoint's expanded body
+    // the actions are named by their path: namePrefix ("cm.") is left out of the names.
+    static SyncGraph
+    build(const Node &par, const SyncDecl *rules, std::string_view namePrefix = {});
+    // The graph a checkpoint recorded (semantics.md §8): its vertices by name, its
+    // sequence and `before` edges and its `with` pairs as vertex indices. The names must
+    // outlive the graph.
+    static SyncGraph fromParts(std::vector<std::string_view> names,
+                               std::vector<std::pair<int, int>> edges,
+                               std::vector<std::pair<int, int>> withPairs);
 
     std::size_t size() const { return m_vertices.size(); }
     const Vertex &vertex(int v) const { return m_vertices[static_cast<std::size_t>(v)]; }
-    const std::string &name(int v) const { return vertex(v).act->name.text; }
+    std::string name(int v) const { return std::string(vertex(v).name); }
     // -1 when the action is no vertex of this graph.
     int find(std::string_view action) const;
 
@@ -61,7 +70,7 @@ public:
 
 private:
     struct Flow;
-    Flow flowOf(const Node &node, bool conditional);
+    Flow flowOf(const Node &node, bool conditional, std::string_view namePrefix);
     void connect(const std::vector<int> &from, const std::vector<int> &to);
     void computeGroups();
 

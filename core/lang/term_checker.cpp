@@ -223,7 +223,8 @@ void TermChecker::par(const Node &node) {
         it->second.used = true;
         rules = it->second.decl;
         auto [use, fresh] = m_syncUse.emplace(rules, node.pos);
-        if (!fresh) {
+        // In a checkpoint a running loop stands twice, its iteration and the loop itself.
+        if (!fresh && !m_ctx.program.isCheckpoint()) {
             m_ctx.error(node.name.pos, "sync '" + node.name.text
                                            + "' already belongs to the par at "
                                            + lineRef(use->second)
@@ -231,6 +232,10 @@ void TermChecker::par(const Node &node) {
             return;
         }
     }
+    // A running par of a checkpoint has its graph in the context (semantics.md §8): its
+    // rules may name actions that have ended and left the term.
+    if (m_ctx.program.isCheckpoint() && node.state == State::Exec)
+        return;
     SyncGraph graph = SyncGraph::build(node, rules);
     if (!graph.unresolvedRules().empty()) {
         std::unordered_map<std::string_view, const char *> where;

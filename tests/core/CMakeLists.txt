@@ -9,6 +9,7 @@ add_executable(yalta_core_tests
     cli_test.cpp
     fuzz_corpus_test.cpp
     interpreter_rules_test.cpp
+    checkpoint_test.cpp
     golden_trace_test.cpp
     scripted_run_test.cpp
     plan_edit_test.cpp

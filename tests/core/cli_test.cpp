@@ -220,6 +220,41 @@ TEST_F(CliTest, runUsageErrors) {
     EXPECT_EQ(world.status, 2);
     EXPECT_NE(world.err.find("--no-world"), std::string::npos);
     EXPECT_EQ(yaltaCli({"run", write("bad.yalta", "(plan"), "--no-world"}).status, 1);
-    std::string checkpoint = write("c.yalta", std::string(kValid) + "\n(checkpoint (step 1))");
-    EXPECT_EQ(yaltaCli({"run", checkpoint, "--no-world"}).status, 2);
+    EXPECT_EQ(yaltaCli({"run", plan, "--no-world", "--stop-at-step", "2"}).status, 2);
+    EXPECT_EQ(yaltaCli({"run", plan, "--no-world", "--stop-at-step", "-1", "--checkpoint",
+                        (m_dir / "c.yalta").string()})
+                  .status,
+              2);
+}
+
+// --checkpoint and --stop-at-step (cli.md §1): the run stops as limit, its checkpoint is
+// a plan file, and running it with the same script continues where it stopped.
+TEST_F(CliTest, runStopsAtAStepAndItsCheckpointContinues) {
+    std::string plan = write("p.yalta", kValid);
+    std::string script = write("s.env", "on Qact(*, pre) send Ract($1, ok)\n"
+                                        "on Qact(*, start) after 2 send Ract($1, end)\n");
+    std::string checkpoint = (m_dir / "c.yalta").string();
+    CliRun first = yaltaCli({"run", plan, "--no-world", "--script", script, "--stop-at-step", "2",
+                             "--checkpoint", checkpoint});
+    EXPECT_EQ(first.status, 3);
+    EXPECT_NE(first.out.find(R"("outcome":"limit","step":2)"), std::string::npos) << first.out;
+    EXPECT_EQ(yaltaCli({"check", checkpoint}).status, 0);
+    CliRun rest = yaltaCli({"run", checkpoint, "--no-world", "--script", script});
+    EXPECT_EQ(rest.status, 0) << rest.err;
+    EXPECT_EQ(
+        rest.out.rfind(R"({"kind":"reaction","step":3,"time":2,"in":[["Ract","a","end"]])", 0), 0u)
+        << rest.out;
+    EXPECT_EQ(rest.err, "");
+    // Without its script's progress the run recovers: the action asks again, and says so.
+    CliRun recovered = yaltaCli({"run", checkpoint, "--no-world"});
+    EXPECT_EQ(recovered.status, 3);
+    EXPECT_NE(recovered.out.find(R"("out":[["Qact","a","start",{}]])"), std::string::npos)
+        << recovered.out;
+    EXPECT_NE(recovered.err.find("recovery"), std::string::npos);
+    // A context that does not fit its term is an error at its place in the file.
+    std::string broken = write("broken.yalta", std::string(kValid) + "\n(checkpoint (step 1))");
+    CliRun bad = yaltaCli({"run", broken, "--no-world"});
+    EXPECT_EQ(bad.status, 1);
+    EXPECT_EQ(bad.err.rfind(broken + ":3:18: error: the checkpoint lists 0 node ids", 0), 0u)
+        << bad.err;
 }

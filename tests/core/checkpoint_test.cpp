@@ -1,0 +1,214 @@
+// Checkpoints (semantics.md §8): for every golden trace and every step k, the run stopped
+// at k, written as a checkpoint and resumed with the same script, gives exactly the
+// uninterrupted trace; a checkpoint is a plan file that checks; recovery asks again.
+
+#include "control/scripted_run.h"
+#include "exec/interpreter.h"
+#include "lang/analysis.h"
+#include "lang/printer.h"
+#include "test_support.h"
+
+#include <gtest/gtest.h>
+#include <sstream>
+
+using namespace yalta;
+using namespace yalta::test;
+
+namespace {
+
+struct RunOutput {
+    std::string trace;
+    std::string checkpoint; // printed; empty when none was asked for
+    control::RunResult result;
+};
+
+control::EnvironmentScript scriptOf(const std::string &text) {
+    Result<control::EnvironmentScript> script = control::parseEnvironmentScript(text);
+    EXPECT_TRUE(script) << (script ? "" : script.error());
+    return script ? script.value() : control::EnvironmentScript{};
+}
+
+RunOutput run(const std::string &planText,
+              const std::string &scriptText,
+              control::RunLimits limits,
+              bool wantCheckpoint) {
+    lang::Analysis analysis = lang::analyze(planText);
+    EXPECT_FALSE(lang::hasErrors(analysis.diagnostics)) << describe(analysis.diagnostics) << "\n"
+                                                        << planText;
+    control::ScriptedEnvironment environment(scriptOf(scriptText));
+    std::ostringstream out;
+    control::TraceWriter trace(out);
+    RunOutput r;
+    r.result = control::runScripted(std::make_shared<lang::Program>(analysis.program), environment,
+                                    limits, trace, wantCheckpoint);
+    r.trace = out.str();
+    if (r.result.checkpoint)
+        r.checkpoint = lang::print(*r.result.checkpoint);
+    return r;
+}
+
+std::string withoutLastLine(const std::string &trace) {
+    std::size_t end = trace.rfind('\n', trace.size() >= 2 ? trace.size() - 2 : 0);
+    return end == std::string::npos ? "" : trace.substr(0, end + 1);
+}
+
+// Stops the run after each step k, resumes it from its checkpoint, and compares.
+void resumesExactlyAtEveryStep(const std::string &plan,
+                               const std::string &script,
+                               control::RunLimits limits = {}) {
+    RunOutput full = run(plan, script, limits, false);
+    long long steps = full.result.step;
+    ASSERT_GT(steps, 0);
+    for (long long k = 0; k <= steps; ++k) {
+        SCOPED_TRACE("stopped at step " + std::to_string(k));
+        control::RunLimits stop = limits;
+        stop.stopAtStep = k;
+        RunOutput first = run(plan, script, stop, true);
+        ASSERT_FALSE(first.checkpoint.empty());
+        // The checkpoint is a plan file in canonical form.
+        lang::Analysis reread = lang::analyze(first.checkpoint);
+        ASSERT_FALSE(lang::hasErrors(reread.diagnostics)) << describe(reread.diagnostics) << "\n"
+                                                          << first.checkpoint;
+        EXPECT_EQ(lang::print(reread.program), first.checkpoint);
+        RunOutput rest = run(first.checkpoint, script, limits, false);
+        EXPECT_FALSE(rest.result.recovered);
+        EXPECT_EQ(rest.result.outcome, full.result.outcome);
+        EXPECT_EQ(withoutLastLine(first.trace) + rest.trace, full.trace) << first.checkpoint;
+        // A checkpoint written by the resumed run is the one the whole run writes.
+        if (k < steps) {
+            control::RunLimits next = limits;
+            next.stopAtStep = k + 1;
+            EXPECT_EQ(run(first.checkpoint, script, next, true).checkpoint,
+                      run(plan, script, next, true).checkpoint);
+        }
+    }
+}
+
+class CheckpointOfGolden : public testing::TestWithParam<std::filesystem::path> {};
+
+std::vector<std::filesystem::path> goldenFolders() {
+    std::vector<std::filesystem::path> folders;
+    for (const auto &plan : filesIn(sourceDir() / "tests" / "golden" / "traces", ".yalta"))
+        folders.push_back(plan.parent_path());
+    return folders;
+}
+
+std::string caseName(const testing::TestParamInfo<std::filesystem::path> &info) {
+    std::string name = info.param.filename().string();
+    for (char &c : name)
+        if (!std::isalnum(static_cast<unsigned char>(c)))
+            c = '_';
+    return name;
+}
+
+} // namespace
+
+TEST_P(CheckpointOfGolden, resumingAtEveryStepGivesTheUninterruptedTrace) {
+    resumesExactlyAtEveryStep(readText(GetParam() / "plan.yalta"),
+                              readText(GetParam() / "script.env"));
+}
+
+INSTANTIATE_TEST_SUITE_P(Traces, CheckpointOfGolden, testing::ValuesIn(goldenFolders()), caseName);
+
+// A loop on T starts one iteration per reaction: the checkpoint keeps it deferred.
+TEST(Checkpoint, deferredLoopOnTResumesItsNextIteration) {
+    const char *plan = R"((class tick (kind atomic))
+(class watch (kind continuous))
+(action t tick)
+(action w watch)
+(plan forever (params) (par none (seq (act ActCont w)) (seq (tq (condition T) (seq (act ActAtom t))))))
+)";
+    const char *script = "on Qact(*, pre) send Ract($1, ok)\non Qact(t, start) after 1 send "
+                         "Ract(t, end)\n";
+    control::RunLimits limits;
+    limits.maxSteps = 14;
+    resumesExactlyAtEveryStep(plan, script, limits);
+}
+
+// Loops and conds inside a par with its graph: iterations as (seq S (tq c S)), chosen
+// branches in place of their cond, delayed and armed actions with their graph.
+TEST(Checkpoint, loopsAndChoicesInsideASynchronisedPar) {
+    const char *plan = R"((condition again (< *round 3))
+(condition left (= *side "left"))
+(class step (kind atomic) (params n))
+(action a step (n 1))
+(action b step (n 2))
+(action c step (n 3))
+(action d step (n 4))
+(action e step (n 5))
+(sync rules (before a c) (with c d) (before b e))
+(plan mix
+  (params)
+  (par rules
+    (seq (tq (condition again) (seq (act ActAtom a) (act ActAtom b))) (act ActAtom c))
+    (seq (cond (condition left) (seq (act ActAtom d)) (condition T) (seq (act ActAtom e))))))
+)";
+    const char *script = R"(on Qval(round) send Rval(round, 0)
+on Qcond(again) send Rcond(again, ok) times 2
+on Qcond(again) send Rcond(again, nok)
+on Qval(side) send Rval(side, "left")
+on Qcond(left) after 0.5 send Rcond(left, ok)
+on Qact(*, pre) send Ract($1, ok)
+on Qact(*, start) after 1 send Ract($1, end)
+)";
+    resumesExactlyAtEveryStep(plan, script);
+}
+
+// Recovery (semantics.md §8): with another script, every waiting node asks again.
+TEST(Checkpoint, recoveryAsksEveryWaitingNodeAgain) {
+    const char *plan = R"((event go)
+(class step (kind atomic))
+(action a step)
+(action b step)
+(plan two (params) (par none (seq (act ActAtom a)) (seq (act ActAtom b)) (seq (react go))))
+)";
+    control::RunLimits stop;
+    stop.stopAtStep = 2;
+    RunOutput first = run(plan, "on Qact(a, pre) send Ract(a, ok)\n", stop, true);
+    ASSERT_FALSE(first.checkpoint.empty());
+    EXPECT_NE(first.checkpoint.find("(act ActAtom a exec)"), std::string::npos) << first.checkpoint;
+    EXPECT_NE(first.checkpoint.find("(act ActAtom b await)"), std::string::npos);
+    EXPECT_NE(first.checkpoint.find("(react go await)"), std::string::npos);
+    RunOutput again = run(first.checkpoint, "", {}, false);
+    EXPECT_TRUE(again.result.recovered);
+    EXPECT_EQ(again.result.outcome, control::Outcome::Stalled);
+    std::string firstLine = again.trace.substr(0, again.trace.find('\n'));
+    EXPECT_EQ(firstLine, R"({"kind":"reaction","step":3,"time":0,"in":[],"out":[)"
+                         R"(["Qact","a","start",{}],["Qact","b","pre",{}],["Qevent","go",{}]],)"
+                         R"("internal":[],"ignored":[]})");
+}
+
+// A hand-edited checkpoint whose context does not fit its term is a positioned error.
+TEST(Checkpoint, aContextThatDoesNotFitItsTermIsAPositionedError) {
+    const char *plan = R"((class step (kind atomic))
+(action a step)
+(action b step)
+(plan two (params) (par none (seq (act ActAtom a)) (seq (act ActAtom b))))
+)";
+    control::RunLimits stop;
+    stop.stopAtStep = 1;
+    RunOutput first = run(plan, "", stop, true);
+    auto resumeError = [](std::string text) {
+        lang::Analysis a = lang::analyze(text);
+        if (lang::hasErrors(a.diagnostics))
+            return "check: " + describe(a.diagnostics);
+        Result<std::unique_ptr<exec::Interpreter>> r = exec::Interpreter::resume(
+            std::make_shared<lang::Program>(a.program), exec::ResumeMode::Exact);
+        return r ? std::string("resumed") : r.error();
+    };
+    EXPECT_EQ(resumeError(first.checkpoint), "resumed");
+    std::string noGraph = first.checkpoint;
+    noGraph.replace(noGraph.find("(graph"), 6, "(graphx");
+    EXPECT_NE(resumeError(noGraph).find("unknown checkpoint item 'graphx'"), std::string::npos)
+        << resumeError(noGraph);
+    std::string fewerIds = first.checkpoint;
+    fewerIds.replace(fewerIds.find("(ids \"0\""), 8, "(ids");
+    EXPECT_NE(resumeError(fewerIds).find("node ids for the"), std::string::npos)
+        << resumeError(fewerIds);
+    std::string armed = first.checkpoint;
+    armed.replace(armed.find("(act ActAtom a await)"), 21, "(act ActAtom a armed)");
+    armed.replace(armed.find("(vertices a b)"), 14, "(vertices b)");
+    EXPECT_NE(resumeError(armed).find("is armed but no vertex"), std::string::npos)
+        << resumeError(armed);
+    EXPECT_EQ(resumeError(armed).substr(0, 2), "7:") << resumeError(armed);
+}
