@@ -112,7 +112,7 @@ public:
 
     void begin() override {
         m_machine.setStatus(id(), NodeStatus::Running);
-        if (!m_frame.owner && !m_machine.resumed()) // those an edit can reach
+        if (!m_frame.owner) // the main plan's pars: those an edit can reach
             m_machine.parStarted(&m_node, &m_state, m_frame.owner);
         Frame inner = m_frame;
         inner.graphPar = &m_state;

@@ -45,6 +45,12 @@ EditVerdict Machine::verifyEdit(const PlanEdit &edit) const {
         return refused(edit.nodeId, NodeStatus::Pending, "there is no plan");
     if (m_completed)
         return refused(edit.nodeId, NodeStatus::Done, "the plan has completed");
+    // A resumed term is residual: its shape no longer follows the ids, and its running
+    // pars' graphs come from the checkpoint, not from the term an edit would rebuild.
+    if (m_resumed)
+        return refused(edit.nodeId, status(edit.nodeId),
+                       "a run resumed from a checkpoint takes no online edit (edit the plan "
+                       "and run it again)");
     const lang::Node *target = findById(m_program.plan->body, edit.nodeId);
     if (!target)
         return refused(edit.nodeId, NodeStatus::Pending, "no node " + edit.nodeId + " in the plan");

@@ -212,3 +212,25 @@ TEST(Checkpoint, aContextThatDoesNotFitItsTermIsAPositionedError) {
         << resumeError(armed);
     EXPECT_EQ(resumeError(armed).substr(0, 2), "7:") << resumeError(armed);
 }
+
+// Online edits (semantics.md §9) need the original term: a resumed run refuses them.
+TEST(Checkpoint, aResumedRunRefusesOnlineEdits) {
+    const char *plan = R"((class step (kind atomic))
+(action a step)
+(action b step)
+(plan two (params) (seq (act ActAtom a) (act ActAtom b)))
+)";
+    control::RunLimits stop;
+    stop.stopAtStep = 1;
+    RunOutput first = run(plan, "", stop, true);
+    lang::Analysis a = lang::analyze(first.checkpoint);
+    ASSERT_FALSE(lang::hasErrors(a.diagnostics)) << describe(a.diagnostics);
+    Result<std::unique_ptr<exec::Interpreter>> resumed = exec::Interpreter::resume(
+        std::make_shared<lang::Program>(a.program), exec::ResumeMode::Exact);
+    ASSERT_TRUE(resumed) << resumed.error();
+    exec::PlanEdit edit{"0.1", lang::analyze(plan).program.plan->body.children[0]};
+    exec::EditVerdict verdict = resumed.value()->verify(edit);
+    EXPECT_FALSE(verdict.accepted);
+    EXPECT_NE(verdict.reason.find("resumed from a checkpoint"), std::string::npos)
+        << verdict.reason;
+}
