@@ -7,10 +7,10 @@ ActRunner::ActRunner(
     : Runner(machine, node, std::move(frame), parent, std::move(key)) {
     // In a checkpoint's body the name is already a path; otherwise the prefix makes it one.
     m_path = m_frame.pathOf(m_node);
-    auto it = m_frame.actions->find(std::string(localName()));
+    auto it = m_frame.actions->find(localName());
     if (it != m_frame.actions->end()) {
-        m_decl = it->second;
-        m_class = m_machine.program().findClass(m_decl->className.text);
+        m_decl = it->second.decl;
+        m_class = it->second.cls;
     }
 }
 

@@ -11,6 +11,8 @@ namespace yalta::exec::detail {
 class ActRunner : public Runner {
 public:
     ActRunner(Machine &machine, const lang::Node &node, Frame frame, Runner *parent, TermKey key);
+    // The waiting registry views m_path: it must forget this runner before m_path dies.
+    ~ActRunner() override { m_machine.forget(this); }
 
     void begin() override { schedule(); }
     void step() override;

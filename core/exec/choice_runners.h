@@ -117,6 +117,8 @@ private:
 class AltRunner : public AskingRunner {
 public:
     AltRunner(Machine &machine, const lang::Node &node, Frame frame, Runner *parent, TermKey key);
+    // The waiting registry views m_path: it must forget this runner before m_path dies.
+    ~AltRunner() override { m_machine.forget(this); }
     const std::string &waitName() const override { return m_path; }
     Waiting describeWait() const override;
 

@@ -16,6 +16,7 @@ Runner::Runner(Machine &machine, const lang::Node &node, Frame frame, Runner *pa
     , m_node(node)
     , m_frame(std::move(frame))
     , m_parent(parent)
+    , m_id(m_frame.idPrefix + m_node.id)
     , m_key(std::move(key)) {}
 
 Runner::~Runner() {
@@ -94,13 +95,20 @@ void ParamReader::reset() {
 Machine::Machine(std::shared_ptr<lang::Program> program)
     : m_shared(std::move(program))
     , m_program(*m_shared) {
-    for (const lang::ActionDecl &a : m_program.actions)
-        m_planActions.emplace(a.name.text, &a);
-    for (const lang::ClassDecl &c : m_program.classes) {
-        ActionTable &table = m_classActions[&c];
-        for (const lang::ActionDecl &a : c.actions)
-            table.emplace(a.name.text, &a);
-    }
+    std::unordered_map<std::string_view, const lang::ClassDecl *> classes;
+    for (const lang::ClassDecl &c : m_program.classes)
+        classes.emplace(c.name.text, &c);
+    auto resolve = [&](ActionTable &table, const std::vector<lang::ActionDecl> &actions) {
+        table.reserve(actions.size());
+        for (const lang::ActionDecl &a : actions) {
+            auto cls = classes.find(a.className.text);
+            table.emplace(a.name.text,
+                          ResolvedAction{&a, cls == classes.end() ? nullptr : cls->second});
+        }
+    };
+    resolve(m_planActions, m_program.actions);
+    for (const lang::ClassDecl &c : m_program.classes)
+        resolve(m_classActions[&c], c.actions);
     m_planScope = newScope();
     if (m_program.plan)
         for (const lang::Binding &param : m_program.plan->params)
@@ -134,8 +142,15 @@ void Machine::unregisterWaiting(Runner *runner) {
         auto it = table.find(was.name);
         if (it != table.end()) {
             unlist(it->second);
-            if (it->second.empty())
+            if (it->second.empty()) {
                 table.erase(it);
+            } else if (it->first.data() == was.name.data()) {
+                // The key views this runner's own name, which dies with it: another runner
+                // waiting under the same name lends its own.
+                auto entry = table.extract(it);
+                entry.key() = entry.mapped().front()->registration().name;
+                table.insert(std::move(entry));
+            }
         }
     }
     for (const std::string &path : was.paths) {

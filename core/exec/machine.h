@@ -23,7 +23,20 @@ namespace yalta::exec::detail {
 class Machine;
 class ActRunner;
 
-using ActionTable = std::unordered_map<std::string, const lang::ActionDecl *>;
+// An action instance and its class, resolved once per run.
+struct ResolvedAction {
+    const lang::ActionDecl *decl = nullptr;
+    const lang::ClassDecl *cls = nullptr;
+};
+
+// Looked up by the name's view: no string is built to find an instance.
+struct NameHash {
+    using is_transparent = void;
+    std::size_t operator()(std::string_view name) const {
+        return std::hash<std::string_view>{}(name);
+    }
+};
+using ActionTable = std::unordered_map<std::string, ResolvedAction, NameHash, std::equal_to<>>;
 
 // A running par: its synchronisation graph, the actions it holds delayed, the `with`
 // members armed and waiting for their partners, and γ, the continuous actions launched in
@@ -122,7 +135,7 @@ public:
     // The order in which this runner asked its question (first asked, first answered).
     long long askedAt() const { return m_askedAt; }
 
-    std::string id() const { return m_frame.idPrefix + m_node.id; }
+    const std::string &id() const { return m_id; }
     const lang::Node &node() const { return m_node; }
     const Frame &frame() const { return m_frame; }
     const TermKey &key() const { return m_key; }
@@ -148,6 +161,7 @@ protected:
     const lang::Node &m_node;
     Frame m_frame;
     Runner *m_parent;
+    std::string m_id; // the stable id, prefixed inside composite bodies
     TermKey m_key;
     long long m_askedAt = 0;
     bool m_finished = false;

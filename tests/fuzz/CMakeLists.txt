@@ -11,3 +11,7 @@ target_link_options(yalta_fuzz_language PRIVATE -fsanitize=fuzzer)
 add_executable(yalta_fuzz_script fuzz_script.cpp)
 target_link_libraries(yalta_fuzz_script PRIVATE yalta::core yalta::warnings)
 target_link_options(yalta_fuzz_script PRIVATE -fsanitize=fuzzer)
+
+add_executable(yalta_fuzz_checkpoint fuzz_checkpoint.cpp)
+target_link_libraries(yalta_fuzz_checkpoint PRIVATE yalta::core yalta::warnings)
+target_link_options(yalta_fuzz_checkpoint PRIVATE -fsanitize=fuzzer)

@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Builds a fuzz target with clang (ASan+UBSan+coverage) and runs it for SECONDS
 # (default 600): `language` (the default) grows tests/fuzz/corpus/ from the example and
-# golden plans; `script` grows tests/fuzz/script-corpus/ from the golden scripts.
+# golden plans; `script` grows tests/fuzz/script-corpus/ from the golden scripts;
+# `checkpoint` grows tests/fuzz/checkpoint-corpus/ (seeded with the checkpoints of every
+# golden trace at every step, written by `yalta run --stop-at-step`).
 set -euo pipefail
 root="$(cd "$(dirname "$0")/../.." && pwd)"
 seconds="${1:-600}"
@@ -19,6 +21,11 @@ if [ "$target" = language ]; then
     ./tests/fuzz/yalta_fuzz_language -max_total_time="$seconds" -max_len=16384 \
         -dict="$root/tests/fuzz/yalta.dict" -print_final_stats=1 \
         "$root/tests/fuzz/corpus" "${seeds[@]}"
+elif [ "$target" = checkpoint ]; then
+    mkdir -p "$root/tests/fuzz/checkpoint-corpus"
+    ./tests/fuzz/yalta_fuzz_checkpoint -max_total_time="$seconds" -max_len=16384 \
+        -dict="$root/tests/fuzz/yalta.dict" -print_final_stats=1 \
+        "$root/tests/fuzz/checkpoint-corpus"
 else
     mkdir -p "$root/tests/fuzz/script-corpus"
     ./tests/fuzz/yalta_fuzz_script -max_total_time="$seconds" -max_len=4096 -print_final_stats=1 \
