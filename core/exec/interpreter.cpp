@@ -109,6 +109,20 @@ Machine::Machine(std::shared_ptr<lang::Program> program)
     resolve(m_planActions, m_program.actions);
     for (const lang::ClassDecl &c : m_program.classes)
         resolve(m_classActions[&c], c.actions);
+    if (m_program.plan) {
+        // Every node of the plan gets a status: one table allocation, not a rehash per
+        // doubling as the run goes.
+        std::size_t nodes = 0;
+        std::vector<const lang::Node *> todo{&m_program.plan->body};
+        while (!todo.empty()) {
+            const lang::Node *n = todo.back();
+            todo.pop_back();
+            ++nodes;
+            for (const lang::Node &child : n->children)
+                todo.push_back(&child);
+        }
+        m_status.reserve(nodes);
+    }
     m_planScope = newScope();
     if (m_program.plan)
         for (const lang::Binding &param : m_program.plan->params)
