@@ -34,6 +34,13 @@ add_library(yalta_core STATIC
     exec/plan_edit.cpp
     exec/signal.cpp
     exec/value.cpp
+    kb/change.cpp
+    kb/fact.cpp
+    kb/fault_spec.cpp
+    kb/json_value.cpp
+    kb/knowledge_base.cpp
+    kb/world_file_reader.cpp
+    kb/world_file_writer.cpp
 )
 add_library(yalta::core ALIAS yalta_core)
 target_include_directories(yalta_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -34,10 +34,19 @@ void addPath(std::vector<std::string> &paths, std::string path) {
 // The object name an `attr`/`dist` argument stands for, when it can be known without
 // reading the knowledge base.
 std::optional<std::string> objectName(const Expr &e, const EvalScope &scope) {
-    Result<Value> v = evaluate(e, scope, {});
+    Result<Value> v = evaluate(e, scope, DataValues{});
     if (v && std::holds_alternative<std::string>(v.value()))
         return std::get<std::string>(v.value());
     return std::nullopt;
+}
+
+// The operators and functions left once logic, equality and vectors are handled: every
+// other head names a relation.
+bool isNumeric(const std::string &op) {
+    static const char *const numeric[] = {"<", "<=", ">",   ">=",  "+",  "*",
+                                          "-", "/",  "min", "max", "abs"};
+    return std::any_of(std::begin(numeric), std::end(numeric),
+                       [&](const char *n) { return op == n; });
 }
 
 Result<Value> fail(std::string message) {
@@ -51,9 +60,29 @@ Result<double> number(const Value &v, const std::string &op) {
                                    + valueText(v));
 }
 
+// The values received with Rval, as a data source that cannot answer relations.
+class ReceivedValues : public DataSource {
+public:
+    explicit ReceivedValues(const DataValues &values)
+        : m_values(values) {}
+
+    std::optional<Value> read(const std::string &path) const override {
+        auto it = m_values.find(path);
+        if (it == m_values.end())
+            return std::nullopt;
+        return it->second;
+    }
+    std::optional<bool> holds(const std::string &, const std::vector<Value> &) const override {
+        return std::nullopt;
+    }
+
+private:
+    const DataValues &m_values;
+};
+
 class Evaluator {
 public:
-    Evaluator(const DataValues &data)
+    Evaluator(const DataSource &data)
         : m_data(data) {}
 
     Result<Value> eval(const Expr &e, const EvalScope &scope) {
@@ -80,10 +109,10 @@ public:
 
 private:
     Result<Value> data(const std::string &path) {
-        auto it = m_data.find(path);
-        if (it == m_data.end())
+        std::optional<Value> v = m_data.read(path);
+        if (!v)
             return fail("no value for *" + path);
-        return Result<Value>::success(it->second);
+        return Result<Value>::success(std::move(*v));
     }
 
     Result<Vec3> position(const Expr &e, const EvalScope &scope, const std::string &op) {
@@ -159,6 +188,8 @@ private:
             }
             return Result<Value>::success(Vec3{xyz[0], xyz[1], xyz[2]});
         }
+        if (!isNumeric(op))
+            return relation(op, args);
         std::vector<double> numbers;
         for (const Value &v : args) {
             Result<double> n = number(v, op);
@@ -191,10 +222,19 @@ private:
             return Result<Value>::success(*std::max_element(numbers.begin(), numbers.end()));
         if (op == "abs")
             return Result<Value>::success(std::fabs(numbers[0]));
-        return fail("relation '" + op + "' is answered by the knowledge base, not in a parameter");
+        return fail("unknown operator '" + op + "'");
     }
 
-    const DataValues &m_data;
+    // A declared relation: true iff the fact is in the knowledge base.
+    Result<Value> relation(const std::string &op, const std::vector<Value> &args) {
+        std::optional<bool> fact = m_data.holds(op, args);
+        if (!fact)
+            return fail("relation '" + op
+                        + "' is answered by the knowledge base, not in a parameter");
+        return Result<Value>::success(*fact);
+    }
+
+    const DataSource &m_data;
 };
 
 } // namespace
@@ -229,6 +269,11 @@ void collectDataPaths(const Expr &expr, const EvalScope &scope, std::vector<std:
 }
 
 Result<Value> evaluate(const Expr &expr, const EvalScope &scope, const DataValues &data) {
+    ReceivedValues received(data);
+    return Evaluator(received).eval(expr, scope);
+}
+
+Result<Value> evaluate(const Expr &expr, const EvalScope &scope, const DataSource &data) {
     return Evaluator(data).eval(expr, scope);
 }
 

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "exec/data_source.h"
 #include "exec/value.h"
 #include "lang/expr.h"
 #include "util/result.h"
@@ -50,5 +51,8 @@ void collectDataPaths(const lang::Expr &expr,
 // Evaluates expr; an error (a type mismatch, a division by zero, a relation, which only
 // the knowledge base can answer) comes back as a message, never as a crash.
 Result<Value> evaluate(const lang::Expr &expr, const EvalScope &scope, const DataValues &data);
+
+// The same over any data source: the knowledge base answers relations through it too.
+Result<Value> evaluate(const lang::Expr &expr, const EvalScope &scope, const DataSource &data);
 
 } // namespace yalta::exec

@@ -58,9 +58,9 @@ public:
 
     void program(const Program &p);
     void node(const Node &n);
+    void expr(const Expr &e);
 
 private:
-    void expr(const Expr &e);
     void effect(const Effect &e);
     void binding(const Binding &b);
     void rule(const Rule &r);
@@ -385,6 +385,15 @@ std::string printNode(const Node &node) {
     writer.root([&] { Printer(writer).node(node); });
     std::string text = writer.finish();
     // Comments above the node open with a line break, and finish() ends the last line.
+    std::size_t first = text.find_first_not_of('\n');
+    std::size_t last = text.find_last_not_of('\n');
+    return first == std::string::npos ? std::string() : text.substr(first, last - first + 1);
+}
+
+std::string printExpr(const Expr &expr) {
+    TextWriter writer;
+    writer.root([&] { Printer(writer).expr(expr); });
+    std::string text = writer.finish();
     std::size_t first = text.find_first_not_of('\n');
     std::size_t last = text.find_last_not_of('\n');
     return first == std::string::npos ? std::string() : text.substr(first, last - first + 1);

@@ -16,4 +16,8 @@ std::string print(const Program &program);
 // the editor puts on the clipboard.
 std::string printNode(const Node &node);
 
+// One expression in canonical form, on one line when it fits: what the inference engine
+// names a failing precondition by.
+std::string printExpr(const Expr &expr);
+
 } // namespace yalta::lang

@@ -1,0 +1,23 @@
+#include "kb/fact.h"
+
+#include "kb/json_value.h"
+
+namespace yalta::kb {
+
+std::string factKey(const Fact &fact) {
+    nlohmann::json tuple = nlohmann::json::array({fact.relation});
+    for (const exec::Value &arg : fact.args)
+        tuple.push_back(toJson(arg));
+    return tuple.dump();
+}
+
+std::string factText(const Fact &fact) {
+    std::string text = "(" + fact.relation;
+    for (const exec::Value &arg : fact.args) {
+        const std::string *s = std::get_if<std::string>(&arg);
+        text += " " + (s ? nlohmann::json(*s).dump() : exec::valueText(arg));
+    }
+    return text + ")";
+}
+
+} // namespace yalta::kb
