@@ -34,7 +34,12 @@ add_library(yalta_core STATIC
     exec/plan_edit.cpp
     exec/signal.cpp
     exec/value.cpp
+    kb/action_scope.cpp
     kb/change.cpp
+    kb/control_request.cpp
+    kb/effect_applier.cpp
+    kb/inference_engine.cpp
+    kb/recording_source.cpp
     kb/fact.cpp
     kb/fault_spec.cpp
     kb/json_value.cpp

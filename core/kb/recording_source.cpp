@@ -1,0 +1,27 @@
+#include "kb/recording_source.h"
+
+#include <algorithm>
+
+namespace yalta::kb {
+
+std::optional<exec::Value> RecordingSource::read(const std::string &path) const {
+    std::optional<exec::Value> v = m_kb.read(path);
+    bool seen = std::any_of(m_values.begin(), m_values.end(),
+                            [&](const auto &entry) { return entry.first == path; });
+    if (!seen) {
+        m_values.emplace_back(path, v.value_or(exec::Value{}));
+        m_readSensor = m_readSensor || m_kb.isSensor(path);
+    }
+    return v;
+}
+
+std::optional<bool> RecordingSource::holds(const std::string &relation,
+                                           const std::vector<exec::Value> &args) const {
+    std::optional<bool> held = m_kb.holds(relation, args);
+    if (std::find(m_relations.begin(), m_relations.end(), relation) == m_relations.end())
+        m_relations.push_back(relation);
+    m_facts.emplace_back(factText(Fact{relation, args}), held.value_or(false));
+    return held;
+}
+
+} // namespace yalta::kb
