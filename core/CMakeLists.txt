@@ -46,6 +46,9 @@ add_library(yalta_core STATIC
     kb/knowledge_base.cpp
     kb/world_file_reader.cpp
     kb/world_file_writer.cpp
+    world/primitive_call.cpp
+    world/world.cpp
+    world/world_sensors.cpp
 )
 add_library(yalta::core ALIAS yalta_core)
 target_include_directories(yalta_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

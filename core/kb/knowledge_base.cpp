@@ -159,7 +159,7 @@ Status KnowledgeBase::setValue(const std::string &path, exec::Value value) {
     if (name == "class" || name == "contains")
         return failed("*" + path + " is not a value (use the hierarchy calls)");
     std::optional<exec::Value> current = attribute(it->second, name);
-    if (!current && m_sensors && m_sensors->sense(objectName, name))
+    if (!current && m_sensors && m_sensors->provides(objectName, name))
         return failed("*" + path + " is a sensor: it cannot be written");
     if (current && *current == value && it->second.values.count(name))
         return succeeded();
@@ -219,8 +219,9 @@ bool KnowledgeBase::isSensor(const std::string &path) const {
     if (dot == std::string::npos)
         return false;
     auto it = m_objects.find(path.substr(0, dot));
-    return it != m_objects.end() && !attribute(it->second, path.substr(dot + 1))
-           && sense(path).has_value();
+    std::string name = path.substr(dot + 1);
+    return it != m_objects.end() && m_sensors && !attribute(it->second, name)
+           && m_sensors->provides(it->first, name);
 }
 
 Status KnowledgeBase::addFact(const Fact &fact) {

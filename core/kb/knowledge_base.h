@@ -51,6 +51,13 @@ public:
     Status destroyObject(const std::string &name);
     const ObjectDef *findObject(const std::string &name) const;
     std::vector<std::string> objectNames() const; // sorted
+    // Calls f(const ObjectDef &) for every object, in no particular order (no sorting:
+    // the world's clearance sensor walks every body).
+    template<class F>
+    void forEachObject(F &&f) const {
+        for (const auto &entry : m_objects)
+            f(entry.second);
+    }
     std::size_t objectCount() const { return m_objects.size(); }
 
     // The `contains` hierarchy: each object is in at most one container, without cycles.

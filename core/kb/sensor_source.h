@@ -12,6 +12,8 @@ namespace yalta::kb {
 class SensorSource {
 public:
     virtual ~SensorSource() = default;
+    // Whether object has a sensor named quantity: cheap, unlike reading it.
+    virtual bool provides(const std::string &object, const std::string &quantity) const = 0;
     // The value of quantity for object, or nothing when this source has no such sensor.
     virtual std::optional<exec::Value> sense(const std::string &object,
                                              const std::string &quantity) const = 0;

@@ -1,0 +1,368 @@
+#include "world/world.h"
+
+#include <algorithm>
+
+namespace yalta::world {
+
+namespace {
+
+// Motions end when they are this close to their target (m): below any sensor's resolution.
+constexpr double kArrival = 1e-9;
+
+Eigen::Vector3d toEigen(const exec::Vec3 &v) {
+    return {v.x, v.y, v.z};
+}
+
+std::string metres(double d) {
+    return exec::numberText(d) + " m";
+}
+
+} // namespace
+
+World::World(kb::KnowledgeBase &kb, std::vector<kb::FaultSpec> faults)
+    : m_kb(kb)
+    , m_faults(std::move(faults)) {
+    std::stable_sort(m_faults.begin(), m_faults.end(),
+                     [](const kb::FaultSpec &a, const kb::FaultSpec &b) { return a.at < b.at; });
+    m_time = kb.time();
+    // Bases are taken now, before anything moves.
+    kb.forEachObject([&](const kb::ObjectDef &object) {
+        if (m_kb.read(object.name + ".effector") == std::optional<exec::Value>(true))
+            effector(object.name);
+    });
+    m_kb.setSensorSource(this);
+}
+
+World::~World() {
+    m_kb.setSensorSource(nullptr);
+}
+
+std::vector<WorldEvent> World::start(const PrimitiveCall &call) {
+    std::string problem;
+    if (m_byAction.count(call.action))
+        problem = "action " + call.action + " is already running";
+    else if (call.primitive == "move" || call.primitive == "track")
+        problem = startMove(call, call.primitive == "track");
+    else if (call.primitive == "grasp")
+        problem = startGrasp(call);
+    else if (call.primitive == "release")
+        problem = startRelease(call);
+    else if (call.primitive == "insert" || call.primitive == "align" || call.primitive == "turn")
+        problem = startTimed(call, 2);
+    else if (call.primitive == "wait")
+        problem = startTimed(call, 0);
+    else
+        problem = "unknown primitive '" + call.primitive + "'";
+
+    if (!problem.empty())
+        return {WorldEvent{WorldEventKind::Failed, call.action, problem, m_time}};
+    if (!m_byAction.count(call.action))
+        return {WorldEvent{WorldEventKind::Ended, call.action, "", m_time}};
+    return {};
+}
+
+std::string World::startMove(const PrimitiveCall &call, bool track) {
+    std::string problem;
+    std::string name = argText(call, "effector", problem);
+    if (problem.empty())
+        problem = effectorProblem(name);
+    if (!problem.empty())
+        return problem;
+    Task task{call.action, track ? TaskKind::Track : TaskKind::Move, {name}, {}, {}, 0.0, false};
+    if (track) {
+        task.object = argText(call, "object", problem);
+        if (problem.empty() && !position(task.object))
+            problem = "no position for '" + task.object + "'";
+    } else {
+        auto it = call.args.find("target");
+        if (it == call.args.end())
+            return "move needs (target)";
+        std::optional<Eigen::Vector3d> to = target(it->second, problem);
+        if (to)
+            task.target = *to;
+    }
+    if (!problem.empty())
+        return problem;
+    Eigen::Vector3d goal = track ? *position(task.object) : task.target;
+    double fromBase = (goal - effector(name).base).norm();
+    if (fromBase > number(name + ".reach") + kArrival)
+        return "target out of reach of " + name + " (" + metres(fromBase) + " from its base, reach "
+               + metres(number(name + ".reach")) + ")";
+    addTask(std::move(task));
+    return "";
+}
+
+std::string World::startGrasp(const PrimitiveCall &call) {
+    std::string problem;
+    std::string name = argText(call, "effector", problem);
+    std::string object = problem.empty() ? argText(call, "object", problem) : "";
+    if (problem.empty())
+        problem = effectorProblem(name);
+    if (!problem.empty())
+        return problem;
+    std::optional<Eigen::Vector3d> at = position(object);
+    if (!at)
+        return "no position for '" + object + "'";
+    Effector &e = effector(name);
+    if (!e.held.empty())
+        return name + " already holds " + e.held;
+    for (const auto &[other, state] : m_effectors)
+        if (state.held == object)
+            return object + " is held by " + other;
+    double fromBase = (*at - e.base).norm();
+    if (fromBase > number(name + ".reach") + kArrival)
+        return object + " is out of reach of " + name + " (" + metres(fromBase) + " from its base)";
+    double gap = (*at - *position(name)).norm();
+    if (gap > kGraspDistance + kArrival)
+        return object + " is not within 2 cm of " + name + " (" + metres(gap) + ")";
+    e.held = object;
+    e.heldOffset = *at - *position(name);
+    return "";
+}
+
+std::string World::startRelease(const PrimitiveCall &call) {
+    std::string problem;
+    std::string name = argText(call, "effector", problem);
+    if (problem.empty())
+        problem = effectorProblem(name);
+    if (!problem.empty())
+        return problem;
+    Effector &e = effector(name);
+    if (e.held.empty())
+        return name + " holds nothing";
+    e.held.clear();
+    return "";
+}
+
+std::string World::startTimed(const PrimitiveCall &call, int effectors) {
+    Task task{call.action, TaskKind::Timed, {}, {}, {}, call.duration, false};
+    std::string problem;
+    for (int i = 1; i <= effectors && problem.empty(); ++i) {
+        std::string name = argText(call, "effector" + std::to_string(i), problem);
+        if (problem.empty())
+            problem = effectorProblem(name);
+        task.effectors.push_back(name);
+    }
+    if (!problem.empty())
+        return problem;
+    if (effectors == 2) {
+        double gap = (*position(task.effectors[0]) - *position(task.effectors[1])).norm();
+        if (gap > kGraspDistance + kArrival)
+            return task.effectors[0] + " and " + task.effectors[1] + " are not within 2 cm ("
+                   + metres(gap) + ")";
+    }
+    if (task.remaining > 0)
+        addTask(std::move(task));
+    return "";
+}
+
+void World::addTask(Task task) {
+    long id = m_nextTask++;
+    for (const std::string &name : task.effectors)
+        effector(name).task = task.action;
+    m_byAction[task.action] = id;
+    m_tasks[id] = std::move(task);
+}
+
+void World::stop(const std::string &action) {
+    auto it = m_byAction.find(action);
+    if (it != m_byAction.end())
+        m_tasks[it->second].stopped = true;
+}
+
+void World::back(const std::string &action) {
+    auto it = m_byAction.find(action);
+    if (it != m_byAction.end())
+        m_tasks[it->second].stopped = false;
+}
+
+void World::cancel(const std::string &action) {
+    auto it = m_byAction.find(action);
+    if (it != m_byAction.end())
+        finish(it->second);
+}
+
+void World::finish(long id) {
+    Task &task = m_tasks.at(id);
+    for (const std::string &name : task.effectors)
+        effector(name).task.clear();
+    m_byAction.erase(task.action);
+    m_tasks.erase(id);
+}
+
+std::vector<WorldEvent> World::tick(double dt) {
+    std::vector<WorldEvent> events;
+    double from = m_time;
+    m_time += dt;
+    m_kb.setTime(m_time);
+    applyFaults(from, events);
+    std::vector<long> done;
+    for (auto &[id, task] : m_tasks) {
+        if (task.stopped)
+            continue;
+        std::string failure;
+        if (advance(task, from, dt, failure)) {
+            events.push_back({WorldEventKind::Ended, task.action, "", m_time});
+            done.push_back(id);
+        } else if (!failure.empty()) {
+            events.push_back({WorldEventKind::Failed, task.action, failure, m_time});
+            done.push_back(id);
+        }
+    }
+    for (long id : done)
+        finish(id);
+    return events;
+}
+
+void World::applyFaults(double from, std::vector<WorldEvent> &events) {
+    for (; m_nextFault < m_faults.size() && m_faults[m_nextFault].at <= m_time; ++m_nextFault) {
+        const kb::FaultSpec &fault = m_faults[m_nextFault];
+        Effector &e = effector(fault.effector);
+        std::string text;
+        if (fault.kind == kb::FaultKind::Blocked) {
+            e.blockedFrom = std::max(fault.at, from);
+            e.blockedUntil = fault.at + fault.duration;
+            text = fault.effector + " blocked for " + exec::numberText(fault.duration) + " s";
+        } else if (e.held.empty()) {
+            text = "slip on " + fault.effector + ", which holds nothing";
+        } else {
+            text = e.held + " slipped from " + fault.effector;
+            e.held.clear();
+        }
+        events.push_back({WorldEventKind::Fault, e.task, text, m_time});
+    }
+}
+
+bool World::advance(Task &task, double from, double dt, std::string &failure) {
+    if (task.kind == TaskKind::Timed) {
+        double free = dt;
+        for (const std::string &name : task.effectors)
+            free = std::min(free, freeTime(name, from, dt));
+        task.remaining -= free;
+        return task.remaining <= kArrival;
+    }
+    const std::string &name = task.effectors.front();
+    if (task.kind == TaskKind::Track) {
+        std::optional<Eigen::Vector3d> at = position(task.object);
+        if (!at) {
+            failure = "no position for '" + task.object + "'";
+            return false;
+        }
+        if ((*at - effector(name).base).norm() > number(name + ".reach") + kArrival) {
+            failure = task.object + " went out of reach of " + name;
+            return false;
+        }
+        task.target = *at;
+    }
+    std::optional<Eigen::Vector3d> here = position(name);
+    if (!here) {
+        failure = "no position for '" + name + "'";
+        return false;
+    }
+    double step = number(name + ".speed") * freeTime(name, from, dt);
+    Eigen::Vector3d way = task.target - *here;
+    double left = way.norm();
+    if (left <= step + kArrival) {
+        moveTo(name, task.target);
+        return task.kind == TaskKind::Move;
+    }
+    if (step > 0)
+        moveTo(name, *here + way * (step / left));
+    return false;
+}
+
+// The part of [from, from + dt] the effector is not blocked.
+double World::freeTime(const std::string &name, double from, double dt) const {
+    auto it = m_effectors.find(name);
+    if (it == m_effectors.end())
+        return dt;
+    double overlap =
+        std::min(from + dt, it->second.blockedUntil) - std::max(from, it->second.blockedFrom);
+    return dt - std::max(0.0, overlap);
+}
+
+void World::moveTo(const std::string &name, const Eigen::Vector3d &to) {
+    m_kb.setValue(name + ".position", exec::Vec3{to.x(), to.y(), to.z()});
+    const Effector &e = effector(name);
+    if (!e.held.empty()) {
+        Eigen::Vector3d carried = to + e.heldOffset;
+        m_kb.setValue(e.held + ".position", exec::Vec3{carried.x(), carried.y(), carried.z()});
+    }
+}
+
+std::string World::holding(const std::string &name) const {
+    auto it = m_effectors.find(name);
+    return it == m_effectors.end() ? std::string() : it->second.held;
+}
+
+std::string World::effectorProblem(const std::string &name) const {
+    if (!m_kb.findObject(name))
+        return "unknown object '" + name + "'";
+    if (m_kb.read(name + ".effector") != std::optional<exec::Value>(true))
+        return "'" + name + "' is not an effector";
+    if (!position(name))
+        return "effector " + name + " has no position";
+    for (const char *quantity : {"speed", "reach"}) {
+        std::optional<exec::Value> v = m_kb.read(name + "." + quantity);
+        if (!v || !std::holds_alternative<double>(*v))
+            return "effector " + name + " has no " + quantity;
+    }
+    auto it = m_effectors.find(name);
+    if (it != m_effectors.end() && !it->second.task.empty())
+        return name + " is busy with action " + it->second.task;
+    return "";
+}
+
+std::optional<Eigen::Vector3d> World::position(const std::string &object) const {
+    std::optional<exec::Value> v = m_kb.read(object + ".position");
+    if (!v || !std::holds_alternative<exec::Vec3>(*v))
+        return std::nullopt;
+    return toEigen(std::get<exec::Vec3>(*v));
+}
+
+double World::number(const std::string &path) const {
+    std::optional<exec::Value> v = m_kb.read(path);
+    return v && std::holds_alternative<double>(*v) ? std::get<double>(*v) : 0.0;
+}
+
+World::Effector &World::effector(const std::string &name) {
+    auto it = m_effectors.find(name);
+    if (it != m_effectors.end())
+        return it->second;
+    Effector &e = m_effectors[name];
+    std::optional<exec::Value> base = m_kb.read(name + ".base");
+    if (base && std::holds_alternative<exec::Vec3>(*base))
+        e.base = toEigen(std::get<exec::Vec3>(*base));
+    else if (std::optional<Eigen::Vector3d> at = position(name))
+        e.base = *at;
+    return e;
+}
+
+std::string
+World::argText(const PrimitiveCall &call, const std::string &arg, std::string &problem) const {
+    auto it = call.args.find(arg);
+    if (it == call.args.end()) {
+        problem = call.primitive + " needs (" + arg + ")";
+        return "";
+    }
+    if (const std::string *s = std::get_if<std::string>(&it->second))
+        return *s;
+    problem = "argument " + arg + " of " + call.primitive + " must be an object name, found "
+              + exec::valueText(it->second);
+    return "";
+}
+
+std::optional<Eigen::Vector3d> World::target(const exec::Value &value, std::string &problem) const {
+    if (const exec::Vec3 *v = std::get_if<exec::Vec3>(&value))
+        return toEigen(*v);
+    if (const std::string *name = std::get_if<std::string>(&value)) {
+        if (std::optional<Eigen::Vector3d> at = position(*name))
+            return at;
+        problem = "no position for '" + *name + "'";
+        return std::nullopt;
+    }
+    problem = "target of move must be a vector or an object name, found " + exec::valueText(value);
+    return std::nullopt;
+}
+
+} // namespace yalta::world
