@@ -275,11 +275,11 @@ private:
             const ObjectDef *inner = m_file.kb.findObject(name);
             if (!inner)
                 return refuse(at, "unknown object '" + name + "'");
+            if (name == container || m_file.kb.isInside(container, name))
+                return refuse(at, "cycle in contains: '" + name + "' contains '" + container + "'");
             if (!inner->container.empty())
                 return refuse(at,
                               "'" + name + "' is already contained in '" + inner->container + "'");
-            if (name == container || m_file.kb.isInside(container, name))
-                return refuse(at, "cycle in contains: '" + name + "' contains '" + container + "'");
             s = m_file.kb.setContainer(name, container);
             if (!s)
                 return refuse(at, s.error());

@@ -13,6 +13,7 @@ add_executable(yalta_core_tests
     scripted_run_test.cpp
     plan_edit_test.cpp
     kb_test.cpp
+    world_file_test.cpp
 )
 target_link_libraries(yalta_core_tests PRIVATE yalta::core yalta::cli yalta::warnings
                       GTest::gtest GTest::gtest_main)
