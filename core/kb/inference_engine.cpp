@@ -186,6 +186,7 @@ std::vector<ControlRequest> InferenceEngine::evaluate() {
 
 void InferenceEngine::evaluateRule(int id, std::vector<ControlRequest> &requests) {
     ActiveRule &rule = m_rules.at(id);
+    ++m_evaluations;
     RecordingSource source(m_kb);
     Result<exec::Value> v = rule.scope->evaluate(rule.rule->when, source);
 

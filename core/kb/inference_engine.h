@@ -49,6 +49,8 @@ public:
     // A simulation tick: sensors have new values, so the rules that read one are due too.
     std::vector<ControlRequest> tick();
 
+    // How many times a rule's `when` was evaluated: the read-sets keep it to the rules due.
+    std::size_t evaluationCount() const { return m_evaluations; }
     // Every firing so far, in order.
     const std::vector<RuleFiring> &firings() const { return m_firings; }
 
@@ -85,6 +87,7 @@ private:
     std::unordered_map<std::string, std::vector<int>> m_byRelation;
     std::vector<int> m_sensorRules;
     std::vector<RuleFiring> m_firings;
+    std::size_t m_evaluations = 0;
 };
 
 } // namespace yalta::kb

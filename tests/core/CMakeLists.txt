@@ -14,6 +14,7 @@ add_executable(yalta_core_tests
     plan_edit_test.cpp
     kb_test.cpp
     world_file_test.cpp
+    inference_test.cpp
 )
 target_link_libraries(yalta_core_tests PRIVATE yalta::core yalta::cli yalta::warnings
                       GTest::gtest GTest::gtest_main)
