@@ -21,7 +21,8 @@ std::string metres(double d) {
 
 World::World(kb::KnowledgeBase &kb, std::vector<kb::FaultSpec> faults)
     : m_kb(kb)
-    , m_faults(std::move(faults)) {
+    , m_faults(std::move(faults))
+    , m_faultDone(m_faults.size(), false) {
     std::stable_sort(m_faults.begin(), m_faults.end(),
                      [](const kb::FaultSpec &a, const kb::FaultSpec &b) { return a.at < b.at; });
     m_time = kb.time();
@@ -195,7 +196,9 @@ std::vector<WorldEvent> World::tick(double dt) {
     double from = m_time;
     m_time += dt;
     m_kb.setTime(m_time);
-    applyFaults(from, events);
+    // A blockage counts from its exact time within the tick; a slip drops the object at
+    // the end of the tick that reaches its time, after it moved with the effector so far.
+    applyFaults(kb::FaultKind::Blocked, from, events);
     std::vector<long> done;
     for (auto &[id, task] : m_tasks) {
         if (task.stopped)
@@ -209,14 +212,18 @@ std::vector<WorldEvent> World::tick(double dt) {
             done.push_back(id);
         }
     }
+    applyFaults(kb::FaultKind::Slip, from, events);
     for (long id : done)
         finish(id);
     return events;
 }
 
-void World::applyFaults(double from, std::vector<WorldEvent> &events) {
-    for (; m_nextFault < m_faults.size() && m_faults[m_nextFault].at <= m_time; ++m_nextFault) {
-        const kb::FaultSpec &fault = m_faults[m_nextFault];
+void World::applyFaults(kb::FaultKind kind, double from, std::vector<WorldEvent> &events) {
+    for (std::size_t i = 0; i < m_faults.size(); ++i) {
+        const kb::FaultSpec &fault = m_faults[i];
+        if (m_faultDone[i] || fault.kind != kind || fault.at > m_time)
+            continue;
+        m_faultDone[i] = true;
         Effector &e = effector(fault.effector);
         std::string text;
         if (fault.kind == kb::FaultKind::Blocked) {

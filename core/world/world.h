@@ -82,7 +82,7 @@ private:
     std::string startTimed(const PrimitiveCall &call, int effectors);
     void addTask(Task task);
 
-    void applyFaults(double from, std::vector<WorldEvent> &events);
+    void applyFaults(kb::FaultKind kind, double from, std::vector<WorldEvent> &events);
     // Advances one task by dt; true when it ended, or false with a reason when it failed.
     bool advance(Task &task, double from, double dt, std::string &failure);
     double freeTime(const std::string &effector, double from, double dt) const;
@@ -100,8 +100,8 @@ private:
     double clearance(const std::string &object) const;
 
     kb::KnowledgeBase &m_kb;
-    std::vector<kb::FaultSpec> m_faults; // sorted by time; the first m_nextFault are done
-    std::size_t m_nextFault = 0;
+    std::vector<kb::FaultSpec> m_faults; // sorted by time
+    std::vector<bool> m_faultDone;
     double m_time = 0.0;
     std::map<std::string, Effector> m_effectors;
     std::map<long, Task> m_tasks; // by start order, so that events come in that order

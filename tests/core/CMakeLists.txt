@@ -15,6 +15,7 @@ add_executable(yalta_core_tests
     kb_test.cpp
     world_file_test.cpp
     inference_test.cpp
+    world_test.cpp
 )
 target_link_libraries(yalta_core_tests PRIVATE yalta::core yalta::cli yalta::warnings
                       GTest::gtest GTest::gtest_main)
