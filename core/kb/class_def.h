@@ -2,12 +2,15 @@
 
 #include "exec/value.h"
 
+#include <functional>
 #include <map>
 #include <string>
 
 namespace yalta::kb {
 
-using Attributes = std::map<std::string, exec::Value>;
+// Ordered by name (files are written in that order); transparent, so that a path's part
+// can be looked up without copying it.
+using Attributes = std::map<std::string, exec::Value, std::less<>>;
 
 // A class of the object store: its parent (single inheritance, "" for a root) and the
 // default values its instances inherit.

@@ -158,51 +158,66 @@ Status KnowledgeBase::setValue(const std::string &path, exec::Value value) {
         return failed("invalid attribute path *" + path);
     if (name == "class" || name == "contains")
         return failed("*" + path + " is not a value (use the hierarchy calls)");
-    std::optional<exec::Value> current = attribute(it->second, name);
+    const exec::Value *current = attribute(it->second, name);
     if (!current && m_sensors && m_sensors->provides(objectName, name))
         return failed("*" + path + " is a sensor: it cannot be written");
     if (current && *current == value && it->second.values.count(name))
         return succeeded();
+    exec::Value before = current ? *current : exec::Value{};
     it->second.values[name] = value;
-    record(ChangeKind::SetValue, path, current.value_or(exec::Value{}), std::move(value));
+    record(ChangeKind::SetValue, path, std::move(before), std::move(value));
     return succeeded();
 }
 
-std::optional<exec::Value> KnowledgeBase::attribute(const ObjectDef &object,
-                                                    const std::string &name) const {
+const exec::Value *KnowledgeBase::attribute(const ObjectDef &object, std::string_view name) const {
     auto own = object.values.find(name);
     if (own != object.values.end())
-        return own->second;
+        return &own->second;
     for (const ClassDef *c = findClass(object.className); c; c = findClass(c->parent)) {
         auto inherited = c->defaults.find(name);
         if (inherited != c->defaults.end())
-            return inherited->second;
+            return &inherited->second;
     }
-    return std::nullopt;
+    return nullptr;
+}
+
+// The object a path `OBJECT.NAME` starts with, and NAME; nullptr for a variable's path or
+// an unknown object.
+const ObjectDef *KnowledgeBase::objectOf(std::string_view path, std::string_view &name) const {
+    std::size_t dot = path.find('.');
+    if (dot == std::string_view::npos)
+        return nullptr;
+    auto it = m_objects.find(path.substr(0, dot));
+    if (it == m_objects.end())
+        return nullptr;
+    name = path.substr(dot + 1);
+    return &it->second;
 }
 
 std::optional<exec::Value> KnowledgeBase::read(const std::string &path) const {
-    std::size_t dot = path.find('.');
-    if (dot == std::string::npos) {
+    bool fromSensor = false;
+    return read(path, fromSensor);
+}
+
+std::optional<exec::Value> KnowledgeBase::read(const std::string &path, bool &fromSensor) const {
+    fromSensor = false;
+    if (path.find('.') == std::string::npos) {
         auto it = m_variables.find(path);
         if (it == m_variables.end())
             return std::nullopt;
         return it->second;
     }
-    auto it = m_objects.find(path.substr(0, dot));
-    if (it == m_objects.end())
+    std::string_view name;
+    const ObjectDef *object = objectOf(path, name);
+    if (!object)
         return std::nullopt;
-    std::string name = path.substr(dot + 1);
-    if (std::optional<exec::Value> v = attribute(it->second, name))
-        return v;
-    return sense(path);
-}
-
-std::optional<exec::Value> KnowledgeBase::sense(const std::string &path) const {
-    std::size_t dot = path.find('.');
-    if (!m_sensors || dot == std::string::npos || !m_objects.count(path.substr(0, dot)))
+    if (const exec::Value *v = attribute(*object, name))
+        return *v;
+    if (!m_sensors)
         return std::nullopt;
-    return m_sensors->sense(path.substr(0, dot), path.substr(dot + 1));
+    std::optional<exec::Value> sensed = m_sensors->sense(object->name, std::string(name));
+    fromSensor = sensed.has_value();
+    return sensed;
 }
 
 Result<exec::Value> KnowledgeBase::acquire(const std::string &path) const {
@@ -215,13 +230,10 @@ Result<exec::Value> KnowledgeBase::acquire(const std::string &path) const {
 }
 
 bool KnowledgeBase::isSensor(const std::string &path) const {
-    std::size_t dot = path.find('.');
-    if (dot == std::string::npos)
-        return false;
-    auto it = m_objects.find(path.substr(0, dot));
-    std::string name = path.substr(dot + 1);
-    return it != m_objects.end() && m_sensors && !attribute(it->second, name)
-           && m_sensors->provides(it->first, name);
+    std::string_view name;
+    const ObjectDef *object = objectOf(path, name);
+    return object && m_sensors && !attribute(*object, name)
+           && m_sensors->provides(object->name, std::string(name));
 }
 
 Status KnowledgeBase::addFact(const Fact &fact) {

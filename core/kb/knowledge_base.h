@@ -13,6 +13,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <unordered_map>
 #include <vector>
 
@@ -69,11 +70,13 @@ public:
     // a sensor cannot be written. Writing the value a path already has changes nothing.
     Status setValue(const std::string &path, exec::Value value);
     std::optional<exec::Value> read(const std::string &path) const override;
+    // The same, telling whether the sensor source answered (the value changes with time).
+    std::optional<exec::Value> read(const std::string &path, bool &fromSensor) const;
     // A read with the reason when there is no value (Qval, control.md §1).
     Result<exec::Value> acquire(const std::string &path) const;
     // Whether path is answered by the sensor source (its value changes with time).
     bool isSensor(const std::string &path) const;
-    const std::map<std::string, exec::Value> &variables() const { return m_variables; }
+    const Attributes &variables() const { return m_variables; }
 
     // Facts. Adding a fact that holds, or deleting one that does not, changes nothing.
     Status addFact(const Fact &fact);
@@ -101,15 +104,23 @@ public:
 
 private:
     void record(ChangeKind kind, std::string subject, exec::Value before, exec::Value after);
-    std::optional<exec::Value> attribute(const ObjectDef &object,
-                                         const std::string &attribute) const;
-    std::optional<exec::Value> sense(const std::string &path) const;
+    // Hashes std::string and std::string_view alike, so that finding an object by a part
+    // of a path copies nothing (reads are the hot path of the inference engine).
+    struct NameHash {
+        using is_transparent = void;
+        std::size_t operator()(std::string_view name) const {
+            return std::hash<std::string_view>{}(name);
+        }
+    };
+
+    const exec::Value *attribute(const ObjectDef &object, std::string_view name) const;
+    const ObjectDef *objectOf(std::string_view path, std::string_view &name) const;
 
     double m_time = 0.0;
     std::map<std::string, ClassDef> m_classes;
-    std::unordered_map<std::string, ObjectDef> m_objects;
+    std::unordered_map<std::string, ObjectDef, NameHash, std::equal_to<>> m_objects;
     std::map<std::string, Fact> m_facts; // by factKey
-    std::map<std::string, exec::Value> m_variables;
+    Attributes m_variables;
     const SensorSource *m_sensors = nullptr;
     std::deque<Change> m_history;
     std::size_t m_historyCapacity = 0;

@@ -5,13 +5,13 @@
 namespace yalta::kb {
 
 std::optional<exec::Value> RecordingSource::read(const std::string &path) const {
-    std::optional<exec::Value> v = m_kb.read(path);
+    bool fromSensor = false;
+    std::optional<exec::Value> v = m_kb.read(path, fromSensor);
+    m_readSensor = m_readSensor || fromSensor;
     bool seen = std::any_of(m_values.begin(), m_values.end(),
                             [&](const auto &entry) { return entry.first == path; });
-    if (!seen) {
+    if (!seen)
         m_values.emplace_back(path, v.value_or(exec::Value{}));
-        m_readSensor = m_readSensor || m_kb.isSensor(path);
-    }
     return v;
 }
 

@@ -10,6 +10,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 namespace yalta::world {
@@ -103,7 +104,7 @@ private:
     std::vector<kb::FaultSpec> m_faults; // sorted by time
     std::vector<bool> m_faultDone;
     double m_time = 0.0;
-    std::map<std::string, Effector> m_effectors;
+    std::unordered_map<std::string, Effector> m_effectors;
     std::map<long, Task> m_tasks; // by start order, so that events come in that order
     std::map<std::string, long> m_byAction;
     long m_nextTask = 0;

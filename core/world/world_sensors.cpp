@@ -10,7 +10,8 @@ bool World::provides(const std::string &object, const std::string &quantity) con
     if (quantity == "min_clearance")
         return m_kb.findObject(object) != nullptr;
     if (quantity == "holding" || quantity == "moving" || quantity == "blocked")
-        return m_kb.read(object + ".effector") == std::optional<exec::Value>(true);
+        return m_effectors.count(object) > 0
+               || m_kb.read(object + ".effector") == std::optional<exec::Value>(true);
     return false;
 }
 

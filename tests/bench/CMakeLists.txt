@@ -7,3 +7,7 @@ target_link_libraries(yalta_bench_language PRIVATE yalta::core yalta::warnings
 add_executable(yalta_bench_interpreter bench_interpreter.cpp)
 target_link_libraries(yalta_bench_interpreter PRIVATE yalta::core yalta::warnings
                       benchmark::benchmark benchmark::benchmark_main)
+
+add_executable(yalta_bench_control bench_control.cpp)
+target_link_libraries(yalta_bench_control PRIVATE yalta::core yalta::warnings
+                      benchmark::benchmark benchmark::benchmark_main)
