@@ -12,12 +12,16 @@ std::string factKey(const Fact &fact) {
 }
 
 std::string factText(const Fact &fact) {
-    std::string text = "(" + fact.relation;
+    // Appended piece by piece: `"(" + string` trips GCC 12's -Wrestrict in Release builds.
+    std::string text = "(";
+    text += fact.relation;
     for (const exec::Value &arg : fact.args) {
         const std::string *s = std::get_if<std::string>(&arg);
-        text += " " + (s ? nlohmann::json(*s).dump() : exec::valueText(arg));
+        text += ' ';
+        text += s ? nlohmann::json(*s).dump() : exec::valueText(arg);
     }
-    return text + ")";
+    text += ')';
+    return text;
 }
 
 } // namespace yalta::kb
