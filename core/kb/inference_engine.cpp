@@ -62,6 +62,23 @@ Status InferenceEngine::checkPreconditions(const ActionInstance &action) const {
     return succeeded();
 }
 
+Result<bool> InferenceEngine::checkCondition(const std::string &name,
+                                             const exec::Params &params) const {
+    if (name == "T")
+        return Result<bool>::success(true);
+    auto c = std::find_if(m_program.conditions.begin(), m_program.conditions.end(),
+                          [&](const lang::ConditionDecl &d) { return d.name.text == name; });
+    if (c == m_program.conditions.end())
+        return Result<bool>::failure("unknown condition '" + name + "'");
+    Result<exec::Value> v = ActionScope(params).evaluate(c->expr, m_kb);
+    if (!v)
+        return Result<bool>::failure("condition " + name + " cannot be evaluated: " + v.error());
+    if (const bool *truth = std::get_if<bool>(&v.value()))
+        return Result<bool>::success(*truth);
+    return Result<bool>::failure("condition " + name
+                                 + " is not a truth value: " + exec::valueText(v.value()));
+}
+
 std::vector<ControlRequest> InferenceEngine::applyEffects(const ActionInstance &action) {
     std::vector<ControlRequest> requests;
     const lang::ClassDecl *c = m_program.findClass(action.className);

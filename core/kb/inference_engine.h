@@ -33,6 +33,10 @@ public:
     // Qact(a, pre): success when every precondition of a's class holds, else the first that
     // does not (its text, and why when it could not be evaluated).
     Status checkPreconditions(const ActionInstance &action) const;
+    // Qcond(c): the named condition with the parameter values in force where it is asked
+    // (`T` always holds); an error when it is unknown, cannot be evaluated or is no truth
+    // value.
+    Result<bool> checkCondition(const std::string &name, const exec::Params &params) const;
     // Qact(a, effet): the class's effects, in order. The rules see the changes at the next
     // evaluate().
     std::vector<ControlRequest> applyEffects(const ActionInstance &action);

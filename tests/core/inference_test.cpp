@@ -15,6 +15,9 @@ namespace {
 
 const char *const kPlan = R"(
 (relation free 1) (relation holds 2) (relation low 1)
+(condition charged (> *battery limit))
+(condition armFree (free who))
+(condition odd (+ *battery 1))
 (class grab (kind atomic) (params arm obj) (duration 1 3)
   (pre (free arm) (< (dist arm obj) 0.5) (> *battery 20))
   (rule lowBattery (when (< *battery 10)) (then (alarm "battery low") (stop)))
@@ -121,6 +124,18 @@ TEST_F(InferenceTest, aPreconditionThatCannotBeEvaluatedSaysWhy) {
     EXPECT_EQ(engine->checkPreconditions({"t", "typo", {{"arm", Value{}}}}).error(),
               "precondition (> arm 3) cannot be evaluated: unknown parameter 'arm'");
     EXPECT_EQ(engine->checkPreconditions({"t", "nosuch", {}}).error(), "unknown class 'nosuch'");
+}
+
+TEST_F(InferenceTest, conditionsAreAnsweredWithTheParametersInForce) {
+    EXPECT_TRUE(engine->checkCondition("charged", {{"limit", 20.0}}).value());
+    EXPECT_FALSE(engine->checkCondition("charged", {{"limit", 60.0}}).value());
+    EXPECT_TRUE(engine->checkCondition("armFree", {{"who", std::string("bras1")}}).value());
+    EXPECT_FALSE(engine->checkCondition("armFree", {{"who", std::string("bras2")}}).value());
+    EXPECT_TRUE(engine->checkCondition("T", {}).value());
+    EXPECT_EQ(engine->checkCondition("charged", {}).error(),
+              "condition charged cannot be evaluated: unknown parameter 'limit'");
+    EXPECT_EQ(engine->checkCondition("odd", {}).error(), "condition odd is not a truth value: 51");
+    EXPECT_EQ(engine->checkCondition("nope", {}).error(), "unknown condition 'nope'");
 }
 
 TEST_F(InferenceTest, effectsApplyInOrder) {
