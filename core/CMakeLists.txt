@@ -40,6 +40,21 @@ add_library(yalta_core STATIC
     exec/sexpr_codec.cpp
     exec/signal.cpp
     exec/value.cpp
+    kb/action_scope.cpp
+    kb/change.cpp
+    kb/control_request.cpp
+    kb/effect_applier.cpp
+    kb/inference_engine.cpp
+    kb/recording_source.cpp
+    kb/fact.cpp
+    kb/fault_spec.cpp
+    kb/json_value.cpp
+    kb/knowledge_base.cpp
+    kb/world_file_reader.cpp
+    kb/world_file_writer.cpp
+    world/primitive_call.cpp
+    world/world.cpp
+    world/world_sensors.cpp
 )
 add_library(yalta::core ALIAS yalta_core)
 target_include_directories(yalta_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
