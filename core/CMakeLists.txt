@@ -19,6 +19,10 @@ add_library(yalta_core STATIC
     lang/term_parser.cpp
     lang/token_cursor.cpp
     lang/text_writer.cpp
+    control/action_classes.cpp
+    control/controller.cpp
+    control/embedded_run.cpp
+    ${CMAKE_CURRENT_BINARY_DIR}/default_world.cpp
     control/environment_script.cpp
     control/json_text.cpp
     control/scripted_environment.cpp
@@ -63,3 +67,9 @@ find_package(Threads REQUIRED)
 target_link_libraries(yalta_core
     PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads
     PRIVATE yalta::warnings)
+
+# The embedded world (cli.md §1) is compiled in: `yalta run PLAN` needs no file beside it.
+file(READ ${PROJECT_SOURCE_DIR}/resources/default.world.json YALTA_DEFAULT_WORLD)
+configure_file(control/default_world.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/default_world.cpp @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+    ${PROJECT_SOURCE_DIR}/resources/default.world.json)

@@ -1,6 +1,7 @@
 #include "cli/run_command.h"
 
 #include "cli/cli_commands.h"
+#include "control/embedded_run.h"
 #include "control/environment_script.h"
 #include "control/scripted_run.h"
 #include "lang/analysis.h"
@@ -21,14 +22,16 @@ struct RunOptions {
     std::optional<std::string> script;
     std::optional<std::string> trace;
     std::optional<std::string> checkpoint;
+    std::optional<std::string> world;
     bool noWorld = false;
     control::RunLimits limits;
 };
 
 int usage(std::ostream &err, const std::string &message) {
     err << "yalta: " << message << "\n"
-        << "usage: yalta run FILE --no-world [--script S] [--trace T.jsonl] [--max-steps N] "
-           "[--max-time SECONDS] [--checkpoint C.yalta [--stop-at-step N]]\n";
+        << "usage: yalta run FILE [--world W.json | --no-world] [--script S] [--trace T.jsonl]\n"
+           "                [--max-steps N] [--max-time SECONDS]\n"
+           "                [--checkpoint C.yalta [--stop-at-step N]]   (with --no-world)\n";
     return kExitUsage;
 }
 
@@ -53,12 +56,14 @@ int runCommand(const std::vector<std::string> &args, std::ostream &out, std::ost
         std::string v;
         if (arg == "--no-world") {
             options.noWorld = true;
-        } else if (arg == "--script" || arg == "--trace" || arg == "--checkpoint") {
+        } else if (arg == "--script" || arg == "--trace" || arg == "--checkpoint"
+                   || arg == "--world") {
             if (!value(v))
                 return usage(err, arg + " needs a file");
-            (arg == "--script"  ? options.script
-             : arg == "--trace" ? options.trace
-                                : options.checkpoint) = v;
+            (arg == "--script"       ? options.script
+             : arg == "--trace"      ? options.trace
+             : arg == "--checkpoint" ? options.checkpoint
+                                     : options.world) = v;
         } else if (arg == "--stop-at-step") {
             long long step = 0;
             if (!value(v) || !parseNumber(v, step) || step < 0)
@@ -73,9 +78,6 @@ int runCommand(const std::vector<std::string> &args, std::ostream &out, std::ost
             if (!value(v) || !parseNumber(v, seconds) || seconds < 0)
                 return usage(err, "--max-time needs a number of seconds, 0 or more");
             options.limits.maxTime = seconds;
-        } else if (arg == "--world") {
-            return usage(err, "--world is not available in this version yet (the knowledge "
-                              "base and the world come with their issue)");
         } else if (!arg.empty() && arg[0] == '-') {
             return usage(err, "unknown option '" + arg + "' for run");
         } else if (options.file.empty()) {
@@ -88,9 +90,12 @@ int runCommand(const std::vector<std::string> &args, std::ostream &out, std::ost
         return usage(err, "run needs a FILE");
     if (options.limits.stopAtStep && !options.checkpoint)
         return usage(err, "--stop-at-step needs --checkpoint C.yalta (where to write the run)");
-    if (!options.noWorld)
-        return usage(err, "the embedded knowledge base and simulated world are not available in "
-                          "this version yet: run with --no-world (and --script S)");
+    if (options.noWorld && options.world)
+        return usage(err, "--world and --no-world exclude each other");
+    if (!options.noWorld && options.checkpoint)
+        return usage(err, "--checkpoint with the embedded world (its knowledge base and robot "
+                          "state beside the plan) is not available in this version: run with "
+                          "--no-world --script S");
 
     Result<std::string> text = readFile(options.file);
     if (!text) {
@@ -120,6 +125,27 @@ int runCommand(const std::vector<std::string> &args, std::ostream &out, std::ost
         script = parsed.value();
     }
 
+    if (!options.noWorld && analysis.program.isCheckpoint())
+        return usage(err, "resuming a checkpoint against the embedded world is not available in "
+                          "this version: run it with --no-world --script S");
+    std::optional<kb::WorldFile> world;
+    if (!options.noWorld) {
+        std::string worldName = options.world.value_or("the embedded world");
+        Result<std::string> worldText =
+            options.world ? readFile(*options.world)
+                          : Result<std::string>::success(control::defaultWorldText());
+        if (!worldText) {
+            err << "yalta: " << worldText.error() << "\n";
+            return kExitErrors;
+        }
+        Result<kb::WorldFile> read = kb::readWorldFile(worldText.value());
+        if (!read) {
+            err << worldName << ": error: " << read.error() << "\n";
+            return kExitErrors;
+        }
+        world = std::move(read).value();
+    }
+
     std::ofstream traceFile;
     if (options.trace) {
         traceFile.open(*options.trace, std::ios::binary | std::ios::trunc);
@@ -130,9 +156,12 @@ int runCommand(const std::vector<std::string> &args, std::ostream &out, std::ost
     }
     control::TraceWriter trace(options.trace ? static_cast<std::ostream &>(traceFile) : out);
     control::ScriptedEnvironment environment(std::move(script));
+    auto program = std::make_shared<lang::Program>(std::move(analysis.program));
     control::RunResult result =
-        control::runScripted(std::make_shared<lang::Program>(std::move(analysis.program)),
-                             environment, options.limits, trace, options.checkpoint.has_value());
+        world ? control::runEmbedded(program, std::move(*world),
+                                     options.script ? &environment : nullptr, options.limits, trace)
+              : control::runScripted(program, environment, options.limits, trace,
+                                     options.checkpoint.has_value());
     auto located = [&](const std::string &file, const std::string &error) {
         std::string where = error.substr(0, error.find(": "));
         err << file << ":" << where << ": error: " << error.substr(error.find(": ") + 2) << "\n";

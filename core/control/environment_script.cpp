@@ -186,6 +186,10 @@ std::optional<std::string> checkInput(const ScriptSignal &s) {
         if (n != 1)
             return "Revent takes one event";
         return std::nullopt;
+    case SignalKind::Rconfirm:
+        if (n != 1)
+            return "Rconfirm takes one action";
+        return std::nullopt;
     case SignalKind::Ralt: {
         if (n != 2)
             return "Ralt takes an alternative and a branch number";

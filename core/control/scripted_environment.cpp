@@ -25,22 +25,28 @@ void ScriptedEnvironment::schedule(double time, exec::Signal signal) {
 
 Status ScriptedEnvironment::respond(const std::vector<exec::Signal> &outputs, double now) {
     for (const exec::Signal &output : outputs) {
-        for (std::size_t r = 0; r < m_script.rules.size(); ++r) {
-            const ScriptRule &rule = m_script.rules[r];
-            if (rule.isAt || (rule.times && m_uses[r] >= *rule.times)
-                || !matches(rule.pattern, output))
-                continue;
-            ++m_uses[r];
-            for (const ScriptSignal &signal : rule.send) {
-                Result<exec::Signal> input = instantiate(signal, output);
-                if (!input)
-                    return Status::failure(input.error());
-                schedule(now + rule.delay, input.value());
-            }
-            break;
-        }
+        Result<bool> answered = respondTo(output, now);
+        if (!answered)
+            return Status::failure(answered.error());
     }
     return succeeded();
+}
+
+Result<bool> ScriptedEnvironment::respondTo(const exec::Signal &output, double now) {
+    for (std::size_t r = 0; r < m_script.rules.size(); ++r) {
+        const ScriptRule &rule = m_script.rules[r];
+        if (rule.isAt || (rule.times && m_uses[r] >= *rule.times) || !matches(rule.pattern, output))
+            continue;
+        ++m_uses[r];
+        for (const ScriptSignal &signal : rule.send) {
+            Result<exec::Signal> input = instantiate(signal, output);
+            if (!input)
+                return Result<bool>::failure(input.error());
+            schedule(now + rule.delay, input.value());
+        }
+        return Result<bool>::success(true);
+    }
+    return Result<bool>::success(false);
 }
 
 bool ScriptedEnvironment::hasDue(double now) const {

@@ -21,6 +21,9 @@ public:
 
     // Schedules the answers to a reaction's outputs, emitted at time now.
     Status respond(const std::vector<exec::Signal> &outputs, double now);
+    // The same for one output; true when a rule matched it (the script answers it: with
+    // the embedded environment, the script's lines take precedence).
+    Result<bool> respondTo(const exec::Signal &output, double now);
     bool hasDue(double now) const;
     std::optional<double> nextTime() const;
     // The inputs due at now, in the order they were scheduled.

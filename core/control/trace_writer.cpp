@@ -83,4 +83,90 @@ void TraceWriter::end(const std::string &outcome,
     m_out.flush();
 }
 
+void TraceWriter::startEvent(const char *kind, double time) {
+    m_line += "{\"kind\":\"";
+    m_line += kind;
+    m_line += "\",\"time\":";
+    appendJsonNumber(m_line, time);
+}
+
+void TraceWriter::field(const char *key, const std::string &text) {
+    m_line += ",\"";
+    m_line += key;
+    m_line += "\":";
+    appendJsonString(m_line, text);
+}
+
+void TraceWriter::kbChanged(const kb::Change &change) {
+    startEvent("kb", change.time);
+    field("change", kb::changeKindName(change.kind));
+    field("subject", change.subject);
+    if (!std::holds_alternative<std::monostate>(change.before)) {
+        m_line += ",\"before\":";
+        appendJsonValue(m_line, change.before);
+    }
+    if (!std::holds_alternative<std::monostate>(change.after)) {
+        m_line += ",\"after\":";
+        appendJsonValue(m_line, change.after);
+    }
+    m_line += '}';
+    flushLine();
+}
+
+void TraceWriter::ruleFired(const kb::RuleFiring &firing) {
+    startEvent("rule", firing.time);
+    field("rule", firing.rule);
+    field("action", firing.action);
+    m_line += ",\"values\":{";
+    for (std::size_t i = 0; i < firing.values.size(); ++i) {
+        if (i > 0)
+            m_line += ',';
+        appendJsonString(m_line, firing.values[i].first);
+        m_line += ':';
+        appendJsonValue(m_line, firing.values[i].second);
+    }
+    m_line += "},\"facts\":{";
+    for (std::size_t i = 0; i < firing.facts.size(); ++i) {
+        if (i > 0)
+            m_line += ',';
+        appendJsonString(m_line, firing.facts[i].first);
+        m_line += firing.facts[i].second ? ":true" : ":false";
+    }
+    m_line += "}}";
+    flushLine();
+}
+
+void TraceWriter::robot(double time,
+                        const std::string &action,
+                        const std::string &what,
+                        const std::string &reason) {
+    startEvent("robot", time);
+    field("action", action);
+    field("event", what);
+    if (!reason.empty())
+        field("detail", reason);
+    m_line += '}';
+    flushLine();
+}
+
+void TraceWriter::alarm(double time,
+                        const std::string &action,
+                        const std::string &cause,
+                        const std::string &reason) {
+    startEvent("alarm", time);
+    field("action", action);
+    field("cause", cause);
+    field("reason", reason);
+    m_line += '}';
+    flushLine();
+}
+
+void TraceWriter::operatorInput(double time, const exec::Signal &input) {
+    startEvent("operator", time);
+    m_line += ",\"signal\":";
+    appendJsonSignal(m_line, input);
+    m_line += '}';
+    flushLine();
+}
+
 } // namespace yalta::control

@@ -482,6 +482,9 @@ void Machine::route(const std::vector<Signal> &inputs,
             assigned[best].push_back(input);
             break;
         }
+        case SignalKind::Rconfirm:
+            ignore(input, "Rconfirm answers the controller's Qconfirm, not the plan");
+            break;
         default:
             ignore(input, std::string(signalName(input.kind)) + " is an output, not an input");
         }

@@ -4,8 +4,9 @@ namespace yalta::exec {
 
 namespace {
 
-constexpr const char *kNames[] = {"Qact", "Qalarm", "Qcond",  "Qevent", "Qalt", "Qval",
-                                  "Ract", "Rcond",  "Revent", "Ralt",   "Rval"};
+constexpr const char *kNames[] = {"Qact", "Qalarm",   "Qcond",   "Qevent", "Qalt",
+                                  "Qval", "Qconfirm", "Ract",    "Rcond",  "Revent",
+                                  "Ralt", "Rval",     "Rconfirm"};
 
 std::string paramsText(const Params &params) {
     std::string text = "{";
@@ -42,14 +43,14 @@ const char *signalName(SignalKind kind) {
 }
 
 std::optional<SignalKind> signalKindFromName(const std::string &name) {
-    for (int k = 0; k <= static_cast<int>(SignalKind::Rval); ++k)
+    for (int k = 0; k <= static_cast<int>(SignalKind::Rconfirm); ++k)
         if (name == kNames[k])
             return static_cast<SignalKind>(k);
     return std::nullopt;
 }
 
 bool isOutput(SignalKind kind) {
-    return static_cast<int>(kind) <= static_cast<int>(SignalKind::Qval);
+    return static_cast<int>(kind) <= static_cast<int>(SignalKind::Qconfirm);
 }
 
 std::vector<std::string> argumentTexts(const Signal &signal) {
@@ -71,7 +72,9 @@ std::vector<std::string> argumentTexts(const Signal &signal) {
     case SignalKind::Qevent:
     case SignalKind::Qalt:
     case SignalKind::Qval:
+    case SignalKind::Qconfirm:
     case SignalKind::Revent:
+    case SignalKind::Rconfirm:
         break;
     }
     if (signal.params)

@@ -16,12 +16,16 @@ enum class SignalKind {
     Qevent,
     Qalt,
     Qval,
+    // the controller's, not the plan's (control.md §4): a `semi` start asks the operator
+    Qconfirm,
     // inputs, environment -> plan
     Ract,
     Rcond,
     Revent,
     Ralt,
     Rval,
+    // the operator's answer to Qconfirm, taken by the controller
+    Rconfirm,
 };
 
 // One signal of semantics.md §2. `subject` is what it is about (an action's instance

@@ -216,9 +216,10 @@ TEST_F(CliTest, runUsageErrors) {
     EXPECT_EQ(yaltaCli({"run"}).status, 2);
     EXPECT_EQ(yaltaCli({"run", plan, "--max-steps", "zero", "--no-world"}).status, 2);
     EXPECT_EQ(yaltaCli({"run", plan, "--frobnicate"}).status, 2);
-    CliRun world = yaltaCli({"run", plan});
-    EXPECT_EQ(world.status, 2);
-    EXPECT_NE(world.err.find("--no-world"), std::string::npos);
+    EXPECT_EQ(yaltaCli({"run", plan, "--no-world", "--world", plan}).status, 2);
+    CliRun worldCheckpoint = yaltaCli({"run", plan, "--checkpoint", (m_dir / "c.yalta").string()});
+    EXPECT_EQ(worldCheckpoint.status, 2);
+    EXPECT_NE(worldCheckpoint.err.find("--no-world"), std::string::npos);
     EXPECT_EQ(yaltaCli({"run", write("bad.yalta", "(plan"), "--no-world"}).status, 1);
     EXPECT_EQ(yaltaCli({"run", plan, "--no-world", "--stop-at-step", "2"}).status, 2);
     EXPECT_EQ(yaltaCli({"run", plan, "--no-world", "--stop-at-step", "-1", "--checkpoint",
@@ -257,4 +258,23 @@ TEST_F(CliTest, runStopsAtAStepAndItsCheckpointContinues) {
     EXPECT_EQ(bad.status, 1);
     EXPECT_EQ(bad.err.rfind(broken + ":3:18: error: the checkpoint lists 0 node ids", 0), 0u)
         << bad.err;
+}
+
+// Without --no-world the plan runs against the embedded world (cli.md §1); --world
+// replaces it, and a malformed world file is refused with its JSON path.
+TEST_F(CliTest, runUsesTheEmbeddedWorldOrTheOneGiven) {
+    std::string plan = write("p.yalta", kValid);
+    CliRun embedded = yaltaCli({"run", plan});
+    EXPECT_EQ(embedded.status, 0) << embedded.err;
+    EXPECT_NE(embedded.out.find(R"("outcome":"completed")"), std::string::npos) << embedded.out;
+    std::string world = write("w.world.json", R"({"classes": {"arm": {}}, "objects": {
+        "bras1": {"class": "arm", "effector": true, "position": [0, 0, "up"]}}})");
+    CliRun bad = yaltaCli({"run", plan, "--world", world});
+    EXPECT_EQ(bad.status, 1);
+    EXPECT_EQ(bad.err.rfind(world + ": error: /objects/bras1/position/2:", 0), 0u) << bad.err;
+    EXPECT_EQ(bad.out, ""); // nothing ran
+    CliRun connectors = yaltaCli({"run", (sourceDir() / "plans" / "connecteurs.yalta").string()});
+    EXPECT_EQ(connectors.status, 0) << connectors.err;
+    EXPECT_NE(connectors.out.find(R"x("subject":"(assembled \"male\" \"femelle\")")x"),
+              std::string::npos);
 }

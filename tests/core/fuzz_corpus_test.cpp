@@ -69,9 +69,8 @@ TEST(FuzzCorpus, everyCheckpointResumesOrIsRefusedWithItsPlace) {
                 for (int i = 0; i < 3 && !r.value()->completed(); ++i)
                     (void)r.value()->react({});
                 lang::Analysis again = lang::analyze(lang::print(r.value()->checkpoint()));
-                EXPECT_FALSE(lang::hasErrors(again.diagnostics))
-                    << entry.path() << "\n"
-                    << describe(again.diagnostics);
+                EXPECT_FALSE(lang::hasErrors(again.diagnostics)) << entry.path() << "\n"
+                                                                 << describe(again.diagnostics);
             }
             return 0;
         });

@@ -1,0 +1,422 @@
+#include "control/controller.h"
+
+#include "kb/action_instance.h"
+#include "world/primitive_call.h"
+
+#include <cmath>
+
+namespace yalta::control {
+
+using exec::Signal;
+using exec::SignalKind;
+
+namespace {
+
+std::string textOf(const exec::Value &value) {
+    return exec::valueText(value);
+}
+
+// The clock counts in nanoseconds' worth of doubles: 0.05 s ticks summed give 1.65, not
+// 1.6500000000000008, in the trace and in the alarms' deadlines.
+double onClock(double time) {
+    return std::round(time * 1e9) / 1e9;
+}
+
+} // namespace
+
+Controller::Controller(std::shared_ptr<lang::Program> program,
+                       kb::KnowledgeBase &kb,
+                       world::World &world,
+                       ScriptedEnvironment *script,
+                       ControllerObserver &observer,
+                       Options options)
+    : m_program(program)
+    , m_kb(kb)
+    , m_world(world)
+    , m_script(script)
+    , m_observer(observer)
+    , m_options(options)
+    , m_inference(*program, kb)
+    , m_classes(*program)
+    , m_interpreter(std::make_unique<exec::Interpreter>(program)) {
+    m_kb.addObserver(this);
+    m_time = m_kb.time();
+}
+
+Controller::~Controller() {
+    m_kb.removeObserver(this);
+}
+
+void Controller::changed(const kb::Change &change) {
+    m_observer.kbChanged(change);
+}
+
+void Controller::queueOperatorInput(Signal input) {
+    m_operator.push_back(std::move(input));
+}
+
+bool Controller::robotBusy() const {
+    for (const auto &[action, running] : m_running)
+        if (running.onRobot && m_world.isRunning(action))
+            return true;
+    return false;
+}
+
+std::optional<double> Controller::nextTime() const {
+    if (m_interpreter->completed() || m_error)
+        return std::nullopt;
+    bool inputs = !m_started || !m_pending.empty() || !m_operator.empty()
+                  || m_interpreter->canMoveWithoutInput() || (m_script && m_script->hasDue(m_time));
+    if (inputs)
+        return m_time;
+    if (m_interrupted)
+        return std::nullopt; // the clock is paused until resume
+    std::optional<double> next;
+    auto consider = [&](double t) {
+        if (!next || t < *next)
+            next = t;
+    };
+    if (robotBusy())
+        consider(onClock(m_time + m_options.tick));
+    if (m_script)
+        if (std::optional<double> scheduled = m_script->nextTime())
+            consider(std::max(*scheduled, m_time));
+    for (const auto &[action, running] : m_running)
+        if (!running.lateRaised && running.cls && running.cls->duration
+            && std::isfinite(running.cls->duration->max))
+            consider(onClock(std::max(running.startedAt + running.cls->duration->max, m_time)
+                             + m_options.tick));
+    return next;
+}
+
+Controller::Advance Controller::advance() {
+    std::optional<double> next = nextTime();
+    if (!next)
+        return Advance::Idle;
+    if (*next > m_time) {
+        // Nothing to react to now: the world and the rules move on to the next moment.
+        double dt = *next - m_time;
+        m_time = *next;
+        m_kb.setTime(m_time);
+        handle(m_world.tick(dt));
+        handle(m_inference.tick());
+        reportFirings();
+        checkTiming();
+        return Advance::Waited;
+    }
+    std::vector<Signal> inputs = std::move(m_pending);
+    m_pending.clear();
+    if (m_script)
+        for (Signal &s : m_script->takeDue(m_time))
+            inputs.push_back(std::move(s));
+    for (Signal &s : m_operator) {
+        if (s.kind != SignalKind::Rconfirm)
+            m_observer.operatorInput(m_time, s);
+        inputs.push_back(std::move(s));
+    }
+    m_operator.clear();
+    // Confirmations are the controller's: the robot starts what the operator confirmed.
+    std::vector<Signal> forPlan;
+    for (Signal &s : inputs) {
+        if (s.kind != SignalKind::Rconfirm) {
+            forPlan.push_back(std::move(s));
+            continue;
+        }
+        m_observer.operatorInput(m_time, s);
+        if (m_awaitingConfirm.erase(s.subject))
+            startOnRobot(s.subject);
+        else
+            m_observer.alarm(m_time, s.subject, "error",
+                             "Rconfirm(" + s.subject + "): no start waits for a confirmation");
+    }
+    m_started = true;
+    ++m_step;
+    m_kb.setTime(m_time);
+    exec::Reaction reaction = m_interpreter->react(forPlan);
+    m_observer.reaction(m_step, m_time, forPlan, reaction);
+    for (const Signal &output : reaction.outputs) {
+        route(output);
+        if (m_error)
+            return Advance::Reacted;
+    }
+    handle(m_inference.evaluate());
+    reportFirings();
+    return Advance::Reacted;
+}
+
+void Controller::route(const Signal &output) {
+    if (m_script) {
+        Result<bool> scripted = m_script->respondTo(output, m_time);
+        if (!scripted) {
+            m_error = scripted.error();
+            return;
+        }
+        if (scripted.value())
+            return; // the script's lines take precedence (cli.md --script)
+    }
+    switch (output.kind) {
+    case SignalKind::Qval: {
+        Result<exec::Value> value = m_kb.acquire(output.subject);
+        Signal answer;
+        answer.kind = SignalKind::Rval;
+        answer.subject = output.subject;
+        if (value)
+            answer.value = value.value();
+        else
+            m_observer.alarm(m_time, "", "error", value.error());
+        input(std::move(answer));
+        return;
+    }
+    case SignalKind::Qcond: {
+        Result<bool> holds =
+            m_inference.checkCondition(output.subject, output.params.value_or(exec::Params{}));
+        Signal answer;
+        answer.kind = SignalKind::Rcond;
+        answer.subject = output.subject;
+        answer.word = holds && holds.value() ? "ok" : "nok";
+        if (!holds)
+            m_observer.alarm(m_time, "", "error",
+                             "condition " + output.subject + ": " + holds.error());
+        input(std::move(answer));
+        return;
+    }
+    case SignalKind::Qact:
+        answerAction(output);
+        return;
+    case SignalKind::Qalarm:
+        m_observer.alarm(m_time, output.subject, output.word, output.reason.value_or(""));
+        if (output.word == "interrupt")
+            stopped(output.subject);
+        return;
+    default:
+        return; // Qalt, Qevent: the operator's to answer
+    }
+}
+
+void Controller::answerAction(const Signal &output) {
+    const std::string &path = output.subject;
+    const lang::ClassDecl *cls = m_classes.classOf(path);
+    exec::Params params = output.params.value_or(exec::Params{});
+    if (!cls) {
+        m_observer.alarm(m_time, path, "error", "no class is known for '" + path + "'");
+        if (output.word == "pre")
+            input(Signal::ract(path, "nok", "no class is known for '" + path + "'"));
+        return;
+    }
+    kb::ActionInstance instance{path, cls->name.text, params};
+    const std::string &word = output.word;
+    if (word == "pre") {
+        Status holds = m_inference.checkPreconditions(instance);
+        input(holds ? Signal::ract(path, "ok") : Signal::ract(path, "nok", holds.error()));
+    } else if (word == "start") {
+        start(path, *cls, params);
+    } else if (word == "effet") {
+        auto it = m_running.find(path);
+        if (it != m_running.end() && cls->duration
+            && m_time - it->second.startedAt < cls->duration->min
+            && cls->kind != lang::ClassKind::Continuous)
+            m_observer.alarm(m_time, path, "early",
+                             "ended before its duration's minimum (" + textOf(cls->duration->min)
+                                 + " s)");
+        handle(m_inference.applyEffects(instance));
+        if (cls->kind != lang::ClassKind::Continuous) {
+            m_inference.deactivate(path);
+            m_running.erase(path);
+        }
+    } else if (word == "end") {
+        // A continuous action stopped by the end of its par (Par 6) or of the plan.
+        m_world.cancel(path);
+        m_observer.robot(m_time, path, "cancel", "");
+        m_inference.deactivate(path);
+        m_running.erase(path);
+    } else if (word == "back") {
+        auto it = m_running.find(path);
+        if (it == m_running.end())
+            return;
+        m_inference.activate(instance);
+        if (!it->second.onRobot)
+            return;
+        it->second.halted = false;
+        if (m_world.isRunning(path)) {
+            m_world.back(path);
+            m_observer.robot(m_time, path, "back", "");
+        } else {
+            startOnRobot(path); // its primitive failed and was dropped: it starts again
+        }
+    }
+}
+
+lang::Mode Controller::modeOf(const lang::ClassDecl &cls, const exec::Params &params) const {
+    for (const exec::Param &p : params) {
+        const std::string *text = std::get_if<std::string>(&p.value);
+        if (p.name != "mode" || !text)
+            continue;
+        if (*text == "semi")
+            return lang::Mode::Semi;
+        if (*text == "manual")
+            return lang::Mode::Manual;
+        if (*text == "auto")
+            return lang::Mode::Auto;
+    }
+    return cls.mode.value_or(lang::Mode::Auto);
+}
+
+void Controller::start(const std::string &action,
+                       const lang::ClassDecl &cls,
+                       const exec::Params &params) {
+    Running &running = m_running[action];
+    running = Running{&cls, params, m_time, false, false};
+    m_inference.activate({action, cls.name.text, params});
+    switch (modeOf(cls, params)) {
+    case lang::Mode::Auto:
+        startOnRobot(action);
+        return;
+    case lang::Mode::Semi: {
+        m_awaitingConfirm.insert(action);
+        Signal ask;
+        ask.kind = SignalKind::Qconfirm;
+        ask.subject = action;
+        m_observer.robot(m_time, action, "confirm", "waits for the operator's Rconfirm");
+        if (m_script) {
+            Result<bool> scripted = m_script->respondTo(ask, m_time);
+            if (!scripted)
+                m_error = scripted.error();
+        }
+        return;
+    }
+    case lang::Mode::Manual:
+        // The operator drives the robot and declares the action ended or terminated.
+        m_observer.robot(m_time, action, "manual", "waits for the operator's Ract(a, end)");
+        return;
+    }
+}
+
+void Controller::startOnRobot(const std::string &action) {
+    auto it = m_running.find(action);
+    if (it == m_running.end())
+        return;
+    Running &running = it->second;
+    kb::ActionInstance instance{action, running.cls->name.text, running.params};
+    Result<world::PrimitiveCall> call = world::primitiveCall(*running.cls, instance, m_kb);
+    if (!call) {
+        m_observer.robot(m_time, action, "fail", call.error());
+        input(Signal::ract(action, "stop", call.error()));
+        return;
+    }
+    running.onRobot = true;
+    m_observer.robot(m_time, action, "start", call.value().primitive);
+    handle(m_world.start(call.value()));
+}
+
+void Controller::halt(const std::string &action, const std::string &why) {
+    auto it = m_running.find(action);
+    if (it == m_running.end() || it->second.halted || !m_world.isRunning(action))
+        return;
+    it->second.halted = true;
+    m_world.stop(action); // at once: the motion must not go on
+    m_observer.robot(m_time, action, "stop", why);
+}
+
+void Controller::stopped(const std::string &action) {
+    // The action trapped on a stop: its motion halts where it is (back resumes it) and its
+    // rules are no longer active.
+    halt(action, "trapped");
+    m_inference.deactivate(action);
+}
+
+void Controller::handle(const std::vector<world::WorldEvent> &events) {
+    for (const world::WorldEvent &e : events) {
+        switch (e.kind) {
+        case world::WorldEventKind::Ended:
+            m_observer.robot(m_time, e.action, "end", "");
+            input(Signal::ract(e.action, "end"));
+            break;
+        case world::WorldEventKind::Failed:
+            m_observer.robot(m_time, e.action, "fail", e.reason);
+            input(Signal::ract(e.action, "stop", e.reason));
+            break;
+        case world::WorldEventKind::Fault:
+            m_observer.robot(m_time, e.action, "fault", e.reason);
+            break;
+        }
+    }
+}
+
+void Controller::handle(const std::vector<kb::ControlRequest> &requests) {
+    for (const kb::ControlRequest &r : requests) {
+        std::string by = r.rule.empty() ? "effects of " + r.action : "rule " + r.rule;
+        switch (r.kind) {
+        case kb::RequestKind::Alarm:
+            m_observer.alarm(m_time, r.action, "rule", r.text);
+            break;
+        case kb::RequestKind::Stop:
+            if (m_running.count(r.action)) {
+                halt(r.action, by);
+                input(Signal::ract(r.action, "stop", by));
+            }
+            break;
+        case kb::RequestKind::End:
+            if (m_running.count(r.action))
+                input(Signal::ract(r.action, "end"));
+            break;
+        case kb::RequestKind::Backup:
+            m_observer.alarm(m_time, r.action, "backup",
+                             by + " asks for the backup plan " + r.text
+                                 + ": backup plans are not run by this version");
+            break;
+        case kb::RequestKind::Interrupt:
+            m_observer.alarm(m_time, r.action, "interrupt", by + " interrupts the plan");
+            interruptAll();
+            break;
+        }
+    }
+}
+
+void Controller::reportFirings() {
+    const std::vector<kb::RuleFiring> &firings = m_inference.firings();
+    for (; m_firingsReported < firings.size(); ++m_firingsReported)
+        m_observer.ruleFired(firings[m_firingsReported]);
+}
+
+void Controller::checkTiming() {
+    for (auto &[action, running] : m_running) {
+        if (running.lateRaised || !running.cls || !running.cls->duration
+            || m_time - running.startedAt <= running.cls->duration->max)
+            continue;
+        running.lateRaised = true;
+        std::string reason = "running longer than its duration's maximum ("
+                             + textOf(running.cls->duration->max) + " s)";
+        m_observer.alarm(m_time, action, "late", reason);
+        if (m_script) {
+            Signal late;
+            late.kind = SignalKind::Qalarm;
+            late.subject = action;
+            late.word = "late";
+            late.reason = reason;
+            Result<bool> scripted = m_script->respondTo(late, m_time);
+            if (!scripted)
+                m_error = scripted.error();
+        }
+    }
+}
+
+void Controller::interruptAll() {
+    for (const auto &[action, running] : m_running) {
+        if (!running.cls || running.cls->kind != lang::ClassKind::Atomic
+            || m_awaitingConfirm.count(action))
+            continue;
+        halt(action, "interrupt all");
+        queueOperatorInput(Signal::ract(action, "stop", "interrupt all"));
+        m_interruptedActions.push_back(action);
+    }
+    m_interrupted = true;
+}
+
+void Controller::resumeAll() {
+    for (const std::string &action : m_interruptedActions)
+        queueOperatorInput(Signal::ract(action, "back"));
+    m_interruptedActions.clear();
+    m_interrupted = false;
+}
+
+} // namespace yalta::control
