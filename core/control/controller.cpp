@@ -56,8 +56,11 @@ void Controller::queueOperatorInput(Signal input) {
 }
 
 bool Controller::robotBusy() const {
+    // A halted motion waits for back, and a continuous one never ends by itself: neither
+    // makes the clock tick on (a plan that waits only on them waits for the operator).
     for (const auto &[action, running] : m_running)
-        if (running.onRobot && m_world.isRunning(action))
+        if (running.onRobot && !running.halted && running.cls->kind != lang::ClassKind::Continuous
+            && m_world.isRunning(action))
             return true;
     return false;
 }

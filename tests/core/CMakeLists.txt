@@ -10,6 +10,7 @@ add_executable(yalta_core_tests
     fuzz_corpus_test.cpp
     interpreter_rules_test.cpp
     checkpoint_test.cpp
+    controller_test.cpp
     golden_trace_test.cpp
     scripted_run_test.cpp
     plan_edit_test.cpp
