@@ -446,8 +446,9 @@ Result<WorldFile> readWorldFile(const std::string &text) {
         document = json::parse(text, [&](int depth, json::parse_event_t e, json &parsed) {
             return duplicates.event(depth, e, parsed);
         });
-    } catch (const json::parse_error &error) {
-        // nlohmann reports syntax errors by exception; it stops here, inside the library.
+    } catch (const json::exception &error) {
+        // nlohmann reports syntax errors (and numbers too large for a double) by exception;
+        // it stops here, inside the library.
         return Result<WorldFile>::failure(std::string("not JSON: ") + error.what());
     }
     if (!duplicates.error().empty())

@@ -174,4 +174,7 @@ TEST(WorldFile, syntaxErrorsAreRefusedWithThePlace) {
     ASSERT_FALSE(file);
     EXPECT_NE(file.error().find("not JSON"), std::string::npos) << file.error();
     EXPECT_NE(file.error().find("line 1"), std::string::npos) << file.error();
+    Result<kb::WorldFile> huge = kb::readWorldFile(R"({"objects": {}, "variables": {"n": 1e999}})");
+    ASSERT_FALSE(huge);
+    EXPECT_NE(huge.error().find("not JSON"), std::string::npos) << huge.error();
 }
