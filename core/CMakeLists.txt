@@ -48,6 +48,7 @@ add_library(yalta_core STATIC
     kb/world_file_writer.cpp
     world/primitive_call.cpp
     world/world.cpp
+    world/world_primitives.cpp
     world/world_sensors.cpp
 )
 add_library(yalta::core ALIAS yalta_core)

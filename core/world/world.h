@@ -55,6 +55,10 @@ public:
                                      const std::string &quantity) const override;
 
 private:
+    // Motions end, and distances are compared, to this much (m): below any sensor's
+    // resolution, above the rounding of summed ticks.
+    static constexpr double kArrival = 1e-9;
+
     enum class TaskKind { Move, Track, Timed };
 
     struct Task {
