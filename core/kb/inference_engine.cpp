@@ -207,18 +207,7 @@ void InferenceEngine::evaluateRule(int id, std::vector<ControlRequest> &requests
     RecordingSource source(m_kb);
     Result<exec::Value> v = rule.scope->evaluate(rule.rule->when, source);
 
-    if (source.values().size() != rule.paths.size() || source.relations() != rule.relations
-        || source.readSensor() != rule.readsSensor
-        || !std::equal(rule.paths.begin(), rule.paths.end(), source.values().begin(),
-                       [](const std::string &p, const auto &entry) { return p == entry.first; })) {
-        unindex(id, rule);
-        rule.paths.clear();
-        for (const auto &entry : source.values())
-            rule.paths.push_back(entry.first);
-        rule.relations = source.relations();
-        rule.readsSensor = source.readSensor();
-        index(id, rule);
-    }
+    updateReadSet(id, rule, source);
 
     const bool *truth = v ? std::get_if<bool>(&v.value()) : nullptr;
     bool error = !truth;
@@ -237,13 +226,29 @@ void InferenceEngine::evaluateRule(int id, std::vector<ControlRequest> &requests
 
     m_firings.push_back(RuleFiring{m_kb.time(), rule.rule->name.text, rule.action, source.values(),
                                    source.facts()});
-    // Copies: an effect may deactivate this rule (through the controller, later) or add
-    // rules, which would move the entry.
-    std::shared_ptr<ActionScope> scope = rule.scope;
-    const lang::Rule *declared = rule.rule;
-    std::string action = rule.action;
-    for (const lang::Effect &effect : declared->then)
-        applyEffect(effect, *scope, m_kb, action, declared->name.text, requests);
+    // The effects only change the KB, which marks rules due: no rule is added or removed
+    // meanwhile, so `rule` stays valid.
+    for (const lang::Effect &effect : rule.rule->then)
+        applyEffect(effect, *rule.scope, m_kb, rule.action, rule.rule->name.text, requests);
+}
+
+// Re-indexes the rule when this evaluation read other paths, relations or sensors than the
+// last one (a branch of `and`/`or` not taken, an `attr` of another object).
+void InferenceEngine::updateReadSet(int id, ActiveRule &rule, const RecordingSource &source) {
+    bool samePaths =
+        source.values().size() == rule.paths.size()
+        && std::equal(rule.paths.begin(), rule.paths.end(), source.values().begin(),
+                      [](const std::string &p, const auto &entry) { return p == entry.first; });
+    if (samePaths && source.relations() == rule.relations
+        && source.readSensor() == rule.readsSensor)
+        return;
+    unindex(id, rule);
+    rule.paths.clear();
+    for (const auto &entry : source.values())
+        rule.paths.push_back(entry.first);
+    rule.relations = source.relations();
+    rule.readsSensor = source.readSensor();
+    index(id, rule);
 }
 
 void InferenceEngine::index(int id, const ActiveRule &rule) {

@@ -5,6 +5,7 @@
 #include "kb/control_request.h"
 #include "kb/kb_observer.h"
 #include "kb/knowledge_base.h"
+#include "kb/recording_source.h"
 #include "kb/rule_firing.h"
 #include "lang/program.h"
 #include "util/result.h"
@@ -79,6 +80,7 @@ private:
     void markDirty(int id);
     void markAllDirty();
     void evaluateRule(int id, std::vector<ControlRequest> &requests);
+    void updateReadSet(int id, ActiveRule &rule, const RecordingSource &source);
     void index(int id, const ActiveRule &rule);
     void unindex(int id, const ActiveRule &rule);
 

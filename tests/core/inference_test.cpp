@@ -36,6 +36,7 @@ const char *const kPlan = R"(
 (class chain (kind atomic)
   (rule first (when (= *a 1)) (then (set *b 1)))
   (rule second (when (= *b 1)) (then (alarm "second"))))
+(class sum (kind atomic) (rule big (when (> (+ *p *q) 1)) (then (alarm "big"))))
 (class broken (kind atomic) (rule bad (when (< *label 1)) (then (alarm "never"))))
 (class grip (kind atomic) (params arm) (rule held (when (holds arm "male")) (then (alarm "grip held"))))
 (rule planWide (when (< *battery limit)) (then (alarm "plan-wide")))
@@ -213,6 +214,19 @@ TEST_F(InferenceTest, aRuleIsEvaluatedOnlyWhenWhatItReadChanged) {
     engine->tick(); // reads no sensor
     EXPECT_EQ(engine->evaluationCount(), before);
     set("battery", 49.0); // read by lowBattery and planWide
+    EXPECT_EQ(engine->evaluationCount(), before + 2);
+}
+
+TEST_F(InferenceTest, theReadSetFollowsWhatTheLastEvaluationRead) {
+    engine->activate({"s", "sum", {}});
+    // *p has no value: the evaluation stops there, before reading *q.
+    EXPECT_EQ(alarms(engine->evaluate()), Texts{"rule big cannot be evaluated: no value for *p"});
+    std::size_t before = engine->evaluationCount();
+    set("q", 0.25);
+    EXPECT_EQ(engine->evaluationCount(), before);
+    EXPECT_TRUE(set("p", 0.5).empty()); // now it reads both: 0.75 is not > 1
+    EXPECT_EQ(engine->evaluationCount(), before + 1);
+    EXPECT_EQ(alarms(set("q", 2.0)), Texts{"big"});
     EXPECT_EQ(engine->evaluationCount(), before + 2);
 }
 
