@@ -3,6 +3,7 @@
 #include "kb/fault_spec.h"
 #include "kb/knowledge_base.h"
 #include "kb/sensor_source.h"
+#include "util/result.h"
 #include "world/primitive_call.h"
 #include "world/world_event.h"
 
@@ -46,6 +47,10 @@ public:
     // Advances the simulated time by dt: faults due, motions, primitives that end or fail.
     std::vector<WorldEvent> tick(double dt = kDefaultTick);
     double time() const { return m_time; }
+
+    // Teleoperation (manual mode, control.md §4): moves an idle effector by delta at once,
+    // with what it holds; refused out of reach or while a primitive uses it.
+    Status jog(const std::string &effector, const Eigen::Vector3d &delta);
 
     // The object an effector holds, "" if none.
     std::string holding(const std::string &effector) const;

@@ -131,6 +131,19 @@ std::string World::startTimed(const PrimitiveCall &call, int effectors) {
     return "";
 }
 
+Status World::jog(const std::string &name, const Eigen::Vector3d &delta) {
+    std::string problem = effectorProblem(name);
+    if (!problem.empty())
+        return Status::failure(problem);
+    Eigen::Vector3d to = *position(name) + delta;
+    double fromBase = (to - effector(name).base).norm();
+    if (fromBase > number(name + ".reach") + kArrival)
+        return Status::failure("out of reach of " + name + " (" + metres(fromBase)
+                               + " from its base)");
+    moveTo(name, to);
+    return succeeded();
+}
+
 void World::addTask(Task task) {
     long id = m_nextTask++;
     for (const std::string &name : task.effectors)

@@ -252,6 +252,18 @@ TEST_F(WorldTest, aSlipDropsTheGraspedObjectWhereItIs) {
     EXPECT_EQ(kb->read("bras1.holding"), Value(std::string("")));
 }
 
+TEST_F(WorldTest, jogMovesAnIdleEffectorAtOnceWithWhatItHolds) {
+    sim->start(
+        call("g", "grasp", {{"effector", std::string("bras1")}, {"object", std::string("male")}}));
+    ASSERT_TRUE(sim->jog("bras1", {0, 0.1, 0}));
+    expectNear(at("bras1"), {0, 0.1, 0});
+    expectNear(at("male"), {0.01, 0.1, 0});
+    EXPECT_EQ(sim->jog("bras1", {0, 1, 0}).error(), "out of reach of bras1 (1.1 m from its base)");
+    sim->start(moveTo("go", "bras1", {0, 0, 0}));
+    EXPECT_EQ(sim->jog("bras1", {0, 0.1, 0}).error(), "bras1 is busy with action go");
+    expectNear(at("bras1"), {0, 0.1, 0});
+}
+
 TEST_F(WorldTest, sensorsGiveClearanceAndMotion) {
     // bras1's nearest other body is male (1 cm), unless it holds it.
     EXPECT_NEAR(std::get<double>(*kb->read("bras1.min_clearance")), 0.01, 1e-12);
