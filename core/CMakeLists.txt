@@ -49,6 +49,7 @@ add_library(yalta_core STATIC
     world/primitive_call.cpp
     world/world.cpp
     world/world_primitives.cpp
+    world/world_state.cpp
     world/world_sensors.cpp
 )
 add_library(yalta::core ALIAS yalta_core)

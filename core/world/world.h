@@ -9,6 +9,7 @@
 
 #include <Eigen/Core>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <unordered_map>
@@ -54,6 +55,13 @@ public:
 
     // The object an effector holds, "" if none.
     std::string holding(const std::string &effector) const;
+
+    // What the world holds beside the knowledge base (time, bases, grasps, blockages,
+    // running primitives, faults done), for a checkpoint (control.md §6): a world made
+    // over the saved KB with the same faults, then restored, runs on exactly the same.
+    nlohmann::json saveState() const;
+    // Refused whole (the world is unchanged) when the state is malformed.
+    Status restoreState(const nlohmann::json &state);
 
     bool provides(const std::string &object, const std::string &quantity) const override;
     std::optional<exec::Value> sense(const std::string &object,

@@ -6,6 +6,7 @@
 #include "world/world.h"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 using namespace yalta;
 using exec::Value;
@@ -301,4 +302,43 @@ TEST(PrimitiveCall, argumentsAreEvaluatedWithTheActionsParameters) {
                                    {"r", "reach", {{"arm", std::string("bras1")}, {"dx", 0.5}}}, kb)
                   .error(),
               "argument target of move: 'vec' needs a number, found a string high");
+}
+
+TEST_F(WorldTest, aSavedStateOverTheSavedKbRunsOnExactlyTheSame) {
+    load({{4.0, "bras1", kb::FaultKind::Blocked, 0.5}, {9.0, "bras1", kb::FaultKind::Slip, 0.0}});
+    std::vector<kb::FaultSpec> faults = {{4.0, "bras1", kb::FaultKind::Blocked, 0.5},
+                                         {9.0, "bras1", kb::FaultKind::Slip, 0.0}};
+    sim->start(
+        call("g", "grasp", {{"effector", std::string("bras1")}, {"object", std::string("male")}}));
+    sim->start(moveTo("go", "bras1", {0, 0.9, 0}));
+    sim->start(call("w", "wait", {}, 20.0));
+    for (int i = 0; i < 30; ++i)
+        sim->tick();
+    sim->stop("w");
+
+    Result<kb::WorldFile> savedKb = kb::readWorldFile(kb::writeWorldFile(*kb, faults));
+    ASSERT_TRUE(savedKb) << savedKb.error();
+    kb::KnowledgeBase copy = std::move(savedKb.value().kb);
+    World restored(copy, faults);
+    nlohmann::json state = sim->saveState();
+    ASSERT_TRUE(restored.restoreState(state));
+    EXPECT_EQ(restored.saveState(), state);
+
+    for (int i = 0; i < 250; ++i)
+        ASSERT_EQ(restored.tick(), sim->tick()) << "tick " << i;
+    EXPECT_TRUE(copy.sameContent(*kb));
+    EXPECT_EQ(restored.holding("bras1"), ""); // the slip at 9 s happened in both
+    EXPECT_TRUE(restored.isRunning("w"));     // still stopped
+}
+
+TEST_F(WorldTest, aMalformedStateIsRefusedAndChangesNothing) {
+    sim->start(moveTo("go", "bras1", {0.3, 0, 0}));
+    nlohmann::json state = sim->saveState();
+    state["tasks"][0]["kind"] = "fly";
+    EXPECT_EQ(sim->restoreState(state).error(), "world state: unknown task kind 'fly'");
+    state.erase("time");
+    EXPECT_FALSE(sim->restoreState(state));
+    EXPECT_TRUE(sim->isRunning("go"));
+    WorldEvent done;
+    EXPECT_EQ(ticksUntilDone("go", done), 60);
 }
