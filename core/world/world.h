@@ -3,11 +3,13 @@
 #include "kb/fault_spec.h"
 #include "kb/knowledge_base.h"
 #include "kb/sensor_source.h"
+#include "util/result.h"
 #include "world/primitive_call.h"
 #include "world/world_event.h"
 
 #include <Eigen/Core>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <unordered_map>
@@ -47,14 +49,29 @@ public:
     std::vector<WorldEvent> tick(double dt = kDefaultTick);
     double time() const { return m_time; }
 
+    // Teleoperation (manual mode, control.md §4): moves an idle effector by delta at once,
+    // with what it holds; refused out of reach or while a primitive uses it.
+    Status jog(const std::string &effector, const Eigen::Vector3d &delta);
+
     // The object an effector holds, "" if none.
     std::string holding(const std::string &effector) const;
+
+    // What the world holds beside the knowledge base (time, bases, grasps, blockages,
+    // running primitives, faults done), for a checkpoint (control.md §6): a world made
+    // over the saved KB with the same faults, then restored, runs on exactly the same.
+    nlohmann::json saveState() const;
+    // Refused whole (the world is unchanged) when the state is malformed.
+    Status restoreState(const nlohmann::json &state);
 
     bool provides(const std::string &object, const std::string &quantity) const override;
     std::optional<exec::Value> sense(const std::string &object,
                                      const std::string &quantity) const override;
 
 private:
+    // Motions end, and distances are compared, to this much (m): below any sensor's
+    // resolution, above the rounding of summed ticks.
+    static constexpr double kArrival = 1e-9;
+
     enum class TaskKind { Move, Track, Timed };
 
     struct Task {
