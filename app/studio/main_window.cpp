@@ -1,6 +1,7 @@
 #include "app/studio/main_window.h"
 
 #include "editor/diagnostics_dock.h"
+#include "editor/diagram_pane.h"
 #include "editor/plan_document.h"
 #include "editor/text_view.h"
 
@@ -13,6 +14,7 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QSettings>
+#include <QSplitter>
 #include <QStatusBar>
 
 namespace yalta::studio {
@@ -31,16 +33,23 @@ MainWindow::MainWindow(QWidget *parent)
     : QMainWindow(parent)
     , m_document(new editor::PlanDocument(this))
     , m_textView(new editor::TextView(m_document, this))
+    , m_diagramPane(new editor::DiagramPane(m_document, this))
+    , m_splitter(new QSplitter(Qt::Horizontal, this))
     , m_diagnosticsDock(new editor::DiagnosticsDock(m_document, this))
     , m_countsLabel(new QLabel(this)) {
     setObjectName(QStringLiteral("mainWindow"));
-    setCentralWidget(m_textView);
+    m_splitter->setObjectName(QStringLiteral("centralSplitter"));
+    m_splitter->addWidget(m_diagramPane);
+    m_splitter->addWidget(m_textView);
+    m_splitter->setStretchFactor(0, 3); // the diagram gets most of the room
+    m_splitter->setStretchFactor(1, 2);
+    setCentralWidget(m_splitter);
     addDockWidget(Qt::BottomDockWidgetArea, m_diagnosticsDock);
     m_countsLabel->setObjectName(QStringLiteral("countsLabel"));
     m_countsLabel->setToolTip(tr("Errors and warnings in the plan"));
     statusBar()->addPermanentWidget(m_countsLabel);
     createActions();
-    resize(1000, 700);
+    resize(1280, 800);
     resizeDocks({m_diagnosticsDock}, {150}, Qt::Vertical); // the text keeps most of the room
 
     connect(m_document, &editor::PlanDocument::changed, this, &MainWindow::documentChanged);
@@ -57,6 +66,7 @@ void MainWindow::readSettings() {
     QSettings settings = studioSettings();
     restoreGeometry(settings.value(QStringLiteral("mainWindow/geometry")).toByteArray());
     restoreState(settings.value(QStringLiteral("mainWindow/state")).toByteArray(), kStateVersion);
+    m_splitter->restoreState(settings.value(QStringLiteral("mainWindow/splitter")).toByteArray());
 }
 
 void MainWindow::closeEvent(QCloseEvent *event) {
@@ -84,6 +94,12 @@ void MainWindow::createActions() {
     QAction *diagnosticsAction = m_diagnosticsDock->toggleViewAction();
     diagnosticsAction->setStatusTip(tr("Show or hide the diagnostics panel"));
     viewMenu->addAction(diagnosticsAction);
+    viewMenu->addSeparator();
+    viewMenu->addAction(m_diagramPane->fitAction());
+    viewMenu->addAction(m_diagramPane->zoomInAction());
+    viewMenu->addAction(m_diagramPane->zoomOutAction());
+    fileMenu->insertAction(quitAction, m_diagramPane->exportAction());
+    fileMenu->insertSeparator(quitAction);
 
     QMenu *helpMenu = menuBar()->addMenu(tr("&Help"));
     QAction *aboutAction = helpMenu->addAction(tr("&About YALTA Studio"), this, &MainWindow::about);
@@ -131,6 +147,7 @@ void MainWindow::writeSettings() const {
     QSettings settings = studioSettings();
     settings.setValue(QStringLiteral("mainWindow/geometry"), saveGeometry());
     settings.setValue(QStringLiteral("mainWindow/state"), saveState(kStateVersion));
+    settings.setValue(QStringLiteral("mainWindow/splitter"), m_splitter->saveState());
 }
 
 } // namespace yalta::studio

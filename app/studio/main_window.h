@@ -6,9 +6,11 @@
 
 class QAction;
 class QLabel;
+class QSplitter;
 
 namespace yalta::editor {
 class DiagnosticsDock;
+class DiagramPane;
 class PlanDocument;
 class TextView;
 } // namespace yalta::editor
@@ -16,9 +18,9 @@ class TextView;
 namespace yalta::studio {
 
 // The one main window of yalta-studio. It owns the PlanDocument and wires the panels to
-// it: the text view in the middle, the diagnostics dock (a click sends the text cursor to
-// the diagnostic's place), the File / View / Help menus and the status bar's error and
-// warning counts. The work lives in the document and the panels, not here. Geometry and
+// it: the diagram and the text view side by side in the middle, the diagnostics dock (a click sends
+// the text cursor to the diagnostic's place), the File / View / Help menus and the status bar's
+// error and warning counts. The work lives in the document and the panels, not here. Geometry and
 // dock layout are kept in QSettings by readSettings() and on close.
 class MainWindow : public QMainWindow {
     Q_OBJECT
@@ -36,6 +38,7 @@ public:
 
     editor::PlanDocument *document() const { return m_document; }
     editor::TextView *textView() const { return m_textView; }
+    editor::DiagramPane *diagramPane() const { return m_diagramPane; }
     editor::DiagnosticsDock *diagnosticsDock() const { return m_diagnosticsDock; }
 
 protected:
@@ -51,6 +54,8 @@ private:
 
     editor::PlanDocument *m_document;
     editor::TextView *m_textView;
+    editor::DiagramPane *m_diagramPane;
+    QSplitter *m_splitter;
     editor::DiagnosticsDock *m_diagnosticsDock;
     QLabel *m_countsLabel;
 };

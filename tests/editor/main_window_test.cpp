@@ -1,6 +1,7 @@
 #include "app/studio/main_window.h"
 #include "app/studio/screenshot.h"
 #include "editor/diagnostics_dock.h"
+#include "editor/diagram_pane.h"
 #include "editor/plan_document.h"
 #include "editor/text_view.h"
 #include "tests/editor/plan_files.h"
@@ -30,7 +31,10 @@ TEST(MainWindowTest, TitleNamesTheFile) {
 
     EXPECT_EQ(window.windowTitle(), QStringLiteral("valid.yalta[*] — YALTA Studio"));
     EXPECT_FALSE(window.isWindowModified());
-    EXPECT_EQ(window.centralWidget(), window.textView());
+    // The diagram and the text view share the middle of the window.
+    ASSERT_NE(window.centralWidget(), nullptr);
+    EXPECT_TRUE(window.centralWidget()->isAncestorOf(window.textView()));
+    EXPECT_TRUE(window.centralWidget()->isAncestorOf(window.diagramPane()));
     auto *counts = window.findChild<QLabel *>(QStringLiteral("countsLabel"));
     ASSERT_NE(counts, nullptr);
     EXPECT_EQ(counts->text(), QStringLiteral("0 errors, 0 warnings"));

@@ -1,0 +1,17 @@
+#include "editor/diagram/diagram_layout.h"
+
+namespace yalta::editor::diagram {
+
+int DiagramLayout::find(const std::string &id) const {
+    const auto it = m_byId.find(id);
+    return it == m_byId.end() ? -1 : it->second;
+}
+
+void DiagramLayout::index() {
+    m_byId.clear();
+    m_byId.reserve(boxes.size());
+    for (std::size_t i = 0; i < boxes.size(); ++i)
+        m_byId.emplace(boxes[i].id, static_cast<int>(i));
+}
+
+} // namespace yalta::editor::diagram

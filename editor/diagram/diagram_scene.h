@@ -1,0 +1,60 @@
+#pragma once
+
+#include "editor/diagram/diagram_layout.h"
+#include "editor/diagram/diagram_style.h"
+#include "lang/program.h"
+
+#include <QGraphicsScene>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+namespace yalta::editor::diagram {
+
+class NodeItem;
+class SyncItem;
+
+// The diagram of one plan term as a QGraphicsScene: one NodeItem per node of the term,
+// found by its stable id, and one SyncItem per synchronisation rule drawn. Shared by the
+// editor and the monitor: the monitor calls showPlan() once, then setStatus() as the
+// interpreter reports; the editor calls showPlan() after every edit. A new layout
+// replaces every item but keeps the selection (by id) and the statuses (by id).
+class DiagramScene : public QGraphicsScene {
+    Q_OBJECT
+
+public:
+    explicit DiagramScene(QObject *parent = nullptr);
+
+    // The program's main plan (none: an empty scene).
+    void showPlan(const lang::Program &program);
+    // A composite class's body, named after the class's local instances and syncs.
+    void
+    showTerm(const lang::Node &root, const lang::Program &program, const lang::ClassDecl *owner);
+
+    const DiagramLayout &diagramLayout() const { return m_layout; }
+    const DiagramStyle &style() const { return m_style; }
+
+    // The item of a node, or null when the term has no such node.
+    NodeItem *nodeItem(const std::string &id) const;
+    const std::vector<NodeItem *> &nodeItems() const { return m_nodeItems; }
+    const std::vector<SyncItem *> &syncItems() const { return m_syncItems; }
+
+    // Shows a run status on a node (semantics.md §7); false when there is no such node.
+    bool setStatus(const std::string &id, std::optional<exec::NodeStatus> status);
+    void clearStatuses();
+
+    // The ids of the selected nodes, in preorder; and selecting by id.
+    std::vector<std::string> selectedIds() const;
+    void selectIds(const std::vector<std::string> &ids);
+
+private:
+    void showLayout(DiagramLayout layout);
+
+    DiagramStyle m_style;
+    DiagramLayout m_layout;
+    std::vector<NodeItem *> m_nodeItems; // in the layout's preorder
+    std::vector<SyncItem *> m_syncItems;
+    std::unordered_map<std::string, NodeItem *> m_byId;
+};
+
+} // namespace yalta::editor::diagram

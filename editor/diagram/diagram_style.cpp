@@ -1,0 +1,116 @@
+#include "editor/diagram/diagram_style.h"
+
+#include <QFile>
+#include <QPainter>
+#include <QSvgRenderer>
+
+namespace yalta::editor::diagram {
+
+namespace {
+
+QFont makeFont(double pointSize, bool bold, bool italic) {
+    QFont font(QStringLiteral("Sans Serif"));
+    font.setStyleHint(QFont::SansSerif);
+    font.setPointSizeF(pointSize);
+    font.setBold(bold);
+    font.setItalic(italic);
+    return font;
+}
+
+} // namespace
+
+DiagramStyle::DiagramStyle()
+    : m_title(makeFont(9.5, true, false))
+    , m_subtitle(makeFont(8.5, false, false))
+    , m_caption(makeFont(8, false, true))
+    , m_titleMetrics(m_title)
+    , m_subtitleMetrics(m_subtitle)
+    , m_captionMetrics(m_caption) {}
+
+const QFont &DiagramStyle::font(TextRole role) const {
+    switch (role) {
+    case TextRole::Title:
+        return m_title;
+    case TextRole::Subtitle:
+        return m_subtitle;
+    case TextRole::Caption:
+        return m_caption;
+    }
+    return m_subtitle;
+}
+
+double DiagramStyle::width(std::string_view text, TextRole role) const {
+    const QString string = QString::fromUtf8(text.data(), static_cast<qsizetype>(text.size()));
+    switch (role) {
+    case TextRole::Title:
+        return m_titleMetrics.horizontalAdvance(string);
+    case TextRole::Subtitle:
+        return m_subtitleMetrics.horizontalAdvance(string);
+    case TextRole::Caption:
+        return m_captionMetrics.horizontalAdvance(string);
+    }
+    return 0;
+}
+
+QPixmap DiagramStyle::icon(const std::string &name, int size) const {
+    const QString key = QString::fromStdString(name) + QLatin1Char('@') + QString::number(size);
+    const auto cached = m_icons.constFind(key);
+    if (cached != m_icons.constEnd())
+        return *cached;
+    QPixmap pixmap;
+    QSvgRenderer renderer(
+        QStringLiteral(":/icons/diagram/%1.svg").arg(QString::fromStdString(name)));
+    if (renderer.isValid()) {
+        pixmap = QPixmap(size, size);
+        pixmap.fill(Qt::transparent);
+        QPainter painter(&pixmap);
+        renderer.render(&painter);
+    }
+    m_icons.insert(key, pixmap);
+    return pixmap;
+}
+
+QColor DiagramStyle::fill(std::optional<exec::NodeStatus> status) const {
+    if (!status)
+        return QColor(0xff, 0xff, 0xff);
+    switch (*status) {
+    case exec::NodeStatus::Pending:
+        return QColor(0xf6, 0xf8, 0xfa);
+    case exec::NodeStatus::Delayed:
+        return QColor(0xff, 0xf5, 0xd6);
+    case exec::NodeStatus::Checking:
+        return QColor(0xff, 0xea, 0x9e);
+    case exec::NodeStatus::Armed:
+        return QColor(0xff, 0xdd, 0xb0);
+    case exec::NodeStatus::Running:
+        return QColor(0xc9, 0xf0, 0xd0);
+    case exec::NodeStatus::Trapped:
+        return QColor(0xff, 0xc9, 0xc9);
+    case exec::NodeStatus::Done:
+        return QColor(0xdc, 0xe6, 0xdc);
+    case exec::NodeStatus::Skipped:
+        return QColor(0xec, 0xec, 0xec);
+    }
+    return QColor(0xff, 0xff, 0xff);
+}
+
+QColor DiagramStyle::border(std::optional<exec::NodeStatus> status) const {
+    if (!status)
+        return ink();
+    switch (*status) {
+    case exec::NodeStatus::Running:
+        return QColor(0x1a, 0x7f, 0x37);
+    case exec::NodeStatus::Trapped:
+        return QColor(0xcf, 0x22, 0x2e);
+    case exec::NodeStatus::Checking:
+    case exec::NodeStatus::Armed:
+    case exec::NodeStatus::Delayed:
+        return QColor(0xbf, 0x87, 0x00);
+    case exec::NodeStatus::Skipped:
+        return QColor(0xaa, 0xaa, 0xaa);
+    default:
+        return ink();
+    }
+}
+
+} // namespace yalta::editor::diagram

@@ -1,0 +1,49 @@
+#pragma once
+
+#include <QWidget>
+
+class QAction;
+
+namespace yalta::editor {
+
+class PlanDocument;
+
+namespace diagram {
+class DiagramScene;
+class DiagramView;
+} // namespace diagram
+
+// The document's diagram with its tool bar (fit, zoom in and out, export as SVG or PNG).
+// It lays the plan out again whenever the document changes and its syntax is OK; a text
+// that does not parse leaves the last good diagram in place. The document must outlive it.
+class DiagramPane : public QWidget {
+    Q_OBJECT
+
+public:
+    explicit DiagramPane(PlanDocument *document, QWidget *parent = nullptr);
+
+    diagram::DiagramScene *scene() const { return m_scene; }
+    diagram::DiagramView *view() const { return m_view; }
+    QAction *fitAction() const { return m_fitAction; }
+    QAction *zoomInAction() const { return m_zoomInAction; }
+    QAction *zoomOutAction() const { return m_zoomOutAction; }
+    QAction *exportAction() const { return m_exportAction; }
+
+    // Writes the diagram to path, SVG or PNG after its suffix; the error says why not.
+    bool exportTo(const QString &path, QString *error = nullptr);
+
+private:
+    void reload();
+    void exportInteractively();
+
+    PlanDocument *m_document;
+    diagram::DiagramScene *m_scene;
+    diagram::DiagramView *m_view;
+    QAction *m_fitAction;
+    QAction *m_zoomInAction;
+    QAction *m_zoomOutAction;
+    QAction *m_exportAction;
+    QString m_shownFile; // the file whose diagram is shown: a new file is fitted
+};
+
+} // namespace yalta::editor
