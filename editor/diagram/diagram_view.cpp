@@ -49,9 +49,15 @@ void DiagramView::fitToWindow() {
 void DiagramView::fit() {
     if (!scene())
         return;
-    fitInView(scene()->sceneRect(), Qt::KeepAspectRatio);
-    // A small plan is shown at its natural size, not blown up.
-    applyZoom(std::min(zoom(), 1.0));
+    const QRectF all = scene()->sceneRect();
+    fitInView(all, Qt::KeepAspectRatio);
+    // A small plan is shown at its natural size, not blown up; a huge one no smaller
+    // than the least zoom.
+    if (zoom() > 1.0 || zoom() < kMinZoom)
+        applyZoom(std::clamp(zoom(), kMinZoom, 1.0));
+    else
+        emit zoomChanged(zoom());
+    centerOn(all.center());
 }
 
 void DiagramView::resizeEvent(QResizeEvent *event) {

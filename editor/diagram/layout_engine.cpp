@@ -149,6 +149,10 @@ DiagramLayout LayoutEngine::layoutTerm(const Node &root,
     layout.boxes = std::move(m_boxes);
     layout.index();
     addSyncLinks(root, layout);
+    // A link that arches over boxes may leave the term's rect.
+    for (const SyncLink &link : layout.syncs)
+        for (const QPointF &point : {link.control1(), link.control2()})
+            layout.bounds |= QRectF(point, QSizeF(1, 1));
     m_measured.clear();
     m_boxes.clear();
     return layout;

@@ -8,9 +8,13 @@ add_executable(yalta_gui_tests
     diagnostics_dock_test.cpp
     main_window_test.cpp
     studio_options_test.cpp
+    example_plans.h
+    diagram_layout_test.cpp
+    diagram_scene_test.cpp
 )
 target_link_libraries(yalta_gui_tests PRIVATE
     yalta::studio_app yalta::editor Qt6::Test GTest::gtest yalta::warnings)
+target_compile_definitions(yalta_gui_tests PRIVATE YALTA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # Discovery runs the binary at build time without ENVIRONMENT: the main sets offscreen
 # itself when QT_QPA_PLATFORM is unset (DESIGN.md §4).
 gtest_discover_tests(yalta_gui_tests

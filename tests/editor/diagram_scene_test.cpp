@@ -1,0 +1,228 @@
+#include "editor/diagram/diagram_export.h"
+#include "editor/diagram/diagram_scene.h"
+#include "editor/diagram/diagram_view.h"
+#include "editor/diagram/node_item.h"
+#include "editor/diagram/sync_item.h"
+#include "editor/diagram_pane.h"
+#include "editor/plan_document.h"
+#include "tests/editor/example_plans.h"
+#include "tests/editor/plan_files.h"
+
+#include <QApplication>
+#include <QImage>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QWheelEvent>
+#include <functional>
+#include <gtest/gtest.h>
+
+namespace yalta::editor::diagram {
+namespace {
+
+using test::examplePlans;
+using test::loadExample;
+
+void forEachNode(const lang::Node &node, const std::function<void(const lang::Node &)> &visit) {
+    visit(node);
+    for (const lang::Node &child : node.children)
+        forEachNode(child, visit);
+}
+
+// The sync rules the plan's pars name, counted from the declarations.
+std::size_t ruleCount(const lang::Program &program) {
+    std::size_t rules = 0;
+    forEachNode(program.plan->body, [&](const lang::Node &node) {
+        if (node.kind == lang::NodeKind::Par)
+            if (const lang::SyncDecl *sync = program.findSync(node.name.text))
+                rules += sync->rules.size();
+    });
+    return rules;
+}
+
+bool isAncestor(const std::string &ancestor, const std::string &id) {
+    return id.size() > ancestor.size() && id.compare(0, ancestor.size(), ancestor) == 0
+           && id[ancestor.size()] == '.';
+}
+
+TEST(DiagramSceneTest, EveryExamplePlanHasOneItemPerNodeAndPerSyncRule) {
+    for (const QString &path : examplePlans()) {
+        SCOPED_TRACE(path.toStdString());
+        const lang::Program program = loadExample(path);
+        DiagramScene scene;
+        scene.showPlan(program);
+
+        std::size_t nodes = 0;
+        forEachNode(program.plan->body, [&](const lang::Node &node) {
+            ++nodes;
+            const NodeItem *item = scene.nodeItem(node.id);
+            ASSERT_NE(item, nullptr) << node.id;
+            EXPECT_EQ(item->nodeId(), node.id);
+        });
+        EXPECT_EQ(scene.nodeItems().size(), nodes);
+        EXPECT_EQ(scene.syncItems().size(), ruleCount(program));
+        EXPECT_EQ(static_cast<std::size_t>(scene.items().size()), nodes + ruleCount(program));
+        EXPECT_TRUE(scene.sceneRect().contains(scene.itemsBoundingRect()));
+    }
+}
+
+TEST(DiagramSceneTest, NoTwoNodeItemsOverlapUnlessOneContainsTheOther) {
+    for (const QString &path : examplePlans()) {
+        SCOPED_TRACE(path.toStdString());
+        DiagramScene scene;
+        scene.showPlan(loadExample(path));
+        const std::vector<NodeItem *> &items = scene.nodeItems();
+        for (std::size_t i = 0; i < items.size(); ++i)
+            for (std::size_t j = i + 1; j < items.size(); ++j) {
+                const std::string &a = items[i]->nodeId(), &b = items[j]->nodeId();
+                if (isAncestor(a, b) || isAncestor(b, a))
+                    continue;
+                EXPECT_FALSE(items[i]->box().rect.intersects(items[j]->box().rect))
+                    << a << " and " << b;
+            }
+    }
+}
+
+TEST(DiagramSceneTest, SecondOpenGivesTheSameLayout) {
+    for (const QString &path : examplePlans()) {
+        SCOPED_TRACE(path.toStdString());
+        PlanDocument first, second;
+        ASSERT_TRUE(first.load(path).ok());
+        ASSERT_TRUE(second.load(path).ok());
+        DiagramPane firstPane(&first), secondPane(&second);
+        EXPECT_TRUE(firstPane.scene()->diagramLayout() == secondPane.scene()->diagramLayout());
+        EXPECT_EQ(firstPane.scene()->sceneRect(), secondPane.scene()->sceneRect());
+        // And the same again after reloading into the same pane.
+        const DiagramLayout before = firstPane.scene()->diagramLayout();
+        ASSERT_TRUE(first.load(path).ok());
+        EXPECT_TRUE(firstPane.scene()->diagramLayout() == before);
+    }
+}
+
+TEST(DiagramSceneTest, EveryIconNamedByTheExamplesLoads) {
+    for (const QString &path : examplePlans()) {
+        DiagramScene scene;
+        scene.showPlan(loadExample(path));
+        for (const NodeItem *item : scene.nodeItems()) {
+            if (item->box().icon.empty())
+                continue;
+            EXPECT_FALSE(scene.style().icon(item->box().icon, 24).isNull()) << item->box().icon;
+        }
+    }
+    DiagramScene scene;
+    EXPECT_TRUE(scene.style().icon("no_such_icon", 24).isNull());
+}
+
+TEST(DiagramSceneTest, StatusesAreSetByIdAndSurviveARelayout) {
+    const lang::Program program =
+        loadExample(QStringLiteral(YALTA_SOURCE_DIR "/plans/synchronisation.yalta"));
+    DiagramScene scene;
+    scene.showPlan(program);
+
+    EXPECT_TRUE(scene.setStatus("0.0.0.0", exec::NodeStatus::Running));
+    EXPECT_FALSE(scene.setStatus("9.9", exec::NodeStatus::Done));
+    EXPECT_EQ(scene.nodeItem("0.0.0.0")->status(), exec::NodeStatus::Running);
+    EXPECT_FALSE(scene.nodeItem("0.0.0.1")->status().has_value());
+    scene.nodeItem("0.0.1.0")->setSelected(true);
+
+    scene.showPlan(program); // the editor relays out after each edit
+    EXPECT_EQ(scene.nodeItem("0.0.0.0")->status(), exec::NodeStatus::Running);
+    EXPECT_EQ(scene.selectedIds(), std::vector<std::string>{"0.0.1.0"});
+
+    scene.clearStatuses();
+    EXPECT_FALSE(scene.nodeItem("0.0.0.0")->status().has_value());
+}
+
+TEST(DiagramSceneTest, SyncItemsAreDrawnAboveNodes) {
+    DiagramScene scene;
+    scene.showPlan(loadExample(QStringLiteral(YALTA_SOURCE_DIR "/plans/synchronisation.yalta")));
+    ASSERT_EQ(scene.syncItems().size(), 3u);
+    for (const SyncItem *sync : scene.syncItems())
+        for (const NodeItem *node : scene.nodeItems())
+            EXPECT_GT(sync->zValue(), node->zValue());
+    // Deeper nodes are drawn above the constructs that hold them.
+    EXPECT_GT(scene.nodeItem("0.0.0.0")->zValue(), scene.nodeItem("0.0")->zValue());
+}
+
+TEST(DiagramSceneTest, ExportsSvgAndPng) {
+    DiagramScene scene;
+    scene.showPlan(loadExample(QStringLiteral(YALTA_SOURCE_DIR "/plans/every_construct.yalta")));
+    QTemporaryDir dir;
+    ASSERT_TRUE(dir.isValid());
+
+    const QString svgPath = dir.filePath(QStringLiteral("plan.svg"));
+    ASSERT_TRUE(exportSvg(scene, svgPath).ok());
+    QFile svg(svgPath);
+    ASSERT_TRUE(svg.open(QIODevice::ReadOnly));
+    const QByteArray svgText = svg.readAll();
+    EXPECT_TRUE(svgText.contains("<svg"));
+    EXPECT_TRUE(svgText.contains("b1_approche")); // the text is in the drawing
+
+    const QString pngPath = dir.filePath(QStringLiteral("plan.png"));
+    ASSERT_TRUE(exportPng(scene, pngPath).ok());
+    const QImage png(pngPath);
+    ASSERT_FALSE(png.isNull());
+    EXPECT_EQ(png.width(), qCeil(scene.sceneRect().width()));
+    EXPECT_EQ(png.height(), qCeil(scene.sceneRect().height()));
+    // Not blank: the boxes' borders are dark.
+    int dark = 0;
+    for (int y = 0; y < png.height(); y += 2)
+        for (int x = 0; x < png.width(); x += 2)
+            dark += qGray(png.pixel(x, y)) < 100;
+    EXPECT_GT(dark, 100);
+
+    EXPECT_FALSE(exportPng(scene, dir.filePath(QStringLiteral("missing/plan.png"))).ok());
+}
+
+TEST(DiagramSceneTest, CtrlWheelZoomsAndFitShowsTheWholePlan) {
+    DiagramScene scene;
+    scene.showPlan(loadExample(QStringLiteral(YALTA_SOURCE_DIR "/plans/every_construct.yalta")));
+    DiagramView view(&scene);
+    view.resize(400, 300);
+    view.show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(&view));
+
+    view.fitToWindow();
+    // The scroll bars the first zoom needed go away in the next layout pass; the view
+    // fits again then.
+    QApplication::processEvents();
+    const QRect shown = view.mapFromScene(scene.sceneRect()).boundingRect();
+    EXPECT_TRUE(view.viewport()->rect().adjusted(-2, -2, 2, 2).contains(shown));
+    const double fitted = view.zoom();
+    EXPECT_LT(fitted, 1.0);
+
+    const QPointF centre = view.viewport()->rect().center();
+    QWheelEvent up(centre, view.viewport()->mapToGlobal(centre), QPoint(), QPoint(0, 120),
+                   Qt::NoButton, Qt::ControlModifier, Qt::NoScrollPhase, false);
+    QApplication::sendEvent(view.viewport(), &up);
+    EXPECT_NEAR(view.zoom(), fitted * 1.15, 1e-9);
+    EXPECT_FALSE(view.fitsToWindow()); // the user zoomed: resizing no longer refits
+
+    QWheelEvent plain(centre, view.viewport()->mapToGlobal(centre), QPoint(), QPoint(0, -120),
+                      Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase, false);
+    QApplication::sendEvent(view.viewport(), &plain);
+    EXPECT_NEAR(view.zoom(), fitted * 1.15, 1e-9); // a plain wheel scrolls
+
+    view.setZoom(100);
+    EXPECT_EQ(view.zoom(), DiagramView::kMaxZoom);
+}
+
+TEST(DiagramSceneTest, PaneFollowsTheDocument) {
+    test::PlanFiles files;
+    PlanDocument document;
+    DiagramPane pane(&document);
+    EXPECT_TRUE(pane.scene()->nodeItems().empty());
+
+    ASSERT_TRUE(document.load(files.write(QStringLiteral("valid.yalta"), test::kValidPlan)).ok());
+    EXPECT_EQ(pane.scene()->nodeItems().size(), 2u); // the seq and its action
+    ASSERT_NE(pane.scene()->nodeItem("0.0"), nullptr);
+    EXPECT_EQ(pane.scene()->nodeItem("0.0")->box().title, "act1");
+
+    // A text that does not parse leaves the last good diagram.
+    ASSERT_TRUE(
+        document.load(files.write(QStringLiteral("broken.yalta"), "(plan p (params) (seq")).ok());
+    EXPECT_FALSE(document.syntaxOk());
+    EXPECT_EQ(pane.scene()->nodeItems().size(), 2u);
+}
+
+} // namespace
+} // namespace yalta::editor::diagram
