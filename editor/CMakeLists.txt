@@ -1,7 +1,8 @@
-# yalta_editor: Edit mode. PlanDocument owns the program read from a file; the panels
-# (text view, diagnostics, diagram) listen to it. diagram/ is the box-and-arrow diagram
-# (layout engine, scene, items, view) that the monitor reuses. The undo commands and the
-# other panels land with their issues. Sources include it as "editor/...".
+# yalta_editor: Edit mode. PlanDocument owns the program read from a file and its undo
+# stack; commands/ are its undoable edits; the panels (text view, diagnostics, diagram)
+# listen to it. diagram/ is the box-and-arrow diagram
+# (layout engine, scene, items, view) that the monitor reuses. The other panels land
+# with their issues. Sources include it as "editor/...".
 add_library(yalta_editor STATIC
     plan_document.cpp
     plan_document.h
@@ -9,8 +10,41 @@ add_library(yalta_editor STATIC
     diagnostics_dock.h
     diagram_pane.cpp
     diagram_pane.h
+    document_change.h
+    edit_actions.cpp
+    edit_actions.h
+    plan_snippet.cpp
+    plan_snippet.h
     text_view.cpp
     text_view.h
+    commands/add_branch_command.cpp
+    commands/add_branch_command.h
+    commands/add_instance_command.cpp
+    commands/add_instance_command.h
+    commands/add_sync_rule_command.cpp
+    commands/add_sync_rule_command.h
+    commands/delete_node_command.cpp
+    commands/delete_node_command.h
+    commands/insert_nodes_command.cpp
+    commands/insert_nodes_command.h
+    commands/move_branch_command.cpp
+    commands/move_branch_command.h
+    commands/plan_command.cpp
+    commands/plan_command.h
+    commands/remove_branch_command.cpp
+    commands/remove_branch_command.h
+    commands/remove_sync_rule_command.cpp
+    commands/remove_sync_rule_command.h
+    commands/set_actual_command.cpp
+    commands/set_actual_command.h
+    commands/set_guard_command.cpp
+    commands/set_guard_command.h
+    commands/set_instance_class_command.cpp
+    commands/set_instance_class_command.h
+    commands/set_node_name_command.cpp
+    commands/set_node_name_command.h
+    commands/node_path.cpp
+    commands/node_path.h
     diagram/arrow_head.cpp
     diagram/arrow_head.h
     diagram/diagram_export.cpp

@@ -1,17 +1,20 @@
 #include "editor/plan_document.h"
 
+#include "editor/commands/node_path.h"
 #include "lang/analysis.h"
 #include "lang/printer.h"
 #include "util/files.h"
 
 #include <QFile>
 #include <QFileInfo>
+#include <QUndoStack>
 #include <algorithm>
 
 namespace yalta::editor {
 
 PlanDocument::PlanDocument(QObject *parent)
-    : QObject(parent) {}
+    : QObject(parent)
+    , m_undoStack(new QUndoStack(this)) {}
 
 Status PlanDocument::load(const QString &path) {
     Result<std::string> read = readFile(QFile::encodeName(path).toStdString());
@@ -41,8 +44,40 @@ Status PlanDocument::load(const QString &path) {
     m_program = std::move(analysis.program);
     m_diagnostics = std::move(analysis.diagnostics);
     m_syntaxOk = analysis.syntaxOk;
+    m_undoStack->clear();
+    emit edited(DocumentChange{DocumentChange::Kind::Whole, {}});
     emit changed();
     return succeeded();
+}
+
+bool PlanDocument::isModified() const {
+    return !m_undoStack->isClean();
+}
+
+const lang::Node *PlanDocument::findNode(const std::string &id) const {
+    return m_program.plan ? commands::findNode(m_program.plan->body, id) : nullptr;
+}
+
+void PlanDocument::applyEdit(const std::function<void(lang::Program &)> &edit,
+                             const DocumentChange &change) {
+    edit(m_program);
+    if (m_program.plan)
+        lang::assignIds(m_program.plan->body);
+    refresh(lang::print(m_program));
+    emit edited(change);
+    emit changed();
+}
+
+// Reads the canonical text of an edited program back, as load() does, so that the
+// program, its places and its diagnostics all describe the text shown. Should it not
+// parse (a printer bug), the edited program is kept with the reader's diagnostics.
+void PlanDocument::refresh(std::string text) {
+    lang::Analysis analysis = lang::analyze(text);
+    if (analysis.syntaxOk)
+        m_program = std::move(analysis.program);
+    m_diagnostics = std::move(analysis.diagnostics);
+    m_syntaxOk = analysis.syntaxOk;
+    m_text = std::move(text);
 }
 
 QString PlanDocument::displayName() const {

@@ -1,12 +1,16 @@
 #pragma once
 
+#include "editor/document_change.h"
 #include "lang/diagnostic.h"
 #include "lang/program.h"
 #include "util/result.h"
 
 #include <QObject>
 #include <QString>
+#include <functional>
 #include <string>
+
+class QUndoStack;
 
 namespace yalta::editor {
 
@@ -16,6 +20,11 @@ namespace yalta::editor {
 // document's text is the canonical text of its program (language.md §6) and the
 // diagnostics are those of that text, so that every line and column they give points into
 // the text the user sees; otherwise the text is the file's, unchanged.
+//
+// Edits go through the undo stack: each command (editor/commands/) names the nodes it
+// changes by their stable ids and calls applyEdit(), after which the document prints the
+// canonical text again, re-reads it (so that diagnostics and places point into the new
+// text, and ids are those of the new term), and emits edited() then changed().
 class PlanDocument : public QObject {
     Q_OBJECT
 
@@ -36,10 +45,26 @@ public:
     int errorCount() const;
     int warningCount() const;
 
+    QUndoStack *undoStack() const { return m_undoStack; }
+    // Unsaved edits: the undo stack is not at the state of the last load.
+    bool isModified() const;
+
+    // The node of the main plan with this stable id, or null.
+    const lang::Node *findNode(const std::string &id) const;
+
+    // Changes the program in place, then refreshes text and diagnostics and announces the
+    // change. Only commands call it, so that every edit can be undone. The edit must
+    // leave a program the printer can write (the checker may still find errors in it).
+    void applyEdit(const std::function<void(lang::Program &)> &edit, const DocumentChange &change);
+
 signals:
+    void edited(const yalta::editor::DocumentChange &change);
     void changed();
 
 private:
+    void refresh(std::string text);
+
+    QUndoStack *m_undoStack;
     QString m_filePath;
     std::string m_fileText;
     std::string m_text;

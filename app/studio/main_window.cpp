@@ -2,6 +2,7 @@
 
 #include "editor/diagnostics_dock.h"
 #include "editor/diagram_pane.h"
+#include "editor/edit_actions.h"
 #include "editor/plan_document.h"
 #include "editor/text_view.h"
 
@@ -16,6 +17,7 @@
 #include <QSettings>
 #include <QSplitter>
 #include <QStatusBar>
+#include <QUndoStack>
 
 namespace yalta::studio {
 
@@ -34,6 +36,7 @@ MainWindow::MainWindow(QWidget *parent)
     , m_document(new editor::PlanDocument(this))
     , m_textView(new editor::TextView(m_document, this))
     , m_diagramPane(new editor::DiagramPane(m_document, this))
+    , m_editActions(new editor::EditActions(m_document, m_diagramPane->scene(), this))
     , m_splitter(new QSplitter(Qt::Horizontal, this))
     , m_diagnosticsDock(new editor::DiagnosticsDock(m_document, this))
     , m_countsLabel(new QLabel(this)) {
@@ -53,9 +56,17 @@ MainWindow::MainWindow(QWidget *parent)
     resizeDocks({m_diagnosticsDock}, {150}, Qt::Vertical); // the text keeps most of the room
 
     connect(m_document, &editor::PlanDocument::changed, this, &MainWindow::documentChanged);
+    // Undoing back to the loaded state changes the document and its modified state.
+    connect(m_document->undoStack(), &QUndoStack::cleanChanged, this, &MainWindow::documentChanged);
     connect(m_diagnosticsDock, &editor::DiagnosticsDock::diagnosticActivated, this,
             &MainWindow::goToDiagnostic);
     documentChanged();
+}
+
+MainWindow::~MainWindow() {
+    // The document dies with the window's children, after this class's part: its undo
+    // stack's last signals must not reach documentChanged() then.
+    m_document->undoStack()->disconnect(this);
 }
 
 Status MainWindow::openFile(const QString &path) {
@@ -89,6 +100,23 @@ void MainWindow::createActions() {
         quitKeys = {QKeySequence(Qt::CTRL | Qt::Key_Q)};
     quitAction->setShortcuts(quitKeys);
     quitAction->setStatusTip(tr("Quit YALTA Studio"));
+
+    QMenu *editMenu = menuBar()->addMenu(tr("&Edit"));
+    QAction *undoAction = m_document->undoStack()->createUndoAction(this, tr("&Undo"));
+    undoAction->setObjectName(QStringLiteral("undoAction"));
+    undoAction->setShortcuts(QKeySequence::Undo);
+    undoAction->setStatusTip(tr("Undo the last edit"));
+    QAction *redoAction = m_document->undoStack()->createRedoAction(this, tr("&Redo"));
+    redoAction->setObjectName(QStringLiteral("redoAction"));
+    redoAction->setShortcuts(QKeySequence::Redo);
+    redoAction->setStatusTip(tr("Redo the last edit undone"));
+    editMenu->addActions({undoAction, redoAction});
+    editMenu->addSeparator();
+    const QList<QAction *> nodeActions = {m_editActions->cutAction(), m_editActions->copyAction(),
+                                          m_editActions->pasteAction(),
+                                          m_editActions->deleteAction()};
+    editMenu->addActions(nodeActions);
+    m_diagramPane->addActions(nodeActions);
 
     QMenu *viewMenu = menuBar()->addMenu(tr("&View"));
     QAction *diagnosticsAction = m_diagnosticsDock->toggleViewAction();
@@ -135,7 +163,7 @@ void MainWindow::goToDiagnostic(int line, int column) {
 
 void MainWindow::documentChanged() {
     setWindowTitle(tr("%1[*] — YALTA Studio").arg(m_document->displayName()));
-    setWindowModified(false); // a document changes only by loading until editing lands
+    setWindowModified(m_document->isModified());
     const int errors = m_document->errorCount();
     const int warnings = m_document->warningCount();
     m_countsLabel->setText((errors == 1 ? tr("1 error") : tr("%1 errors").arg(errors))

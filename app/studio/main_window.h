@@ -11,6 +11,7 @@ class QSplitter;
 namespace yalta::editor {
 class DiagnosticsDock;
 class DiagramPane;
+class EditActions;
 class PlanDocument;
 class TextView;
 } // namespace yalta::editor
@@ -27,6 +28,7 @@ class MainWindow : public QMainWindow {
 
 public:
     explicit MainWindow(QWidget *parent = nullptr);
+    ~MainWindow() override;
 
     // Loads path into the document; on failure the document is unchanged and the error
     // says why (the caller decides how to tell the user).
@@ -39,6 +41,7 @@ public:
     editor::PlanDocument *document() const { return m_document; }
     editor::TextView *textView() const { return m_textView; }
     editor::DiagramPane *diagramPane() const { return m_diagramPane; }
+    editor::EditActions *editActions() const { return m_editActions; }
     editor::DiagnosticsDock *diagnosticsDock() const { return m_diagnosticsDock; }
 
 protected:
@@ -55,6 +58,7 @@ private:
     editor::PlanDocument *m_document;
     editor::TextView *m_textView;
     editor::DiagramPane *m_diagramPane;
+    editor::EditActions *m_editActions;
     QSplitter *m_splitter;
     editor::DiagnosticsDock *m_diagnosticsDock;
     QLabel *m_countsLabel;

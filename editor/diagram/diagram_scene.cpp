@@ -38,10 +38,8 @@ void DiagramScene::showLayout(DiagramLayout layout) {
         if (item->status() || item->iteration())
             statuses.emplace(item->nodeId(), std::make_pair(item->status(), item->iteration()));
 
+    forgetItems();
     clear(); // deletes the items
-    m_nodeItems.clear();
-    m_syncItems.clear();
-    m_byId.clear();
     m_layout = std::move(layout);
     m_nodeItems.reserve(m_layout.boxes.size());
     m_byId.reserve(m_layout.boxes.size());
@@ -63,6 +61,21 @@ void DiagramScene::showLayout(DiagramLayout layout) {
     }
     setSceneRect(m_layout.bounds.adjusted(-kMargin, -kMargin, kMargin, kMargin));
     selectIds(selected);
+}
+
+DiagramScene::~DiagramScene() {
+    // QGraphicsScene's destructor deletes the items and may announce a selection change
+    // on the way: by then this scene must not hand out its item pointers any more.
+    forgetItems();
+    blockSignals(true);
+}
+
+// Empties the lists before the items go, since deleting a selected item emits
+// selectionChanged() and the slots it reaches may ask for the selection.
+void DiagramScene::forgetItems() {
+    m_nodeItems.clear();
+    m_syncItems.clear();
+    m_byId.clear();
 }
 
 NodeItem *DiagramScene::nodeItem(const std::string &id) const {

@@ -24,6 +24,7 @@ class DiagramScene : public QGraphicsScene {
 
 public:
     explicit DiagramScene(QObject *parent = nullptr);
+    ~DiagramScene() override;
 
     // The program's main plan (none: an empty scene).
     void showPlan(const lang::Program &program);
@@ -49,6 +50,7 @@ public:
 
 private:
     void showLayout(DiagramLayout layout);
+    void forgetItems();
 
     DiagramStyle m_style;
     DiagramLayout m_layout;

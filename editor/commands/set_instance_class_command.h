@@ -1,0 +1,23 @@
+#pragma once
+
+#include "editor/commands/plan_command.h"
+
+namespace yalta::editor::commands {
+
+// Sets the class of a plan-level action instance (the act nodes naming it follow).
+class SetInstanceClassCommand : public PlanCommand {
+public:
+    SetInstanceClassCommand(PlanDocument *document, std::string instance, std::string className);
+
+    void redo() override;
+    void undo() override;
+
+private:
+    void setClass(const std::string &className);
+
+    std::string m_instance;
+    std::string m_className;
+    std::string m_oldClassName;
+};
+
+} // namespace yalta::editor::commands

@@ -1,0 +1,21 @@
+#pragma once
+
+#include <string>
+
+namespace yalta::editor {
+
+// What an edit of a PlanDocument changed, so that a view can tell a change of the plan
+// term (and which subtree) from a change of the declarations only.
+struct DocumentChange {
+    enum class Kind {
+        Term,         // the subtree at nodeId changed (nodes added, removed, renamed)
+        Declarations, // classes, instances, conditions or sync rules; the term is as it was
+        Whole,        // a file was loaded
+    };
+    Kind kind = Kind::Whole;
+    std::string nodeId; // Term: the root of the subtree that changed
+
+    bool operator==(const DocumentChange &other) const = default;
+};
+
+} // namespace yalta::editor
