@@ -13,7 +13,11 @@ add_library(yalta_editor STATIC
     document_change.h
     edit_actions.cpp
     edit_actions.h
+    palette_dock.cpp
+    palette_dock.h
     plan_snippet.cpp
+    properties_dock.cpp
+    properties_dock.h
     plan_snippet.h
     text_view.cpp
     text_view.h

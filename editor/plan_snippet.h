@@ -20,4 +20,7 @@ std::optional<std::vector<lang::Node>> parseInstructions(const std::string &text
 // One expression (language.md §4), as for an actual parameter. None unless it parses.
 std::optional<lang::Expr> parseExpression(const std::string &text);
 
+// An expression in canonical form, on one line: what a parameter field shows.
+std::string printExpression(const lang::Expr &expr);
+
 } // namespace yalta::editor

@@ -3,7 +3,9 @@
 #include "editor/diagnostics_dock.h"
 #include "editor/diagram_pane.h"
 #include "editor/edit_actions.h"
+#include "editor/palette_dock.h"
 #include "editor/plan_document.h"
+#include "editor/properties_dock.h"
 #include "editor/text_view.h"
 
 #include <QAction>
@@ -37,6 +39,8 @@ MainWindow::MainWindow(QWidget *parent)
     , m_textView(new editor::TextView(m_document, this))
     , m_diagramPane(new editor::DiagramPane(m_document, this))
     , m_editActions(new editor::EditActions(m_document, m_diagramPane->scene(), this))
+    , m_propertiesDock(new editor::PropertiesDock(m_document, m_diagramPane->scene(), this))
+    , m_paletteDock(new editor::PaletteDock(m_document, m_diagramPane->scene(), this))
     , m_splitter(new QSplitter(Qt::Horizontal, this))
     , m_diagnosticsDock(new editor::DiagnosticsDock(m_document, this))
     , m_countsLabel(new QLabel(this)) {
@@ -48,12 +52,15 @@ MainWindow::MainWindow(QWidget *parent)
     m_splitter->setStretchFactor(1, 2);
     setCentralWidget(m_splitter);
     addDockWidget(Qt::BottomDockWidgetArea, m_diagnosticsDock);
+    addDockWidget(Qt::LeftDockWidgetArea, m_paletteDock);
+    addDockWidget(Qt::RightDockWidgetArea, m_propertiesDock);
     m_countsLabel->setObjectName(QStringLiteral("countsLabel"));
     m_countsLabel->setToolTip(tr("Errors and warnings in the plan"));
     statusBar()->addPermanentWidget(m_countsLabel);
     createActions();
     resize(1280, 800);
     resizeDocks({m_diagnosticsDock}, {150}, Qt::Vertical); // the text keeps most of the room
+    resizeDocks({m_paletteDock, m_propertiesDock}, {130, 280}, Qt::Horizontal);
 
     connect(m_document, &editor::PlanDocument::changed, this, &MainWindow::documentChanged);
     // Undoing back to the loaded state changes the document and its modified state.
@@ -122,6 +129,12 @@ void MainWindow::createActions() {
     QAction *diagnosticsAction = m_diagnosticsDock->toggleViewAction();
     diagnosticsAction->setStatusTip(tr("Show or hide the diagnostics panel"));
     viewMenu->addAction(diagnosticsAction);
+    QAction *propertiesAction = m_propertiesDock->toggleViewAction();
+    propertiesAction->setStatusTip(tr("Show or hide the properties panel"));
+    viewMenu->addAction(propertiesAction);
+    QAction *paletteAction = m_paletteDock->toggleViewAction();
+    paletteAction->setStatusTip(tr("Show or hide the palette"));
+    viewMenu->addAction(paletteAction);
     viewMenu->addSeparator();
     viewMenu->addAction(m_diagramPane->fitAction());
     viewMenu->addAction(m_diagramPane->zoomInAction());

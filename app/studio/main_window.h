@@ -12,6 +12,8 @@ namespace yalta::editor {
 class DiagnosticsDock;
 class DiagramPane;
 class EditActions;
+class PaletteDock;
+class PropertiesDock;
 class PlanDocument;
 class TextView;
 } // namespace yalta::editor
@@ -42,6 +44,8 @@ public:
     editor::TextView *textView() const { return m_textView; }
     editor::DiagramPane *diagramPane() const { return m_diagramPane; }
     editor::EditActions *editActions() const { return m_editActions; }
+    editor::PropertiesDock *propertiesDock() const { return m_propertiesDock; }
+    editor::PaletteDock *paletteDock() const { return m_paletteDock; }
     editor::DiagnosticsDock *diagnosticsDock() const { return m_diagnosticsDock; }
 
 protected:
@@ -59,6 +63,8 @@ private:
     editor::TextView *m_textView;
     editor::DiagramPane *m_diagramPane;
     editor::EditActions *m_editActions;
+    editor::PropertiesDock *m_propertiesDock;
+    editor::PaletteDock *m_paletteDock;
     QSplitter *m_splitter;
     editor::DiagnosticsDock *m_diagnosticsDock;
     QLabel *m_countsLabel;

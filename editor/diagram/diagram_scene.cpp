@@ -31,6 +31,9 @@ void DiagramScene::showTerm(const lang::Node &root,
     showLayout(engine.layoutTerm(root, program, owner));
 }
 
+// The items are kept and given their new boxes, rather than made anew: deleting
+// thousands of items one by one is quadratic in QGraphicsScene. Statuses and the
+// selection stay with the node ids.
 void DiagramScene::showLayout(DiagramLayout layout) {
     const std::vector<std::string> selected = selectedIds();
     std::unordered_map<std::string, std::pair<std::optional<exec::NodeStatus>, int>> statuses;
@@ -38,27 +41,45 @@ void DiagramScene::showLayout(DiagramLayout layout) {
         if (item->status() || item->iteration())
             statuses.emplace(item->nodeId(), std::make_pair(item->status(), item->iteration()));
 
-    forgetItems();
-    clear(); // deletes the items
     m_layout = std::move(layout);
-    m_nodeItems.reserve(m_layout.boxes.size());
-    m_byId.reserve(m_layout.boxes.size());
-    for (const NodeBox &box : m_layout.boxes) {
-        auto *item = new NodeItem(box, m_style);
-        addItem(item);
-        m_nodeItems.push_back(item);
+    const std::size_t boxes = m_layout.boxes.size(), links = m_layout.syncs.size();
+    // The BSP tree is built once at the end instead of being updated item by item.
+    setItemIndexMethod(NoIndex);
+    while (m_nodeItems.size() > boxes) {
+        NodeItem *item = m_nodeItems.back();
+        m_nodeItems.pop_back(); // before the delete, which may announce a selection change
+        delete item;
+    }
+    while (m_syncItems.size() > links) {
+        SyncItem *item = m_syncItems.back();
+        m_syncItems.pop_back();
+        delete item;
+    }
+    m_byId.clear();
+    m_byId.reserve(boxes);
+    for (std::size_t i = 0; i < boxes; ++i) {
+        const NodeBox &box = m_layout.boxes[i];
+        if (i < m_nodeItems.size()) {
+            m_nodeItems[i]->setBox(box);
+        } else {
+            m_nodeItems.push_back(new NodeItem(box, m_style));
+            addItem(m_nodeItems.back());
+        }
+        NodeItem *item = m_nodeItems[i];
         m_byId.emplace(box.id, item);
         const auto kept = statuses.find(box.id);
-        if (kept != statuses.end()) {
-            item->setStatus(kept->second.first);
-            item->setIteration(kept->second.second);
+        item->setStatus(kept == statuses.end() ? std::nullopt : kept->second.first);
+        item->setIteration(kept == statuses.end() ? 0 : kept->second.second);
+    }
+    for (std::size_t i = 0; i < links; ++i) {
+        if (i < m_syncItems.size()) {
+            m_syncItems[i]->setLink(m_layout.syncs[i]);
+        } else {
+            m_syncItems.push_back(new SyncItem(m_layout.syncs[i], m_style));
+            addItem(m_syncItems.back());
         }
     }
-    for (const SyncLink &link : m_layout.syncs) {
-        auto *item = new SyncItem(link, m_style);
-        addItem(item);
-        m_syncItems.push_back(item);
-    }
+    setItemIndexMethod(BspTreeIndex);
     setSceneRect(m_layout.bounds.adjusted(-kMargin, -kMargin, kMargin, kMargin));
     selectIds(selected);
 }
@@ -70,8 +91,6 @@ DiagramScene::~DiagramScene() {
     blockSignals(true);
 }
 
-// Empties the lists before the items go, since deleting a selected item emits
-// selectionChanged() and the slots it reaches may ask for the selection.
 void DiagramScene::forgetItems() {
     m_nodeItems.clear();
     m_syncItems.clear();

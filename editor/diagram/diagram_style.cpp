@@ -25,7 +25,13 @@ DiagramStyle::DiagramStyle()
     , m_caption(makeFont(8, false, true))
     , m_titleMetrics(m_title)
     , m_subtitleMetrics(m_subtitle)
-    , m_captionMetrics(m_caption) {}
+    , m_captionMetrics(m_caption) {
+    const QFontMetricsF *metrics[3] = {&m_titleMetrics, &m_subtitleMetrics, &m_captionMetrics};
+    for (std::size_t role = 0; role < 3; ++role)
+        for (int c = 32; c < 127; ++c)
+            m_asciiAdvance[role][static_cast<std::size_t>(c)] =
+                metrics[role]->horizontalAdvance(QLatin1Char(static_cast<char>(c)));
+}
 
 const QFont &DiagramStyle::font(TextRole role) const {
     switch (role) {
@@ -40,6 +46,21 @@ const QFont &DiagramStyle::font(TextRole role) const {
 }
 
 double DiagramStyle::width(std::string_view text, TextRole role) const {
+    // Kerning makes a shaped text at most a little narrower than the sum of its advances,
+    // so the sum is a safe width for a box.
+    const auto &advance = m_asciiAdvance[static_cast<std::size_t>(role)];
+    double sum = 0;
+    bool ascii = true;
+    for (const char c : text) {
+        const auto code = static_cast<unsigned char>(c);
+        if (code < 32 || code >= 127) {
+            ascii = false;
+            break;
+        }
+        sum += advance[code];
+    }
+    if (ascii)
+        return sum;
     const QString string = QString::fromUtf8(text.data(), static_cast<qsizetype>(text.size()));
     switch (role) {
     case TextRole::Title:

@@ -9,6 +9,7 @@
 #include <QHash>
 #include <QPixmap>
 #include <QString>
+#include <array>
 #include <optional>
 
 namespace yalta::editor::diagram {
@@ -51,6 +52,10 @@ private:
     QFontMetricsF m_subtitleMetrics;
     QFontMetricsF m_captionMetrics;
     mutable QHash<QString, QPixmap> m_icons;
+    // The advance of each printable ASCII character, per role: names are ASCII, and
+    // summing advances is many times faster than shaping each text (a 5,000-action plan
+    // measures some 15,000 texts).
+    std::array<std::array<double, 128>, 3> m_asciiAdvance{};
 };
 
 } // namespace yalta::editor::diagram

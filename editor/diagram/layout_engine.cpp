@@ -138,6 +138,17 @@ DiagramLayout LayoutEngine::layoutTerm(const Node &root,
                                        const lang::ClassDecl *owner) {
     m_program = &program;
     m_owner = owner;
+    m_actions.clear();
+    m_classes.clear();
+    // First declaration wins, as in Program's finders; a class's local instances hide
+    // the plan's.
+    if (owner)
+        for (const lang::ActionDecl &local : owner->actions)
+            m_actions.emplace(local.name.text, &local);
+    for (const lang::ActionDecl &action : program.actions)
+        m_actions.emplace(action.name.text, &action);
+    for (const lang::ClassDecl &cls : program.classes)
+        m_classes.emplace(cls.name.text, &cls);
     m_measured.clear();
     m_boxes.clear();
     measure(root);
@@ -198,16 +209,15 @@ std::string LayoutEngine::branchCaption(const Node &choice, std::size_t branch) 
 }
 
 void LayoutEngine::describeAction(const Node &act, NodeBox &box) const {
-    const lang::ActionDecl *action = nullptr;
-    if (m_owner)
-        for (const lang::ActionDecl &local : m_owner->actions)
-            if (local.name.text == act.name.text)
-                action = &local;
-    if (!action)
-        action = m_program->findAction(act.name.text);
-    const lang::ClassDecl *cls = action ? m_program->findClass(action->className.text) : nullptr;
+    const auto action = m_actions.find(act.name.text);
+    const lang::ActionDecl *decl = action == m_actions.end() ? nullptr : action->second;
+    const lang::ClassDecl *cls = nullptr;
+    if (decl) {
+        const auto found = m_classes.find(decl->className.text);
+        cls = found == m_classes.end() ? nullptr : found->second;
+    }
     box.title = act.name.text;
-    box.subtitle = action ? action->className.text : "?";
+    box.subtitle = decl ? decl->className.text : "?";
     box.icon = iconFor(cls, act.actType);
 }
 

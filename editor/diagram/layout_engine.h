@@ -5,6 +5,8 @@
 #include "lang/program.h"
 
 #include <QSizeF>
+#include <string_view>
+#include <unordered_map>
 #include <vector>
 
 namespace yalta::editor::diagram {
@@ -49,6 +51,10 @@ private:
     const TextMeasure &m_measure;
     const lang::Program *m_program = nullptr;
     const lang::ClassDecl *m_owner = nullptr;
+    // The declarations by name: Program's finders search linearly, and a large plan asks
+    // for thousands of instances.
+    std::unordered_map<std::string_view, const lang::ActionDecl *> m_actions;
+    std::unordered_map<std::string_view, const lang::ClassDecl *> m_classes;
     std::vector<Measured> m_measured;
     std::vector<NodeBox> m_boxes;
 };

@@ -34,6 +34,19 @@ NodeItem::NodeItem(NodeBox box, const DiagramStyle &style)
     : m_box(std::move(box))
     , m_style(style) {
     setFlag(ItemIsSelectable);
+    describe();
+}
+
+void NodeItem::setBox(const NodeBox &box) {
+    if (box == m_box)
+        return;
+    prepareGeometryChange();
+    m_box = box;
+    describe();
+    update();
+}
+
+void NodeItem::describe() {
     setZValue(m_box.depth);
     setToolTip(qs(m_box.subtitle.empty()
                       ? m_box.id

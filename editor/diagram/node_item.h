@@ -23,6 +23,8 @@ public:
     NodeItem(NodeBox box, const DiagramStyle &style);
 
     const NodeBox &box() const { return m_box; }
+    // Moves the item to another place or node (the scene reuses items across layouts).
+    void setBox(const NodeBox &box);
     const std::string &nodeId() const { return m_box.id; }
 
     // The run status shown on the node (semantics.md §7); none in Edit mode.
@@ -37,6 +39,7 @@ public:
     void paint(QPainter *painter, const QStyleOptionGraphicsItem *option, QWidget *widget) override;
 
 private:
+    void describe();
     void paintConnectors(QPainter *painter, bool detailed) const;
     void paintCaptions(QPainter *painter) const;
     void paintAction(QPainter *painter, bool detailed, bool icons) const;

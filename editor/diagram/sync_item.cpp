@@ -22,6 +22,19 @@ constexpr double kWithGap = 2.0; // half the distance between the two lines of `
 SyncItem::SyncItem(SyncLink link, const DiagramStyle &style)
     : m_link(std::move(link))
     , m_style(style) {
+    describe();
+}
+
+void SyncItem::setLink(SyncLink link) {
+    if (link == m_link)
+        return;
+    prepareGeometryChange();
+    m_link = std::move(link);
+    describe();
+    update();
+}
+
+void SyncItem::describe() {
     setZValue(1e6); // above every node
     const bool with = m_link.kind == lang::SyncKind::With;
     setToolTip(QStringLiteral("%1: (%2 %3 %4)")

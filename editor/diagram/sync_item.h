@@ -18,12 +18,15 @@ public:
     SyncItem(SyncLink link, const DiagramStyle &style);
 
     const SyncLink &link() const { return m_link; }
+    void setLink(SyncLink link);
 
     int type() const override { return Type; }
     QRectF boundingRect() const override;
     void paint(QPainter *painter, const QStyleOptionGraphicsItem *option, QWidget *widget) override;
 
 private:
+    void describe();
+
     SyncLink m_link;
     const DiagramStyle &m_style;
 };

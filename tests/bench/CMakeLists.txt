@@ -7,3 +7,10 @@ target_link_libraries(yalta_bench_language PRIVATE yalta::core yalta::warnings
 add_executable(yalta_bench_interpreter bench_interpreter.cpp)
 target_link_libraries(yalta_bench_interpreter PRIVATE yalta::core yalta::warnings
                       benchmark::benchmark benchmark::benchmark_main)
+
+if(NOT YALTA_CORE_ONLY)
+    # Its own main: the diagram needs a QApplication (offscreen unless told otherwise).
+    add_executable(yalta_bench_editor bench_editor.cpp plan_generator.cpp)
+    target_link_libraries(yalta_bench_editor PRIVATE yalta::editor yalta::warnings
+                          benchmark::benchmark)
+endif()

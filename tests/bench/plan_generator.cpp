@@ -43,4 +43,29 @@ std::string generateChainedPar(int branches) {
     return text + sync + ")\n" + par + ")))\n";
 }
 
+std::string generateNestedPlan(int actions) {
+    const int branches = actions / 10;
+    std::string text = "(class step (kind atomic) (duration 1 3))\n"
+                       "(condition ready (= 1 1))\n";
+    for (int a = 0; a < branches * 10; ++a)
+        text += "(action a" + std::to_string(a) + " step)\n";
+    int next = 0;
+    auto act = [&next] {
+        return "(act ActAtom a" + std::to_string(next++) + ")";
+    };
+    text += "(plan nested (params)\n  (seq\n";
+    for (int b = 0; b < branches; ++b) {
+        if (b % 5 == 0)
+            text += "    (par none\n";
+        text += "      (seq " + act() + " " + act() + " (cond (condition ready) (seq " + act() + " "
+                + act() + ") (condition T) (seq " + act() + "))\n";
+        text += "        (par none (seq " + act() + " " + act() + ") (seq " + act() + ")) " + act()
+                + " " + act() + ")\n";
+        if (b % 5 == 4)
+            text += "    )\n";
+    }
+    text += "))\n";
+    return text;
+}
+
 } // namespace yalta::bench

@@ -13,4 +13,9 @@ std::string generatePlan(int actions);
 // branches - 1 `before` rules.
 std::string generateChainedPar(int branches);
 
+// A plan of `actions` atomic actions (a multiple of 50) for the editor's diagram: pars of
+// five branches, one after the other; each branch holds a cond of two branches and a
+// nested par, ten actions in all.
+std::string generateNestedPlan(int actions);
+
 } // namespace yalta::bench

@@ -13,6 +13,8 @@ add_executable(yalta_gui_tests
     diagram_scene_test.cpp
     plan_commands_test.cpp
     edit_actions_test.cpp
+    properties_dock_test.cpp
+    palette_dock_test.cpp
 )
 target_link_libraries(yalta_gui_tests PRIVATE
     yalta::studio_app yalta::editor Qt6::Test GTest::gtest yalta::warnings)

@@ -1,0 +1,42 @@
+#pragma once
+
+#include <QDockWidget>
+#include <string>
+
+class QListWidget;
+class QListWidgetItem;
+
+namespace yalta::editor {
+
+class PlanDocument;
+
+namespace diagram {
+class DiagramScene;
+}
+
+// The palette (gui.md §2): the constructs of the language and the document's action
+// classes. Activating an entry (double-click, or Enter) inserts it after the selected
+// instruction, or at the end of a selected seq, or at the end of the plan: a construct
+// with placeholder branches (`nothing`), a class as a new instance of it (named after the
+// class, numbered to be unique) and its act, in one undo step. The new node is selected.
+class PaletteDock : public QDockWidget {
+    Q_OBJECT
+
+public:
+    PaletteDock(PlanDocument *document, diagram::DiagramScene *scene, QWidget *parent = nullptr);
+
+    QListWidget *list() const { return m_list; }
+    // Inserts the entry with this text ("par", "cond", ..., or a class name); false when
+    // there is no plan or no such entry.
+    bool insert(const QString &entry);
+
+private:
+    void reload();
+    void activate(QListWidgetItem *item);
+
+    PlanDocument *m_document;
+    diagram::DiagramScene *m_scene;
+    QListWidget *m_list;
+};
+
+} // namespace yalta::editor

@@ -1,0 +1,272 @@
+#include "editor/properties_dock.h"
+
+#include "editor/commands/add_sync_rule_command.h"
+#include "editor/commands/remove_sync_rule_command.h"
+#include "editor/commands/set_actual_command.h"
+#include "editor/commands/set_guard_command.h"
+#include "editor/commands/set_instance_class_command.h"
+#include "editor/commands/set_node_name_command.h"
+#include "editor/diagram/diagram_scene.h"
+#include "editor/plan_document.h"
+#include "editor/plan_snippet.h"
+#include "lang/sync_graph.h"
+
+#include <QComboBox>
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QLineEdit>
+#include <QPushButton>
+#include <QUndoStack>
+#include <QVBoxLayout>
+
+namespace yalta::editor {
+
+namespace {
+
+QString qs(const std::string &text) {
+    return QString::fromStdString(text);
+}
+
+// A line edit that proposes its text once editing is finished and the text changed.
+QLineEdit *lineEdit(const QString &name,
+                    const std::string &text,
+                    std::function<void(const std::string &)> changed) {
+    auto *edit = new QLineEdit(qs(text));
+    edit->setObjectName(name);
+    QObject::connect(edit, &QLineEdit::editingFinished, edit, [edit, text, changed] {
+        const std::string now = edit->text().trimmed().toStdString();
+        if (now != text)
+            changed(now);
+    });
+    return edit;
+}
+
+// A combo box of names, the current one selected (added if it is not among them).
+QComboBox *nameCombo(const QString &name,
+                     QStringList names,
+                     const std::string &current,
+                     std::function<void(const std::string &)> changed) {
+    auto *combo = new QComboBox;
+    combo->setObjectName(name);
+    if (!names.contains(qs(current)))
+        names.prepend(qs(current));
+    combo->addItems(names);
+    combo->setCurrentText(qs(current));
+    QObject::connect(combo, &QComboBox::textActivated, combo,
+                     [current, changed](const QString &text) {
+                         if (text.toStdString() != current)
+                             changed(text.toStdString());
+                     });
+    return combo;
+}
+
+template<class Decls>
+QStringList namesOf(const Decls &decls) {
+    QStringList names;
+    for (const auto &decl : decls)
+        names << qs(decl.name.text);
+    return names;
+}
+
+} // namespace
+
+PropertiesDock::PropertiesDock(PlanDocument *document,
+                               diagram::DiagramScene *scene,
+                               QWidget *parent)
+    : QDockWidget(tr("Properties"), parent)
+    , m_document(document)
+    , m_scene(scene) {
+    setObjectName(QStringLiteral("propertiesDock"));
+    setToolTip(tr("The properties of the selected node"));
+    connect(m_scene, &QGraphicsScene::selectionChanged, this, &PropertiesDock::rebuild);
+    connect(m_document, &PlanDocument::changed, this, &PropertiesDock::rebuild);
+    rebuild();
+}
+
+void PropertiesDock::push(QUndoCommand *command) {
+    m_document->undoStack()->push(command);
+}
+
+// The old form goes later: its widgets may be the very ones whose signal led here.
+void PropertiesDock::rebuild() {
+    if (m_form) {
+        // Out of the dock now (findChild and the layout must see only the new form),
+        // deleted once the signal that led here has returned.
+        m_form->hide();
+        m_form->setParent(nullptr);
+        m_form->deleteLater();
+    }
+    m_form = new QWidget(this);
+    auto *outer = new QVBoxLayout(m_form);
+    auto *form = new QFormLayout;
+    outer->addLayout(form);
+    outer->addStretch();
+    setWidget(m_form);
+
+    const std::vector<std::string> selected = m_scene->selectedIds();
+    const lang::Node *node =
+        selected.size() == 1 ? m_document->findNode(selected.front()) : nullptr;
+    m_nodeId = node ? node->id : std::string();
+    if (!node) {
+        form->addRow(new QLabel(selected.empty() ? tr("Select a node of the diagram.")
+                                                 : tr("%1 nodes selected.").arg(selected.size())));
+        return;
+    }
+    auto *title = new QLabel(
+        QStringLiteral("<b>%1</b> %2").arg(qs(lang::nodeKeyword(node->kind)), qs(node->id)));
+    title->setObjectName(QStringLiteral("propertiesTitle"));
+    form->addRow(title);
+    const lang::Program &program = m_document->program();
+    const std::string id = node->id;
+    auto rename = [this, id](const std::string &name) {
+        push(new commands::SetNodeNameCommand(m_document, id, name));
+    };
+    switch (node->kind) {
+    case lang::NodeKind::Act:
+        addActionRows(form, *node);
+        break;
+    case lang::NodeKind::React:
+        form->addRow(tr("Event"), nameCombo(QStringLiteral("eventCombo"), namesOf(program.events),
+                                            node->name.text, rename));
+        break;
+    case lang::NodeKind::Alt:
+        form->addRow(tr("Alternative number"),
+                     lineEdit(QStringLiteral("altNumberEdit"), node->name.text, rename));
+        break;
+    case lang::NodeKind::Par:
+        addParRows(form, *node);
+        break;
+    case lang::NodeKind::Cond:
+    case lang::NodeKind::Tq:
+        addGuardRows(form, *node);
+        break;
+    case lang::NodeKind::Seq:
+        form->addRow(new QLabel(tr("A sequence of %1 instructions.").arg(node->children.size())));
+        break;
+    case lang::NodeKind::Nothing:
+        break;
+    }
+}
+
+void PropertiesDock::addActionRows(QFormLayout *form, const lang::Node &node) {
+    const lang::Program &program = m_document->program();
+    const std::string id = node.id, instance = node.name.text;
+    form->addRow(
+        tr("Instance"),
+        lineEdit(QStringLiteral("instanceEdit"), instance, [this, id](const std::string &name) {
+            push(new commands::SetNodeNameCommand(m_document, id, name));
+        }));
+    const lang::ActionDecl *action = program.findAction(instance);
+    if (!action) {
+        form->addRow(new QLabel(tr("No action instance of this name is declared.")));
+        return;
+    }
+    form->addRow(
+        tr("Class"),
+        nameCombo(QStringLiteral("classCombo"), namesOf(program.classes), action->className.text,
+                  [this, instance](const std::string &cls) {
+                      push(new commands::SetInstanceClassCommand(m_document, instance, cls));
+                  }));
+    const lang::ClassDecl *cls = program.findClass(action->className.text);
+    if (!cls)
+        return;
+    for (const lang::Name &param : cls->params) {
+        std::string value;
+        for (const lang::Binding &actual : action->actuals)
+            if (actual.name.text == param.text)
+                value = printExpression(actual.value);
+        const std::string name = param.text;
+        QLineEdit *edit =
+            lineEdit(QStringLiteral("param_") + qs(name), value,
+                     [this, instance, name](const std::string &text) {
+                         push(new commands::SetActualCommand(m_document, instance, name, text));
+                     });
+        edit->setToolTip(tr("An expression (language.md §4); applied when you press Enter"));
+        form->addRow(qs(name), edit);
+    }
+}
+
+void PropertiesDock::addParRows(QFormLayout *form, const lang::Node &node) {
+    const lang::Program &program = m_document->program();
+    const std::string id = node.id, sync = node.name.text;
+    form->addRow(tr("Sync graph"),
+                 nameCombo(QStringLiteral("syncCombo"),
+                           QStringList{QStringLiteral("none")} + namesOf(program.syncs), sync,
+                           [this, id](const std::string &name) {
+                               push(new commands::SetNodeNameCommand(m_document, id, name));
+                           }));
+    const lang::SyncDecl *rules = lang::syncRulesOf(program, node, nullptr);
+    if (!rules)
+        return;
+    for (std::size_t i = 0; i < rules->rules.size(); ++i) {
+        const lang::SyncRule &rule = rules->rules[i];
+        auto *row = new QWidget;
+        auto *layout = new QHBoxLayout(row);
+        layout->setContentsMargins(0, 0, 0, 0);
+        layout->addWidget(
+            new QLabel(QStringLiteral("(%1 %2 %3)")
+                           .arg(rule.kind == lang::SyncKind::Before ? QStringLiteral("before")
+                                                                    : QStringLiteral("with"),
+                                qs(rule.first.text), qs(rule.second.text))));
+        auto *remove = new QPushButton(tr("Remove"));
+        remove->setObjectName(QStringLiteral("removeRule_%1").arg(i));
+        remove->setToolTip(tr("Remove this rule from the sync graph"));
+        connect(remove, &QPushButton::clicked, this, [this, sync, i] {
+            push(new commands::RemoveSyncRuleCommand(m_document, sync, i));
+        });
+        layout->addWidget(remove);
+        form->addRow(i == 0 ? tr("Rules") : QString(), row);
+    }
+
+    // A new rule between two of the par's actions.
+    const lang::SyncGraph graph = lang::SyncGraph::build(node, nullptr);
+    QStringList actions;
+    for (std::size_t v = 0; v < graph.size(); ++v)
+        actions << qs(graph.name(static_cast<int>(v)));
+    auto *row = new QWidget;
+    auto *layout = new QHBoxLayout(row);
+    layout->setContentsMargins(0, 0, 0, 0);
+    auto *kind = new QComboBox;
+    kind->setObjectName(QStringLiteral("newRuleKind"));
+    kind->addItems({QStringLiteral("before"), QStringLiteral("with")});
+    auto *first = new QComboBox;
+    first->setObjectName(QStringLiteral("newRuleFirst"));
+    first->addItems(actions);
+    auto *second = new QComboBox;
+    second->setObjectName(QStringLiteral("newRuleSecond"));
+    second->addItems(actions);
+    auto *add = new QPushButton(tr("Add"));
+    add->setObjectName(QStringLiteral("addRuleButton"));
+    add->setToolTip(tr("Add the rule to the par's sync graph"));
+    const std::size_t count = rules->rules.size();
+    connect(add, &QPushButton::clicked, this, [this, sync, count, kind, first, second] {
+        lang::SyncRule rule;
+        rule.kind = kind->currentIndex() == 0 ? lang::SyncKind::Before : lang::SyncKind::With;
+        rule.first.text = first->currentText().toStdString();
+        rule.second.text = second->currentText().toStdString();
+        push(new commands::AddSyncRuleCommand(m_document, sync, count, rule));
+    });
+    for (QWidget *w : {static_cast<QWidget *>(kind), static_cast<QWidget *>(first),
+                       static_cast<QWidget *>(second), static_cast<QWidget *>(add)})
+        layout->addWidget(w);
+    form->addRow(tr("New rule"), row);
+}
+
+void PropertiesDock::addGuardRows(QFormLayout *form, const lang::Node &node) {
+    const QStringList conditions =
+        QStringList{QStringLiteral("T")} + namesOf(m_document->program().conditions);
+    const std::string id = node.id;
+    for (std::size_t i = 0; i < node.guards.size(); ++i) {
+        const QString label =
+            node.kind == lang::NodeKind::Tq ? tr("Loop while") : tr("Branch %1 if").arg(i + 1);
+        form->addRow(
+            label,
+            nameCombo(QStringLiteral("guard_%1").arg(i), conditions, node.guards[i].condition.text,
+                      [this, id, i](const std::string &condition) {
+                          push(new commands::SetGuardCommand(m_document, id, i, condition));
+                      }));
+    }
+}
+
+} // namespace yalta::editor

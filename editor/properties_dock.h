@@ -1,0 +1,48 @@
+#pragma once
+
+#include <QDockWidget>
+#include <string>
+
+class QFormLayout;
+class QUndoCommand;
+
+namespace yalta::lang {
+struct Node;
+}
+
+namespace yalta::editor {
+
+class PlanDocument;
+
+namespace diagram {
+class DiagramScene;
+}
+
+// The properties of the one node selected in the diagram, editable: an action's instance
+// name, class and actual parameters; a react's event; an alt's number; a par's sync graph
+// and its rules (add, remove); a cond's or a tq's conditions. Each change is one command
+// on the document's undo stack. The form is rebuilt when the selection or the document
+// changes; the document and the scene must outlive it.
+class PropertiesDock : public QDockWidget {
+    Q_OBJECT
+
+public:
+    PropertiesDock(PlanDocument *document, diagram::DiagramScene *scene, QWidget *parent = nullptr);
+
+    // The id of the node shown; empty when none or several are selected.
+    const std::string &nodeId() const { return m_nodeId; }
+
+private:
+    void rebuild();
+    void addActionRows(QFormLayout *form, const lang::Node &node);
+    void addParRows(QFormLayout *form, const lang::Node &node);
+    void addGuardRows(QFormLayout *form, const lang::Node &node);
+    void push(QUndoCommand *command);
+
+    PlanDocument *m_document;
+    diagram::DiagramScene *m_scene;
+    QWidget *m_form = nullptr;
+    std::string m_nodeId;
+};
+
+} // namespace yalta::editor

@@ -1,0 +1,72 @@
+#include "editor/diagram/diagram_scene.h"
+#include "editor/palette_dock.h"
+#include "editor/plan_document.h"
+#include "lang/printer.h"
+
+#include <QListWidget>
+#include <QTest>
+#include <QUndoStack>
+#include <gtest/gtest.h>
+
+namespace yalta::editor {
+namespace {
+
+class PaletteDockTest : public ::testing::Test {
+protected:
+    void SetUp() override {
+        ASSERT_TRUE(
+            m_document.load(QStringLiteral(YALTA_SOURCE_DIR "/plans/synchronisation.yalta")).ok());
+        m_scene.showPlan(m_document.program());
+        QObject::connect(&m_document, &PlanDocument::changed, &m_scene,
+                         [this] { m_scene.showPlan(m_document.program()); });
+    }
+
+    PlanDocument m_document;
+    diagram::DiagramScene m_scene;
+    PaletteDock m_dock{&m_document, &m_scene};
+};
+
+TEST_F(PaletteDockTest, ListsTheConstructsAndTheClasses) {
+    QStringList entries;
+    for (int i = 0; i < m_dock.list()->count(); ++i)
+        entries << m_dock.list()->item(i)->text();
+    EXPECT_EQ(entries, (QStringList{"par", "cond", "alt", "tq", "react", "nothing", "step"}));
+}
+
+TEST_F(PaletteDockTest, InsertsAConstructAfterTheSelectedInstruction) {
+    const std::string original = m_document.text();
+    m_scene.selectIds({"0.0.0.0"}); // act1
+    ASSERT_TRUE(m_dock.insert(QStringLiteral("par")));
+    const lang::Node *par = m_document.findNode("0.0.0.1");
+    ASSERT_NE(par, nullptr);
+    EXPECT_EQ(lang::printNode(*par), "(par none (seq nothing) (seq nothing))");
+    EXPECT_EQ(m_scene.selectedIds(), std::vector<std::string>{"0.0.0.1"});
+    m_document.undoStack()->undo();
+    EXPECT_EQ(m_document.text(), original);
+}
+
+TEST_F(PaletteDockTest, AClassBecomesANewInstanceAndItsActInOneStep) {
+    const std::string original = m_document.text();
+    m_scene.selectIds({"0.0.2"}); // the third branch: at its end
+    m_dock.list()->setCurrentRow(6);
+    QTest::keyClick(m_dock.list(), Qt::Key_Return);
+
+    EXPECT_NE(m_document.program().findAction("step_1"), nullptr);
+    EXPECT_EQ(lang::printNode(*m_document.findNode("0.0.2")),
+              "(seq (act ActAtom act5) (act ActAtom act6) (act ActAtom step_1))");
+    EXPECT_EQ(m_document.errorCount(), 0);
+    EXPECT_EQ(m_document.undoStack()->count(), 1);
+    m_document.undoStack()->undo();
+    EXPECT_EQ(m_document.text(), original);
+}
+
+TEST_F(PaletteDockTest, AltNumbersAreFresh) {
+    ASSERT_TRUE(m_dock.insert(QStringLiteral("alt")));
+    ASSERT_TRUE(m_dock.insert(QStringLiteral("alt")));
+    EXPECT_EQ(m_document.findNode("0.1")->name.text, "1");
+    EXPECT_EQ(m_document.findNode("0.2")->name.text, "2");
+    EXPECT_FALSE(m_dock.insert(QStringLiteral("no_such_class")));
+}
+
+} // namespace
+} // namespace yalta::editor

@@ -1,0 +1,142 @@
+#include "editor/diagram/diagram_scene.h"
+#include "editor/plan_document.h"
+#include "editor/properties_dock.h"
+#include "lang/printer.h"
+
+#include <QComboBox>
+#include <QLabel>
+#include <QLineEdit>
+#include <QPushButton>
+#include <QTest>
+#include <QUndoStack>
+#include <gtest/gtest.h>
+
+namespace yalta::editor {
+namespace {
+
+class PropertiesDockTest : public ::testing::Test {
+protected:
+    void open(const QString &example) {
+        ASSERT_TRUE(m_document.load(QStringLiteral(YALTA_SOURCE_DIR "/plans/") + example).ok());
+        m_scene.showPlan(m_document.program());
+        // The studio's diagram pane relays out on each change; here the test's scene does.
+        QObject::connect(&m_document, &PlanDocument::changed, &m_scene,
+                         [this] { m_scene.showPlan(m_document.program()); });
+    }
+    void select(const std::string &id) { m_scene.selectIds({id}); }
+    template<class T>
+    T *field(const QString &name) {
+        T *widget = m_dock.findChild<T *>(name);
+        EXPECT_NE(widget, nullptr) << name.toStdString();
+        return widget;
+    }
+    // Types into a line edit and presses Enter, as a user would.
+    void type(QLineEdit *edit, const QString &text) {
+        edit->selectAll();
+        QTest::keyClicks(edit, text);
+        QTest::keyClick(edit, Qt::Key_Return);
+    }
+    void choose(QComboBox *combo, const QString &text) {
+        combo->setCurrentText(text);
+        emit combo->textActivated(text);
+    }
+
+    PlanDocument m_document;
+    diagram::DiagramScene m_scene;
+    PropertiesDock m_dock{&m_document, &m_scene};
+};
+
+TEST_F(PropertiesDockTest, ShowsNothingWithoutASelection) {
+    open(QStringLiteral("synchronisation.yalta"));
+    EXPECT_TRUE(m_dock.nodeId().empty());
+    EXPECT_EQ(m_dock.findChild<QLineEdit *>(), nullptr);
+}
+
+TEST_F(PropertiesDockTest, RenamesAnActionInstanceAndSetsItsClass) {
+    open(QStringLiteral("every_construct.yalta"));
+    select("0.1.0.0.0.0"); // b1_approche
+    EXPECT_EQ(m_dock.nodeId(), "0.1.0.0.0.0");
+    QLineEdit *instance = field<QLineEdit>(QStringLiteral("instanceEdit"));
+    ASSERT_NE(instance, nullptr);
+    EXPECT_EQ(instance->text(), QStringLiteral("b1_approche"));
+    QComboBox *cls = field<QComboBox>(QStringLiteral("classCombo"));
+    ASSERT_NE(cls, nullptr);
+    EXPECT_EQ(cls->currentText(), QStringLiteral("aller"));
+
+    type(instance, QStringLiteral("b2_recul"));
+    EXPECT_EQ(m_document.findNode("0.1.0.0.0.0")->name.text, "b2_recul");
+    EXPECT_EQ(m_document.undoStack()->count(), 1);
+
+    m_document.undoStack()->undo();
+    select("0.1.0.0.0.0");
+    choose(field<QComboBox>(QStringLiteral("classCombo")), QStringLiteral("lacher"));
+    EXPECT_EQ(m_document.program().findAction("b1_approche")->className.text, "lacher");
+}
+
+TEST_F(PropertiesDockTest, EditsAnActualParameterExpression) {
+    open(QStringLiteral("every_construct.yalta"));
+    select("0.1.0.0.0.0"); // b1_approche: aller (effecteur bras1) (ou piece) (mode "auto")
+    QLineEdit *mode = field<QLineEdit>(QStringLiteral("param_mode"));
+    ASSERT_NE(mode, nullptr);
+    EXPECT_EQ(mode->text(), QStringLiteral("\"auto\""));
+    QLineEdit *ou = field<QLineEdit>(QStringLiteral("param_ou"));
+    ASSERT_NE(ou, nullptr);
+    EXPECT_EQ(ou->text(), QStringLiteral("piece"));
+
+    type(ou, QStringLiteral("(vec 0.1 0.2 0.3)"));
+
+    EXPECT_NE(m_document.text().find(
+                  "(action b1_approche aller (effecteur bras1) (ou (vec 0.1 0.2 0.3))"),
+              std::string::npos);
+    // The rebuilt form shows the new value.
+    EXPECT_EQ(field<QLineEdit>(QStringLiteral("param_ou"))->text(),
+              QStringLiteral("(vec 0.1 0.2 0.3)"));
+}
+
+TEST_F(PropertiesDockTest, EditsTheSyncRulesOfAPar) {
+    open(QStringLiteral("synchronisation.yalta"));
+    select("0.0");
+    EXPECT_EQ(field<QComboBox>(QStringLiteral("syncCombo"))->currentText(), QStringLiteral("G1"));
+    QPushButton *remove = field<QPushButton>(QStringLiteral("removeRule_0"));
+    ASSERT_NE(remove, nullptr);
+    remove->click();
+    EXPECT_EQ(m_document.program().findSync("G1")->rules.size(), 2u);
+
+    select("0.0");
+    field<QComboBox>(QStringLiteral("newRuleKind"))->setCurrentText(QStringLiteral("with"));
+    field<QComboBox>(QStringLiteral("newRuleFirst"))->setCurrentText(QStringLiteral("act1"));
+    field<QComboBox>(QStringLiteral("newRuleSecond"))->setCurrentText(QStringLiteral("act3"));
+    field<QPushButton>(QStringLiteral("addRuleButton"))->click();
+    EXPECT_NE(
+        m_document.text().find("(sync G1 (before act1 act5) (before act4 act6) (with act1 act3))"),
+        std::string::npos);
+    EXPECT_EQ(m_document.undoStack()->count(), 2);
+}
+
+TEST_F(PropertiesDockTest, SetsTheConditionsOfACondAndATq) {
+    open(QStringLiteral("every_construct.yalta"));
+    select("0.1.0.1");
+    QComboBox *otherwise = field<QComboBox>(QStringLiteral("guard_2"));
+    ASSERT_NE(otherwise, nullptr);
+    EXPECT_EQ(otherwise->currentText(), QStringLiteral("T"));
+    choose(otherwise, QStringLiteral("piece_lourde"));
+    EXPECT_EQ(m_document.findNode("0.1.0.1")->guards[2].condition.text, "piece_lourde");
+
+    select("0.1");
+    QComboBox *loop = field<QComboBox>(QStringLiteral("guard_0"));
+    ASSERT_NE(loop, nullptr);
+    EXPECT_EQ(loop->currentText(), QStringLiteral("encore"));
+}
+
+TEST_F(PropertiesDockTest, SetsAReactEventAndAnAltNumber) {
+    open(QStringLiteral("every_construct.yalta"));
+    select("0.0");
+    choose(field<QComboBox>(QStringLiteral("eventCombo")), QStringLiteral("reprise"));
+    EXPECT_EQ(m_document.findNode("0.0")->name.text, "reprise");
+    select("0.2");
+    type(field<QLineEdit>(QStringLiteral("altNumberEdit")), QStringLiteral("9"));
+    EXPECT_EQ(m_document.findNode("0.2")->name.text, "9");
+}
+
+} // namespace
+} // namespace yalta::editor
