@@ -6,6 +6,7 @@
 #include "editor/diagram/diagram_scene.h"
 #include "editor/plan_document.h"
 
+#include <QIcon>
 #include <QListWidget>
 #include <QUndoStack>
 
@@ -110,6 +111,10 @@ void PaletteDock::reload() {
     m_list->addItems(kConstructs);
     for (const lang::ClassDecl &cls : m_document->program().classes) {
         auto *item = new QListWidgetItem(QString::fromStdString(cls.name.text), m_list);
+        // The kind's icon, as on the diagram's boxes.
+        item->setIcon(QIcon(QStringLiteral(":/icons/diagram/%1.svg")
+                                .arg(QString::fromLatin1(lang::classKindName(
+                                    cls.kind.value_or(lang::ClassKind::Atomic))))));
         item->setToolTip(tr("A new %1 action of class %2")
                              .arg(QString::fromLatin1(lang::classKindName(
                                       cls.kind.value_or(lang::ClassKind::Atomic))),

@@ -236,7 +236,8 @@ void NodeItem::paintConstruct(QPainter *painter, bool detailed) const {
         painter->drawRoundedRect(m_box.rect, kRadius, kRadius);
         if (detailed && m_iteration > 0) {
             painter->setFont(m_style.font(TextRole::Caption));
-            painter->drawText(m_box.rect.adjusted(0, 0, -6, -2), Qt::AlignRight | Qt::AlignBottom,
+            // Bottom left: the loop-back arrow runs along the right side.
+            painter->drawText(m_box.rect.adjusted(8, 0, 0, -2), Qt::AlignLeft | Qt::AlignBottom,
                               QStringLiteral("×%1").arg(m_iteration));
         }
     } else if (m_status && m_box.shape != BoxShape::Seq) {
