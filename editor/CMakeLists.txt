@@ -15,6 +15,8 @@ add_library(yalta_editor STATIC
     edit_actions.h
     palette_dock.cpp
     palette_dock.h
+    palette_list.cpp
+    palette_list.h
     plan_snippet.cpp
     properties_dock.cpp
     properties_dock.h

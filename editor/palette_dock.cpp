@@ -4,10 +4,15 @@
 #include "editor/commands/insert_nodes_command.h"
 #include "editor/commands/node_path.h"
 #include "editor/diagram/diagram_scene.h"
+#include "editor/diagram/node_item.h"
+#include "editor/palette_list.h"
 #include "editor/plan_document.h"
 
+#include <QDropEvent>
+#include <QGraphicsView>
 #include <QIcon>
 #include <QListWidget>
+#include <QMimeData>
 #include <QUndoStack>
 
 namespace yalta::editor {
@@ -95,14 +100,59 @@ PaletteDock::PaletteDock(PlanDocument *document, diagram::DiagramScene *scene, Q
     : QDockWidget(tr("Palette"), parent)
     , m_document(document)
     , m_scene(scene)
-    , m_list(new QListWidget(this)) {
+    , m_list(new PaletteList(this)) {
     setObjectName(QStringLiteral("paletteDock"));
     m_list->setObjectName(QStringLiteral("paletteList"));
-    m_list->setToolTip(tr("Double-click or press Enter to insert after the selected node"));
+    m_list->setToolTip(tr("Double-click or press Enter to insert after the selected node, "
+                          "or drag onto a node of the diagram"));
     setWidget(m_list);
     connect(m_list, &QListWidget::itemActivated, this, &PaletteDock::activate);
     connect(m_document, &PlanDocument::changed, this, &PaletteDock::reload);
     reload();
+}
+
+void PaletteDock::acceptDropsOn(QGraphicsView *view) {
+    m_dropView = view;
+    view->setAcceptDrops(true);
+    view->viewport()->setAcceptDrops(true);
+    view->viewport()->installEventFilter(this);
+}
+
+// Drops reach the view's viewport; the scene's items take none, so the palette handles
+// them before the view would hand them to the scene.
+bool PaletteDock::eventFilter(QObject *watched, QEvent *event) {
+    if (!m_dropView || watched != m_dropView->viewport())
+        return QDockWidget::eventFilter(watched, event);
+    const QString format = QString::fromLatin1(PaletteList::kMimeType);
+    switch (event->type()) {
+    case QEvent::DragEnter:
+    case QEvent::DragMove: {
+        auto *drag = static_cast<QDropEvent *>(event);
+        if (!drag->mimeData()->hasFormat(format))
+            return false;
+        drag->acceptProposedAction();
+        return true;
+    }
+    case QEvent::Drop: {
+        auto *drop = static_cast<QDropEvent *>(event);
+        if (!drop->mimeData()->hasFormat(format))
+            return false;
+        // The deepest node under the cursor is where the entry goes (after it, or at the
+        // end of a seq); on the background, at the end of the plan.
+        std::vector<std::string> target;
+        for (QGraphicsItem *item : m_dropView->items(drop->position().toPoint()))
+            if (item->type() == diagram::NodeItem::Type) {
+                target.push_back(static_cast<diagram::NodeItem *>(item)->nodeId());
+                break;
+            }
+        m_scene->selectIds(target);
+        insert(QString::fromUtf8(drop->mimeData()->data(format)));
+        drop->acceptProposedAction();
+        return true;
+    }
+    default:
+        return QDockWidget::eventFilter(watched, event);
+    }
 }
 
 void PaletteDock::reload() {

@@ -5,6 +5,7 @@
 
 class QListWidget;
 class QListWidgetItem;
+class QGraphicsView;
 
 namespace yalta::editor {
 
@@ -19,6 +20,7 @@ class DiagramScene;
 // instruction, or at the end of a selected seq, or at the end of the plan: a construct
 // with placeholder branches (`nothing`), a class as a new instance of it (named after the
 // class, numbered to be unique) and its act, in one undo step. The new node is selected.
+// An entry dragged onto a node of the diagram is inserted there in the same way.
 class PaletteDock : public QDockWidget {
     Q_OBJECT
 
@@ -29,6 +31,11 @@ public:
     // Inserts the entry with this text ("par", "cond", ..., or a class name); false when
     // there is no plan or no such entry.
     bool insert(const QString &entry);
+    // Accepts entries dropped on this view of the diagram's scene.
+    void acceptDropsOn(QGraphicsView *view);
+
+protected:
+    bool eventFilter(QObject *watched, QEvent *event) override;
 
 private:
     void reload();
@@ -37,6 +44,7 @@ private:
     PlanDocument *m_document;
     diagram::DiagramScene *m_scene;
     QListWidget *m_list;
+    QGraphicsView *m_dropView = nullptr;
 };
 
 } // namespace yalta::editor

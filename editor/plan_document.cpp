@@ -7,6 +7,7 @@
 
 #include <QFile>
 #include <QFileInfo>
+#include <QSaveFile>
 #include <QUndoStack>
 #include <algorithm>
 
@@ -46,6 +47,23 @@ Status PlanDocument::load(const QString &path) {
     m_syntaxOk = analysis.syntaxOk;
     m_undoStack->clear();
     emit edited(DocumentChange{DocumentChange::Kind::Whole, {}});
+    emit changed();
+    return succeeded();
+}
+
+Status PlanDocument::save(const QString &path) {
+    const QString target = path.isEmpty() ? m_filePath : path;
+    if (target.isEmpty())
+        return Status::failure("the plan has no file yet: choose one");
+    QSaveFile file(target);
+    const auto size = static_cast<qint64>(m_text.size());
+    if (!file.open(QIODevice::WriteOnly) || file.write(m_text.data(), size) != size
+        || !file.commit())
+        return Status::failure("cannot write '" + target.toStdString()
+                               + "': " + file.errorString().toStdString());
+    m_filePath = QFileInfo(target).absoluteFilePath();
+    m_fileText = m_text;
+    m_undoStack->setClean();
     emit changed();
     return succeeded();
 }

@@ -34,6 +34,10 @@ public:
     // Reads and analyses the file. On failure (unreadable, too large) the document is left
     // as it was, nothing is emitted, and the error says why.
     Status load(const QString &path);
+    // Writes the document's text to path (its own file when path is empty) atomically
+    // (QSaveFile); the document then belongs to that file and is unmodified. On failure
+    // nothing changes and the error says why.
+    Status save(const QString &path = {});
 
     const QString &filePath() const { return m_filePath; }
     QString displayName() const;                               // the file's name, or "untitled"

@@ -1,6 +1,7 @@
 #include "app/studio/main_window.h"
 
 #include "editor/diagnostics_dock.h"
+#include "editor/diagram/diagram_view.h"
 #include "editor/diagram_pane.h"
 #include "editor/edit_actions.h"
 #include "editor/palette_dock.h"
@@ -53,6 +54,7 @@ MainWindow::MainWindow(QWidget *parent)
     setCentralWidget(m_splitter);
     addDockWidget(Qt::BottomDockWidgetArea, m_diagnosticsDock);
     addDockWidget(Qt::LeftDockWidgetArea, m_paletteDock);
+    m_paletteDock->acceptDropsOn(m_diagramPane->view());
     addDockWidget(Qt::RightDockWidgetArea, m_propertiesDock);
     m_countsLabel->setObjectName(QStringLiteral("countsLabel"));
     m_countsLabel->setToolTip(tr("Errors and warnings in the plan"));
@@ -88,6 +90,10 @@ void MainWindow::readSettings() {
 }
 
 void MainWindow::closeEvent(QCloseEvent *event) {
+    if (!maybeKeepEdits()) {
+        event->ignore();
+        return;
+    }
     writeSettings();
     event->accept();
 }
@@ -98,6 +104,18 @@ void MainWindow::createActions() {
     openAction->setObjectName(QStringLiteral("openAction"));
     openAction->setShortcuts(QKeySequence::Open);
     openAction->setStatusTip(tr("Open a plan file"));
+    QAction *saveAction = fileMenu->addAction(tr("&Save"), this, &MainWindow::save);
+    saveAction->setObjectName(QStringLiteral("saveAction"));
+    saveAction->setShortcuts(QKeySequence::Save);
+    saveAction->setStatusTip(tr("Save the plan in its canonical form"));
+    QAction *saveAsAction = fileMenu->addAction(tr("Save &As…"), this, &MainWindow::saveAs);
+    saveAsAction->setObjectName(QStringLiteral("saveAsAction"));
+    // Some platform themes bind nothing to SaveAs (DESIGN.md §4).
+    QList<QKeySequence> saveAsKeys = QKeySequence::keyBindings(QKeySequence::SaveAs);
+    if (saveAsKeys.isEmpty())
+        saveAsKeys = {QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_S)};
+    saveAsAction->setShortcuts(saveAsKeys);
+    saveAsAction->setStatusTip(tr("Save the plan in another file"));
     fileMenu->addSeparator();
     QAction *quitAction = fileMenu->addAction(tr("&Quit"), this, &QWidget::close);
     quitAction->setObjectName(QStringLiteral("quitAction"));
@@ -155,11 +173,43 @@ void MainWindow::open() {
     const QString path = QFileDialog::getOpenFileName(
         this, tr("Open plan"), m_document->filePath().isEmpty() ? QString() : dir,
         tr("YALTA plans (*.yalta);;All files (*)"));
-    if (path.isEmpty())
+    if (path.isEmpty() || !maybeKeepEdits())
         return;
     const Status opened = openFile(path);
     if (!opened.ok())
         QMessageBox::warning(this, tr("Open plan"), QString::fromStdString(opened.error()));
+}
+
+bool MainWindow::save() {
+    if (m_document->filePath().isEmpty())
+        return saveAs();
+    const Status saved = m_document->save();
+    if (!saved.ok())
+        QMessageBox::warning(this, tr("Save plan"), QString::fromStdString(saved.error()));
+    return saved.ok();
+}
+
+bool MainWindow::saveAs() {
+    const QString path = QFileDialog::getSaveFileName(this, tr("Save plan"), m_document->filePath(),
+                                                      tr("YALTA plans (*.yalta);;All files (*)"));
+    if (path.isEmpty())
+        return false;
+    const Status saved = m_document->save(path);
+    if (!saved.ok())
+        QMessageBox::warning(this, tr("Save plan"), QString::fromStdString(saved.error()));
+    return saved.ok();
+}
+
+bool MainWindow::maybeKeepEdits() {
+    if (!m_document->isModified())
+        return true;
+    const QMessageBox::StandardButton answer = QMessageBox::warning(
+        this, tr("Unsaved edits"),
+        tr("%1 has edits that are not saved.").arg(m_document->displayName()),
+        QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
+    if (answer == QMessageBox::Save)
+        return save();
+    return answer == QMessageBox::Discard;
 }
 
 void MainWindow::about() {

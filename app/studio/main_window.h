@@ -54,6 +54,10 @@ protected:
 private:
     void createActions();
     void open();
+    bool save();
+    bool saveAs();
+    // Asks what to do with unsaved edits; false when the user cancels.
+    bool maybeKeepEdits();
     void about();
     void goToDiagnostic(int line, int column);
     void documentChanged();

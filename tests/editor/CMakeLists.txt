@@ -15,6 +15,7 @@ add_executable(yalta_gui_tests
     edit_actions_test.cpp
     properties_dock_test.cpp
     palette_dock_test.cpp
+    document_save_test.cpp
 )
 target_link_libraries(yalta_gui_tests PRIVATE
     yalta::studio_app yalta::editor Qt6::Test GTest::gtest yalta::warnings)

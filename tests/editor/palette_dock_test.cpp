@@ -1,9 +1,15 @@
 #include "editor/diagram/diagram_scene.h"
+#include "editor/diagram/diagram_view.h"
+#include "editor/diagram/node_item.h"
 #include "editor/palette_dock.h"
+#include "editor/palette_list.h"
 #include "editor/plan_document.h"
 #include "lang/printer.h"
 
+#include <QApplication>
+#include <QDropEvent>
 #include <QListWidget>
+#include <QMimeData>
 #include <QTest>
 #include <QUndoStack>
 #include <gtest/gtest.h>
@@ -66,6 +72,36 @@ TEST_F(PaletteDockTest, AltNumbersAreFresh) {
     EXPECT_EQ(m_document.findNode("0.1")->name.text, "1");
     EXPECT_EQ(m_document.findNode("0.2")->name.text, "2");
     EXPECT_FALSE(m_dock.insert(QStringLiteral("no_such_class")));
+}
+
+TEST_F(PaletteDockTest, AnEntryDroppedOnANodeGoesAfterIt) {
+    diagram::DiagramView view(&m_scene);
+    view.resize(800, 600);
+    m_dock.acceptDropsOn(&view);
+    view.show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(&view));
+    view.setZoom(1.0);
+    view.centerOn(m_scene.nodeItem("0.0.1.0")->box().rect.center()); // act3
+    const QPoint target = view.mapFromScene(m_scene.nodeItem("0.0.1.0")->box().rect.center());
+
+    // What dragging "nothing" out of the palette carries.
+    const QList<QListWidgetItem *> entry =
+        m_dock.list()->findItems(QStringLiteral("nothing"), Qt::MatchExactly);
+    ASSERT_EQ(entry.size(), 1);
+    QMimeData *data = static_cast<PaletteList *>(m_dock.list())->mimeData({entry.front()});
+    ASSERT_NE(data, nullptr);
+    EXPECT_EQ(data->text(), QStringLiteral("nothing"));
+    // Qt delivers a drop only to the widget that accepted the drag's entry.
+    QDragEnterEvent enter(target, Qt::CopyAction, data, Qt::LeftButton, Qt::NoModifier);
+    QApplication::sendEvent(view.viewport(), &enter);
+    EXPECT_TRUE(enter.isAccepted());
+    QDropEvent drop(QPointF(target), Qt::CopyAction, data, Qt::LeftButton, Qt::NoModifier);
+    QApplication::sendEvent(view.viewport(), &drop);
+    delete data;
+
+    EXPECT_TRUE(drop.isAccepted());
+    EXPECT_EQ(lang::printNode(*m_document.findNode("0.0.1")),
+              "(seq (act ActAtom act3) nothing (act ActAtom act4))");
 }
 
 } // namespace

@@ -301,12 +301,18 @@ TEST_F(PlanCommandsTest, BuildTheSynchronisationPlanThroughCommands) {
         test::loadExample(QStringLiteral(YALTA_SOURCE_DIR "/plans/synchronisation.yalta"))));
     EXPECT_EQ(m_document.text(), expected);
     EXPECT_TRUE(m_document.diagnostics().empty());
+    // Saved and opened again, it is the same text.
+    const QString saved = m_files.path(QStringLiteral("built.yalta"));
+    ASSERT_TRUE(m_document.save(saved).ok());
+    PlanDocument reopened;
+    ASSERT_TRUE(reopened.load(saved).ok());
+    EXPECT_EQ(reopened.text(), expected);
 
     // And back to the start, one edit at a time.
     while (stack.canUndo())
         stack.undo();
     EXPECT_NE(m_document.text().find("(seq nothing)"), std::string::npos);
-    EXPECT_FALSE(m_document.isModified());
+    EXPECT_TRUE(m_document.isModified()); // the saved state is the built plan
 }
 
 } // namespace
