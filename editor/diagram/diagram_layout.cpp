@@ -2,7 +2,24 @@
 
 namespace yalta::editor::diagram {
 
-int DiagramLayout::find(const std::string &id) const {
+DiagramLayout::DiagramLayout(const DiagramLayout &other)
+    : boxes(other.boxes)
+    , syncs(other.syncs)
+    , bounds(other.bounds) {
+    index();
+}
+
+DiagramLayout &DiagramLayout::operator=(const DiagramLayout &other) {
+    if (this != &other) {
+        boxes = other.boxes;
+        syncs = other.syncs;
+        bounds = other.bounds;
+        index();
+    }
+    return *this;
+}
+
+int DiagramLayout::find(std::string_view id) const {
     const auto it = m_byId.find(id);
     return it == m_byId.end() ? -1 : it->second;
 }

@@ -5,6 +5,7 @@
 #include <QPointF>
 #include <QRectF>
 #include <string>
+#include <string_view>
 #include <unordered_map>
 #include <vector>
 
@@ -80,8 +81,16 @@ struct DiagramLayout {
     std::vector<SyncLink> syncs;
     QRectF bounds;
 
+    DiagramLayout() = default;
+    // A copy indexes its own boxes. A move keeps the index: moving the vector keeps its
+    // elements (and the ids the index views) where they are.
+    DiagramLayout(const DiagramLayout &other);
+    DiagramLayout &operator=(const DiagramLayout &other);
+    DiagramLayout(DiagramLayout &&) noexcept = default;
+    DiagramLayout &operator=(DiagramLayout &&) noexcept = default;
+
     // The box of a node id, or -1. Valid once index() has run over the final boxes.
-    int find(const std::string &id) const;
+    int find(std::string_view id) const;
     void index();
 
     bool operator==(const DiagramLayout &other) const {
@@ -89,7 +98,7 @@ struct DiagramLayout {
     }
 
 private:
-    std::unordered_map<std::string, int> m_byId;
+    std::unordered_map<std::string_view, int> m_byId; // views boxes[i].id
 };
 
 } // namespace yalta::editor::diagram

@@ -4,6 +4,9 @@
 #include "editor/diagram/node_item.h"
 #include "editor/diagram/sync_item.h"
 
+#include <QGraphicsSceneHelpEvent>
+#include <QGraphicsView>
+#include <QToolTip>
 #include <unordered_set>
 
 namespace yalta::editor::diagram {
@@ -66,7 +69,7 @@ void DiagramScene::showLayout(DiagramLayout layout) {
             addItem(m_nodeItems.back());
         }
         NodeItem *item = m_nodeItems[i];
-        m_byId.emplace(box.id, item);
+        m_byId.emplace(item->nodeId(), item);
         const auto kept = statuses.find(box.id);
         item->setStatus(kept == statuses.end() ? std::nullopt : kept->second.first);
         item->setIteration(kept == statuses.end() ? 0 : kept->second.second);
@@ -82,6 +85,28 @@ void DiagramScene::showLayout(DiagramLayout layout) {
     setItemIndexMethod(BspTreeIndex);
     setSceneRect(m_layout.bounds.adjusted(-kMargin, -kMargin, kMargin, kMargin));
     selectIds(selected);
+}
+
+// The tooltip of the topmost node or rule under the cursor, made only when asked.
+void DiagramScene::helpEvent(QGraphicsSceneHelpEvent *event) {
+    const auto *view =
+        event->widget() ? qobject_cast<QGraphicsView *>(event->widget()->parentWidget()) : nullptr;
+    const QTransform transform = view ? view->transform() : QTransform();
+    QString text;
+    for (QGraphicsItem *item :
+         items(event->scenePos(), Qt::IntersectsItemShape, Qt::DescendingOrder, transform)) {
+        if (item->type() == NodeItem::Type)
+            text = static_cast<NodeItem *>(item)->toolTipText();
+        else if (item->type() == SyncItem::Type)
+            text = static_cast<SyncItem *>(item)->toolTipText();
+        if (!text.isEmpty())
+            break;
+    }
+    if (text.isEmpty())
+        QToolTip::hideText();
+    else
+        QToolTip::showText(event->screenPos(), text, event->widget());
+    event->setAccepted(!text.isEmpty());
 }
 
 DiagramScene::~DiagramScene() {

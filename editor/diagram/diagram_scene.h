@@ -6,6 +6,7 @@
 
 #include <QGraphicsScene>
 #include <string>
+#include <string_view>
 #include <unordered_map>
 #include <vector>
 
@@ -48,6 +49,9 @@ public:
     std::vector<std::string> selectedIds() const;
     void selectIds(const std::vector<std::string> &ids);
 
+protected:
+    void helpEvent(QGraphicsSceneHelpEvent *event) override;
+
 private:
     void showLayout(DiagramLayout layout);
     void forgetItems();
@@ -56,7 +60,8 @@ private:
     DiagramLayout m_layout;
     std::vector<NodeItem *> m_nodeItems; // in the layout's preorder
     std::vector<SyncItem *> m_syncItems;
-    std::unordered_map<std::string, NodeItem *> m_byId;
+    // Keys view the ids held by the items' boxes; rebuilt whenever those change.
+    std::unordered_map<std::string_view, NodeItem *> m_byId;
 };
 
 } // namespace yalta::editor::diagram

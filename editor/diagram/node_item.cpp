@@ -48,9 +48,12 @@ void NodeItem::setBox(const NodeBox &box) {
 
 void NodeItem::describe() {
     setZValue(m_box.depth);
-    setToolTip(qs(m_box.subtitle.empty()
-                      ? m_box.id
-                      : m_box.title + " : " + m_box.subtitle + "  (" + m_box.id + ")"));
+}
+
+QString NodeItem::toolTipText() const {
+    if (m_box.subtitle.empty())
+        return qs(m_box.id);
+    return qs(m_box.title + " : " + m_box.subtitle + "  (" + m_box.id + ")");
 }
 
 void NodeItem::setStatus(std::optional<exec::NodeStatus> status) {

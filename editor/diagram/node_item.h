@@ -34,6 +34,10 @@ public:
     void setIteration(int iteration);
     int iteration() const { return m_iteration; }
 
+    // What the diagram's tooltip says of the node (made when asked: a tooltip stored in
+    // every item would cost thousands of strings per layout).
+    QString toolTipText() const;
+
     int type() const override { return Type; }
     QRectF boundingRect() const override;
     void paint(QPainter *painter, const QStyleOptionGraphicsItem *option, QWidget *widget) override;

@@ -6,6 +6,7 @@
 #include <QGraphicsScene>
 #include <QPainter>
 #include <QPainterPath>
+#include <QPainterPathStroker>
 #include <QStyleOptionGraphicsItem>
 #include <algorithm>
 #include <cmath>
@@ -36,12 +37,27 @@ void SyncItem::setLink(SyncLink link) {
 
 void SyncItem::describe() {
     setZValue(1e6); // above every node
+}
+
+QString SyncItem::toolTipText() const {
     const bool with = m_link.kind == lang::SyncKind::With;
-    setToolTip(QStringLiteral("%1: (%2 %3 %4)")
-                   .arg(QString::fromStdString(m_link.syncName),
-                        with ? QStringLiteral("with") : QStringLiteral("before"),
-                        QString::fromStdString(m_link.fromId),
-                        QString::fromStdString(m_link.toId)));
+    return QStringLiteral("%1: (%2 %3 %4)")
+        .arg(QString::fromStdString(m_link.syncName),
+             with ? QStringLiteral("with") : QStringLiteral("before"),
+             QString::fromStdString(m_link.fromId), QString::fromStdString(m_link.toId));
+}
+
+QPainterPath SyncItem::path() const {
+    QPainterPath path(m_link.from);
+    path.cubicTo(m_link.control1(), m_link.control2(), m_link.to);
+    return path;
+}
+
+// Only the line itself: a long link's bounding rect covers boxes it passes by.
+QPainterPath SyncItem::shape() const {
+    QPainterPathStroker stroker;
+    stroker.setWidth(8);
+    return stroker.createStroke(path());
 }
 
 QRectF SyncItem::boundingRect() const {
@@ -66,8 +82,7 @@ void SyncItem::paint(QPainter *painter, const QStyleOptionGraphicsItem *, QWidge
     const QColor ink = m_style.syncInk(with);
     painter->setRenderHint(QPainter::Antialiasing);
     painter->setBrush(Qt::NoBrush);
-    QPainterPath path(m_link.from);
-    path.cubicTo(m_link.control1(), m_link.control2(), m_link.to);
+    const QPainterPath path = this->path();
     if (with) {
         // A double line: a wide dashed stroke hollowed out by a narrow one in the
         // background colour, which follows a curve as well as a straight line.

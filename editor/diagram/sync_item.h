@@ -3,6 +3,7 @@
 #include "editor/diagram/diagram_layout.h"
 
 #include <QGraphicsItem>
+#include <QPainterPath>
 
 namespace yalta::editor::diagram {
 
@@ -20,12 +21,16 @@ public:
     const SyncLink &link() const { return m_link; }
     void setLink(SyncLink link);
 
+    QString toolTipText() const;
+
     int type() const override { return Type; }
     QRectF boundingRect() const override;
+    QPainterPath shape() const override;
     void paint(QPainter *painter, const QStyleOptionGraphicsItem *option, QWidget *widget) override;
 
 private:
     void describe();
+    QPainterPath path() const;
 
     SyncLink m_link;
     const DiagramStyle &m_style;

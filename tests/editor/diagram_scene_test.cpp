@@ -143,6 +143,17 @@ TEST(DiagramSceneTest, SyncItemsAreDrawnAboveNodes) {
     EXPECT_GT(scene.nodeItem("0.0.0.0")->zValue(), scene.nodeItem("0.0")->zValue());
 }
 
+TEST(DiagramSceneTest, TooltipsNameTheNodeAndTheRule) {
+    DiagramScene scene;
+    scene.showPlan(loadExample(QStringLiteral(YALTA_SOURCE_DIR "/plans/synchronisation.yalta")));
+    EXPECT_EQ(scene.nodeItem("0.0.0.0")->toolTipText(), QStringLiteral("act1 : step  (0.0.0.0)"));
+    const SyncItem *before = scene.syncItems()[1]; // (before act1 act5), arching over act3
+    EXPECT_EQ(before->toolTipText(), QStringLiteral("G1: (before 0.0.0.0 0.0.2.0)"));
+    // Only the line is the rule's shape, not the boxes it passes over.
+    EXPECT_FALSE(before->shape().contains(scene.nodeItem("0.0.1.0")->box().rect.center()));
+    EXPECT_TRUE(before->shape().contains(before->link().from));
+}
+
 TEST(DiagramSceneTest, ExportsSvgAndPng) {
     DiagramScene scene;
     scene.showPlan(loadExample(QStringLiteral(YALTA_SOURCE_DIR "/plans/every_construct.yalta")));
