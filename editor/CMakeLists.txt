@@ -13,6 +13,8 @@ add_library(yalta_editor STATIC
     document_change.h
     edit_actions.cpp
     edit_actions.h
+    node_search.cpp
+    node_search.h
     palette_dock.cpp
     palette_dock.h
     palette_list.cpp

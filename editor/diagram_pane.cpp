@@ -3,11 +3,14 @@
 #include "editor/diagram/diagram_export.h"
 #include "editor/diagram/diagram_scene.h"
 #include "editor/diagram/diagram_view.h"
+#include "editor/diagram/node_item.h"
+#include "editor/node_search.h"
 #include "editor/plan_document.h"
 
 #include <QAction>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QLineEdit>
 #include <QMessageBox>
 #include <QToolBar>
 #include <QVBoxLayout>
@@ -22,7 +25,8 @@ DiagramPane::DiagramPane(PlanDocument *document, QWidget *parent)
     , m_fitAction(new QAction(tr("&Fit to Window"), this))
     , m_zoomInAction(new QAction(tr("Zoom &In"), this))
     , m_zoomOutAction(new QAction(tr("Zoom &Out"), this))
-    , m_exportAction(new QAction(tr("&Export Diagram…"), this)) {
+    , m_exportAction(new QAction(tr("&Export Diagram…"), this))
+    , m_search(new QLineEdit(this)) {
     setObjectName(QStringLiteral("diagramPane"));
     m_fitAction->setObjectName(QStringLiteral("fitAction"));
     m_fitAction->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_0));
@@ -41,6 +45,23 @@ DiagramPane::DiagramPane(PlanDocument *document, QWidget *parent)
     auto *toolBar = new QToolBar(this);
     toolBar->setObjectName(QStringLiteral("diagramToolBar"));
     toolBar->addActions({m_fitAction, m_zoomInAction, m_zoomOutAction, m_exportAction});
+    toolBar->addSeparator();
+    m_search->setObjectName(QStringLiteral("searchEdit"));
+    m_search->setPlaceholderText(tr("Find a node…"));
+    m_search->setClearButtonEnabled(true);
+    m_search->setMaximumWidth(240);
+    m_search->setToolTip(tr("Find actions by instance name, class or parameter value, and "
+                            "events (Enter selects them)"));
+    toolBar->addWidget(m_search);
+    auto *findAction = new QAction(tr("Find"), this);
+    findAction->setShortcuts(QKeySequence::Find);
+    findAction->setShortcutContext(Qt::WidgetWithChildrenShortcut);
+    connect(findAction, &QAction::triggered, m_search, [this] {
+        m_search->setFocus();
+        m_search->selectAll();
+    });
+    addAction(findAction);
+    connect(m_search, &QLineEdit::returnPressed, this, [this] { search(m_search->text()); });
     auto *layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
     layout->setSpacing(0);
@@ -64,6 +85,16 @@ void DiagramPane::reload() {
         m_shownFile = m_document->filePath();
         m_view->fitToWindow(); // and again when the window is laid out
     }
+}
+
+int DiagramPane::search(const QString &query) {
+    const std::vector<std::string> found =
+        findNodes(m_document->program(), query.trimmed().toStdString());
+    m_scene->selectIds(found);
+    if (!found.empty())
+        if (const diagram::NodeItem *first = m_scene->nodeItem(found.front()))
+            m_view->ensureVisible(first->box().rect);
+    return static_cast<int>(found.size());
 }
 
 bool DiagramPane::exportTo(const QString &path, QString *error) {

@@ -3,6 +3,7 @@
 #include <QWidget>
 
 class QAction;
+class QLineEdit;
 
 namespace yalta::editor {
 
@@ -13,7 +14,8 @@ class DiagramScene;
 class DiagramView;
 } // namespace diagram
 
-// The document's diagram with its tool bar (fit, zoom in and out, export as SVG or PNG).
+// The document's diagram with its tool bar (fit, zoom in and out, export as SVG or PNG,
+// a search box that finds nodes by name, class or parameter value).
 // It lays the plan out again whenever the document changes and its syntax is OK; a text
 // that does not parse leaves the last good diagram in place. The document must outlive it.
 class DiagramPane : public QWidget {
@@ -28,6 +30,10 @@ public:
     QAction *zoomInAction() const { return m_zoomInAction; }
     QAction *zoomOutAction() const { return m_zoomOutAction; }
     QAction *exportAction() const { return m_exportAction; }
+    QLineEdit *searchEdit() const { return m_search; }
+
+    // Selects the nodes findNodes() finds and brings the first into view; how many.
+    int search(const QString &query);
 
     // Writes the diagram to path, SVG or PNG after its suffix; the error says why not.
     bool exportTo(const QString &path, QString *error = nullptr);
@@ -43,6 +49,7 @@ private:
     QAction *m_zoomInAction;
     QAction *m_zoomOutAction;
     QAction *m_exportAction;
+    QLineEdit *m_search;
     QString m_shownFile; // the file whose diagram is shown: a new file is fitted
 };
 

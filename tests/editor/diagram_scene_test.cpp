@@ -4,12 +4,14 @@
 #include "editor/diagram/node_item.h"
 #include "editor/diagram/sync_item.h"
 #include "editor/diagram_pane.h"
+#include "editor/node_search.h"
 #include "editor/plan_document.h"
 #include "tests/editor/example_plans.h"
 #include "tests/editor/plan_files.h"
 
 #include <QApplication>
 #include <QImage>
+#include <QLineEdit>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QWheelEvent>
@@ -233,6 +235,32 @@ TEST(DiagramSceneTest, PaneFollowsTheDocument) {
         document.load(files.write(QStringLiteral("broken.yalta"), "(plan p (params) (seq")).ok());
     EXPECT_FALSE(document.syntaxOk());
     EXPECT_EQ(pane.scene()->nodeItems().size(), 2u);
+}
+
+TEST(DiagramSceneTest, SearchFindsNodesByNameClassAndParameter) {
+    PlanDocument document;
+    ASSERT_TRUE(
+        document.load(QStringLiteral(YALTA_SOURCE_DIR "/plans/every_construct.yalta")).ok());
+    DiagramPane pane(&document);
+
+    // By instance name, case-insensitively.
+    EXPECT_EQ(findNodes(document.program(), "B1_"),
+              (std::vector<std::string>{"0.1.0.0.0.0", "0.1.0.0.0.1", "0.1.0.0.0.2"}));
+    // By class: suivre is b2_suivi's class, and no other's.
+    EXPECT_EQ(findNodes(document.program(), "suivre"), std::vector<std::string>{"0.1.0.0.1.1.0.0"});
+    // By a parameter's text: (ou *bras2.home) is b2_recul's.
+    EXPECT_EQ(findNodes(document.program(), "*bras2.home"),
+              std::vector<std::string>{"0.1.0.0.1.2"});
+    // An event.
+    EXPECT_EQ(findNodes(document.program(), "porte"), std::vector<std::string>{"0.0"});
+    EXPECT_TRUE(findNodes(document.program(), "").empty());
+
+    QTest::keyClicks(pane.searchEdit(), QStringLiteral("mesure"));
+    QTest::keyClick(pane.searchEdit(), Qt::Key_Return);
+    // The action mesure (class mesurer): found by its name and its class, once.
+    EXPECT_EQ(pane.scene()->selectedIds(), std::vector<std::string>{"0.1.0.0.1.1.1.0"});
+    EXPECT_EQ(pane.search(QStringLiteral("no such thing")), 0);
+    EXPECT_TRUE(pane.scene()->selectedIds().empty());
 }
 
 } // namespace
