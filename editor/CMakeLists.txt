@@ -67,6 +67,8 @@ add_library(yalta_editor STATIC
     diagram/diagram_view.h
     diagram/layout_engine.cpp
     diagram/layout_engine.h
+    diagram/minimap_widget.cpp
+    diagram/minimap_widget.h
     diagram/node_item.cpp
     diagram/node_item.h
     diagram/sync_item.cpp

@@ -3,13 +3,16 @@
 #include "editor/diagram/diagram_export.h"
 #include "editor/diagram/diagram_scene.h"
 #include "editor/diagram/diagram_view.h"
+#include "editor/diagram/minimap_widget.h"
 #include "editor/diagram/node_item.h"
 #include "editor/node_search.h"
 #include "editor/plan_document.h"
 
 #include <QAction>
+#include <QEvent>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QGraphicsScene>
 #include <QLineEdit>
 #include <QMessageBox>
 #include <QToolBar>
@@ -26,7 +29,8 @@ DiagramPane::DiagramPane(PlanDocument *document, QWidget *parent)
     , m_zoomInAction(new QAction(tr("Zoom &In"), this))
     , m_zoomOutAction(new QAction(tr("Zoom &Out"), this))
     , m_exportAction(new QAction(tr("&Export Diagram…"), this))
-    , m_search(new QLineEdit(this)) {
+    , m_search(new QLineEdit(this))
+    , m_minimap(new diagram::MinimapWidget(m_view, m_view)) {
     setObjectName(QStringLiteral("diagramPane"));
     m_fitAction->setObjectName(QStringLiteral("fitAction"));
     m_fitAction->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_0));
@@ -74,6 +78,10 @@ DiagramPane::DiagramPane(PlanDocument *document, QWidget *parent)
     connect(m_zoomOutAction, &QAction::triggered, m_view, [this] { m_view->zoomBy(0.8); });
     connect(m_exportAction, &QAction::triggered, this, &DiagramPane::exportInteractively);
     connect(m_document, &PlanDocument::changed, this, &DiagramPane::reload);
+    // The minimap sits in the view's bottom right corner, shown when the plan overflows.
+    m_view->installEventFilter(this);
+    connect(m_view, &diagram::DiagramView::zoomChanged, this, &DiagramPane::placeMinimap);
+    connect(m_scene, &QGraphicsScene::sceneRectChanged, this, &DiagramPane::placeMinimap);
     reload();
 }
 
@@ -85,6 +93,21 @@ void DiagramPane::reload() {
         m_shownFile = m_document->filePath();
         m_view->fitToWindow(); // and again when the window is laid out
     }
+}
+
+bool DiagramPane::eventFilter(QObject *watched, QEvent *event) {
+    if (watched == m_view && event->type() == QEvent::Resize)
+        placeMinimap();
+    return QWidget::eventFilter(watched, event);
+}
+
+void DiagramPane::placeMinimap() {
+    const QRect viewport = m_view->viewport()->geometry();
+    const QSize size(std::min(200, viewport.width() / 4), std::min(150, viewport.height() / 3));
+    m_minimap->setGeometry(
+        QRect(viewport.bottomRight() - QPoint(size.width() + 8, size.height() + 8), size));
+    const QRectF shown = m_view->mapToScene(m_view->viewport()->rect()).boundingRect();
+    m_minimap->setVisible(!shown.contains(m_scene->sceneRect().adjusted(2, 2, -2, -2)));
 }
 
 int DiagramPane::search(const QString &query) {

@@ -12,10 +12,12 @@ class PlanDocument;
 namespace diagram {
 class DiagramScene;
 class DiagramView;
+class MinimapWidget;
 } // namespace diagram
 
 // The document's diagram with its tool bar (fit, zoom in and out, export as SVG or PNG,
-// a search box that finds nodes by name, class or parameter value).
+// a search box that finds nodes by name, class or parameter value), and a minimap in the
+// view's corner whenever the view shows only part of the plan.
 // It lays the plan out again whenever the document changes and its syntax is OK; a text
 // that does not parse leaves the last good diagram in place. The document must outlive it.
 class DiagramPane : public QWidget {
@@ -31,6 +33,7 @@ public:
     QAction *zoomOutAction() const { return m_zoomOutAction; }
     QAction *exportAction() const { return m_exportAction; }
     QLineEdit *searchEdit() const { return m_search; }
+    diagram::MinimapWidget *minimap() const { return m_minimap; }
 
     // Selects the nodes findNodes() finds and brings the first into view; how many.
     int search(const QString &query);
@@ -38,8 +41,12 @@ public:
     // Writes the diagram to path, SVG or PNG after its suffix; the error says why not.
     bool exportTo(const QString &path, QString *error = nullptr);
 
+protected:
+    bool eventFilter(QObject *watched, QEvent *event) override;
+
 private:
     void reload();
+    void placeMinimap();
     void exportInteractively();
 
     PlanDocument *m_document;
@@ -50,6 +57,7 @@ private:
     QAction *m_zoomOutAction;
     QAction *m_exportAction;
     QLineEdit *m_search;
+    diagram::MinimapWidget *m_minimap;
     QString m_shownFile; // the file whose diagram is shown: a new file is fitted
 };
 

@@ -85,8 +85,13 @@ void NodeItem::paint(QPainter *painter, const QStyleOptionGraphicsItem *option, 
                               m_status ? m_style.border(m_status) : m_style.connector());
         for (const QRectF &bar : m_box.bars)
             painter->fillRect(bar, m_style.ink());
-        if (option->state & QStyle::State_Selected)
-            painter->fillRect(m_box.rect, m_style.selection());
+        if (option->state & QStyle::State_Selected) {
+            // An outline a pixel wide whatever the zoom: a selected construct must not
+            // hide what it holds.
+            painter->setPen(QPen(m_style.selection(), 0));
+            painter->setBrush(Qt::NoBrush);
+            painter->drawRect(m_box.rect);
+        }
         return;
     }
     const bool detailed = lod >= kTextDetail;

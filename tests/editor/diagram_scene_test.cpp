@@ -1,6 +1,7 @@
 #include "editor/diagram/diagram_export.h"
 #include "editor/diagram/diagram_scene.h"
 #include "editor/diagram/diagram_view.h"
+#include "editor/diagram/minimap_widget.h"
 #include "editor/diagram/node_item.h"
 #include "editor/diagram/sync_item.h"
 #include "editor/diagram_pane.h"
@@ -261,6 +262,32 @@ TEST(DiagramSceneTest, SearchFindsNodesByNameClassAndParameter) {
     EXPECT_EQ(pane.scene()->selectedIds(), std::vector<std::string>{"0.1.0.0.1.1.1.0"});
     EXPECT_EQ(pane.search(QStringLiteral("no such thing")), 0);
     EXPECT_TRUE(pane.scene()->selectedIds().empty());
+}
+
+TEST(DiagramSceneTest, MinimapShowsWhenThePlanOverflowsAndMovesTheView) {
+    PlanDocument document;
+    ASSERT_TRUE(
+        document.load(QStringLiteral(YALTA_SOURCE_DIR "/plans/every_construct.yalta")).ok());
+    DiagramPane pane(&document);
+    pane.resize(800, 600);
+    pane.show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(&pane));
+    DiagramView &view = *pane.view();
+    MinimapWidget &minimap = *pane.minimap();
+
+    view.fitToWindow();
+    QApplication::processEvents();
+    EXPECT_FALSE(minimap.isVisible());
+
+    view.setZoom(2.0);
+    EXPECT_TRUE(minimap.isVisible());
+    // A click on the minimap's picture of the scene's centre centres the view there.
+    const QPointF sceneCentre = pane.scene()->sceneRect().center();
+    const QPoint click = minimap.sceneToMap().map(sceneCentre).toPoint();
+    QTest::mouseClick(&minimap, Qt::LeftButton, Qt::NoModifier, click);
+    const QPointF shown = view.mapToScene(view.viewport()->rect().center());
+    EXPECT_NEAR(shown.x(), sceneCentre.x(), 4.0);
+    EXPECT_NEAR(shown.y(), sceneCentre.y(), 4.0);
 }
 
 } // namespace

@@ -1,0 +1,99 @@
+#include "editor/diagram/minimap_widget.h"
+
+#include "editor/diagram/diagram_view.h"
+
+#include <QGraphicsScene>
+#include <QMouseEvent>
+#include <QPainter>
+#include <QScrollBar>
+#include <algorithm>
+
+namespace yalta::editor::diagram {
+
+namespace {
+
+constexpr int kRenderDelayMs = 150;
+
+} // namespace
+
+MinimapWidget::MinimapWidget(DiagramView *view, QWidget *parent)
+    : QWidget(parent)
+    , m_view(view) {
+    setObjectName(QStringLiteral("minimap"));
+    setToolTip(tr("The whole plan: click or drag to move the view"));
+    setCursor(Qt::PointingHandCursor);
+    m_renderLater.setSingleShot(true);
+    m_renderLater.setInterval(kRenderDelayMs);
+    connect(&m_renderLater, &QTimer::timeout, this, &MinimapWidget::render);
+    if (QGraphicsScene *scene = m_view->scene()) {
+        connect(scene, &QGraphicsScene::changed, &m_renderLater, qOverload<>(&QTimer::start));
+        connect(scene, &QGraphicsScene::sceneRectChanged, &m_renderLater,
+                qOverload<>(&QTimer::start));
+    }
+    auto frame = [this] {
+        update();
+    };
+    connect(m_view->horizontalScrollBar(), &QScrollBar::valueChanged, this, frame);
+    connect(m_view->verticalScrollBar(), &QScrollBar::valueChanged, this, frame);
+    connect(m_view, &DiagramView::zoomChanged, this, frame);
+    render();
+}
+
+void MinimapWidget::render() {
+    QGraphicsScene *scene = m_view->scene();
+    const QRectF all = scene ? scene->sceneRect() : QRectF();
+    if (all.isEmpty() || width() <= 0 || height() <= 0) {
+        m_picture = QPixmap();
+        update();
+        return;
+    }
+    const double scale = std::min(width() / all.width(), height() / all.height());
+    const QSizeF size = all.size() * scale;
+    const QPointF origin((width() - size.width()) / 2, (height() - size.height()) / 2);
+    m_sceneToMap = QTransform::fromTranslate(-all.left(), -all.top())
+                   * QTransform::fromScale(scale, scale)
+                   * QTransform::fromTranslate(origin.x(), origin.y());
+    m_picture = QPixmap(size.toSize().expandedTo(QSize(1, 1)));
+    m_picture.fill(Qt::white);
+    QPainter painter(&m_picture);
+    scene->render(&painter, QRectF(QPointF(0, 0), size), all);
+    update();
+}
+
+void MinimapWidget::paintEvent(QPaintEvent *) {
+    QPainter painter(this);
+    painter.fillRect(rect(), QColor(0xee, 0xf0, 0xf3));
+    if (m_picture.isNull())
+        return;
+    painter.drawPixmap(m_sceneToMap.map(m_view->sceneRect().topLeft()), m_picture);
+    const QRectF shown =
+        m_view->mapToScene(m_view->viewport()->rect()).boundingRect() & m_view->sceneRect();
+    painter.setPen(QPen(QColor(0x1a, 0x73, 0xe8), 1.5));
+    painter.setBrush(QColor(0x1a, 0x73, 0xe8, 40));
+    painter.drawRect(m_sceneToMap.mapRect(shown));
+    painter.setPen(QColor(0xaa, 0xaa, 0xaa));
+    painter.setBrush(Qt::NoBrush);
+    painter.drawRect(rect().adjusted(0, 0, -1, -1));
+}
+
+void MinimapWidget::resizeEvent(QResizeEvent *) {
+    render();
+}
+
+void MinimapWidget::mousePressEvent(QMouseEvent *event) {
+    centreViewAt(event->position());
+}
+
+void MinimapWidget::mouseMoveEvent(QMouseEvent *event) {
+    if (event->buttons() & Qt::LeftButton)
+        centreViewAt(event->position());
+}
+
+void MinimapWidget::centreViewAt(QPointF mapPoint) {
+    bool invertible = false;
+    const QTransform mapToScene = m_sceneToMap.inverted(&invertible);
+    if (invertible)
+        m_view->centerOn(mapToScene.map(mapPoint));
+}
+
+} // namespace yalta::editor::diagram
