@@ -1,7 +1,12 @@
 #include "app/studio/main_window.h"
 
 #include "editor/diagnostics_dock.h"
+#include "editor/diagram/diagram_view.h"
+#include "editor/diagram_pane.h"
+#include "editor/edit_actions.h"
+#include "editor/palette_dock.h"
 #include "editor/plan_document.h"
+#include "editor/properties_dock.h"
 #include "editor/text_view.h"
 
 #include <QAction>
@@ -13,7 +18,9 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QSettings>
+#include <QSplitter>
 #include <QStatusBar>
+#include <QUndoStack>
 
 namespace yalta::studio {
 
@@ -31,22 +38,44 @@ MainWindow::MainWindow(QWidget *parent)
     : QMainWindow(parent)
     , m_document(new editor::PlanDocument(this))
     , m_textView(new editor::TextView(m_document, this))
+    , m_diagramPane(new editor::DiagramPane(m_document, this))
+    , m_editActions(new editor::EditActions(m_document, m_diagramPane->scene(), this))
+    , m_propertiesDock(new editor::PropertiesDock(m_document, m_diagramPane->scene(), this))
+    , m_paletteDock(new editor::PaletteDock(m_document, m_diagramPane->scene(), this))
+    , m_splitter(new QSplitter(Qt::Horizontal, this))
     , m_diagnosticsDock(new editor::DiagnosticsDock(m_document, this))
     , m_countsLabel(new QLabel(this)) {
     setObjectName(QStringLiteral("mainWindow"));
-    setCentralWidget(m_textView);
+    m_splitter->setObjectName(QStringLiteral("centralSplitter"));
+    m_splitter->addWidget(m_diagramPane);
+    m_splitter->addWidget(m_textView);
+    m_splitter->setStretchFactor(0, 3); // the diagram gets most of the room
+    m_splitter->setStretchFactor(1, 2);
+    setCentralWidget(m_splitter);
     addDockWidget(Qt::BottomDockWidgetArea, m_diagnosticsDock);
+    addDockWidget(Qt::LeftDockWidgetArea, m_paletteDock);
+    m_paletteDock->acceptDropsOn(m_diagramPane->view());
+    addDockWidget(Qt::RightDockWidgetArea, m_propertiesDock);
     m_countsLabel->setObjectName(QStringLiteral("countsLabel"));
     m_countsLabel->setToolTip(tr("Errors and warnings in the plan"));
     statusBar()->addPermanentWidget(m_countsLabel);
     createActions();
-    resize(1000, 700);
+    resize(1280, 800);
     resizeDocks({m_diagnosticsDock}, {150}, Qt::Vertical); // the text keeps most of the room
+    resizeDocks({m_paletteDock, m_propertiesDock}, {120, 240}, Qt::Horizontal);
 
     connect(m_document, &editor::PlanDocument::changed, this, &MainWindow::documentChanged);
+    // Undoing back to the loaded state changes the document and its modified state.
+    connect(m_document->undoStack(), &QUndoStack::cleanChanged, this, &MainWindow::documentChanged);
     connect(m_diagnosticsDock, &editor::DiagnosticsDock::diagnosticActivated, this,
             &MainWindow::goToDiagnostic);
     documentChanged();
+}
+
+MainWindow::~MainWindow() {
+    // The document dies with the window's children, after this class's part: its undo
+    // stack's last signals must not reach documentChanged() then.
+    m_document->undoStack()->disconnect(this);
 }
 
 Status MainWindow::openFile(const QString &path) {
@@ -57,9 +86,14 @@ void MainWindow::readSettings() {
     QSettings settings = studioSettings();
     restoreGeometry(settings.value(QStringLiteral("mainWindow/geometry")).toByteArray());
     restoreState(settings.value(QStringLiteral("mainWindow/state")).toByteArray(), kStateVersion);
+    m_splitter->restoreState(settings.value(QStringLiteral("mainWindow/splitter")).toByteArray());
 }
 
 void MainWindow::closeEvent(QCloseEvent *event) {
+    if (!maybeKeepEdits()) {
+        event->ignore();
+        return;
+    }
     writeSettings();
     event->accept();
 }
@@ -70,6 +104,18 @@ void MainWindow::createActions() {
     openAction->setObjectName(QStringLiteral("openAction"));
     openAction->setShortcuts(QKeySequence::Open);
     openAction->setStatusTip(tr("Open a plan file"));
+    QAction *saveAction = fileMenu->addAction(tr("&Save"), this, &MainWindow::save);
+    saveAction->setObjectName(QStringLiteral("saveAction"));
+    saveAction->setShortcuts(QKeySequence::Save);
+    saveAction->setStatusTip(tr("Save the plan in its canonical form"));
+    QAction *saveAsAction = fileMenu->addAction(tr("Save &As…"), this, &MainWindow::saveAs);
+    saveAsAction->setObjectName(QStringLiteral("saveAsAction"));
+    // Some platform themes bind nothing to SaveAs (DESIGN.md §4).
+    QList<QKeySequence> saveAsKeys = QKeySequence::keyBindings(QKeySequence::SaveAs);
+    if (saveAsKeys.isEmpty())
+        saveAsKeys = {QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_S)};
+    saveAsAction->setShortcuts(saveAsKeys);
+    saveAsAction->setStatusTip(tr("Save the plan in another file"));
     fileMenu->addSeparator();
     QAction *quitAction = fileMenu->addAction(tr("&Quit"), this, &QWidget::close);
     quitAction->setObjectName(QStringLiteral("quitAction"));
@@ -80,10 +126,39 @@ void MainWindow::createActions() {
     quitAction->setShortcuts(quitKeys);
     quitAction->setStatusTip(tr("Quit YALTA Studio"));
 
+    QMenu *editMenu = menuBar()->addMenu(tr("&Edit"));
+    QAction *undoAction = m_document->undoStack()->createUndoAction(this, tr("&Undo"));
+    undoAction->setObjectName(QStringLiteral("undoAction"));
+    undoAction->setShortcuts(QKeySequence::Undo);
+    undoAction->setStatusTip(tr("Undo the last edit"));
+    QAction *redoAction = m_document->undoStack()->createRedoAction(this, tr("&Redo"));
+    redoAction->setObjectName(QStringLiteral("redoAction"));
+    redoAction->setShortcuts(QKeySequence::Redo);
+    redoAction->setStatusTip(tr("Redo the last edit undone"));
+    editMenu->addActions({undoAction, redoAction});
+    editMenu->addSeparator();
+    const QList<QAction *> nodeActions = {m_editActions->cutAction(), m_editActions->copyAction(),
+                                          m_editActions->pasteAction(),
+                                          m_editActions->deleteAction()};
+    editMenu->addActions(nodeActions);
+    m_diagramPane->addActions(nodeActions);
+
     QMenu *viewMenu = menuBar()->addMenu(tr("&View"));
     QAction *diagnosticsAction = m_diagnosticsDock->toggleViewAction();
     diagnosticsAction->setStatusTip(tr("Show or hide the diagnostics panel"));
     viewMenu->addAction(diagnosticsAction);
+    QAction *propertiesAction = m_propertiesDock->toggleViewAction();
+    propertiesAction->setStatusTip(tr("Show or hide the properties panel"));
+    viewMenu->addAction(propertiesAction);
+    QAction *paletteAction = m_paletteDock->toggleViewAction();
+    paletteAction->setStatusTip(tr("Show or hide the palette"));
+    viewMenu->addAction(paletteAction);
+    viewMenu->addSeparator();
+    viewMenu->addAction(m_diagramPane->fitAction());
+    viewMenu->addAction(m_diagramPane->zoomInAction());
+    viewMenu->addAction(m_diagramPane->zoomOutAction());
+    fileMenu->insertAction(quitAction, m_diagramPane->exportAction());
+    fileMenu->insertSeparator(quitAction);
 
     QMenu *helpMenu = menuBar()->addMenu(tr("&Help"));
     QAction *aboutAction = helpMenu->addAction(tr("&About YALTA Studio"), this, &MainWindow::about);
@@ -98,11 +173,43 @@ void MainWindow::open() {
     const QString path = QFileDialog::getOpenFileName(
         this, tr("Open plan"), m_document->filePath().isEmpty() ? QString() : dir,
         tr("YALTA plans (*.yalta);;All files (*)"));
-    if (path.isEmpty())
+    if (path.isEmpty() || !maybeKeepEdits())
         return;
     const Status opened = openFile(path);
     if (!opened.ok())
         QMessageBox::warning(this, tr("Open plan"), QString::fromStdString(opened.error()));
+}
+
+bool MainWindow::save() {
+    if (m_document->filePath().isEmpty())
+        return saveAs();
+    const Status saved = m_document->save();
+    if (!saved.ok())
+        QMessageBox::warning(this, tr("Save plan"), QString::fromStdString(saved.error()));
+    return saved.ok();
+}
+
+bool MainWindow::saveAs() {
+    const QString path = QFileDialog::getSaveFileName(this, tr("Save plan"), m_document->filePath(),
+                                                      tr("YALTA plans (*.yalta);;All files (*)"));
+    if (path.isEmpty())
+        return false;
+    const Status saved = m_document->save(path);
+    if (!saved.ok())
+        QMessageBox::warning(this, tr("Save plan"), QString::fromStdString(saved.error()));
+    return saved.ok();
+}
+
+bool MainWindow::maybeKeepEdits() {
+    if (!m_document->isModified())
+        return true;
+    const QMessageBox::StandardButton answer = QMessageBox::warning(
+        this, tr("Unsaved edits"),
+        tr("%1 has edits that are not saved.").arg(m_document->displayName()),
+        QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
+    if (answer == QMessageBox::Save)
+        return save();
+    return answer == QMessageBox::Discard;
 }
 
 void MainWindow::about() {
@@ -119,7 +226,7 @@ void MainWindow::goToDiagnostic(int line, int column) {
 
 void MainWindow::documentChanged() {
     setWindowTitle(tr("%1[*] — YALTA Studio").arg(m_document->displayName()));
-    setWindowModified(false); // a document changes only by loading until editing lands
+    setWindowModified(m_document->isModified());
     const int errors = m_document->errorCount();
     const int warnings = m_document->warningCount();
     m_countsLabel->setText((errors == 1 ? tr("1 error") : tr("%1 errors").arg(errors))
@@ -131,6 +238,7 @@ void MainWindow::writeSettings() const {
     QSettings settings = studioSettings();
     settings.setValue(QStringLiteral("mainWindow/geometry"), saveGeometry());
     settings.setValue(QStringLiteral("mainWindow/state"), saveState(kStateVersion));
+    settings.setValue(QStringLiteral("mainWindow/splitter"), m_splitter->saveState());
 }
 
 } // namespace yalta::studio

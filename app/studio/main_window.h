@@ -6,9 +6,14 @@
 
 class QAction;
 class QLabel;
+class QSplitter;
 
 namespace yalta::editor {
 class DiagnosticsDock;
+class DiagramPane;
+class EditActions;
+class PaletteDock;
+class PropertiesDock;
 class PlanDocument;
 class TextView;
 } // namespace yalta::editor
@@ -16,15 +21,16 @@ class TextView;
 namespace yalta::studio {
 
 // The one main window of yalta-studio. It owns the PlanDocument and wires the panels to
-// it: the text view in the middle, the diagnostics dock (a click sends the text cursor to
-// the diagnostic's place), the File / View / Help menus and the status bar's error and
-// warning counts. The work lives in the document and the panels, not here. Geometry and
+// it: the diagram and the text view side by side in the middle, the diagnostics dock (a click sends
+// the text cursor to the diagnostic's place), the File / View / Help menus and the status bar's
+// error and warning counts. The work lives in the document and the panels, not here. Geometry and
 // dock layout are kept in QSettings by readSettings() and on close.
 class MainWindow : public QMainWindow {
     Q_OBJECT
 
 public:
     explicit MainWindow(QWidget *parent = nullptr);
+    ~MainWindow() override;
 
     // Loads path into the document; on failure the document is unchanged and the error
     // says why (the caller decides how to tell the user).
@@ -36,6 +42,10 @@ public:
 
     editor::PlanDocument *document() const { return m_document; }
     editor::TextView *textView() const { return m_textView; }
+    editor::DiagramPane *diagramPane() const { return m_diagramPane; }
+    editor::EditActions *editActions() const { return m_editActions; }
+    editor::PropertiesDock *propertiesDock() const { return m_propertiesDock; }
+    editor::PaletteDock *paletteDock() const { return m_paletteDock; }
     editor::DiagnosticsDock *diagnosticsDock() const { return m_diagnosticsDock; }
 
 protected:
@@ -44,6 +54,10 @@ protected:
 private:
     void createActions();
     void open();
+    bool save();
+    bool saveAs();
+    // Asks what to do with unsaved edits; false when the user cancels.
+    bool maybeKeepEdits();
     void about();
     void goToDiagnostic(int line, int column);
     void documentChanged();
@@ -51,6 +65,11 @@ private:
 
     editor::PlanDocument *m_document;
     editor::TextView *m_textView;
+    editor::DiagramPane *m_diagramPane;
+    editor::EditActions *m_editActions;
+    editor::PropertiesDock *m_propertiesDock;
+    editor::PaletteDock *m_paletteDock;
+    QSplitter *m_splitter;
     editor::DiagnosticsDock *m_diagnosticsDock;
     QLabel *m_countsLabel;
 };

@@ -11,3 +11,10 @@ target_link_libraries(yalta_bench_interpreter PRIVATE yalta::core yalta::warning
 add_executable(yalta_bench_control bench_control.cpp)
 target_link_libraries(yalta_bench_control PRIVATE yalta::core yalta::warnings
                       benchmark::benchmark benchmark::benchmark_main)
+
+if(NOT YALTA_CORE_ONLY)
+    # Its own main: the diagram needs a QApplication (offscreen unless told otherwise).
+    add_executable(yalta_bench_editor bench_editor.cpp plan_generator.cpp)
+    target_link_libraries(yalta_bench_editor PRIVATE yalta::editor yalta::warnings
+                          benchmark::benchmark)
+endif()

@@ -1,0 +1,159 @@
+#include "editor/diagram/diagram_scene.h"
+
+#include "editor/diagram/layout_engine.h"
+#include "editor/diagram/node_item.h"
+#include "editor/diagram/sync_item.h"
+
+#include <QGraphicsSceneHelpEvent>
+#include <QGraphicsView>
+#include <QToolTip>
+#include <unordered_set>
+
+namespace yalta::editor::diagram {
+
+namespace {
+
+constexpr double kMargin = 24;
+
+} // namespace
+
+DiagramScene::DiagramScene(QObject *parent)
+    : QGraphicsScene(parent) {
+    setBackgroundBrush(QColor(0xfc, 0xfc, 0xfd));
+}
+
+void DiagramScene::showPlan(const lang::Program &program) {
+    LayoutEngine engine(m_style);
+    showLayout(engine.layoutPlan(program));
+}
+
+void DiagramScene::showTerm(const lang::Node &root,
+                            const lang::Program &program,
+                            const lang::ClassDecl *owner) {
+    LayoutEngine engine(m_style);
+    showLayout(engine.layoutTerm(root, program, owner));
+}
+
+// The items are kept and given their new boxes, rather than made anew: deleting
+// thousands of items one by one is quadratic in QGraphicsScene. Statuses and the
+// selection stay with the node ids.
+void DiagramScene::showLayout(DiagramLayout layout) {
+    const std::vector<std::string> selected = selectedIds();
+    std::unordered_map<std::string, std::pair<std::optional<exec::NodeStatus>, int>> statuses;
+    for (const NodeItem *item : m_nodeItems)
+        if (item->status() || item->iteration())
+            statuses.emplace(item->nodeId(), std::make_pair(item->status(), item->iteration()));
+
+    m_layout = std::move(layout);
+    const std::size_t boxes = m_layout.boxes.size(), links = m_layout.syncs.size();
+    // The BSP tree is built once at the end instead of being updated item by item.
+    setItemIndexMethod(NoIndex);
+    while (m_nodeItems.size() > boxes) {
+        NodeItem *item = m_nodeItems.back();
+        m_nodeItems.pop_back(); // before the delete, which may announce a selection change
+        delete item;
+    }
+    while (m_syncItems.size() > links) {
+        SyncItem *item = m_syncItems.back();
+        m_syncItems.pop_back();
+        delete item;
+    }
+    m_byId.clear();
+    m_byId.reserve(boxes);
+    for (std::size_t i = 0; i < boxes; ++i) {
+        const NodeBox &box = m_layout.boxes[i];
+        if (i < m_nodeItems.size()) {
+            m_nodeItems[i]->setBox(box);
+        } else {
+            m_nodeItems.push_back(new NodeItem(box, m_style));
+            addItem(m_nodeItems.back());
+        }
+        NodeItem *item = m_nodeItems[i];
+        m_byId.emplace(item->nodeId(), item);
+        const auto kept = statuses.find(box.id);
+        item->setStatus(kept == statuses.end() ? std::nullopt : kept->second.first);
+        item->setIteration(kept == statuses.end() ? 0 : kept->second.second);
+    }
+    for (std::size_t i = 0; i < links; ++i) {
+        if (i < m_syncItems.size()) {
+            m_syncItems[i]->setLink(m_layout.syncs[i]);
+        } else {
+            m_syncItems.push_back(new SyncItem(m_layout.syncs[i], m_style));
+            addItem(m_syncItems.back());
+        }
+    }
+    setItemIndexMethod(BspTreeIndex);
+    setSceneRect(m_layout.bounds.adjusted(-kMargin, -kMargin, kMargin, kMargin));
+    selectIds(selected);
+}
+
+// The tooltip of the topmost node or rule under the cursor, made only when asked.
+void DiagramScene::helpEvent(QGraphicsSceneHelpEvent *event) {
+    const auto *view =
+        event->widget() ? qobject_cast<QGraphicsView *>(event->widget()->parentWidget()) : nullptr;
+    const QTransform transform = view ? view->transform() : QTransform();
+    QString text;
+    for (QGraphicsItem *item :
+         items(event->scenePos(), Qt::IntersectsItemShape, Qt::DescendingOrder, transform)) {
+        if (item->type() == NodeItem::Type)
+            text = static_cast<NodeItem *>(item)->toolTipText();
+        else if (item->type() == SyncItem::Type)
+            text = static_cast<SyncItem *>(item)->toolTipText();
+        if (!text.isEmpty())
+            break;
+    }
+    if (text.isEmpty())
+        QToolTip::hideText();
+    else
+        QToolTip::showText(event->screenPos(), text, event->widget());
+    event->setAccepted(!text.isEmpty());
+}
+
+DiagramScene::~DiagramScene() {
+    // QGraphicsScene's destructor deletes the items and may announce a selection change
+    // on the way: by then this scene must not hand out its item pointers any more.
+    forgetItems();
+    blockSignals(true);
+}
+
+void DiagramScene::forgetItems() {
+    m_nodeItems.clear();
+    m_syncItems.clear();
+    m_byId.clear();
+}
+
+NodeItem *DiagramScene::nodeItem(const std::string &id) const {
+    const auto it = m_byId.find(id);
+    return it == m_byId.end() ? nullptr : it->second;
+}
+
+bool DiagramScene::setStatus(const std::string &id, std::optional<exec::NodeStatus> status) {
+    NodeItem *item = nodeItem(id);
+    if (!item)
+        return false;
+    item->setStatus(status);
+    return true;
+}
+
+void DiagramScene::clearStatuses() {
+    for (NodeItem *item : m_nodeItems) {
+        item->setStatus(std::nullopt);
+        item->setIteration(0);
+    }
+}
+
+std::vector<std::string> DiagramScene::selectedIds() const {
+    std::vector<std::string> ids;
+    for (const NodeItem *item : m_nodeItems)
+        if (item->isSelected())
+            ids.push_back(item->nodeId());
+    return ids;
+}
+
+void DiagramScene::selectIds(const std::vector<std::string> &ids) {
+    const std::unordered_set<std::string> wanted(ids.begin(), ids.end());
+    for (NodeItem *item : m_nodeItems)
+        item->setSelected(wanted.count(item->nodeId()) > 0);
+}
+
+} // namespace yalta::editor::diagram
