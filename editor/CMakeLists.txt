@@ -23,6 +23,8 @@ add_library(yalta_editor STATIC
     properties_dock.cpp
     properties_dock.h
     plan_snippet.h
+    sync_rule_tool.cpp
+    sync_rule_tool.h
     text_view.cpp
     text_view.h
     commands/add_branch_command.cpp

@@ -7,6 +7,7 @@
 #include "editor/palette_dock.h"
 #include "editor/plan_document.h"
 #include "editor/properties_dock.h"
+#include "editor/sync_rule_tool.h"
 #include "editor/text_view.h"
 
 #include <QAction>
@@ -42,6 +43,8 @@ MainWindow::MainWindow(QWidget *parent)
     , m_editActions(new editor::EditActions(m_document, m_diagramPane->scene(), this))
     , m_propertiesDock(new editor::PropertiesDock(m_document, m_diagramPane->scene(), this))
     , m_paletteDock(new editor::PaletteDock(m_document, m_diagramPane->scene(), this))
+    , m_syncRuleTool(
+          new editor::SyncRuleTool(m_document, m_diagramPane->scene(), m_diagramPane->view(), this))
     , m_splitter(new QSplitter(Qt::Horizontal, this))
     , m_diagnosticsDock(new editor::DiagnosticsDock(m_document, this))
     , m_countsLabel(new QLabel(this)) {

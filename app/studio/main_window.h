@@ -14,6 +14,7 @@ class DiagramPane;
 class EditActions;
 class PaletteDock;
 class PropertiesDock;
+class SyncRuleTool;
 class PlanDocument;
 class TextView;
 } // namespace yalta::editor
@@ -69,6 +70,7 @@ private:
     editor::EditActions *m_editActions;
     editor::PropertiesDock *m_propertiesDock;
     editor::PaletteDock *m_paletteDock;
+    editor::SyncRuleTool *m_syncRuleTool;
     QSplitter *m_splitter;
     editor::DiagnosticsDock *m_diagnosticsDock;
     QLabel *m_countsLabel;

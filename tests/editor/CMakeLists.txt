@@ -16,6 +16,7 @@ add_executable(yalta_gui_tests
     properties_dock_test.cpp
     palette_dock_test.cpp
     document_save_test.cpp
+    sync_rule_tool_test.cpp
 )
 target_link_libraries(yalta_gui_tests PRIVATE
     yalta::studio_app yalta::editor Qt6::Test GTest::gtest yalta::warnings)
