@@ -11,6 +11,7 @@ target_link_libraries(yalta_bench_interpreter PRIVATE yalta::core yalta::warning
 add_executable(yalta_bench_control bench_control.cpp)
 target_link_libraries(yalta_bench_control PRIVATE yalta::core yalta::warnings
                       benchmark::benchmark benchmark::benchmark_main)
+target_compile_definitions(yalta_bench_control PRIVATE YALTA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 if(NOT YALTA_CORE_ONLY)
     # Its own main: the diagram needs a QApplication (offscreen unless told otherwise).

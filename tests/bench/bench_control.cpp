@@ -3,11 +3,15 @@
 // (900 read two positions, one of which moves every tick; 100 read a sensor, so they are
 // due at every tick). Also one read of the clearance sensor, which walks every body.
 
+#include "control/embedded_run.h"
 #include "kb/inference_engine.h"
+#include "lang/analysis.h"
 #include "lang/parser.h"
 #include "world/world.h"
 
 #include <benchmark/benchmark.h>
+#include <fstream>
+#include <sstream>
 
 using namespace yalta;
 
@@ -107,3 +111,38 @@ void BM_ClearanceSensorRead(benchmark::State &state) {
 BENCHMARK(BM_ClearanceSensorRead)->Unit(benchmark::kMicrosecond);
 
 } // namespace
+
+namespace {
+
+// Discards what the trace writes: the benchmark measures the run, not the disk.
+class NullBuffer : public std::streambuf {
+protected:
+    int_type overflow(int_type c) override { return traits_type::not_eof(c); }
+    std::streamsize xsputn(const char *, std::streamsize n) override { return n; }
+};
+
+// The report's §4.1 assembly repeated in a (tq T) loop against the embedded world for one
+// hour of simulated time, the safety rules active on every approach (target: under 10 s).
+void BM_AssemblyCycleForOneHour(benchmark::State &state) {
+    std::ifstream file(std::string(YALTA_SOURCE_DIR) + "/tests/bench/assembly_cycle.yalta");
+    std::stringstream text;
+    text << file.rdbuf();
+    auto program = std::make_shared<lang::Program>(lang::analyze(text.str()).program);
+    control::RunLimits limits;
+    limits.maxTime = 3600.0;
+    long long steps = 0;
+    for (auto _ : state) {
+        NullBuffer discard;
+        std::ostream out(&discard);
+        control::TraceWriter trace(out);
+        Result<kb::WorldFile> world = kb::readWorldFile(control::defaultWorldText());
+        control::RunResult r =
+            control::runEmbedded(program, std::move(world).value(), nullptr, limits, trace);
+        steps = r.step;
+    }
+    state.counters["reactions"] = static_cast<double>(steps);
+}
+
+} // namespace
+
+BENCHMARK(BM_AssemblyCycleForOneHour)->Unit(benchmark::kMillisecond);
