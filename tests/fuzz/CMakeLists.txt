@@ -15,3 +15,7 @@ target_link_options(yalta_fuzz_script PRIVATE -fsanitize=fuzzer)
 add_executable(yalta_fuzz_checkpoint fuzz_checkpoint.cpp)
 target_link_libraries(yalta_fuzz_checkpoint PRIVATE yalta::core yalta::warnings)
 target_link_options(yalta_fuzz_checkpoint PRIVATE -fsanitize=fuzzer)
+
+add_executable(yalta_fuzz_run fuzz_run.cpp)
+target_link_libraries(yalta_fuzz_run PRIVATE yalta::core yalta::warnings)
+target_link_options(yalta_fuzz_run PRIVATE -fsanitize=fuzzer)

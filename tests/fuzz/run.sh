@@ -3,7 +3,8 @@
 # (default 600): `language` (the default) grows tests/fuzz/corpus/ from the example and
 # golden plans; `script` grows tests/fuzz/script-corpus/ from the golden scripts;
 # `checkpoint` grows tests/fuzz/checkpoint-corpus/ (seeded with the checkpoints of every
-# golden trace at every step, written by `yalta run --stop-at-step`).
+# golden trace at every step, written by `yalta run --stop-at-step`); `run` runs plans
+# against the embedded world, growing tests/fuzz/run-corpus/ from the example plans.
 set -euo pipefail
 root="$(cd "$(dirname "$0")/../.." && pwd)"
 seconds="${1:-600}"
@@ -21,6 +22,11 @@ if [ "$target" = language ]; then
     ./tests/fuzz/yalta_fuzz_language -max_total_time="$seconds" -max_len=16384 \
         -dict="$root/tests/fuzz/yalta.dict" -print_final_stats=1 \
         "$root/tests/fuzz/corpus" "${seeds[@]}"
+elif [ "$target" = run ]; then
+    mkdir -p "$root/tests/fuzz/run-corpus"
+    ./tests/fuzz/yalta_fuzz_run -max_total_time="$seconds" -max_len=16384 \
+        -dict="$root/tests/fuzz/yalta.dict" -print_final_stats=1 \
+        "$root/tests/fuzz/run-corpus" "$root/plans"
 elif [ "$target" = checkpoint ]; then
     mkdir -p "$root/tests/fuzz/checkpoint-corpus"
     ./tests/fuzz/yalta_fuzz_checkpoint -max_total_time="$seconds" -max_len=16384 \
