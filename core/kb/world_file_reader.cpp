@@ -63,7 +63,8 @@ bool validName(const std::string &name) {
 Status checkKeys(const json &object,
                  const std::string &path,
                  std::initializer_list<const char *> allowed) {
-    for (const auto &[key, value] : object.items()) {
+    for (const auto &item : object.items()) {
+        const std::string &key = item.key();
         bool known =
             std::any_of(allowed.begin(), allowed.end(), [&](const char *k) { return key == k; });
         if (!known) {
