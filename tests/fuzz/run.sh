@@ -4,7 +4,8 @@
 # golden plans; `script` grows tests/fuzz/script-corpus/ from the golden scripts;
 # `checkpoint` grows tests/fuzz/checkpoint-corpus/ (seeded with the checkpoints of every
 # golden trace at every step, written by `yalta run --stop-at-step`); `run` runs plans
-# against the embedded world, growing tests/fuzz/run-corpus/ from the example plans.
+# against the embedded world, from the example plans, into a scratch corpus
+# (build-fuzz/run-corpus: byte mutations rarely keep a plan valid, so it is not kept).
 set -euo pipefail
 root="$(cd "$(dirname "$0")/../.." && pwd)"
 seconds="${1:-600}"
@@ -23,10 +24,9 @@ if [ "$target" = language ]; then
         -dict="$root/tests/fuzz/yalta.dict" -print_final_stats=1 \
         "$root/tests/fuzz/corpus" "${seeds[@]}"
 elif [ "$target" = run ]; then
-    mkdir -p "$root/tests/fuzz/run-corpus"
+    mkdir -p run-corpus
     ./tests/fuzz/yalta_fuzz_run -max_total_time="$seconds" -max_len=16384 \
-        -dict="$root/tests/fuzz/yalta.dict" -print_final_stats=1 \
-        "$root/tests/fuzz/run-corpus" "$root/plans"
+        -dict="$root/tests/fuzz/yalta.dict" -print_final_stats=1 run-corpus "$root/plans"
 elif [ "$target" = checkpoint ]; then
     mkdir -p "$root/tests/fuzz/checkpoint-corpus"
     ./tests/fuzz/yalta_fuzz_checkpoint -max_total_time="$seconds" -max_len=16384 \
