@@ -61,6 +61,18 @@ add_library(yalta_core STATIC
     world/world_primitives.cpp
     world/world_state.cpp
     world/world_sensors.cpp
+    sim/alternative_branches.cpp
+    sim/chart_rows.cpp
+    sim/decision_log.cpp
+    sim/duration_mode.cpp
+    sim/explorer.cpp
+    sim/simulation_csv.cpp
+    sim/simulation_json.cpp
+    sim/simulation_result.cpp
+    sim/simulation_run.cpp
+    sim/simulator.cpp
+    sim/svg_chart.cpp
+    sim/timeline.cpp
 )
 add_library(yalta::core ALIAS yalta_core)
 target_include_directories(yalta_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,0 +1,45 @@
+#pragma once
+
+#include "sim/simulator.h"
+
+#include <string>
+#include <vector>
+
+namespace yalta::sim {
+
+// One explored execution that did not complete: the choices that decided it, and why.
+struct ExploredFailure {
+    std::vector<Decision> choices;
+    SimOutcome outcome = SimOutcome::Trapped;
+    std::string why;
+};
+
+struct ExploreResult {
+    bool found = false;
+    // The witness when found; otherwise the first execution (every first choice).
+    Execution shown;
+    long long executions = 0;
+    bool budgetExhausted = false; // stopped by the budget before the search was over
+    std::vector<ExploredFailure> failures; // in the order explored
+};
+
+// `--explore` (cli.md, issue 7): a depth-first search over the choices a simulation
+// makes (the alternatives' branches, and the duration bounds that can reorder events) for
+// one execution in which every precondition holds and the plan completes. Each execution
+// replays a prefix of choices; when one fails, only the choices made before its fate was
+// sealed are varied, deepest first: executions sharing a failing prefix are never run.
+class Explorer {
+public:
+    Explorer(const Simulator &simulator, long long budget)
+        : m_simulator(simulator)
+        , m_budget(budget) {}
+
+    // An error is the script's or the world's, as for Simulator::run.
+    Result<ExploreResult> explore() const;
+
+private:
+    const Simulator &m_simulator;
+    long long m_budget;
+};
+
+} // namespace yalta::sim
