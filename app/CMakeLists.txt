@@ -4,6 +4,7 @@ add_library(yalta_cli STATIC
     cli/cli_commands.cpp
     cli/dot_writer.cpp
     cli/run_command.cpp
+    cli/simulate_command.cpp
 )
 add_library(yalta::cli ALIAS yalta_cli)
 target_include_directories(yalta_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

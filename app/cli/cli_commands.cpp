@@ -2,6 +2,7 @@
 
 #include "cli/dot_writer.h"
 #include "cli/run_command.h"
+#include "cli/simulate_command.h"
 #include "lang/analysis.h"
 #include "lang/parser.h"
 #include "lang/printer.h"
@@ -14,7 +15,8 @@ namespace yalta::cli {
 namespace {
 
 const char *const kUsage = "usage: yalta check FILE... | fmt [--check|-i] FILE | graph FILE"
-                           " | run FILE --no-world [--script S] ... | --help | --version";
+                           " | run FILE --no-world [--script S] ... | simulate FILE [--explore] ..."
+                           " | --help | --version";
 
 const char *const kHelp =
     R"(yalta - the headless YALTA tool (plans for computer-assisted teleoperation)
@@ -28,10 +30,17 @@ usage:
   yalta run FILE --no-world [--script S] [--trace T.jsonl] [--max-steps N] [--max-time SECONDS]
                                run the plan against an environment script; the JSONL
                                trace on stdout (or T); exit 3 if it does not complete
+  yalta simulate FILE [--world W.json] [--script S] [--durations min|mid|max]
+                      [--json OUT] [--csv OUT] [--svg OUT] [--explore [--budget N]]
+                      [--max-steps N] [--max-time SECONDS]
+                               temporal simulation against the symbolic world: the JSON
+                               on stdout (or OUT); --explore searches the alternatives and
+                               duration bounds for a good execution; exit 3 if none
   yalta --help | --version
 
-exit status: 0 success, 1 errors in a file, 2 usage error, 3 (run) not completed.
-(The embedded world, checkpoints and `simulate` arrive with their issues.)
+exit status: 0 success, 1 errors in a file, 2 usage error, 3 (run) not completed,
+(simulate) no good execution.
+(The embedded world and checkpoints arrive with their issues.)
 )";
 
 int usageError(std::ostream &err, const std::string &message) {
@@ -162,7 +171,7 @@ int runYalta(const std::vector<std::string> &args, std::ostream &out, std::ostre
     if (command == "run")
         return runCommand(rest, out, err);
     if (command == "simulate")
-        return usageError(err, "'simulate' is not available in this version yet");
+        return simulateCommand(rest, out, err);
     return usageError(err, "unknown command '" + command + "'");
 }
 

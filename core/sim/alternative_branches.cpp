@@ -29,8 +29,7 @@ int alternativeBranches(const lang::Program &program,
     }
     if (!body)
         return 0;
-    const lang::Node *alt =
-        findAlt(*body, dot == std::string::npos ? name : name.substr(dot + 1));
+    const lang::Node *alt = findAlt(*body, dot == std::string::npos ? name : name.substr(dot + 1));
     return alt ? static_cast<int>(alt->children.size()) : 0;
 }
 

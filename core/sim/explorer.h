@@ -19,7 +19,7 @@ struct ExploreResult {
     // The witness when found; otherwise the first execution (every first choice).
     Execution shown;
     long long executions = 0;
-    bool budgetExhausted = false; // stopped by the budget before the search was over
+    bool budgetExhausted = false;          // stopped by the budget before the search was over
     std::vector<ExploredFailure> failures; // in the order explored
 };
 

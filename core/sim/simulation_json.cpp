@@ -30,13 +30,19 @@ Json valueJson(const exec::Value &value) {
 
 std::string simulationJson(const SimulationResult &result,
                            const std::map<std::string, long long> *witness) {
-    Json doc;
-    doc["completed"] = result.completed();
-    Json actions = Json::array();
+    // One record a line: readable, and still small for a plan of a thousand actions.
+    auto list = [](const std::vector<Json> &items) {
+        if (items.empty())
+            return std::string("[]");
+        std::string text = "[\n";
+        for (std::size_t i = 0; i < items.size(); ++i)
+            text += "    " + items[i].dump() + (i + 1 < items.size() ? ",\n" : "\n");
+        return text + "  ]";
+    };
+    std::vector<Json> actions;
     for (const ActionInterval &a : result.actions)
         actions.push_back({{"name", a.name}, {"start", a.start}, {"end", a.end}});
-    doc["actions"] = std::move(actions);
-    Json facts = Json::array();
+    std::vector<Json> facts;
     for (const FactTimeline &f : result.facts) {
         Json fact = Json::array({f.fact.relation});
         for (const exec::Value &arg : f.fact.args)
@@ -46,18 +52,21 @@ std::string simulationJson(const SimulationResult &result,
             spans.push_back({from, to});
         facts.push_back({{"fact", std::move(fact)}, {"true", std::move(spans)}});
     }
-    doc["facts"] = std::move(facts);
-    Json failures = Json::array();
+    std::vector<Json> failures;
     for (const PreFailure &f : result.failures)
         failures.push_back({{"action", f.action}, {"time", f.time}, {"pre", f.pre}});
-    doc["failures"] = std::move(failures);
+    std::string text =
+        std::string("{\n  \"completed\": ") + (result.completed() ? "true" : "false");
+    text += ",\n  \"actions\": " + list(actions);
+    text += ",\n  \"facts\": " + list(facts);
+    text += ",\n  \"failures\": " + list(failures);
     if (witness) {
         Json w = Json::object();
         for (const auto &[alt, branch] : *witness)
             w[alt] = branch;
-        doc["witness"] = std::move(w);
+        text += ",\n  \"witness\": " + w.dump();
     }
-    return doc.dump(2) + "\n";
+    return text + "\n}\n";
 }
 
 } // namespace yalta::sim

@@ -48,7 +48,7 @@ struct SimulationResult {
     SimOutcome outcome = SimOutcome::Completed;
     double endTime = 0.0;
     long long steps = 0;
-    std::string detail; // what stopped a run that did not complete, for people
+    std::string detail;                  // what stopped a run that did not complete, for people
     std::vector<ActionInterval> actions; // in start order
     std::vector<FactTimeline> facts;     // in order of first truth
     std::vector<PreFailure> failures;    // in time order

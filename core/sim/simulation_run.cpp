@@ -86,10 +86,9 @@ Result<SimulationResult> SimulationRun::run() {
             return Result<SimulationResult>::success(finish(SimOutcome::Trapped, *m_trapped));
         std::optional<double> next = nextTime();
         if (!next)
-            return Result<SimulationResult>::success(
-                finish(SimOutcome::Stalled,
-                       "nothing more can happen at time " + exec::numberText(m_time)
-                           + "; waiting: " + waitingText(m_interpreter.waiting())));
+            return Result<SimulationResult>::success(finish(
+                SimOutcome::Stalled, "nothing more can happen at time " + exec::numberText(m_time)
+                                         + "; waiting: " + waitingText(m_interpreter.waiting())));
         if (m_options.maxTime && *next > *m_options.maxTime)
             return Result<SimulationResult>::success(
                 finish(SimOutcome::Limit, "the time limit (" + exec::numberText(*m_options.maxTime)
@@ -245,8 +244,7 @@ void SimulationRun::alternative(const Signal &output) {
     reply.subject = output.subject;
     reply.branch = 1;
     if (branches > 1)
-        reply.branch +=
-            m_decisions.choose(DecisionKind::Branch, output.subject, branches, m_time);
+        reply.branch += m_decisions.choose(DecisionKind::Branch, output.subject, branches, m_time);
     answer(m_time, std::move(reply));
 }
 

@@ -18,7 +18,7 @@ namespace yalta::sim {
 struct Execution {
     SimulationResult result;
     std::vector<Decision> decisions; // every choice, in the order made
-    std::size_t decisive = 0; // the first `decisive` choices alone decided how it ended
+    std::size_t decisive = 0;        // the first `decisive` choices alone decided how it ended
 };
 
 // The temporal simulation of a checked plan (cli.md `yalta simulate`, report §2.1.3):

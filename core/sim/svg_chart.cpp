@@ -70,7 +70,9 @@ const char *kindClass(ChartRow::Kind kind) {
 std::string svgChart(const lang::Program &program, const SimulationResult &result) {
     std::vector<ChartRow> rows = chartRows(program, result);
     double span = result.endTime > 0 ? result.endTime : 1.0;
-    auto x = [&](double t) { return kLabelWidth + kPlotWidth * std::clamp(t / span, 0.0, 1.0); };
+    auto x = [&](double t) {
+        return kLabelWidth + kPlotWidth * std::clamp(t / span, 0.0, 1.0);
+    };
     double height = kTop + kRowHeight * static_cast<double>(rows.size()) + kMargin;
     double width = kLabelWidth + kPlotWidth + 3 * kMargin;
 
@@ -114,13 +116,12 @@ std::string svgChart(const lang::Program &program, const SimulationResult &resul
             double w = std::max(1.0, x(to) - x(from)); // an instant still shows
             out += "<rect x=\"" + num(x(from)) + "\" y=\"" + num(y + 3) + "\" width=\"" + num(w)
                    + "\" height=\"" + num(kRowHeight - 6) + "\" fill=\"" + fill + "\"><title>"
-                   + escaped(row.label) + ": " + num(from) + " - " + num(to)
-                   + " s</title></rect>";
+                   + escaped(row.label) + ": " + num(from) + " - " + num(to) + " s</title></rect>";
         }
         for (double t : row.failures)
             out += "<path class=\"failure\" d=\"M" + num(x(t) - 5) + "," + num(y + 5) + " L"
-                   + num(x(t) + 5) + "," + num(y + 15) + " M" + num(x(t) - 5) + ","
-                   + num(y + 15) + " L" + num(x(t) + 5) + "," + num(y + 5)
+                   + num(x(t) + 5) + "," + num(y + 15) + " M" + num(x(t) - 5) + "," + num(y + 15)
+                   + " L" + num(x(t) + 5) + "," + num(y + 5)
                    + "\" stroke=\"#d62728\" stroke-width=\"2\"><title>preconditions failed at "
                    + num(t) + " s</title></path>";
         out += "</g>\n";

@@ -1,0 +1,249 @@
+#include "cli/simulate_command.h"
+
+#include "cli/cli_commands.h"
+#include "control/embedded_run.h"
+#include "control/environment_script.h"
+#include "lang/analysis.h"
+#include "sim/explorer.h"
+#include "sim/simulation_csv.h"
+#include "sim/simulation_json.h"
+#include "sim/svg_chart.h"
+#include "util/files.h"
+
+#include <charconv>
+#include <optional>
+#include <ostream>
+
+namespace yalta::cli {
+
+namespace {
+
+struct SimulateOptions {
+    std::string file;
+    std::optional<std::string> world;
+    std::optional<std::string> script;
+    std::optional<std::string> json;
+    std::optional<std::string> csv;
+    std::optional<std::string> svg;
+    bool explore = false;
+    long long budget = 10'000;
+    sim::SimOptions sim;
+};
+
+int usage(std::ostream &err, const std::string &message) {
+    err << "yalta: " << message << "\n"
+        << "usage: yalta simulate FILE [--world W.json] [--script S] [--durations min|mid|max]\n"
+           "                     [--json OUT] [--csv OUT] [--svg OUT] [--explore [--budget N]]\n"
+           "                     [--max-steps N] [--max-time SECONDS]\n";
+    return kExitUsage;
+}
+
+template<class Number>
+bool parseNumber(const std::string &text, Number &out) {
+    auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), out);
+    return ec == std::errc() && end == text.data() + text.size();
+}
+
+// Parses the options; a usage error is returned as its message.
+std::optional<std::string> parseOptions(const std::vector<std::string> &args,
+                                        SimulateOptions &options) {
+    for (std::size_t i = 0; i < args.size(); ++i) {
+        const std::string &arg = args[i];
+        std::string v;
+        auto value = [&] {
+            if (i + 1 >= args.size())
+                return false;
+            v = args[++i];
+            return true;
+        };
+        if (arg == "--explore") {
+            options.explore = true;
+        } else if (arg == "--world" || arg == "--script" || arg == "--json" || arg == "--csv"
+                   || arg == "--svg") {
+            if (!value())
+                return arg + " needs a file";
+            (arg == "--world"    ? options.world
+             : arg == "--script" ? options.script
+             : arg == "--json"   ? options.json
+             : arg == "--csv"    ? options.csv
+                                 : options.svg) = v;
+        } else if (arg == "--durations") {
+            std::optional<sim::DurationMode> mode;
+            if (value())
+                mode = sim::durationModeFromName(v);
+            if (!mode)
+                return "--durations takes min, mid or max";
+            options.sim.durations = *mode;
+        } else if (arg == "--budget") {
+            if (!value() || !parseNumber(v, options.budget) || options.budget < 1)
+                return "--budget needs a positive whole number of executions";
+        } else if (arg == "--max-steps") {
+            if (!value() || !parseNumber(v, options.sim.maxSteps) || options.sim.maxSteps < 1)
+                return "--max-steps needs a positive whole number";
+        } else if (arg == "--max-time") {
+            double seconds = 0;
+            if (!value() || !parseNumber(v, seconds) || seconds < 0)
+                return "--max-time needs a number of seconds, 0 or more";
+            options.sim.maxTime = seconds;
+        } else if (!arg.empty() && arg[0] == '-') {
+            return "unknown option '" + arg + "' for simulate";
+        } else if (options.file.empty()) {
+            options.file = arg;
+        } else {
+            return "simulate takes one FILE";
+        }
+    }
+    if (options.file.empty())
+        return "simulate needs a FILE";
+    return std::nullopt;
+}
+
+// "LINE:COL: message" from the core, as a diagnostic of that file.
+void located(std::ostream &err, const std::string &file, const std::string &error) {
+    std::size_t colon = error.find(": ");
+    if (colon == std::string::npos)
+        err << file << ": error: " << error << "\n";
+    else
+        err << file << ":" << error.substr(0, colon) << ": error: " << error.substr(colon + 2)
+            << "\n";
+}
+
+bool writeOutput(const std::optional<std::string> &path,
+                 const std::string &text,
+                 std::ostream &err) {
+    if (!path)
+        return true;
+    Status written = writeFileAtomically(*path, text);
+    if (!written)
+        err << "yalta: " << written.error() << "\n";
+    return written.ok();
+}
+
+std::string choicesText(const std::vector<sim::Decision> &choices) {
+    if (choices.empty())
+        return "(no choice)";
+    std::string text;
+    for (const sim::Decision &d : choices)
+        text += (text.empty() ? "" : ", ") + sim::describe(d);
+    return text;
+}
+
+// What people read: the outcome, each failure, and with --explore the search's account.
+void summary(std::ostream &os,
+             const sim::SimulationResult &result,
+             const std::optional<sim::ExploreResult> &explored) {
+    if (explored) {
+        os << "explored " << explored->executions << " execution"
+           << (explored->executions == 1 ? "" : "s") << "\n";
+        if (explored->found) {
+            os << "witness: " << choicesText(explored->shown.decisions) << "\n";
+        } else {
+            for (const sim::ExploredFailure &f : explored->failures)
+                os << "  " << choicesText(f.choices) << ": " << sim::simOutcomeName(f.outcome)
+                   << ": " << f.why << "\n";
+            os << (explored->budgetExhausted ? "no good execution within the budget (--budget)\n"
+                                             : "no good execution: every choice fails\n");
+        }
+    }
+    os << sim::simOutcomeName(result.outcome) << " at time " << exec::numberText(result.endTime)
+       << " after " << result.steps << " reactions";
+    if (!result.detail.empty())
+        os << ": " << result.detail;
+    os << "\n";
+    for (const sim::PreFailure &f : result.failures)
+        os << "  failure: " << f.action << " at " << exec::numberText(f.time) << ": " << f.why
+           << "\n";
+}
+
+} // namespace
+
+int simulateCommand(const std::vector<std::string> &args, std::ostream &out, std::ostream &err) {
+    SimulateOptions options;
+    if (std::optional<std::string> wrong = parseOptions(args, options))
+        return usage(err, *wrong);
+    options.sim.chooseDurations = options.explore;
+
+    Result<std::string> text = readFile(options.file);
+    if (!text) {
+        err << "yalta: " << text.error() << "\n";
+        return kExitErrors;
+    }
+    lang::Analysis analysis = lang::analyze(text.value());
+    for (const lang::Diagnostic &d : analysis.diagnostics)
+        err << lang::formatDiagnostic(options.file, d) << "\n";
+    if (lang::hasErrors(analysis.diagnostics))
+        return kExitErrors;
+    if (analysis.program.isCheckpoint())
+        return usage(err, "simulate runs a plan from its start: a checkpoint is not simulated");
+
+    std::optional<control::EnvironmentScript> script;
+    if (options.script) {
+        Result<std::string> scriptText = readFile(*options.script);
+        if (!scriptText) {
+            err << "yalta: " << scriptText.error() << "\n";
+            return kExitErrors;
+        }
+        Result<control::EnvironmentScript> parsed =
+            control::parseEnvironmentScript(scriptText.value());
+        if (!parsed) {
+            located(err, *options.script, parsed.error());
+            return kExitErrors;
+        }
+        script = std::move(parsed).value();
+    }
+
+    std::string worldName = options.world.value_or("the embedded world");
+    Result<std::string> worldText = options.world
+                                        ? readFile(*options.world)
+                                        : Result<std::string>::success(control::defaultWorldText());
+    if (!worldText) {
+        err << "yalta: " << worldText.error() << "\n";
+        return kExitErrors;
+    }
+    // Read once to refuse a bad world with its reason; each execution reads its own copy.
+    Result<kb::WorldFile> world = kb::readWorldFile(worldText.value());
+    if (!world) {
+        err << worldName << ": error: " << world.error() << "\n";
+        return kExitErrors;
+    }
+    nlohmann::json worldJson = kb::worldJson(world.value().kb, world.value().faults);
+
+    auto program = std::make_shared<lang::Program>(std::move(analysis.program));
+    sim::Simulator simulator(program, std::move(worldJson), std::move(script), options.sim);
+    std::optional<sim::ExploreResult> explored;
+    sim::SimulationResult result;
+    if (options.explore) {
+        Result<sim::ExploreResult> search = sim::Explorer(simulator, options.budget).explore();
+        if (!search) {
+            located(err, options.script.value_or("script"), search.error());
+            return kExitErrors;
+        }
+        explored = std::move(search).value();
+        result = explored->shown.result;
+    } else {
+        Result<sim::Execution> run = simulator.run();
+        if (!run) {
+            located(err, options.script.value_or("script"), run.error());
+            return kExitErrors;
+        }
+        result = std::move(run).value().result;
+    }
+
+    std::string json = sim::simulationJson(result, explored ? &result.branches : nullptr);
+    if (!writeOutput(options.json, json, err)
+        || !writeOutput(options.csv, sim::simulationCsv(result), err)
+        || !writeOutput(options.svg, sim::svgChart(*program, result), err))
+        return kExitErrors;
+    // The JSON goes to stdout unless it has a file; then stdout has the summary, which
+    // otherwise goes to stderr beside the diagnostics.
+    if (options.json) {
+        summary(out, result, explored);
+    } else {
+        out << json;
+        summary(err, result, explored);
+    }
+    bool good = explored ? explored->found : result.completed();
+    return good ? kExitOk : kExitNotCompleted;
+}
+
+} // namespace yalta::cli
