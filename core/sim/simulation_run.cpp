@@ -201,6 +201,10 @@ void SimulationRun::answerAction(const Signal &output) {
 
 void SimulationRun::alarm(const Signal &output) {
     const std::string &path = output.subject;
+    // A condition's or an event's parameter that could not be evaluated: its query still
+    // goes out (semantics.md §5, expressions), so nothing traps.
+    if (!m_classes.classOf(path))
+        return;
     if (output.word == "interrupt") {
         // Stopped: its end no longer comes by itself; back resumes what is left.
         auto it = m_running.find(path);
