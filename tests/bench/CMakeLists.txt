@@ -18,3 +18,7 @@ if(NOT YALTA_CORE_ONLY)
     target_link_libraries(yalta_bench_editor PRIVATE yalta::editor yalta::warnings
                           benchmark::benchmark)
 endif()
+
+add_executable(yalta_bench_simulate bench_simulate.cpp)
+target_link_libraries(yalta_bench_simulate PRIVATE yalta::core yalta::warnings
+                      benchmark::benchmark benchmark::benchmark_main)
