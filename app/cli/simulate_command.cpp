@@ -119,12 +119,20 @@ bool writeOutput(const std::optional<std::string> &path,
     return written.ok();
 }
 
+// The choices of one execution; a long list (a loop's) keeps its first and last few.
 std::string choicesText(const std::vector<sim::Decision> &choices) {
+    constexpr std::size_t kHead = 4;
+    constexpr std::size_t kTail = 8;
     if (choices.empty())
         return "(no choice)";
     std::string text;
-    for (const sim::Decision &d : choices)
-        text += (text.empty() ? "" : ", ") + sim::describe(d);
+    for (std::size_t i = 0; i < choices.size(); ++i) {
+        if (choices.size() > kHead + kTail + 1 && i == kHead) {
+            text += ", ... " + std::to_string(choices.size() - kHead - kTail) + " more";
+            i = choices.size() - kTail;
+        }
+        text += (text.empty() ? "" : ", ") + sim::describe(choices[i]);
+    }
     return text;
 }
 
@@ -141,8 +149,13 @@ void summary(std::ostream &os,
             for (const sim::ExploredFailure &f : explored->failures)
                 os << "  " << choicesText(f.choices) << ": " << sim::simOutcomeName(f.outcome)
                    << ": " << f.why << "\n";
-            os << (explored->budgetExhausted ? "no good execution within the budget (--budget)\n"
-                                             : "no good execution: every choice fails\n");
+            if (explored->budgetExhausted)
+                os << "no good execution within the budget (--budget)\n";
+            else if (explored->limitReached)
+                os << "no good execution found: an execution reached the limit, and the search "
+                      "stops there (--max-steps, --max-time)\n";
+            else
+                os << "no good execution: every choice fails\n";
         }
     }
     os << sim::simOutcomeName(result.outcome) << " at time " << exec::numberText(result.endTime)

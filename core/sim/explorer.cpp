@@ -26,6 +26,10 @@ Result<ExploreResult> Explorer::explore() const {
                                    execution.result.outcome, execution.result.detail});
         if (result.executions == 1)
             result.shown = execution;
+        if (execution.result.outcome == SimOutcome::Limit) {
+            result.limitReached = true;
+            return Result<ExploreResult>::success(std::move(result));
+        }
         // The choices after the decisive ones cannot change this end: backtrack to the
         // deepest decisive choice that has an option left.
         std::size_t depth = decisive;

@@ -19,7 +19,11 @@ struct ExploreResult {
     // The witness when found; otherwise the first execution (every first choice).
     Execution shown;
     long long executions = 0;
-    bool budgetExhausted = false;          // stopped by the budget before the search was over
+    bool budgetExhausted = false; // stopped by the budget before the search was over
+    // Stopped by an execution that reached the step or time limit: one that does not end
+    // under these choices would not end either with only its last choices changed, and
+    // each costs the whole limit, so the search does not go on (raise the limit).
+    bool limitReached = false;
     std::vector<ExploredFailure> failures; // in the order explored
 };
 

@@ -110,6 +110,14 @@ const char *const kForever = R"((yalta 1)
 (action a step)
 (plan p (params) (seq (tq (condition T) (seq (act ActAtom a))))))";
 
+// A loop that chooses at each iteration and never ends.
+const char *const kForeverChoosing = R"((yalta 1)
+(class step (kind atomic) (duration 1 1))
+(action a step)
+(action b step)
+(plan p (params)
+  (seq (tq (condition T) (seq (alt 1 (seq (act ActAtom a)) (seq (act ActAtom b))))))))";
+
 // The minimal well-formedness of XML the chart needs: every tag closed in order, quoted
 // attributes, no stray '<' or '&' in text. Returns the tags' opening texts.
 bool wellFormed(const std::string &xml, std::string &error) {
@@ -329,6 +337,19 @@ TEST(Simulate, aPlanThatNeverEndsReachesTheLimit) {
     EXPECT_LE(timed.endTime, 30.0);
 }
 
+TEST(Simulate, exploreStopsAtAnExecutionThatReachesTheLimit) {
+    sim::SimOptions options;
+    options.chooseDurations = true;
+    options.maxSteps = 300;
+    Simulation s = simulation(kForeverChoosing, kEmptyWorld, options);
+    Result<sim::ExploreResult> search = sim::Explorer(*s.simulator, 10'000).explore();
+    ASSERT_TRUE(search);
+    EXPECT_FALSE(search.value().found);
+    EXPECT_TRUE(search.value().limitReached);
+    EXPECT_EQ(search.value().executions, 1);
+    EXPECT_EQ(search.value().failures.at(0).outcome, sim::SimOutcome::Limit);
+}
+
 TEST(Simulate, svgChartIsWellFormedWithARowPerActionAndPerFact) {
     Simulation s = simulation(readText(sourceDir() / "plans" / "connecteurs.yalta"),
                               control::defaultWorldText());
@@ -465,4 +486,10 @@ TEST_F(SimulateCli, badInputIsRefused) {
               3);
     EXPECT_NE(m_err.find("limit at time"), std::string::npos) << m_err;
     EXPECT_NE(m_err.find("step limit (300 reactions)"), std::string::npos) << m_err;
+    // explored, a long list of choices keeps its first and last ones
+    EXPECT_EQ(yalta({"simulate", write("choosing.yalta", kForeverChoosing), "--world", world,
+                     "--max-steps", "300", "--explore"}),
+              3);
+    EXPECT_NE(m_err.find("alt 1 -> 1, ... 88 more, alt 1 -> 1"), std::string::npos) << m_err;
+    EXPECT_NE(m_err.find("the search stops there"), std::string::npos) << m_err;
 }
