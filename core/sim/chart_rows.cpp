@@ -76,6 +76,12 @@ std::vector<ChartRow> chartRows(const lang::Program &program, const SimulationRe
         for (std::size_t i : g.rows)
             rows.push_back(std::move(actions[i]));
     }
+    if (!result.facts.empty()) {
+        ChartRow header;
+        header.kind = ChartRow::Kind::Group;
+        header.label = "facts";
+        rows.push_back(std::move(header));
+    }
     for (const FactTimeline &fact : result.facts) {
         ChartRow row;
         row.kind = ChartRow::Kind::Fact;

@@ -22,7 +22,7 @@ struct ChartRow {
 
 // The chart's rows: the actions grouped by the par branch their top-level instance runs
 // in (a Group row heads each group), each group in order of first start, an action's
-// runs in one row; then one row per fact.
+// runs in one row; then, under a `facts` heading, one row per fact.
 std::vector<ChartRow> chartRows(const lang::Program &program, const SimulationResult &result);
 
 } // namespace yalta::sim

@@ -80,9 +80,6 @@ std::string svgChart(const lang::Program &program, const SimulationResult &resul
     out += "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + num(width) + "\" height=\""
            + num(height) + "\" viewBox=\"0 0 " + num(width) + " " + num(height)
            + "\" font-family=\"sans-serif\" font-size=\"11\">\n";
-    out += "<defs><pattern id=\"open\" width=\"6\" height=\"6\" patternUnits=\"userSpaceOnUse\">"
-           "<rect width=\"6\" height=\"6\" fill=\"#e8a33c\"/>"
-           "<path d=\"M0,6 L6,0\" stroke=\"#8a5a12\"/></pattern></defs>\n";
     out += "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
 
     // The time axis: a line along the top, a tick, its label and a faint grid line each step.
@@ -109,13 +106,15 @@ std::string svgChart(const lang::Program &program, const SimulationResult &resul
         out += "<text x=\"" + num(indent) + "\" y=\"" + num(y + 14) + "\""
                + (row.kind == ChartRow::Kind::Group ? " font-weight=\"bold\"" : "") + ">"
                + escaped(row.label) + "</text>";
-        const char *fill = row.kind == ChartRow::Kind::Fact ? "#5aa469"
-                           : row.unfinished                 ? "url(#open)"
-                                                            : "#4a78c2";
+        // Facts green, actions blue; an action that never ended orange with a dashed edge.
+        std::string style = row.kind == ChartRow::Kind::Fact ? "fill=\"#5aa469\""
+                            : row.unfinished
+                                ? "fill=\"#e8a33c\" stroke=\"#8a5a12\" stroke-dasharray=\"4 2\""
+                                : "fill=\"#4a78c2\"";
         for (const auto &[from, to] : row.bars) {
             double w = std::max(1.0, x(to) - x(from)); // an instant still shows
             out += "<rect x=\"" + num(x(from)) + "\" y=\"" + num(y + 3) + "\" width=\"" + num(w)
-                   + "\" height=\"" + num(kRowHeight - 6) + "\" fill=\"" + fill + "\"><title>"
+                   + "\" height=\"" + num(kRowHeight - 6) + "\" " + style + "><title>"
                    + escaped(row.label) + ": " + num(from) + " - " + num(to) + " s</title></rect>";
         }
         for (double t : row.failures)

@@ -362,7 +362,8 @@ TEST(Simulate, svgChartIsWellFormedWithARowPerActionAndPerFact) {
         names.insert(a.name);
     EXPECT_EQ(count(svg, "<g class=\"row action\">"), names.size());
     EXPECT_EQ(count(svg, "<g class=\"row fact\">"), r.facts.size());
-    EXPECT_EQ(count(svg, "<g class=\"row group\">"), 3u); // the two par branches, the plan
+    // the two par branches, the plan, the facts
+    EXPECT_EQ(count(svg, "<g class=\"row group\">"), 4u);
     EXPECT_NE(svg.find("&quot;male&quot;"), std::string::npos);
 
     std::string trapped = sim::svgChart(*simulation(kOneGoodBranch, kEmptyWorld).program,
