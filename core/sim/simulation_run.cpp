@@ -4,6 +4,8 @@
 #include "lang/printer.h"
 #include "sim/alternative_branches.h"
 
+#include <cmath>
+
 namespace yalta::sim {
 
 using exec::Signal;
@@ -25,6 +27,12 @@ std::pair<std::string, std::string> failingPre(const lang::ClassDecl &c,
             return {lang::printExpr(pre), verdict};
     }
     return {"", verdict};
+}
+
+// Times in nanoseconds' worth of doubles, as the controller's clock: 0.1 + 0.2 s of
+// durations end at 0.3, not 0.30000000000000004, in the records.
+double onClock(double time) {
+    return std::round(time * 1e9) / 1e9;
 }
 
 std::string waitingText(const std::vector<exec::Waiting> &waiting) {
@@ -194,7 +202,7 @@ void SimulationRun::answerAction(const Signal &output) {
         if (it == m_running.end())
             return;
         m_inference.activate(instance);
-        it->second.endsAt = m_time + it->second.remaining;
+        it->second.endsAt = onClock(m_time + it->second.remaining);
         answer(it->second.endsAt, Signal::ract(path, "end"));
     }
 }
@@ -287,7 +295,7 @@ void SimulationRun::scheduleEnds() {
             duration =
                 simulatedDuration(*running.cls, bound == 0 ? DurationMode::Min : DurationMode::Max);
         }
-        running.endsAt = m_time + duration;
+        running.endsAt = onClock(m_time + duration);
         answer(running.endsAt, Signal::ract(path, "end"));
     }
     m_startedNow.clear();

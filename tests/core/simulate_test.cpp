@@ -110,6 +110,29 @@ const char *const kForever = R"((yalta 1)
 (action a step)
 (plan p (params) (seq (tq (condition T) (seq (act ActAtom a))))))";
 
+// Six alternatives; `ready` needs branch 2 of the first (checked right after it, or, with
+// checkAtEnd, after the last), and every other branch is harmless.
+std::string sixAlternatives(bool checkAtEnd) {
+    std::string text = "(yalta 1)\n(relation ready 1)\n"
+                       "(class make (kind atomic) (params what) (duration 1 2)"
+                       " (effects (add (ready what))))\n"
+                       "(class idle (kind atomic) (duration 1 2))\n"
+                       "(class use (kind atomic) (params what) (duration 1 1) (pre (ready what)))\n"
+                       "(action wrong idle)\n(action right make (what \"x\"))\n"
+                       "(action check use (what \"x\"))\n";
+    std::string body = "(alt 1 (seq (act ActAtom wrong)) (seq (act ActAtom right)))";
+    if (!checkAtEnd)
+        body += "(act ActAtom check)";
+    for (int k = 2; k <= 6; ++k) {
+        std::string n = std::to_string(k);
+        text += "(action p" + n + " idle)\n(action q" + n + " idle)\n";
+        body += "(alt " + n + " (seq (act ActAtom p" + n + ")) (seq (act ActAtom q" + n + ")))";
+    }
+    if (checkAtEnd)
+        body += "(act ActAtom check)";
+    return text + "(plan p (params) (seq " + body + "))\n";
+}
+
 // A loop that chooses at each iteration and never ends.
 const char *const kForeverChoosing = R"((yalta 1)
 (class step (kind atomic) (duration 1 1))
@@ -311,6 +334,38 @@ TEST(Simulate, exploreCombinesTheMaximumOfOneActionWithTheMinimumOfAnother) {
     EXPECT_DOUBLE_EQ(interval(w, "a").end, 2.0); // slow at its minimum
     EXPECT_DOUBLE_EQ(interval(w, "b").end, 5.0); // longer at its maximum
     EXPECT_LE(search.value().executions, 4);
+}
+
+TEST(Simulate, exploreDoesNotRerunExecutionsThatShareAFailingPrefix) {
+    sim::SimOptions options;
+    options.chooseDurations = true;
+    // The failure comes before alternatives 2-6 are reached: one failed execution, then
+    // the witness; the 31 other completions of the failing prefix are never run.
+    Simulation early = simulation(sixAlternatives(false), kEmptyWorld, options);
+    Result<sim::ExploreResult> pruned = sim::Explorer(*early.simulator, 1000).explore();
+    ASSERT_TRUE(pruned && pruned.value().found);
+    EXPECT_EQ(pruned.value().executions, 2);
+    EXPECT_EQ(pruned.value().failures.at(0).choices.size(), 1u); // only alt 1 decided it
+    // Checked at the end, every choice precedes the failure: the search enumerates the 32
+    // completions of alt 1 -> 1 before it tries alt 1 -> 2.
+    Simulation late = simulation(sixAlternatives(true), kEmptyWorld, options);
+    Result<sim::ExploreResult> blind = sim::Explorer(*late.simulator, 1000).explore();
+    ASSERT_TRUE(blind && blind.value().found);
+    EXPECT_EQ(blind.value().executions, 33);
+}
+
+TEST(Simulate, everyExamplePlanSimulatesAndExploresWithoutError) {
+    for (const std::filesystem::path &plan : filesIn(sourceDir() / "plans", ".yalta")) {
+        sim::SimOptions options;
+        options.maxSteps = 5000;
+        options.chooseDurations = true;
+        Simulation s = simulation(readText(plan), control::defaultWorldText(), options);
+        Result<sim::ExploreResult> search = sim::Explorer(*s.simulator, 50).explore();
+        EXPECT_TRUE(search) << plan;
+        if (search && !search.value().found) {
+            EXPECT_FALSE(search.value().failures.empty()) << plan;
+        }
+    }
 }
 
 TEST(Simulate, exploreKeepsToItsBudget) {
