@@ -104,7 +104,7 @@ const char *const kDurations = R"((yalta 1)
 (plan p (params)
   (par none (seq (act ActAtom a)) (seq (act ActAtom b) (act ActAtom c)))))";
 
-// The same, with two alternatives before: the search must combine branches and bounds.
+// A plan that never ends: a loop whose condition always holds.
 const char *const kForever = R"((yalta 1)
 (class step (kind atomic) (duration 1 1))
 (action a step)
@@ -142,7 +142,7 @@ const char *const kForeverChoosing = R"((yalta 1)
   (seq (tq (condition T) (seq (alt 1 (seq (act ActAtom a)) (seq (act ActAtom b))))))))";
 
 // The minimal well-formedness of XML the chart needs: every tag closed in order, quoted
-// attributes, no stray '<' or '&' in text. Returns the tags' opening texts.
+// attributes, no stray '<' or '&' in text. On failure, error says where.
 bool wellFormed(const std::string &xml, std::string &error) {
     std::vector<std::string> open;
     std::size_t i = 0;
