@@ -1,6 +1,33 @@
-# yalta_monitor: Run mode (RunSession driving the controller, the monitor's windows and
-# panels). It lands with its issue, on top of the controller; until then it is an
-# interface library, so that yalta-studio already links the target it will use.
-add_library(yalta_monitor INTERFACE)
+# yalta_monitor: Run mode. RunSession drives the execution controller from a QTimer and
+# turns its observer callbacks into Qt signals; the windows and panels of Run mode (the
+# statuses on the editor's diagram, composite windows, operator, alarm and trace docks)
+# listen to it. Sources include it as "monitor/...".
+add_library(yalta_monitor STATIC
+    alarm_dock.cpp
+    alarm_dock.h
+    composite_window.cpp
+    composite_window.h
+    composite_windows.cpp
+    composite_windows.h
+    operator_dock.cpp
+    operator_dock.h
+    run_mode.cpp
+    run_mode.h
+    run_node.cpp
+    run_node.h
+    run_session.cpp
+    run_session.h
+    run_tool_bar.cpp
+    run_tool_bar.h
+    status_overlay.cpp
+    status_overlay.h
+    teleop_pad.cpp
+    teleop_pad.h
+    trace_dock.cpp
+    trace_dock.h
+)
 add_library(yalta::monitor ALIAS yalta_monitor)
-target_link_libraries(yalta_monitor INTERFACE yalta::editor)
+target_include_directories(yalta_monitor PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(yalta_monitor
+    PUBLIC yalta::core yalta::editor Qt6::Widgets
+    PRIVATE yalta::warnings)

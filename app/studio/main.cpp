@@ -3,6 +3,10 @@
 #include "app/studio/main_window.h"
 #include "app/studio/screenshot.h"
 #include "app/studio/studio_options.h"
+#include "monitor/composite_window.h"
+#include "monitor/composite_windows.h"
+#include "monitor/run_mode.h"
+#include "monitor/run_session.h"
 
 #include <QApplication>
 #include <QFile>
@@ -48,9 +52,9 @@ int main(int argc, char **argv) {
         std::cout << "yalta-studio " YALTA_VERSION "\n";
         return 0;
     }
-    if (options.run || !options.world.empty() || !options.script.empty())
-        std::cerr << "yalta-studio: note: Run mode arrives with the monitor; --run, --world "
-                     "and --script are accepted but the editor opens instead\n";
+    if (!options.run && (!options.world.empty() || !options.script.empty()))
+        std::cerr << "yalta-studio: note: --world and --script choose Run mode's environment; "
+                     "without --run the editor opens\n";
 
     const bool screenshot = !options.screenshot.empty();
     if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM") && !hasDisplay()) {
@@ -73,16 +77,30 @@ int main(int argc, char **argv) {
     const QString file = QFile::decodeName(options.file.c_str());
     const yalta::Status opened = file.isEmpty() ? yalta::succeeded() : window.openFile(file);
 
+    yalta::Status running = yalta::succeeded();
+    if (opened.ok() && options.run)
+        running = window.startRun(options.world, options.script);
+
     if (screenshot) {
-        if (!opened.ok()) {
-            std::cerr << "yalta-studio: " << opened.error() << '\n';
-            return 1;
+        for (const yalta::Status &status : {opened, running}) {
+            if (!status.ok()) {
+                std::cerr << "yalta-studio: " << status.error() << '\n';
+                return 1;
+            }
         }
         window.show();
+        // cli.md §4: with --run, the picture shows the run's end, reached as fast as possible.
+        if (yalta::monitor::RunMode *run = window.runMode())
+            run->session()->runToEnd();
         // Queued, so that the layout requests posted by show() are handled first.
         QTimer::singleShot(0, &window, [&window, &options] {
+            QList<QWidget *> composites;
+            if (yalta::monitor::RunMode *run = window.runMode())
+                for (const auto &[id, composite] : run->compositeWindows()->windows())
+                    if (composite->isVisible())
+                        composites.append(composite);
             const yalta::Status saved =
-                saveScreenshot(window, QFile::decodeName(options.screenshot.c_str()));
+                saveScreenshot(window, composites, QFile::decodeName(options.screenshot.c_str()));
             if (!saved.ok())
                 std::cerr << "yalta-studio: " << saved.error() << '\n';
             QApplication::exit(saved.ok() ? 0 : 1);
@@ -95,5 +113,9 @@ int main(int argc, char **argv) {
     if (!opened.ok())
         QMessageBox::warning(&window, QObject::tr("Open plan"),
                              QString::fromStdString(opened.error()));
+    else if (!running.ok())
+        QMessageBox::warning(&window, QObject::tr("Run"), QString::fromStdString(running.error()));
+    else if (yalta::monitor::RunMode *run = window.runMode())
+        run->session()->play();
     return QApplication::exec();
 }

@@ -9,6 +9,8 @@
 #include "editor/properties_dock.h"
 #include "editor/sync_rule_tool.h"
 #include "editor/text_view.h"
+#include "monitor/run_mode.h"
+#include "monitor/run_session.h"
 
 #include <QAction>
 #include <QApplication>
@@ -163,6 +165,17 @@ void MainWindow::createActions() {
     fileMenu->insertAction(quitAction, m_diagramPane->exportAction());
     fileMenu->insertSeparator(quitAction);
 
+    QMenu *runMenu = menuBar()->addMenu(tr("&Run"));
+    m_startRunAction =
+        runMenu->addAction(tr("&Start Run Mode"), this, &MainWindow::startRunInteractively);
+    m_startRunAction->setObjectName(QStringLiteral("startRunAction"));
+    m_startRunAction->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_R));
+    m_startRunAction->setStatusTip(tr("Run the plan in the embedded world and supervise it"));
+    m_stopRunAction = runMenu->addAction(tr("&Leave Run Mode"), this, &MainWindow::stopRun);
+    m_stopRunAction->setObjectName(QStringLiteral("stopRunAction"));
+    m_stopRunAction->setStatusTip(tr("End the run and go back to editing"));
+    m_stopRunAction->setEnabled(false);
+
     QMenu *helpMenu = menuBar()->addMenu(tr("&Help"));
     QAction *aboutAction = helpMenu->addAction(tr("&About YALTA Studio"), this, &MainWindow::about);
     aboutAction->setObjectName(QStringLiteral("aboutAction"));
@@ -220,6 +233,42 @@ void MainWindow::about() {
                        tr("<p><b>YALTA Studio %1</b></p>"
                           "<p>Editor and monitor for YALTA robot task plans.</p>")
                            .arg(QStringLiteral(YALTA_VERSION)));
+}
+
+Status MainWindow::startRun(const std::string &world, const std::string &script) {
+    if (m_runMode)
+        return Status::failure("a run is already going on");
+    if (!m_document->syntaxOk() || m_document->errorCount() > 0)
+        return Status::failure("the plan has errors: fix them before running it");
+    Result<std::unique_ptr<monitor::RunSession>> session = monitor::RunSession::create(
+        std::make_shared<lang::Program>(m_document->program()), world, script);
+    if (!session.ok())
+        return Status::failure(session.error());
+    m_runMode = new monitor::RunMode(std::move(session).value(), this, m_diagramPane->scene(),
+                                     m_diagramPane->view());
+    // The editing panels step aside: the diagram is what the operator watches.
+    m_textView->hide();
+    m_paletteDock->hide();
+    m_propertiesDock->hide();
+    m_startRunAction->setEnabled(false);
+    m_stopRunAction->setEnabled(true);
+    return succeeded();
+}
+
+void MainWindow::stopRun() {
+    delete m_runMode;
+    m_runMode = nullptr;
+    m_textView->show();
+    m_paletteDock->show();
+    m_propertiesDock->show();
+    m_startRunAction->setEnabled(true);
+    m_stopRunAction->setEnabled(false);
+}
+
+void MainWindow::startRunInteractively() {
+    const Status started = startRun();
+    if (!started.ok())
+        QMessageBox::warning(this, tr("Run"), QString::fromStdString(started.error()));
 }
 
 void MainWindow::goToDiagnostic(int line, int column) {

@@ -19,6 +19,10 @@ class PlanDocument;
 class TextView;
 } // namespace yalta::editor
 
+namespace yalta::monitor {
+class RunMode;
+}
+
 namespace yalta::studio {
 
 // The one main window of yalta-studio. It owns the PlanDocument and wires the panels to
@@ -36,6 +40,13 @@ public:
     // Loads path into the document; on failure the document is unchanged and the error
     // says why (the caller decides how to tell the user).
     Status openFile(const QString &path);
+
+    // Run mode (gui.md §3): runs the document's plan, which must be free of errors, in a
+    // world file (empty: the embedded world) with a script (empty: none). The editing
+    // panels step aside until stopRun(). The error says why the run cannot start.
+    Status startRun(const std::string &world = {}, const std::string &script = {});
+    void stopRun();
+    monitor::RunMode *runMode() const { return m_runMode; }
 
     // Restores geometry and dock layout. Not done by the constructor, so that screenshots
     // and tests get the default layout.
@@ -63,6 +74,7 @@ private:
     void goToDiagnostic(int line, int column);
     void documentChanged();
     void writeSettings() const;
+    void startRunInteractively();
 
     editor::PlanDocument *m_document;
     editor::TextView *m_textView;
@@ -74,6 +86,9 @@ private:
     QSplitter *m_splitter;
     editor::DiagnosticsDock *m_diagnosticsDock;
     QLabel *m_countsLabel;
+    QAction *m_startRunAction = nullptr;
+    QAction *m_stopRunAction = nullptr;
+    monitor::RunMode *m_runMode = nullptr;
 };
 
 } // namespace yalta::studio

@@ -62,6 +62,10 @@ public:
     bool interrupted() const { return m_interrupted; }
 
     const exec::Interpreter &interpreter() const { return *m_interpreter; }
+    // The interpreter's per-node status and loop reports (the monitor's diagram listens).
+    void setInterpreterObserver(exec::InterpreterObserver *observer) {
+        m_interpreter->setObserver(observer);
+    }
     long long step() const { return m_step; }
     double time() const { return m_time; }
     const std::optional<std::string> &error() const { return m_error; }

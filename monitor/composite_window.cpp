@@ -1,0 +1,48 @@
+#include "monitor/composite_window.h"
+
+#include "editor/diagram/diagram_scene.h"
+#include "editor/diagram/diagram_view.h"
+#include "monitor/run_session.h"
+#include "monitor/status_overlay.h"
+
+#include <QLabel>
+#include <QVBoxLayout>
+
+namespace yalta::monitor {
+
+CompositeWindow::CompositeWindow(RunSession *session,
+                                 const QString &actId,
+                                 const QString &instance,
+                                 const lang::ClassDecl &cls,
+                                 QWidget *parent)
+    : QWidget(parent, Qt::Window)
+    , m_actId(actId)
+    , m_instance(instance)
+    , m_scene(new editor::diagram::DiagramScene(this))
+    , m_view(new editor::diagram::DiagramView(m_scene, this))
+    , m_overlay(new StatusOverlay(session, m_scene, actId + QLatin1Char(':'), this))
+    , m_header(new QLabel(this)) {
+    setObjectName(QStringLiteral("compositeWindow_") + actId);
+    setWindowTitle(
+        tr("%1 (%2) — composite %3").arg(instance, QString::fromStdString(cls.name.text), actId));
+    m_header->setObjectName(QStringLiteral("compositeHeader"));
+    auto *layout = new QVBoxLayout(this);
+    layout->setContentsMargins(4, 4, 4, 4);
+    layout->addWidget(m_header);
+    layout->addWidget(m_view);
+    m_scene->showTerm(*cls.body, session->program(), &cls);
+    m_overlay->showAll();
+    resize(520, 360);
+    m_view->fitToWindow();
+    setEnded(false);
+}
+
+void CompositeWindow::setEnded(bool ended) {
+    m_ended = ended;
+    m_header->setText(ended ? tr("<b>%1</b>: ended").arg(m_instance)
+                            : tr("<b>%1</b>: running").arg(m_instance));
+    setWindowTitle(windowTitle().section(QStringLiteral(" [ended]"), 0, 0)
+                   + (ended ? QStringLiteral(" [ended]") : QString()));
+}
+
+} // namespace yalta::monitor

@@ -1,0 +1,51 @@
+#pragma once
+
+#include <QWidget>
+
+class QLabel;
+
+namespace yalta::lang {
+struct ClassDecl;
+struct Program;
+} // namespace yalta::lang
+
+namespace yalta::editor::diagram {
+class DiagramScene;
+class DiagramView;
+} // namespace yalta::editor::diagram
+
+namespace yalta::monitor {
+
+class RunSession;
+class StatusOverlay;
+
+// The window of one running composite action (gui.md §3): its class body's diagram, with
+// the statuses of the body's nodes (run-time ids "ACTID:..."), live. A header says whether
+// the action still runs or has ended. Closing only hides it: CompositeWindows reopens it.
+class CompositeWindow : public QWidget {
+    Q_OBJECT
+
+public:
+    CompositeWindow(RunSession *session,
+                    const QString &actId,
+                    const QString &instance,
+                    const lang::ClassDecl &cls,
+                    QWidget *parent = nullptr);
+
+    const QString &actId() const { return m_actId; }
+    editor::diagram::DiagramScene *scene() const { return m_scene; }
+    editor::diagram::DiagramView *view() const { return m_view; }
+    bool ended() const { return m_ended; }
+    void setEnded(bool ended);
+
+private:
+    QString m_actId;
+    QString m_instance;
+    editor::diagram::DiagramScene *m_scene;
+    editor::diagram::DiagramView *m_view;
+    StatusOverlay *m_overlay;
+    QLabel *m_header;
+    bool m_ended = false;
+};
+
+} // namespace yalta::monitor

@@ -1,0 +1,68 @@
+#include "monitor/run_mode.h"
+
+#include "editor/diagram/diagram_scene.h"
+#include "editor/diagram/diagram_view.h"
+#include "editor/diagram/node_item.h"
+#include "monitor/alarm_dock.h"
+#include "monitor/composite_window.h"
+#include "monitor/composite_windows.h"
+#include "monitor/operator_dock.h"
+#include "monitor/run_session.h"
+#include "monitor/run_tool_bar.h"
+#include "monitor/status_overlay.h"
+#include "monitor/trace_dock.h"
+
+#include <QMainWindow>
+
+namespace yalta::monitor {
+
+RunMode::RunMode(std::unique_ptr<RunSession> session,
+                 QMainWindow *window,
+                 editor::diagram::DiagramScene *mainScene,
+                 editor::diagram::DiagramView *mainView)
+    : QObject(window)
+    , m_session(std::move(session))
+    , m_window(window)
+    , m_mainScene(mainScene)
+    , m_mainView(mainView)
+    , m_overlay(new StatusOverlay(m_session.get(), mainScene, QString(), this))
+    , m_toolBar(new RunToolBar(m_session.get(), window))
+    , m_operatorDock(new OperatorDock(m_session.get(), window))
+    , m_alarmDock(new AlarmDock(m_session.get(), window))
+    , m_traceDock(new TraceDock(m_session.get(), window))
+    , m_composites(new CompositeWindows(m_session.get(), window, this)) {
+    window->addToolBar(Qt::TopToolBarArea, m_toolBar);
+    window->addDockWidget(Qt::RightDockWidgetArea, m_operatorDock);
+    window->addDockWidget(Qt::BottomDockWidgetArea, m_alarmDock);
+    window->addDockWidget(Qt::BottomDockWidgetArea, m_traceDock);
+    window->tabifyDockWidget(m_alarmDock, m_traceDock);
+    m_alarmDock->raise();
+    window->resizeDocks({m_operatorDock}, {320}, Qt::Horizontal);
+    m_overlay->showAll();
+    connect(m_alarmDock, &AlarmDock::nodeActivated, this, &RunMode::showNode);
+}
+
+RunMode::~RunMode() {
+    // The panels listen to the session: they go first.
+    for (const auto &[id, w] : m_composites->windows())
+        delete w;
+    delete m_toolBar;
+    delete m_operatorDock;
+    delete m_alarmDock;
+    delete m_traceDock;
+    m_mainScene->clearStatuses();
+}
+
+void RunMode::showNode(const QString &runId) {
+    if (CompositeWindow *inner = m_composites->reveal(runId)) {
+        const QString local = runId.section(QLatin1Char(':'), -1);
+        if (editor::diagram::NodeItem *item = inner->scene()->nodeItem(local.toStdString()))
+            inner->view()->centerOn(item);
+        return;
+    }
+    m_mainScene->selectIds({runId.toStdString()});
+    if (editor::diagram::NodeItem *item = m_mainScene->nodeItem(runId.toStdString()))
+        m_mainView->centerOn(item);
+}
+
+} // namespace yalta::monitor

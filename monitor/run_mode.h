@@ -1,0 +1,62 @@
+#pragma once
+
+#include <QObject>
+#include <QString>
+#include <memory>
+
+class QMainWindow;
+
+namespace yalta::editor::diagram {
+class DiagramScene;
+class DiagramView;
+} // namespace yalta::editor::diagram
+
+namespace yalta::monitor {
+
+class AlarmDock;
+class CompositeWindows;
+class OperatorDock;
+class RunSession;
+class RunToolBar;
+class StatusOverlay;
+class TraceDock;
+
+// Run mode in a main window (gui.md §3): it takes a RunSession and puts its controls
+// into the window — the Run tool bar, the operator, alarm and trace docks, the statuses
+// on the window's main diagram and a window per running composite — and takes them out
+// again when it is destroyed. Clicking an alarm shows its node, opening the composite
+// windows that lead to it.
+class RunMode : public QObject {
+    Q_OBJECT
+
+public:
+    RunMode(std::unique_ptr<RunSession> session,
+            QMainWindow *window,
+            editor::diagram::DiagramScene *mainScene,
+            editor::diagram::DiagramView *mainView);
+    ~RunMode() override;
+
+    RunSession *session() const { return m_session.get(); }
+    RunToolBar *toolBar() const { return m_toolBar; }
+    OperatorDock *operatorDock() const { return m_operatorDock; }
+    AlarmDock *alarmDock() const { return m_alarmDock; }
+    TraceDock *traceDock() const { return m_traceDock; }
+    CompositeWindows *compositeWindows() const { return m_composites; }
+
+    // Selects the node of a run-time id where it is drawn and brings it into view.
+    void showNode(const QString &runId);
+
+private:
+    std::unique_ptr<RunSession> m_session;
+    QMainWindow *m_window;
+    editor::diagram::DiagramScene *m_mainScene;
+    editor::diagram::DiagramView *m_mainView;
+    StatusOverlay *m_overlay;
+    RunToolBar *m_toolBar;
+    OperatorDock *m_operatorDock;
+    AlarmDock *m_alarmDock;
+    TraceDock *m_traceDock;
+    CompositeWindows *m_composites;
+};
+
+} // namespace yalta::monitor

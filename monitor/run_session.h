@@ -1,0 +1,142 @@
+#pragma once
+
+#include "control/controller.h"
+#include "control/scripted_environment.h"
+#include "exec/node_status.h"
+#include "kb/world_file.h"
+#include "util/result.h"
+
+#include <QElapsedTimer>
+#include <QObject>
+#include <QString>
+#include <QTimer>
+#include <memory>
+#include <set>
+#include <string>
+
+namespace yalta::monitor {
+
+// One run of a plan in the studio (gui.md §3): it owns the knowledge base, the simulated
+// world, the optional script and the execution controller, and drives the controller from
+// a QTimer on the GUI thread. The simulated clock follows wall time scaled by speed()
+// (0.1x-100x, or as fast as possible); each timer slot does bounded work (at most
+// kMaxAdvancesPerSlot advances and about kSlotBudgetMs of wall time) so the window never
+// freezes. The controller's and the interpreter's observer callbacks become Qt signals.
+// Operator commands are queued to the controller and delivered at the next reaction.
+class RunSession : public QObject,
+                   private control::ControllerObserver,
+                   private exec::InterpreterObserver {
+    Q_OBJECT
+
+public:
+    static constexpr int kSlotIntervalMs = 10;
+    static constexpr int kSlotBudgetMs = 10;
+    static constexpr int kMaxAdvancesPerSlot = 2000;
+    static constexpr double kFastest = 0.0; // speed(): as fast as possible
+
+    // A run of a checked program in a world (the embedded one when the file is empty) and
+    // with a script (none when empty). The error says which file is wrong and why.
+    static Result<std::unique_ptr<RunSession>> create(std::shared_ptr<lang::Program> program,
+                                                      const std::string &worldFile,
+                                                      const std::string &scriptFile);
+    ~RunSession() override;
+
+    const lang::Program &program() const { return *m_program; }
+    const control::Controller &controller() const { return *m_controller; }
+    kb::KnowledgeBase &kb() { return m_file.kb; }
+    world::World &world() { return *m_world; }
+
+    // The clock (control.md §4): paused until play(); step() performs one reaction.
+    void play();
+    void pause();
+    void step();
+    bool playing() const { return m_timer.isActive(); }
+    void setSpeed(double speed); // simulated seconds per wall second; kFastest
+    double speed() const { return m_speed; }
+    // Runs headless until the plan completes or nothing can happen without the operator,
+    // or maxAdvances; for --screenshot and tests. Returns whether the plan completed.
+    bool runToEnd(long long maxAdvances = 1'000'000);
+    // Completed, or stalled: nothing can happen without the operator.
+    bool completed() const;
+    bool stalled() const;
+    // "completed", "stalled", "error", "paused", "running".
+    QString stateText() const;
+
+    // Operator inputs (control.md §4), delivered at the next reaction.
+    void chooseBranch(const std::string &alternative, long long branch);
+    void sendEvent(const std::string &event);
+    void actOn(const std::string &action, const std::string &word); // redo back terminate stop end
+    void confirm(const std::string &action);
+    void interruptAll();
+    void resumeAll();
+    // Teleoperation: moves the effector by delta at once (world::World::jog).
+    Status jog(const std::string &effector, double dx, double dy, double dz);
+
+    // What the robot reported of an action, for the operator panel: it was halted on the
+    // robot (a stop, an interruption), where back resumes it; it runs in manual mode.
+    bool halted(const std::string &action) const { return m_halted.count(action) > 0; }
+    bool manual(const std::string &action) const { return m_manual.count(action) > 0; }
+    // The stable id of a waiting action's node ("" when it waits for nothing).
+    std::string nodeOfAction(const std::string &action) const;
+
+signals:
+    void nodeStatusChanged(const QString &nodeId, yalta::exec::NodeStatus status);
+    void nodeIteration(const QString &nodeId, int iteration);
+    // After every reaction, once the statuses of its nodes have been announced.
+    void reacted(long long step, double time);
+    void signalTraced(long long step, double time, const QString &direction, const QString &text);
+    void alarmRaised(double time,
+                     const QString &action,
+                     const QString &cause,
+                     const QString &reason,
+                     const QString &nodeId);
+    void
+    robotReported(double time, const QString &action, const QString &what, const QString &reason);
+    void kbEdited(double time, const QString &text);
+    void ruleTriggered(double time, const QString &action, const QString &rule);
+    // Playing, paused, completed, stalled: the clock's state or the run's changed.
+    void stateChanged();
+
+private:
+    RunSession(std::shared_ptr<lang::Program> program,
+               kb::WorldFile file,
+               std::unique_ptr<control::ScriptedEnvironment> script);
+    void slot();
+    // One advance of the controller; false when nothing can happen.
+    bool advanceOnce();
+    void queue(exec::Signal signal);
+
+    // control::ControllerObserver
+    void reaction(long long step,
+                  double time,
+                  const std::vector<exec::Signal> &inputs,
+                  const exec::Reaction &reaction) override;
+    void kbChanged(const kb::Change &change) override;
+    void ruleFired(const kb::RuleFiring &firing) override;
+    void robot(double time,
+               const std::string &action,
+               const std::string &what,
+               const std::string &reason) override;
+    void alarm(double time,
+               const std::string &action,
+               const std::string &cause,
+               const std::string &reason) override;
+    void operatorInput(double time, const exec::Signal &input) override;
+    // exec::InterpreterObserver
+    void statusChanged(const std::string &nodeId, exec::NodeStatus status) override;
+    void loopIteration(const std::string &nodeId, int iteration) override;
+
+    std::shared_ptr<lang::Program> m_program;
+    kb::WorldFile m_file;
+    std::unique_ptr<world::World> m_world;
+    std::unique_ptr<control::ScriptedEnvironment> m_script;
+    std::unique_ptr<control::Controller> m_controller;
+    QTimer m_timer;
+    QElapsedTimer m_wall; // since the last slot
+    double m_speed = 1.0;
+    double m_target = 0.0; // the simulated time the wall clock has reached
+    std::set<std::string> m_halted;
+    std::set<std::string> m_manual;
+};
+
+} // namespace yalta::monitor

@@ -1,0 +1,96 @@
+#include "monitor/teleop_pad.h"
+
+#include "monitor/run_session.h"
+
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QGridLayout>
+#include <QLabel>
+#include <QPushButton>
+
+namespace yalta::monitor {
+
+namespace {
+
+// The knowledge base's effectors: the objects whose `effector` attribute is true.
+QStringList effectorsOf(const kb::KnowledgeBase &kb) {
+    QStringList names;
+    for (const std::string &name : kb.objectNames()) {
+        std::optional<exec::Value> flag = kb.read(name + ".effector");
+        if (flag && *flag == exec::Value(true))
+            names << QString::fromStdString(name);
+    }
+    return names;
+}
+
+} // namespace
+
+TeleopPad::TeleopPad(RunSession *session, QWidget *parent)
+    : QGroupBox(tr("Teleoperation"), parent)
+    , m_session(session)
+    , m_effector(new QComboBox(this))
+    , m_step(new QDoubleSpinBox(this))
+    , m_feedback(new QLabel(this)) {
+    setObjectName(QStringLiteral("teleopPad"));
+    m_effector->setObjectName(QStringLiteral("effectorCombo"));
+    m_effector->setToolTip(tr("The effector the pad moves"));
+    m_effector->addItems(effectorsOf(session->kb()));
+    m_step->setObjectName(QStringLiteral("stepSpin"));
+    m_step->setToolTip(tr("How far one press moves the effector (m)"));
+    m_step->setRange(0.001, 0.5);
+    m_step->setDecimals(3);
+    m_step->setSingleStep(0.01);
+    m_step->setValue(0.05);
+    m_step->setSuffix(tr(" m"));
+    m_feedback->setObjectName(QStringLiteral("teleopFeedback"));
+    m_feedback->setWordWrap(true);
+
+    auto *grid = new QGridLayout(this);
+    grid->addWidget(new QLabel(tr("Effector"), this), 0, 0);
+    grid->addWidget(m_effector, 0, 1, 1, 2);
+    grid->addWidget(new QLabel(tr("Step"), this), 1, 0);
+    grid->addWidget(m_step, 1, 1, 1, 2);
+    const char *axes[] = {"x", "y", "z"};
+    for (int axis = 0; axis < 3; ++axis) {
+        for (int sign : {-1, 1}) {
+            const QString name = QString(sign < 0 ? QStringLiteral("-") : QStringLiteral("+"))
+                                 + QLatin1String(axes[axis]);
+            auto *button = new QPushButton(name, this);
+            button->setObjectName(QStringLiteral("jog_") + name);
+            button->setToolTip(
+                tr("Move the effector by %1 step along %2")
+                    .arg(sign < 0 ? tr("minus one") : tr("one"), QLatin1String(axes[axis])));
+            grid->addWidget(button, 2 + axis, sign < 0 ? 1 : 2);
+            connect(button, &QPushButton::clicked, this, [this, axis, sign] { jog(axis, sign); });
+        }
+        grid->addWidget(new QLabel(QLatin1String(axes[axis]), this), 2 + axis, 0);
+    }
+    grid->addWidget(m_feedback, 5, 0, 1, 3);
+    connect(m_effector, &QComboBox::currentTextChanged, this, &TeleopPad::showPosition);
+    connect(session, &RunSession::reacted, this, &TeleopPad::showPosition);
+    showPosition();
+}
+
+void TeleopPad::jog(int axis, int sign) {
+    double delta[3] = {0, 0, 0};
+    delta[axis] = sign * m_step->value();
+    const Status moved =
+        m_session->jog(m_effector->currentText().toStdString(), delta[0], delta[1], delta[2]);
+    if (!moved.ok()) {
+        m_feedback->setText(tr("Refused: %1").arg(QString::fromStdString(moved.error())));
+        return;
+    }
+    showPosition();
+}
+
+void TeleopPad::showPosition() {
+    const std::string effector = m_effector->currentText().toStdString();
+    std::optional<exec::Value> position =
+        effector.empty() ? std::nullopt : m_session->kb().read(effector + ".position");
+    m_feedback->setText(position ? tr("%1 at %2")
+                                       .arg(QString::fromStdString(effector),
+                                            QString::fromStdString(exec::valueText(*position)))
+                                 : QString());
+}
+
+} // namespace yalta::monitor
