@@ -128,25 +128,34 @@ bool RunSession::advanceOnce() {
     return !m_controller->error();
 }
 
+bool RunSession::advanceUntil(double target, int limit, int budgetMs) {
+    QElapsedTimer budget;
+    budget.start();
+    for (int i = 0; i < limit && (budgetMs <= 0 || budget.elapsed() < budgetMs); ++i) {
+        std::optional<double> next = m_controller->nextTime();
+        if (!next || m_controller->error())
+            return false;
+        if (*next > target)
+            return true;
+        m_controller->advance();
+    }
+    return true;
+}
+
+void RunSession::runUntil(double time) {
+    advanceUntil(time, std::numeric_limits<int>::max(), 0);
+    m_target = m_controller->time();
+    emit stateChanged();
+}
+
 void RunSession::slot() {
     const double wall = m_wall.restart() / 1000.0;
     m_target =
         m_speed == kFastest ? std::numeric_limits<double>::infinity() : m_target + wall * m_speed;
-    QElapsedTimer budget;
-    budget.start();
-    for (int i = 0; i < kMaxAdvancesPerSlot && budget.elapsed() < kSlotBudgetMs; ++i) {
-        std::optional<double> next = m_controller->nextTime();
-        if (!next) {
-            // Waiting for the operator: wall time spent now must not be banked for later.
-            m_target = m_controller->time();
-            break;
-        }
-        if (*next > m_target)
-            break;
-        if (!advanceOnce())
-            break;
-    }
-    if (m_speed == kFastest)
+    const bool canMove = advanceUntil(m_target, kMaxAdvancesPerSlot, kSlotBudgetMs);
+    // Waiting for the operator, or as fast as possible: wall time spent now must not be
+    // banked for later.
+    if (!canMove || m_speed == kFastest)
         m_target = m_controller->time();
     if (completed() || m_controller->error()) {
         m_timer.stop();
@@ -240,8 +249,8 @@ void RunSession::robot(double time,
                        const std::string &action,
                        const std::string &what,
                        const std::string &reason) {
-    // Back resumes a motion halted on the robot, or restarts a primitive that failed.
-    if (what == "stop" || what == "fail")
+    // Back resumes a motion halted on the robot (gui.md §3: only an interrupted action).
+    if (what == "stop")
         m_halted.insert(action);
     else if (what == "start" || what == "back" || what == "end" || what == "cancel")
         m_halted.erase(action);

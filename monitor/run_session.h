@@ -56,6 +56,9 @@ public:
     // Runs headless until the plan completes or nothing can happen without the operator,
     // or maxAdvances; for --screenshot and tests. Returns whether the plan completed.
     bool runToEnd(long long maxAdvances = 1'000'000);
+    // Runs headless up to the simulated time (every reaction and tick due by then); for
+    // tests and for stopping a run at a chosen moment.
+    void runUntil(double time);
     // Completed, or stalled: nothing can happen without the operator.
     bool completed() const;
     bool stalled() const;
@@ -104,6 +107,9 @@ private:
     void slot();
     // One advance of the controller; false when nothing can happen.
     bool advanceOnce();
+    // Advances while the next thing due is at `target` or before, at most `limit` times
+    // and, with a budget, for about that many milliseconds; false when nothing can happen.
+    bool advanceUntil(double target, int limit, int budgetMs);
     void queue(exec::Signal signal);
 
     // control::ControllerObserver

@@ -1,6 +1,7 @@
 add_subdirectory(core)
 if(NOT YALTA_CORE_ONLY)
     add_subdirectory(editor)
+    add_subdirectory(monitor)
 endif()
 if(YALTA_BENCHMARKS)
     add_subdirectory(bench)

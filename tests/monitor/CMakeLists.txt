@@ -1,0 +1,16 @@
+# yalta_monitor_tests: Run mode driven with QTest under QT_QPA_PLATFORM=offscreen, in the
+# real main window, sharing the GUI tests' main (one QApplication, throw-away settings).
+add_executable(yalta_monitor_tests
+    ${PROJECT_SOURCE_DIR}/tests/editor/gui_test_main.cpp
+    run_fixture.h
+    run_completion_test.cpp
+    operator_controls_test.cpp
+)
+target_link_libraries(yalta_monitor_tests PRIVATE
+    yalta::studio_app yalta::monitor Qt6::Test GTest::gtest yalta::warnings)
+target_compile_definitions(yalta_monitor_tests PRIVATE YALTA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# Discovery runs the binary at build time without ENVIRONMENT: the main sets offscreen
+# itself when QT_QPA_PLATFORM is unset (DESIGN.md §4).
+gtest_discover_tests(yalta_monitor_tests
+    DISCOVERY_TIMEOUT 60
+    PROPERTIES LABELS gui ENVIRONMENT QT_QPA_PLATFORM=offscreen)

@@ -1,0 +1,155 @@
+// The report's §4.1 plan run in the monitor against the embedded world (gui.md §3): every
+// node of the main plan and of each composite body ends done, the composite windows open
+// and end in the plan's order, and the timer-driven clock keeps the event loop responsive.
+
+#include "editor/diagram/diagram_scene.h"
+#include "editor/diagram/node_item.h"
+#include "monitor/composite_window.h"
+#include "monitor/composite_windows.h"
+#include "tests/monitor/run_fixture.h"
+
+#include <QElapsedTimer>
+#include <QEventLoop>
+#include <QTimer>
+#include <cmath>
+
+namespace yalta::monitor::test {
+namespace {
+
+const QString kConnecteurs = QStringLiteral(YALTA_SOURCE_DIR "/plans/connecteurs.yalta");
+// The composite act nodes of the plan: chercher_male, chercher_femelle, assemblage.
+const QString kMale = QStringLiteral("0.0.0.0");
+const QString kFemale = QStringLiteral("0.0.1.0");
+const QString kAssembly = QStringLiteral("0.1");
+
+bool allDone(const editor::diagram::DiagramScene &scene) {
+    for (const editor::diagram::NodeItem *item : scene.nodeItems())
+        if (item->status() != exec::NodeStatus::Done)
+            return false;
+    return !scene.nodeItems().empty();
+}
+
+class ConnectorAssembly : public RunFixture {
+protected:
+    void SetUp() override {
+        startFile(kConnecteurs);
+        QObject::connect(
+            run()->compositeWindows(), &CompositeWindows::windowOpened,
+            [this](const QString &id) { m_log.push_back("open " + id.toStdString()); });
+        QObject::connect(run()->compositeWindows(), &CompositeWindows::windowEnded,
+                         [this](const QString &id) { m_log.push_back("end " + id.toStdString()); });
+    }
+    std::size_t at(const std::string &entry) const {
+        return static_cast<std::size_t>(std::find(m_log.begin(), m_log.end(), entry)
+                                        - m_log.begin());
+    }
+    std::vector<std::string> m_log;
+};
+
+TEST_F(ConnectorAssembly, runsToTheEndWithEveryNodeDoneAndTheCompositeWindowsInOrder) {
+    ASSERT_TRUE(session()->runToEnd());
+    EXPECT_TRUE(allDone(*m_window->diagramPane()->scene()));
+    const auto &windows = run()->compositeWindows()->windows();
+    ASSERT_EQ(windows.size(), 3u);
+    for (const auto &[id, window] : windows) {
+        EXPECT_TRUE(window->ended()) << id.toStdString();
+        EXPECT_TRUE(allDone(*window->scene())) << id.toStdString();
+        EXPECT_EQ(window->scene()->nodeItems().size(), 4u) << id.toStdString(); // seq + 3 acts
+    }
+    // Both fetches open together (the par), end, and only then does the assembly open.
+    ASSERT_EQ(m_log.size(), 6u);
+    EXPECT_LT(at("open 0.0.0.0"), at("end 0.0.0.0"));
+    EXPECT_LT(at("open 0.0.1.0"), at("end 0.0.0.0"));
+    EXPECT_LT(at("end 0.0.0.0"), at("open 0.1"));
+    EXPECT_LT(at("end 0.0.1.0"), at("open 0.1"));
+    EXPECT_EQ(m_log.back(), "end 0.1");
+    // The connectors were assembled, and the two arms are at the meeting place.
+    EXPECT_TRUE(
+        session()->kb().hasFact({"assembled", {std::string("male"), std::string("femelle")}}));
+    for (const char *arm : {"bras1.position", "bras2.position"}) {
+        const exec::Vec3 at = std::get<exec::Vec3>(*session()->kb().read(arm));
+        const double d = std::hypot(at.x - 0.4, at.y, at.z - 0.3);
+        EXPECT_LT(d, 0.06) << arm << " at " << exec::valueText(at);
+    }
+}
+
+TEST_F(ConnectorAssembly, theStatusesOnTheDiagramFollowTheRunStepByStep) {
+    // The par starts both fetches: their precondition first, then their bodies, in
+    // their own windows; the assembly is still pending.
+    editor::diagram::DiagramScene *scene = m_window->diagramPane()->scene();
+    session()->step();
+    EXPECT_EQ(scene->nodeItem("0.0.0.0")->status(), exec::NodeStatus::Checking);
+    EXPECT_EQ(run()->compositeWindows()->window(kMale), nullptr);
+    ASSERT_TRUE(stepUntil([&] { return run()->compositeWindows()->window(kMale) != nullptr; }));
+    EXPECT_EQ(scene->nodeItem("0.0.0.0")->status(), exec::NodeStatus::Running);
+    EXPECT_EQ(scene->nodeItem("0.1")->status(), exec::NodeStatus::Pending);
+    EXPECT_EQ(run()->compositeWindows()->window(kAssembly), nullptr);
+    // Inside chercher_male the first move is asked for first (its precondition).
+    CompositeWindow *male = run()->compositeWindows()->window(kMale);
+    EXPECT_NE(male->scene()->nodeItem("0.0")->status(), exec::NodeStatus::Pending);
+    EXPECT_EQ(male->scene()->nodeItem("0.2")->status(), exec::NodeStatus::Pending);
+    EXPECT_FALSE(male->ended());
+}
+
+// Runs on the QTimer at a speed until the plan completes, and measures the longest gap
+// between two turns of the event loop meanwhile (the window must never freeze).
+double runOnTimer(RunSession *session, double speed, int timeoutMs) {
+    QEventLoop loop;
+    QObject::connect(session, &RunSession::stateChanged, &loop, [&] {
+        if (session->completed())
+            loop.quit();
+    });
+    QTimer::singleShot(timeoutMs, &loop, &QEventLoop::quit);
+    QElapsedTimer sinceLast;
+    double longest = 0.0;
+    QTimer probe;
+    probe.setInterval(1);
+    QObject::connect(&probe, &QTimer::timeout, [&] {
+        longest = std::max(longest, static_cast<double>(sinceLast.restart()));
+    });
+    session->setSpeed(speed);
+    session->play();
+    sinceLast.start();
+    probe.start();
+    loop.exec();
+    EXPECT_TRUE(session->completed());
+    return longest;
+}
+
+TEST_F(ConnectorAssembly, atOneHundredTimesTheEventLoopNeverStallsFor50Ms) {
+    QElapsedTimer wall;
+    wall.start();
+    const double longest = runOnTimer(session(), 100.0, 20000);
+    const double seconds = wall.elapsed() / 1000.0;
+    std::printf("[ figures  ] 100x: %.1f s simulated in %.2f s wall, longest loop gap %.0f ms\n",
+                session()->controller().time(), seconds, longest);
+    EXPECT_LT(longest, 50.0);
+    EXPECT_TRUE(allDone(*m_window->diagramPane()->scene()));
+    // 16 s of plan at 100x take at least 0.16 s of wall time: the clock is scaled.
+    EXPECT_GE(seconds, session()->controller().time() / 100.0 * 0.9);
+}
+
+TEST_F(ConnectorAssembly, asFastAsPossibleStillTurnsTheEventLoop) {
+    const double longest = runOnTimer(session(), RunSession::kFastest, 20000);
+    std::printf("[ figures  ] fastest: longest loop gap %.0f ms\n", longest);
+    EXPECT_LT(longest, 50.0);
+}
+
+TEST_F(ConnectorAssembly, atOneTimesTheSimulatedClockFollowsTheWallClock) {
+    session()->setSpeed(1.0);
+    QElapsedTimer wall;
+    wall.start();
+    session()->play();
+    QTest::qWait(300);
+    session()->pause();
+    const double simulated = session()->controller().time();
+    EXPECT_GT(session()->controller().step(), 0);
+    // Never ahead of wall time (one tick of slack), whatever the machine's load.
+    EXPECT_LE(simulated, wall.elapsed() / 1000.0 + 0.05);
+    const double paused = simulated;
+    QTest::qWait(50);
+    EXPECT_EQ(session()->controller().time(), paused);
+}
+
+} // namespace
+} // namespace yalta::monitor::test
