@@ -1,6 +1,6 @@
 // The report's §4.1 plan run in the monitor against the embedded world (gui.md §3): every
 // node of the main plan and of each composite body ends done, the composite windows open
-// and end in the plan's order, and the timer-driven clock keeps the event loop responsive.
+// and end in the plan's order. (The timer-driven clock: timing_test.cpp.)
 
 #include "editor/diagram/diagram_scene.h"
 #include "editor/diagram/node_item.h"
@@ -8,9 +8,6 @@
 #include "monitor/composite_windows.h"
 #include "tests/monitor/run_fixture.h"
 
-#include <QElapsedTimer>
-#include <QEventLoop>
-#include <QTimer>
 #include <cmath>
 
 namespace yalta::monitor::test {
@@ -89,66 +86,6 @@ TEST_F(ConnectorAssembly, theStatusesOnTheDiagramFollowTheRunStepByStep) {
     EXPECT_NE(male->scene()->nodeItem("0.0")->status(), exec::NodeStatus::Pending);
     EXPECT_EQ(male->scene()->nodeItem("0.2")->status(), exec::NodeStatus::Pending);
     EXPECT_FALSE(male->ended());
-}
-
-// Runs on the QTimer at a speed until the plan completes, and measures the longest gap
-// between two turns of the event loop meanwhile (the window must never freeze).
-double runOnTimer(RunSession *session, double speed, int timeoutMs) {
-    QEventLoop loop;
-    QObject::connect(session, &RunSession::stateChanged, &loop, [&] {
-        if (session->completed())
-            loop.quit();
-    });
-    QTimer::singleShot(timeoutMs, &loop, &QEventLoop::quit);
-    QElapsedTimer sinceLast;
-    double longest = 0.0;
-    QTimer probe;
-    probe.setInterval(1);
-    QObject::connect(&probe, &QTimer::timeout, [&] {
-        longest = std::max(longest, static_cast<double>(sinceLast.restart()));
-    });
-    session->setSpeed(speed);
-    session->play();
-    sinceLast.start();
-    probe.start();
-    loop.exec();
-    EXPECT_TRUE(session->completed());
-    return longest;
-}
-
-TEST_F(ConnectorAssembly, atOneHundredTimesTheEventLoopNeverStallsFor50Ms) {
-    QElapsedTimer wall;
-    wall.start();
-    const double longest = runOnTimer(session(), 100.0, 20000);
-    const double seconds = wall.elapsed() / 1000.0;
-    std::printf("[ figures  ] 100x: %.1f s simulated in %.2f s wall, longest loop gap %.0f ms\n",
-                session()->controller().time(), seconds, longest);
-    EXPECT_LT(longest, 50.0);
-    EXPECT_TRUE(allDone(*m_window->diagramPane()->scene()));
-    // 16 s of plan at 100x take at least 0.16 s of wall time: the clock is scaled.
-    EXPECT_GE(seconds, session()->controller().time() / 100.0 * 0.9);
-}
-
-TEST_F(ConnectorAssembly, asFastAsPossibleStillTurnsTheEventLoop) {
-    const double longest = runOnTimer(session(), RunSession::kFastest, 20000);
-    std::printf("[ figures  ] fastest: longest loop gap %.0f ms\n", longest);
-    EXPECT_LT(longest, 50.0);
-}
-
-TEST_F(ConnectorAssembly, atOneTimesTheSimulatedClockFollowsTheWallClock) {
-    session()->setSpeed(1.0);
-    QElapsedTimer wall;
-    wall.start();
-    session()->play();
-    QTest::qWait(300);
-    session()->pause();
-    const double simulated = session()->controller().time();
-    EXPECT_GT(session()->controller().step(), 0);
-    // Never ahead of wall time (one tick of slack), whatever the machine's load.
-    EXPECT_LE(simulated, wall.elapsed() / 1000.0 + 0.05);
-    const double paused = simulated;
-    QTest::qWait(50);
-    EXPECT_EQ(session()->controller().time(), paused);
 }
 
 } // namespace
