@@ -113,11 +113,14 @@ void OperatorDock::rebuild() {
         delete item;
     }
     const control::Controller &controller = m_session->controller();
+    // What waits, on its own line (instance paths are long), then its buttons.
     auto addRow = [this](const QString &label) {
+        auto *title = new QLabel(label, m_waiting);
+        title->setWordWrap(true);
+        m_waitingLayout->addWidget(title);
         auto *row = new QWidget(m_waiting);
         auto *rowLayout = new QHBoxLayout(row);
         rowLayout->setContentsMargins(0, 0, 0, 0);
-        rowLayout->addWidget(new QLabel(label, row), 1);
         m_waitingLayout->addWidget(row);
         return row;
     };

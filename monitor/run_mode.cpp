@@ -12,6 +12,7 @@
 #include "monitor/status_overlay.h"
 #include "monitor/trace_dock.h"
 
+#include <QAction>
 #include <QMainWindow>
 
 namespace yalta::monitor {
@@ -30,7 +31,21 @@ RunMode::RunMode(std::unique_ptr<RunSession> session,
     , m_operatorDock(new OperatorDock(m_session.get(), window))
     , m_alarmDock(new AlarmDock(m_session.get(), window))
     , m_traceDock(new TraceDock(m_session.get(), window))
-    , m_composites(new CompositeWindows(m_session.get(), window, this)) {
+    , m_composites(new CompositeWindows(m_session.get(), window, this))
+    , m_follow(new QAction(tr("Follow"), this)) {
+    m_follow->setObjectName(QStringLiteral("followAction"));
+    m_follow->setCheckable(true);
+    m_follow->setToolTip(tr("Scroll the diagram to each action that starts running"));
+    m_toolBar->addSeparator();
+    m_toolBar->addAction(m_follow);
+    connect(m_session.get(), &RunSession::nodeStatusChanged, this,
+            [this](const QString &runId, exec::NodeStatus status) {
+                if (!m_follow->isChecked() || status != exec::NodeStatus::Running
+                    || runId.contains(QLatin1Char(':')))
+                    return;
+                if (editor::diagram::NodeItem *item = m_mainScene->nodeItem(runId.toStdString()))
+                    m_mainView->ensureVisible(item);
+            });
     window->addToolBar(Qt::TopToolBarArea, m_toolBar);
     window->addDockWidget(Qt::RightDockWidgetArea, m_operatorDock);
     window->addDockWidget(Qt::BottomDockWidgetArea, m_alarmDock);

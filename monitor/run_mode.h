@@ -4,6 +4,7 @@
 #include <QString>
 #include <memory>
 
+class QAction;
 class QMainWindow;
 
 namespace yalta::editor::diagram {
@@ -25,7 +26,7 @@ class TraceDock;
 // into the window — the Run tool bar, the operator, alarm and trace docks, the statuses
 // on the window's main diagram and a window per running composite — and takes them out
 // again when it is destroyed. Clicking an alarm shows its node, opening the composite
-// windows that lead to it.
+// windows that lead to it. On request the main view follows the running actions.
 class RunMode : public QObject {
     Q_OBJECT
 
@@ -45,6 +46,8 @@ public:
 
     // Selects the node of a run-time id where it is drawn and brings it into view.
     void showNode(const QString &runId);
+    // Checked: the main view scrolls to each action of the main plan that starts running.
+    QAction *followAction() const { return m_follow; }
 
 private:
     std::unique_ptr<RunSession> m_session;
@@ -57,6 +60,7 @@ private:
     AlarmDock *m_alarmDock;
     TraceDock *m_traceDock;
     CompositeWindows *m_composites;
+    QAction *m_follow;
 };
 
 } // namespace yalta::monitor

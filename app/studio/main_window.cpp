@@ -250,6 +250,7 @@ Status MainWindow::startRun(const std::string &world, const std::string &script)
     m_textView->hide();
     m_paletteDock->hide();
     m_propertiesDock->hide();
+    m_diagnosticsDock->hide();
     m_startRunAction->setEnabled(false);
     m_stopRunAction->setEnabled(true);
     return succeeded();
@@ -261,6 +262,7 @@ void MainWindow::stopRun() {
     m_textView->show();
     m_paletteDock->show();
     m_propertiesDock->show();
+    m_diagnosticsDock->show();
     m_startRunAction->setEnabled(true);
     m_stopRunAction->setEnabled(false);
 }

@@ -3,9 +3,12 @@
 // is fixed; Stop then Back; Interrupt all / Resume; a `semi` start confirmed; a `manual`
 // action driven with the teleoperation pad and ended. Alarms select their node.
 
+#include "control/embedded_run.h"
 #include "editor/diagram/diagram_scene.h"
 #include "editor/diagram/node_item.h"
 #include "monitor/alarm_dock.h"
+#include "monitor/composite_window.h"
+#include "monitor/composite_windows.h"
 #include "monitor/teleop_pad.h"
 #include "monitor/trace_dock.h"
 #include "tests/monitor/run_fixture.h"
@@ -163,6 +166,32 @@ TEST_F(OperatorControls, aManualActionIsDrivenWithThePadAndEnded) {
     EXPECT_EQ(statusOf("0.0"), NodeStatus::Done);
     // The robot never ran the primitive: the arm is where the pad left it.
     EXPECT_EQ(positionOf(session(), "bras1"), jogged);
+}
+
+TEST_F(OperatorControls, clickingAnAlarmInsideACompositeOpensItsWindowAndSelectsTheNode) {
+    // The §4.1 plan in the embedded world, bras1 not free: chercher_male's grasp fails its
+    // precondition inside the composite.
+    std::string world = control::defaultWorldText();
+    const std::string busy = R"(["free", "bras1"],)";
+    ASSERT_NE(world.find(busy), std::string::npos);
+    world.erase(world.find(busy), busy.size());
+    startFile(QStringLiteral(YALTA_SOURCE_DIR "/plans/connecteurs.yalta"),
+              m_files.write(QStringLiteral("busy.world.json"), world).toStdString());
+    EXPECT_FALSE(session()->runToEnd());
+    EXPECT_EQ(statusOf("0.0.0.0:0.1"), NodeStatus::Trapped);
+    QTableWidget *alarms = run()->alarmDock()->table();
+    ASSERT_EQ(alarms->rowCount(), 1);
+    EXPECT_EQ(alarms->item(0, 1)->text(), QStringLiteral("chercher_male.prendre_objet"));
+    // The operator closed the composite's window; the alarm brings it back.
+    CompositeWindow *male = run()->compositeWindows()->window(QStringLiteral("0.0.0.0"));
+    ASSERT_NE(male, nullptr);
+    EXPECT_EQ(male->scene()->nodeItem("0.1")->status(), NodeStatus::Trapped);
+    male->close();
+    EXPECT_FALSE(male->isVisible());
+    QTest::mouseClick(alarms->viewport(), Qt::LeftButton, {},
+                      alarms->visualItemRect(alarms->item(0, 0)).center());
+    EXPECT_TRUE(male->isVisible());
+    EXPECT_EQ(male->scene()->selectedIds(), std::vector<std::string>{"0.1"});
 }
 
 } // namespace

@@ -4,10 +4,12 @@
 
 #include "editor/diagram/diagram_scene.h"
 #include "editor/diagram/node_item.h"
+#include "editor/text_view.h"
 #include "monitor/composite_window.h"
 #include "monitor/composite_windows.h"
 #include "tests/monitor/run_fixture.h"
 
+#include <QToolBar>
 #include <cmath>
 
 namespace yalta::monitor::test {
@@ -86,6 +88,30 @@ TEST_F(ConnectorAssembly, theStatusesOnTheDiagramFollowTheRunStepByStep) {
     EXPECT_NE(male->scene()->nodeItem("0.0")->status(), exec::NodeStatus::Pending);
     EXPECT_EQ(male->scene()->nodeItem("0.2")->status(), exec::NodeStatus::Pending);
     EXPECT_FALSE(male->ended());
+}
+
+TEST(RunModeInTheMainWindow, aPlanWithErrorsIsRefusedAndLeavingRunModeBringsTheEditorBack) {
+    editor::test::PlanFiles files;
+    studio::MainWindow window;
+    ASSERT_TRUE(
+        window.openFile(files.write(QStringLiteral("bad.yalta"), editor::test::kUnknownClassPlan))
+            .ok());
+    const Status refused = window.startRun();
+    EXPECT_FALSE(refused.ok());
+    EXPECT_EQ(window.runMode(), nullptr);
+
+    ASSERT_TRUE(window.openFile(kConnecteurs).ok());
+    window.show();
+    ASSERT_TRUE(window.startRun().ok());
+    EXPECT_FALSE(window.textView()->isVisible()); // the diagram gets the room
+    ASSERT_NE(window.findChild<QToolBar *>(QStringLiteral("runToolBar")), nullptr);
+    window.runMode()->session()->runToEnd();
+    EXPECT_EQ(window.diagramPane()->scene()->nodeItem("0.1")->status(), exec::NodeStatus::Done);
+    window.stopRun();
+    EXPECT_EQ(window.runMode(), nullptr);
+    EXPECT_EQ(window.findChild<QToolBar *>(QStringLiteral("runToolBar")), nullptr);
+    EXPECT_TRUE(window.textView()->isVisible());
+    EXPECT_EQ(window.diagramPane()->scene()->nodeItem("0.1")->status(), std::nullopt);
 }
 
 } // namespace
