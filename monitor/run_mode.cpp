@@ -65,7 +65,8 @@ RunMode::~RunMode() {
     delete m_operatorDock;
     delete m_alarmDock;
     delete m_traceDock;
-    m_mainScene->clearStatuses();
+    if (m_mainScene)
+        m_mainScene->clearStatuses();
 }
 
 void RunMode::showNode(const QString &runId) {

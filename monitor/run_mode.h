@@ -1,6 +1,7 @@
 #pragma once
 
 #include <QObject>
+#include <QPointer>
 #include <QString>
 #include <memory>
 
@@ -52,7 +53,8 @@ public:
 private:
     std::unique_ptr<RunSession> m_session;
     QMainWindow *m_window;
-    editor::diagram::DiagramScene *m_mainScene;
+    // Guarded: a window that deletes its children before Run mode takes the scene first.
+    QPointer<editor::diagram::DiagramScene> m_mainScene;
     editor::diagram::DiagramView *m_mainView;
     StatusOverlay *m_overlay;
     RunToolBar *m_toolBar;

@@ -78,6 +78,8 @@ MainWindow::MainWindow(QWidget *parent)
 }
 
 MainWindow::~MainWindow() {
+    // Run mode's panels and overlay use the diagram, which dies with the children.
+    delete m_runMode;
     // The document dies with the window's children, after this class's part: its undo
     // stack's last signals must not reach documentChanged() then.
     m_document->undoStack()->disconnect(this);

@@ -21,7 +21,10 @@ add_executable(yalta_monitor_timing_tests
     ${PROJECT_SOURCE_DIR}/tests/editor/gui_test_main.cpp
     run_fixture.h
     timing_test.cpp
+    ${PROJECT_SOURCE_DIR}/tests/bench/plan_generator.cpp
 )
+# The benchmarks' plan generator, for the 5,000-action figure.
+target_include_directories(yalta_monitor_timing_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/bench)
 target_link_libraries(yalta_monitor_timing_tests PRIVATE
     yalta::studio_app yalta::monitor Qt6::Test GTest::gtest yalta::warnings)
 target_compile_definitions(yalta_monitor_timing_tests PRIVATE

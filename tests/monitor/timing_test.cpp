@@ -3,12 +3,15 @@
 // the simulated clock follows the wall clock and stops when paused. These tests measure
 // wall time, so they run alone (RUN_SERIAL), not beside other tests.
 
+#include "editor/diagram/diagram_scene.h"
+#include "plan_generator.h"
 #include "tests/monitor/run_fixture.h"
 
 #include <QApplication>
 #include <QElapsedTimer>
 #include <QEventLoop>
 #include <QTimer>
+#include <algorithm>
 #include <cstdio>
 
 namespace yalta::monitor::test {
@@ -84,6 +87,59 @@ TEST_F(ConnectorAssemblyOnTimer, atOneTimesTheSimulatedClockFollowsTheWallClock)
     const double paused = simulated;
     QTest::qWait(50);
     EXPECT_EQ(session()->controller().time(), paused);
+}
+
+// Issue 6's figure: on a 5,000-action plan, one reaction's status changes reach the
+// diagram (the items recoloured and the dirty part of the view repainted) in 2 ms. The
+// reactions that change the root seq's status (the first and the last) repaint the root's
+// box, which is the whole plan: those are held to one frame (16 ms) instead.
+TEST(RunModeOnALargePlan, oneReactionsStatusChangesReachTheDiagramInTwoMilliseconds) {
+    editor::test::PlanFiles files;
+    studio::MainWindow window;
+    ASSERT_TRUE(
+        window.openFile(files.write(QStringLiteral("big.yalta"), bench::generatePlan(5000))).ok());
+    window.show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(&window));
+    ASSERT_TRUE(window.startRun().ok());
+    QCoreApplication::processEvents();
+    RunSession *session = window.runMode()->session();
+    editor::diagram::DiagramScene *scene = window.diagramPane()->scene();
+    ASSERT_GE(scene->nodeItems().size(), 5000u);
+    std::vector<std::pair<std::string, exec::NodeStatus>> changes;
+    QObject::connect(session, &RunSession::nodeStatusChanged,
+                     [&](const QString &id, exec::NodeStatus status) {
+                         changes.emplace_back(id.toStdString(), status);
+                     });
+    double worst = 0.0;
+    double rootWorst = 0.0;
+    std::size_t most = 0;
+    for (int i = 0; i < 30; ++i) {
+        changes.clear();
+        session->step();
+        QCoreApplication::processEvents(); // the run's own repaint
+        // The same changes again, measured alone: undone, then applied and repainted.
+        for (const auto &[id, status] : changes)
+            scene->setStatus(id, std::nullopt);
+        QCoreApplication::processEvents();
+        QElapsedTimer applying;
+        applying.start();
+        for (const auto &[id, status] : changes)
+            scene->setStatus(id, status);
+        QCoreApplication::processEvents();
+        const double ms = applying.nsecsElapsed() / 1e6;
+        const bool root = std::any_of(changes.begin(), changes.end(),
+                                      [](const auto &change) { return change.first == "0"; });
+        (root ? rootWorst : worst) = std::max(root ? rootWorst : worst, ms);
+        if (!root)
+            most = std::max(most, changes.size());
+    }
+    std::printf("[ figures  ] 5,000 actions: one reaction's statuses (up to %zu changes) on the "
+                "diagram in at most %.2f ms; the root's start (whole plan) %.2f ms\n",
+                most, worst, rootWorst);
+    EXPECT_GT(most, 0u);
+    EXPECT_LT(worst, 2.0);
+    EXPECT_GT(rootWorst, 0.0);
+    EXPECT_LT(rootWorst, 16.0);
 }
 
 } // namespace
