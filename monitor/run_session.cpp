@@ -152,15 +152,19 @@ void RunSession::slot() {
     const double wall = m_wall.restart() / 1000.0;
     m_target =
         m_speed == kFastest ? std::numeric_limits<double>::infinity() : m_target + wall * m_speed;
+    const long long stepBefore = m_controller->step();
+    const double timeBefore = m_controller->time();
     const bool canMove = advanceUntil(m_target, kMaxAdvancesPerSlot, kSlotBudgetMs);
     // Waiting for the operator, or as fast as possible: wall time spent now must not be
     // banked for later.
     if (!canMove || m_speed == kFastest)
         m_target = m_controller->time();
-    if (completed() || m_controller->error()) {
+    if (completed() || m_controller->error())
         m_timer.stop();
+    // Once per turn, not per reaction: what waits is known only after the controller has
+    // answered the reaction's outputs (a motion started, a confirmation asked).
+    if (!playing() || m_controller->step() != stepBefore || m_controller->time() != timeBefore)
         emit stateChanged();
-    }
 }
 
 void RunSession::queue(exec::Signal signal) {

@@ -97,7 +97,8 @@ signals:
     robotReported(double time, const QString &action, const QString &what, const QString &reason);
     void kbEdited(double time, const QString &text);
     void ruleTriggered(double time, const QString &action, const QString &rule);
-    // Playing, paused, completed, stalled: the clock's state or the run's changed.
+    // Playing, paused, completed, stalled: the clock's state or the run's changed; also
+    // once per timer turn in which the run moved.
     void stateChanged();
 
 private:

@@ -9,12 +9,14 @@
 #include "monitor/alarm_dock.h"
 #include "monitor/composite_window.h"
 #include "monitor/composite_windows.h"
+#include "monitor/run_tool_bar.h"
 #include "monitor/teleop_pad.h"
 #include "monitor/trace_dock.h"
 #include "tests/monitor/run_fixture.h"
 
 #include <QComboBox>
 #include <QDoubleSpinBox>
+#include <QLabel>
 #include <QTableWidget>
 
 namespace yalta::monitor::test {
@@ -107,6 +109,9 @@ TEST_F(OperatorControls, aStoppedMotionIsResumedWithBack) {
     start(kFetch, armWorld());
     session()->runUntil(0.4);
     ASSERT_EQ(statusOf("0.0"), NodeStatus::Running);
+    // Moving on the robot is not waiting for the operator.
+    EXPECT_TRUE(run()->toolBar()->stateLabel()->text().endsWith(QStringLiteral("paused")))
+        << run()->toolBar()->stateLabel()->text().toStdString();
     ASSERT_TRUE(click(QStringLiteral("stop_go")));
     ASSERT_TRUE(stepUntil([&] { return statusOf("0.0") == NodeStatus::Trapped; }));
     EXPECT_FALSE(session()->runToEnd());
