@@ -1,0 +1,34 @@
+# yalta_monitor_tests: Run mode driven with QTest under QT_QPA_PLATFORM=offscreen, in the
+# real main window, sharing the GUI tests' main (one QApplication, throw-away settings).
+add_executable(yalta_monitor_tests
+    ${PROJECT_SOURCE_DIR}/tests/editor/gui_test_main.cpp
+    run_fixture.h
+    run_completion_test.cpp
+    operator_controls_test.cpp
+)
+target_link_libraries(yalta_monitor_tests PRIVATE
+    yalta::studio_app yalta::monitor Qt6::Test GTest::gtest yalta::warnings)
+target_compile_definitions(yalta_monitor_tests PRIVATE YALTA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# Discovery runs the binary at build time without ENVIRONMENT: the main sets offscreen
+# itself when QT_QPA_PLATFORM is unset (DESIGN.md §4).
+gtest_discover_tests(yalta_monitor_tests
+    DISCOVERY_TIMEOUT 60
+    PROPERTIES LABELS gui ENVIRONMENT QT_QPA_PLATFORM=offscreen)
+
+# The wall-clock measurements of the timer-driven run, alone: beside other tests on a
+# loaded machine their figures would measure the machine.
+add_executable(yalta_monitor_timing_tests
+    ${PROJECT_SOURCE_DIR}/tests/editor/gui_test_main.cpp
+    run_fixture.h
+    timing_test.cpp
+    ${PROJECT_SOURCE_DIR}/tests/bench/plan_generator.cpp
+)
+# The benchmarks' plan generator, for the 5,000-action figure.
+target_include_directories(yalta_monitor_timing_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/bench)
+target_link_libraries(yalta_monitor_timing_tests PRIVATE
+    yalta::studio_app yalta::monitor Qt6::Test GTest::gtest yalta::warnings)
+target_compile_definitions(yalta_monitor_timing_tests PRIVATE
+    YALTA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(yalta_monitor_timing_tests
+    DISCOVERY_TIMEOUT 60
+    PROPERTIES LABELS gui RUN_SERIAL TRUE ENVIRONMENT QT_QPA_PLATFORM=offscreen)
