@@ -16,6 +16,35 @@ StatusOverlay::StatusOverlay(RunSession *session,
     , m_prefix(std::move(prefix)) {
     connect(session, &RunSession::nodeStatusChanged, this, &StatusOverlay::statusChanged);
     connect(session, &RunSession::nodeIteration, this, &StatusOverlay::iterationChanged);
+    m_pulse.setInterval(kPulseMs);
+    connect(&m_pulse, &QTimer::timeout, this, &StatusOverlay::beat);
+}
+
+void StatusOverlay::animate(const std::string &localId, exec::NodeStatus status) {
+    editor::diagram::NodeItem *item = m_scene->nodeItem(localId);
+    if (!item)
+        return;
+    using editor::diagram::BoxShape;
+    const BoxShape shape = item->box().shape;
+    const bool action =
+        shape == BoxShape::Atomic || shape == BoxShape::Continuous || shape == BoxShape::Composite;
+    if (action && status == exec::NodeStatus::Running) {
+        m_running.insert(localId);
+        if (!m_pulse.isActive())
+            m_pulse.start();
+        return;
+    }
+    if (m_running.erase(localId))
+        item->setPulse(false);
+    if (m_running.empty())
+        m_pulse.stop();
+}
+
+void StatusOverlay::beat() {
+    m_wide = !m_wide;
+    for (const std::string &id : m_running)
+        if (editor::diagram::NodeItem *item = m_scene->nodeItem(id))
+            item->setPulse(m_wide);
 }
 
 QString StatusOverlay::localId(const QString &runId) const {
@@ -27,8 +56,10 @@ QString StatusOverlay::localId(const QString &runId) const {
 
 void StatusOverlay::statusChanged(const QString &runId, exec::NodeStatus status) {
     const QString local = localId(runId);
-    if (!local.isNull())
-        m_scene->setStatus(local.toStdString(), status);
+    if (local.isNull())
+        return;
+    m_scene->setStatus(local.toStdString(), status);
+    animate(local.toStdString(), status);
 }
 
 void StatusOverlay::iterationChanged(const QString &runId, int iteration) {
@@ -45,6 +76,7 @@ void StatusOverlay::showAll() {
     for (editor::diagram::NodeItem *item : m_scene->nodeItems()) {
         const std::string runId = prefix + item->nodeId();
         item->setStatus(interpreter.status(runId));
+        animate(item->nodeId(), interpreter.status(runId));
         if (item->box().shape == editor::diagram::BoxShape::Tq)
             item->setIteration(interpreter.iterations(runId));
     }

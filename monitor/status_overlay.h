@@ -4,6 +4,9 @@
 
 #include <QObject>
 #include <QString>
+#include <QTimer>
+#include <set>
+#include <string>
 
 namespace yalta::editor::diagram {
 class DiagramScene;
@@ -17,11 +20,14 @@ class RunSession;
 // plan's (prefix "") or a composite body's (prefix "ACTID:", the run-time ids of that
 // body's nodes). Only the items of the nodes that changed are touched, as the session
 // reports them; the nodes of deeper composites belong to their own windows. Owned by the
-// widget that shows the scene; the session and the scene must outlive it.
+// widget that shows the scene; the session and the scene must outlive it. Running actions
+// are animated (their border pulses, kPulseMs per beat): only their items repaint.
 class StatusOverlay : public QObject {
     Q_OBJECT
 
 public:
+    static constexpr int kPulseMs = 400;
+
     StatusOverlay(RunSession *session,
                   editor::diagram::DiagramScene *scene,
                   QString prefix,
@@ -35,10 +41,16 @@ private:
     QString localId(const QString &runId) const;
     void statusChanged(const QString &runId, exec::NodeStatus status);
     void iterationChanged(const QString &runId, int iteration);
+    // Starts or stops the animation of a node after its new status.
+    void animate(const std::string &localId, exec::NodeStatus status);
+    void beat();
 
     RunSession *m_session;
     editor::diagram::DiagramScene *m_scene;
     QString m_prefix;
+    std::set<std::string> m_running; // the animated actions, by local id
+    QTimer m_pulse;
+    bool m_wide = false;
 };
 
 } // namespace yalta::monitor

@@ -63,6 +63,13 @@ void NodeItem::setStatus(std::optional<exec::NodeStatus> status) {
     update();
 }
 
+void NodeItem::setPulse(bool wide) {
+    if (wide == m_pulse)
+        return;
+    m_pulse = wide;
+    update();
+}
+
 void NodeItem::setIteration(int iteration) {
     if (iteration == m_iteration)
         return;
@@ -170,7 +177,7 @@ void NodeItem::paintAction(QPainter *painter, bool detailed, bool icons) const {
     const QColor border = m_style.border(m_status);
     const bool running = m_status == exec::NodeStatus::Running;
     const bool trapped = m_status == exec::NodeStatus::Trapped;
-    const double width = running || trapped ? 2.6 : 1.4;
+    const double width = running && m_pulse ? 4.0 : running || trapped ? 2.6 : 1.4;
     painter->setBrush(m_style.fill(m_status));
     painter->setPen(QPen(border, width));
     painter->drawRoundedRect(rect, kRadius, kRadius);

@@ -33,6 +33,9 @@ public:
     // A loop's iteration count, shown on a tq; 0 shows none.
     void setIteration(int iteration);
     int iteration() const { return m_iteration; }
+    // Run mode's animation of a running action: its border pulses between two widths.
+    void setPulse(bool wide);
+    bool pulse() const { return m_pulse; }
 
     // What the diagram's tooltip says of the node (made when asked: a tooltip stored in
     // every item would cost thousands of strings per layout).
@@ -56,6 +59,7 @@ private:
     const DiagramStyle &m_style;
     std::optional<exec::NodeStatus> m_status;
     int m_iteration = 0;
+    bool m_pulse = false;
 };
 
 } // namespace yalta::editor::diagram

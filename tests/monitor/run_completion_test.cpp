@@ -7,6 +7,7 @@
 #include "editor/text_view.h"
 #include "monitor/composite_window.h"
 #include "monitor/composite_windows.h"
+#include "monitor/status_overlay.h"
 #include "tests/monitor/run_fixture.h"
 
 #include <QToolBar>
@@ -88,6 +89,14 @@ TEST_F(ConnectorAssembly, theStatusesOnTheDiagramFollowTheRunStepByStep) {
     EXPECT_NE(male->scene()->nodeItem("0.0")->status(), exec::NodeStatus::Pending);
     EXPECT_EQ(male->scene()->nodeItem("0.2")->status(), exec::NodeStatus::Pending);
     EXPECT_FALSE(male->ended());
+    // A running action is animated: its border pulses on the wall clock; done, it stops.
+    editor::diagram::NodeItem *maleItem = scene->nodeItem("0.0.0.0");
+    EXPECT_TRUE(QTest::qWaitFor([&] { return maleItem->pulse(); }, 2000));
+    EXPECT_TRUE(QTest::qWaitFor([&] { return !maleItem->pulse(); }, 2000));
+    ASSERT_TRUE(session()->runToEnd());
+    QTest::qWait(StatusOverlay::kPulseMs * 2);
+    for (const editor::diagram::NodeItem *item : scene->nodeItems())
+        EXPECT_FALSE(item->pulse()) << item->nodeId();
 }
 
 TEST(RunModeInTheMainWindow, aPlanWithErrorsIsRefusedAndLeavingRunModeBringsTheEditorBack) {
