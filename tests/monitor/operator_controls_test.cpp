@@ -17,6 +17,7 @@
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QLabel>
+#include <QLineEdit>
 #include <QTableWidget>
 
 namespace yalta::monitor::test {
@@ -59,6 +60,17 @@ TEST_F(OperatorControls, anAwaitedEventAndAnAlternativesBranchAreSentFromThePane
                     || (trace->item(row, 2)->text() == QStringLiteral("operator")
                         && trace->item(row, 3)->text().startsWith(QStringLiteral("Ralt(1")));
     EXPECT_TRUE(sawBranch);
+    // The filter keeps only the rows that mention its text.
+    run()->traceDock()->filterEdit()->setText(QStringLiteral("ralt"));
+    int shown = 0;
+    for (int row = 0; row < trace->rowCount(); ++row) {
+        if (trace->isRowHidden(row))
+            continue;
+        ++shown;
+        EXPECT_TRUE(trace->item(row, 3)->text().contains(QStringLiteral("Ralt")));
+    }
+    EXPECT_GE(shown, 1);
+    EXPECT_LT(shown, trace->rowCount());
 }
 
 const std::string kFetch =
