@@ -86,19 +86,8 @@ void resumesExactlyAtEveryStep(const std::string &plan,
 
 class CheckpointOfGolden : public testing::TestWithParam<std::filesystem::path> {};
 
-std::vector<std::filesystem::path> goldenFolders() {
-    std::vector<std::filesystem::path> folders;
-    for (const auto &plan : filesIn(sourceDir() / "tests" / "golden" / "traces", ".yalta"))
-        folders.push_back(plan.parent_path());
-    return folders;
-}
-
 std::string caseName(const testing::TestParamInfo<std::filesystem::path> &info) {
-    std::string name = info.param.filename().string();
-    for (char &c : name)
-        if (!std::isalnum(static_cast<unsigned char>(c)))
-            c = '_';
-    return name;
+    return testNameOf(info.param);
 }
 
 } // namespace
@@ -108,7 +97,10 @@ TEST_P(CheckpointOfGolden, resumingAtEveryStepGivesTheUninterruptedTrace) {
                               readText(GetParam() / "script.env"));
 }
 
-INSTANTIATE_TEST_SUITE_P(Traces, CheckpointOfGolden, testing::ValuesIn(goldenFolders()), caseName);
+INSTANTIATE_TEST_SUITE_P(Traces,
+                         CheckpointOfGolden,
+                         testing::ValuesIn(goldenTraceFolders()),
+                         caseName);
 
 // A loop on T starts one iteration per reaction: the checkpoint keeps it deferred.
 TEST(Checkpoint, deferredLoopOnTResumesItsNextIteration) {

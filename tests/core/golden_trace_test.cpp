@@ -31,19 +31,8 @@ std::string traceOf(const std::filesystem::path &folder) {
 
 class GoldenTrace : public testing::TestWithParam<std::filesystem::path> {};
 
-std::vector<std::filesystem::path> goldenFolders() {
-    std::vector<std::filesystem::path> folders;
-    for (const auto &plan : filesIn(sourceDir() / "tests" / "golden" / "traces", ".yalta"))
-        folders.push_back(plan.parent_path());
-    return folders;
-}
-
 std::string caseName(const testing::TestParamInfo<std::filesystem::path> &info) {
-    std::string name = info.param.filename().string();
-    for (char &c : name)
-        if (!std::isalnum(static_cast<unsigned char>(c)))
-            c = '_';
-    return name;
+    return testNameOf(info.param);
 }
 
 } // namespace
@@ -56,14 +45,14 @@ TEST_P(GoldenTrace, traceIsDeterministic) {
     EXPECT_EQ(traceOf(GetParam()), traceOf(GetParam()));
 }
 
-INSTANTIATE_TEST_SUITE_P(Traces, GoldenTrace, testing::ValuesIn(goldenFolders()), caseName);
+INSTANTIATE_TEST_SUITE_P(Traces, GoldenTrace, testing::ValuesIn(goldenTraceFolders()), caseName);
 
 TEST(GoldenTraceFolder, holdsTheCasesOfTheInterpreterIssue) {
-    EXPECT_GE(goldenFolders().size(), 7u);
+    EXPECT_GE(goldenTraceFolders().size(), 7u);
 }
 
 TEST(TraceJson, everyLineIsValidJsonAndStringsAreEscaped) {
-    for (const auto &folder : goldenFolders()) {
+    for (const auto &folder : goldenTraceFolders()) {
         std::istringstream lines(readText(folder / "expected.jsonl"));
         for (std::string line; std::getline(lines, line);)
             EXPECT_TRUE(nlohmann::json::accept(line)) << folder << ": " << line;

@@ -3,6 +3,7 @@
 #include "lang/diagnostic.h"
 
 #include <algorithm>
+#include <cctype>
 #include <fstream>
 #include <sstream>
 
@@ -32,6 +33,21 @@ std::vector<std::filesystem::path> allPlanFiles() {
     for (const auto &f : filesIn(sourceDir() / "tests" / "golden", ".yalta"))
         files.push_back(f);
     return files;
+}
+
+std::vector<std::filesystem::path> goldenTraceFolders() {
+    std::vector<std::filesystem::path> folders;
+    for (const auto &plan : filesIn(sourceDir() / "tests" / "golden" / "traces", ".yalta"))
+        folders.push_back(plan.parent_path());
+    return folders;
+}
+
+std::string testNameOf(const std::filesystem::path &folder) {
+    std::string name = folder.filename().string();
+    for (char &c : name)
+        if (!std::isalnum(static_cast<unsigned char>(c)))
+            c = '_';
+    return name;
 }
 
 std::string describe(const lang::Diagnostics &diagnostics) {

@@ -20,6 +20,12 @@ std::vector<std::filesystem::path> filesIn(const std::filesystem::path &folder,
 // Every plan file the printer tests run over: plans/ and the golden folders.
 std::vector<std::filesystem::path> allPlanFiles();
 
+// The golden trace folders (tests/golden/traces/<case>/), each with plan.yalta and
+// script.env.
+std::vector<std::filesystem::path> goldenTraceFolders();
+// A folder's name as a test name: letters and digits, '_' for the rest.
+std::string testNameOf(const std::filesystem::path &folder);
+
 // Diagnostics as "LINE:COL: error: message" lines, for readable failures.
 std::string describe(const lang::Diagnostics &diagnostics);
 
