@@ -1,6 +1,7 @@
 # yalta: the headless tool; it links the core alone. Its commands live in a library so
 # that the tests can run them in-process.
 add_library(yalta_cli STATIC
+    cli/cli_arguments.cpp
     cli/cli_commands.cpp
     cli/dot_writer.cpp
     cli/run_command.cpp

@@ -1,5 +1,6 @@
 #include "cli/run_command.h"
 
+#include "cli/cli_arguments.h"
 #include "cli/cli_commands.h"
 #include "control/embedded_run.h"
 #include "control/environment_script.h"
@@ -8,7 +9,6 @@
 #include "lang/printer.h"
 #include "util/files.h"
 
-#include <charconv>
 #include <fstream>
 #include <optional>
 #include <ostream>
@@ -33,12 +33,6 @@ int usage(std::ostream &err, const std::string &message) {
            "                [--max-steps N] [--max-time SECONDS]\n"
            "                [--checkpoint C.yalta [--stop-at-step N]]   (with --no-world)\n";
     return kExitUsage;
-}
-
-template<class Number>
-bool parseNumber(const std::string &text, Number &out) {
-    auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), out);
-    return ec == std::errc() && end == text.data() + text.size();
 }
 
 } // namespace
@@ -118,8 +112,7 @@ int runCommand(const std::vector<std::string> &args, std::ostream &out, std::ost
         Result<control::EnvironmentScript> parsed =
             control::parseEnvironmentScript(scriptText.value());
         if (!parsed) {
-            err << *options.script << ":" << parsed.error().substr(0, parsed.error().find(": "))
-                << ": error: " << parsed.error().substr(parsed.error().find(": ") + 2) << "\n";
+            printLocated(err, *options.script, parsed.error());
             return kExitErrors;
         }
         script = parsed.value();
@@ -163,8 +156,7 @@ int runCommand(const std::vector<std::string> &args, std::ostream &out, std::ost
               : control::runScripted(program, environment, options.limits, trace,
                                      options.checkpoint.has_value());
     auto located = [&](const std::string &file, const std::string &error) {
-        std::string where = error.substr(0, error.find(": "));
-        err << file << ":" << where << ": error: " << error.substr(error.find(": ") + 2) << "\n";
+        printLocated(err, file, error);
         return kExitErrors;
     };
     if (result.outcome == control::Outcome::ScriptError)

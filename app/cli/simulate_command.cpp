@@ -1,5 +1,6 @@
 #include "cli/simulate_command.h"
 
+#include "cli/cli_arguments.h"
 #include "cli/cli_commands.h"
 #include "control/embedded_run.h"
 #include "control/environment_script.h"
@@ -10,7 +11,6 @@
 #include "sim/svg_chart.h"
 #include "util/files.h"
 
-#include <charconv>
 #include <optional>
 #include <ostream>
 
@@ -36,12 +36,6 @@ int usage(std::ostream &err, const std::string &message) {
            "                     [--json OUT] [--csv OUT] [--svg OUT] [--explore [--budget N]]\n"
            "                     [--max-steps N] [--max-time SECONDS]\n";
     return kExitUsage;
-}
-
-template<class Number>
-bool parseNumber(const std::string &text, Number &out) {
-    auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), out);
-    return ec == std::errc() && end == text.data() + text.size();
 }
 
 // Parses the options; a usage error is returned as its message.
@@ -96,16 +90,6 @@ std::optional<std::string> parseOptions(const std::vector<std::string> &args,
     if (options.file.empty())
         return "simulate needs a FILE";
     return std::nullopt;
-}
-
-// "LINE:COL: message" from the core, as a diagnostic of that file.
-void located(std::ostream &err, const std::string &file, const std::string &error) {
-    std::size_t colon = error.find(": ");
-    if (colon == std::string::npos)
-        err << file << ": error: " << error << "\n";
-    else
-        err << file << ":" << error.substr(0, colon) << ": error: " << error.substr(colon + 2)
-            << "\n";
 }
 
 bool writeOutput(const std::optional<std::string> &path,
@@ -199,7 +183,7 @@ int simulateCommand(const std::vector<std::string> &args, std::ostream &out, std
         Result<control::EnvironmentScript> parsed =
             control::parseEnvironmentScript(scriptText.value());
         if (!parsed) {
-            located(err, *options.script, parsed.error());
+            printLocated(err, *options.script, parsed.error());
             return kExitErrors;
         }
         script = std::move(parsed).value();
@@ -228,7 +212,7 @@ int simulateCommand(const std::vector<std::string> &args, std::ostream &out, std
     if (options.explore) {
         Result<sim::ExploreResult> search = sim::Explorer(simulator, options.budget).explore();
         if (!search) {
-            located(err, options.script.value_or("script"), search.error());
+            printLocated(err, options.script.value_or("script"), search.error());
             return kExitErrors;
         }
         explored = std::move(search).value();
@@ -236,7 +220,7 @@ int simulateCommand(const std::vector<std::string> &args, std::ostream &out, std
     } else {
         Result<sim::Execution> run = simulator.run();
         if (!run) {
-            located(err, options.script.value_or("script"), run.error());
+            printLocated(err, options.script.value_or("script"), run.error());
             return kExitErrors;
         }
         result = std::move(run).value().result;
