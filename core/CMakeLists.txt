@@ -20,7 +20,10 @@ add_library(yalta_core STATIC
     lang/token_cursor.cpp
     lang/text_writer.cpp
     control/action_classes.cpp
+    control/backup_program.cpp
     control/controller.cpp
+    control/controller_backups.cpp
+    control/controller_checkpoint.cpp
     control/embedded_run.cpp
     ${CMAKE_CURRENT_BINARY_DIR}/default_world.cpp
     control/environment_script.cpp
@@ -28,6 +31,7 @@ add_library(yalta_core STATIC
     control/scripted_environment.cpp
     control/scripted_run.cpp
     control/trace_writer.cpp
+    control/world_checkpoint.cpp
     exec/act_checkpoint.cpp
     exec/act_runner.cpp
     exec/checkpoint_in.cpp

@@ -13,6 +13,8 @@ add_library(yalta_monitor STATIC
     operator_dock.h
     run_mode.cpp
     run_mode.h
+    resumed_ids.cpp
+    resumed_ids.h
     run_node.cpp
     run_node.h
     run_session.cpp

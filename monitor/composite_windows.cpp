@@ -30,10 +30,14 @@ CompositeWindow *CompositeWindows::open(const QString &actId) {
     const lang::Program &program = m_session->program();
     const RunNode node = findRunNode(program, actId.toStdString());
     const lang::ClassDecl *cls = compositeClassOf(program, node);
-    if (!cls)
+    // A backup plan (control.md §2) opens like any composite: its instance is its name.
+    const lang::ClassDecl *backup = cls ? nullptr : backupClassOf(program, actId.toStdString());
+    if (!cls && !backup)
         return nullptr;
-    auto *created = new CompositeWindow(
-        m_session, actId, QString::fromStdString(node.node->name.text), *cls, m_windowParent);
+    const QString instance =
+        cls ? QString::fromStdString(node.node->name.text) : actId.section(QLatin1Char('/'), 0, 0);
+    auto *created =
+        new CompositeWindow(m_session, actId, instance, cls ? *cls : *backup, m_windowParent);
     m_windows[actId] = created;
     // Cascade the windows by depth and order of opening, so that none hides another whole.
     const int n = static_cast<int>(m_windows.size()) - 1;

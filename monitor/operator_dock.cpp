@@ -84,7 +84,7 @@ QPushButton *OperatorDock::addButton(QWidget *row,
 QString OperatorDock::waitingKey() const {
     QString key;
     const control::Controller &controller = m_session->controller();
-    for (const exec::Waiting &w : controller.interpreter().waiting()) {
+    for (const exec::Waiting &w : controller.waiting()) {
         key += QString::fromStdString(w.node + ' ' + w.what + ' ' + w.name + ' ' + w.state);
         if (w.what == "action")
             key += QStringLiteral(" %1%2")
@@ -125,11 +125,11 @@ void OperatorDock::rebuild() {
         return row;
     };
     RunSession *session = m_session;
-    for (const exec::Waiting &w : controller.interpreter().waiting()) {
+    for (const exec::Waiting &w : controller.waiting()) {
         const QString name = QString::fromStdString(w.name);
         const std::string subject = w.name;
         if (w.what == "alt") {
-            const RunNode node = findRunNode(session->program(), w.node);
+            const RunNode node = findRunNode(session->program(), session->shownId(w.node));
             const int branches = node.node ? static_cast<int>(node.node->children.size()) : 0;
             QWidget *row = addRow(tr("Alternative %1").arg(name));
             for (int i = 1; i <= branches; ++i) {

@@ -49,12 +49,32 @@ const lang::ClassDecl *compositeClassOf(const lang::Program &program, const RunN
     return cls && cls->body ? cls : nullptr;
 }
 
+const lang::ClassDecl *backupClassOf(const lang::Program &program, const std::string &runId) {
+    const std::size_t slash = runId.find('/');
+    if (slash == std::string::npos || runId.compare(slash, std::string::npos, "/0.0") != 0)
+        return nullptr;
+    const lang::ActionDecl *action = program.findAction(runId.substr(0, slash));
+    const lang::ClassDecl *cls = action ? program.findClass(action->className.text) : nullptr;
+    return cls && cls->body ? cls : nullptr;
+}
+
 RunNode findRunNode(const lang::Program &program, const std::string &runId) {
     if (!program.plan)
         return {};
     RunNode found;
     const lang::Node *root = &program.plan->body;
     std::string_view rest = runId;
+    // A backup plan's ids (control.md §2): "NAME/0.0" is its composite act, and
+    // "NAME/0.0:..." a node of NAME's body.
+    if (std::size_t slash = rest.find('/'); slash != std::string_view::npos) {
+        const lang::ClassDecl *cls = backupClassOf(program, runId.substr(0, slash + 4));
+        rest.remove_prefix(slash + 1);
+        if (!cls || rest.substr(0, 4) != "0.0:")
+            return {};
+        found.owner = cls;
+        root = &*cls->body;
+        rest.remove_prefix(4);
+    }
     for (;;) {
         std::size_t colon = rest.find(':');
         found.localId = std::string(rest.substr(0, colon));

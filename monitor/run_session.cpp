@@ -2,6 +2,8 @@
 
 #include "control/embedded_run.h"
 #include "control/environment_script.h"
+#include "control/world_checkpoint.h"
+#include "lang/printer.h"
 #include "util/files.h"
 
 #include <limits>
@@ -40,8 +42,54 @@ Result<std::unique_ptr<RunSession>> RunSession::create(std::shared_ptr<lang::Pro
             return Made::failure(scriptFile + ":" + parsed.error());
         script = std::make_unique<control::ScriptedEnvironment>(parsed.value());
     }
-    return Made::success(std::unique_ptr<RunSession>(
-        new RunSession(std::move(program), std::move(world).value(), std::move(script))));
+    std::unique_ptr<RunSession> session(
+        new RunSession(std::move(program), std::move(world).value(), std::move(script)));
+    if (session->program().isCheckpoint()) {
+        Status resumed = session->resume();
+        if (!resumed)
+            return Made::failure(resumed.error());
+    }
+    return Made::success(std::move(session));
+}
+
+Status RunSession::resume() {
+    control::ControllerObserver &observer = *this;
+    Result<exec::ResumeMode> mode =
+        control::prepareResume(*m_program, m_file, *m_world, m_script.get());
+    if (!mode)
+        return Status::failure(mode.error());
+    Result<std::unique_ptr<control::Controller>> resumed =
+        control::Controller::resume(m_program, m_file.kb, *m_world, m_script.get(), observer,
+                                    control::Controller::Options{}, mode.value());
+    if (!resumed)
+        return Status::failure(resumed.error());
+    m_controller = std::move(resumed).value();
+    m_controller->setInterpreterObserver(this);
+    m_resumed = mode.value();
+    m_target = m_controller->time();
+    return succeeded();
+}
+
+Status RunSession::saveCheckpoint(const std::string &path) const {
+    std::vector<lang::SExpr> extra;
+    if (m_script)
+        extra.push_back(m_script->progress());
+    Result<lang::Program> checkpoint = m_controller->checkpoint(std::move(extra));
+    if (!checkpoint)
+        return Status::failure(checkpoint.error());
+    Status written = writeFileAtomically(path, lang::print(checkpoint.value()));
+    if (!written)
+        return written;
+    return writeFileAtomically(control::checkpointWorldFile(path),
+                               control::checkpointWorldText(m_file.kb, m_file.faults, *m_world));
+}
+
+exec::NodeStatus RunSession::status(const std::string &shownId) const {
+    return m_controller->status(m_ids.original(shownId));
+}
+
+int RunSession::iterations(const std::string &shownId) const {
+    return m_controller->iterations(m_ids.original(shownId));
 }
 
 RunSession::RunSession(std::shared_ptr<lang::Program> program,
@@ -50,7 +98,8 @@ RunSession::RunSession(std::shared_ptr<lang::Program> program,
     : m_program(std::move(program))
     , m_file(std::move(file))
     , m_world(std::make_unique<world::World>(m_file.kb, m_file.faults))
-    , m_script(std::move(script)) {
+    , m_script(std::move(script))
+    , m_ids(*m_program) {
     // The observer bases are private: converted here, where they are accessible.
     control::ControllerObserver &observer = *this;
     m_controller = std::make_unique<control::Controller>(
@@ -102,7 +151,7 @@ bool RunSession::runToEnd(long long maxAdvances) {
 }
 
 bool RunSession::completed() const {
-    return m_controller->interpreter().completed();
+    return m_controller->completed();
 }
 
 bool RunSession::stalled() const {
@@ -218,9 +267,9 @@ Status RunSession::jog(const std::string &effector, double dx, double dy, double
 }
 
 std::string RunSession::nodeOfAction(const std::string &action) const {
-    for (const exec::Waiting &w : m_controller->interpreter().waiting())
+    for (const exec::Waiting &w : m_controller->waiting())
         if (w.what == "action" && w.name == action)
-            return w.node;
+            return m_ids.shown(w.node);
     return {};
 }
 
@@ -275,11 +324,12 @@ void RunSession::operatorInput(double time, const exec::Signal &input) {
 }
 
 void RunSession::statusChanged(const std::string &nodeId, exec::NodeStatus status) {
-    emit nodeStatusChanged(qs(nodeId), status);
+    for (const std::string &shown : m_ids.shownAll(nodeId))
+        emit nodeStatusChanged(qs(shown), status);
 }
 
 void RunSession::loopIteration(const std::string &nodeId, int iteration) {
-    emit nodeIteration(qs(nodeId), iteration);
+    emit nodeIteration(qs(m_ids.shown(nodeId)), iteration);
 }
 
 } // namespace yalta::monitor

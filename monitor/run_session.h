@@ -4,6 +4,7 @@
 #include "control/scripted_environment.h"
 #include "exec/node_status.h"
 #include "kb/world_file.h"
+#include "monitor/resumed_ids.h"
 #include "util/result.h"
 
 #include <QElapsedTimer>
@@ -11,6 +12,7 @@
 #include <QString>
 #include <QTimer>
 #include <memory>
+#include <optional>
 #include <set>
 #include <string>
 
@@ -36,12 +38,25 @@ public:
 
     // A run of a checked program in a world (the embedded one when the file is empty) and
     // with a script (none when empty). The error says which file is wrong and why.
+    // A checkpoint program continues its run (semantics.md §8): exactly with the world
+    // file saved beside it (and the same script), else in recovery (resumed()).
     static Result<std::unique_ptr<RunSession>> create(std::shared_ptr<lang::Program> program,
                                                       const std::string &worldFile,
                                                       const std::string &scriptFile);
     ~RunSession() override;
 
     const lang::Program &program() const { return *m_program; }
+    // The run continues a checkpoint: exactly, or in recovery.
+    std::optional<exec::ResumeMode> resumed() const { return m_resumed; }
+    // Between reactions: writes the run as a checkpoint, `path` (C.yalta) and the KB and
+    // world beside it (C.world.json), each atomically; the error says why not.
+    Status saveCheckpoint(const std::string &path) const;
+    // A node's status and loop count by the id it has in program() (a resumed run's nodes
+    // are reported by their original ids: the session translates), and the shown id of an
+    // id the controller reports.
+    exec::NodeStatus status(const std::string &shownId) const;
+    int iterations(const std::string &shownId) const;
+    std::string shownId(const std::string &runId) const { return m_ids.shown(runId); }
     const control::Controller &controller() const { return *m_controller; }
     kb::KnowledgeBase &kb() { return m_file.kb; }
     world::World &world() { return *m_world; }
@@ -105,6 +120,7 @@ private:
     RunSession(std::shared_ptr<lang::Program> program,
                kb::WorldFile file,
                std::unique_ptr<control::ScriptedEnvironment> script);
+    Status resume(); // program() is a checkpoint: the controller continues its run
     void slot();
     // One advance of the controller; false when nothing can happen.
     bool advanceOnce();
@@ -138,6 +154,8 @@ private:
     std::unique_ptr<world::World> m_world;
     std::unique_ptr<control::ScriptedEnvironment> m_script;
     std::unique_ptr<control::Controller> m_controller;
+    ResumedIds m_ids;
+    std::optional<exec::ResumeMode> m_resumed;
     QTimer m_timer;
     QElapsedTimer m_wall; // since the last slot
     double m_speed = 1.0;

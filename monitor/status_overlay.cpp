@@ -71,14 +71,16 @@ void StatusOverlay::iterationChanged(const QString &runId, int iteration) {
 }
 
 void StatusOverlay::showAll() {
-    const exec::Interpreter &interpreter = m_session->controller().interpreter();
+    // The session's view: a backup plan's window has ids prefixed with its name, and a
+    // resumed run's nodes their original ids.
     const std::string prefix = m_prefix.toStdString();
     for (editor::diagram::NodeItem *item : m_scene->nodeItems()) {
         const std::string runId = prefix + item->nodeId();
-        item->setStatus(interpreter.status(runId));
-        animate(item->nodeId(), interpreter.status(runId));
+        const exec::NodeStatus status = m_session->status(runId);
+        item->setStatus(status);
+        animate(item->nodeId(), status);
         if (item->box().shape == editor::diagram::BoxShape::Tq)
-            item->setIteration(interpreter.iterations(runId));
+            item->setIteration(m_session->iterations(runId));
     }
 }
 

@@ -5,6 +5,7 @@
 #include "control/embedded_run.h"
 #include "control/environment_script.h"
 #include "control/scripted_run.h"
+#include "control/world_checkpoint.h"
 #include "lang/analysis.h"
 #include "lang/printer.h"
 #include "util/files.h"
@@ -31,7 +32,7 @@ int usage(std::ostream &err, const std::string &message) {
     err << "yalta: " << message << "\n"
         << "usage: yalta run FILE [--world W.json | --no-world] [--script S] [--trace T.jsonl]\n"
            "                [--max-steps N] [--max-time SECONDS]\n"
-           "                [--checkpoint C.yalta [--stop-at-step N]]   (with --no-world)\n";
+           "                [--checkpoint C.yalta [--stop-at-step N]]\n";
     return kExitUsage;
 }
 
@@ -86,10 +87,6 @@ int runCommand(const std::vector<std::string> &args, std::ostream &out, std::ost
         return usage(err, "--stop-at-step needs --checkpoint C.yalta (where to write the run)");
     if (options.noWorld && options.world)
         return usage(err, "--world and --no-world exclude each other");
-    if (!options.noWorld && options.checkpoint)
-        return usage(err, "--checkpoint with the embedded world (its knowledge base and robot "
-                          "state beside the plan) is not available in this version: run with "
-                          "--no-world --script S");
 
     Result<std::string> text = readFile(options.file);
     if (!text) {
@@ -118,9 +115,6 @@ int runCommand(const std::vector<std::string> &args, std::ostream &out, std::ost
         script = parsed.value();
     }
 
-    if (!options.noWorld && analysis.program.isCheckpoint())
-        return usage(err, "resuming a checkpoint against the embedded world is not available in "
-                          "this version: run it with --no-world --script S");
     std::optional<kb::WorldFile> world;
     if (!options.noWorld) {
         std::string worldName = options.world.value_or("the embedded world");
@@ -152,7 +146,8 @@ int runCommand(const std::vector<std::string> &args, std::ostream &out, std::ost
     auto program = std::make_shared<lang::Program>(std::move(analysis.program));
     control::RunResult result =
         world ? control::runEmbedded(program, std::move(*world),
-                                     options.script ? &environment : nullptr, options.limits, trace)
+                                     options.script ? &environment : nullptr, options.limits, trace,
+                                     options.checkpoint.has_value())
               : control::runScripted(program, environment, options.limits, trace,
                                      options.checkpoint.has_value());
     auto located = [&](const std::string &file, const std::string &error) {
@@ -163,10 +158,25 @@ int runCommand(const std::vector<std::string> &args, std::ostream &out, std::ost
         return located(options.script.value_or("script"), result.error);
     if (result.outcome == control::Outcome::BadCheckpoint)
         return located(options.file, result.error);
-    if (result.recovered && result.step > 0)
+    if (result.recovered && (result.step > 0 || world))
         err << "yalta: " << options.file
-            << ": the checkpoint holds no progress of this script: recovery, the waiting nodes "
-               "ask again (semantics.md §8)\n";
+            << (world ? ": the world file is not the one saved with this checkpoint, or the "
+                        "script is another: recovery, the waiting nodes ask again "
+                        "(semantics.md §8)\n"
+                      : ": the checkpoint holds no progress of this script: recovery, the "
+                        "waiting nodes ask again (semantics.md §8)\n");
+    if (!result.checkpointError.empty()) {
+        err << "yalta: no checkpoint written: " << result.checkpointError << "\n";
+        return kExitErrors;
+    }
+    if (result.worldCheckpoint) {
+        const std::string worldFile = control::checkpointWorldFile(*options.checkpoint);
+        Status written = writeFileAtomically(worldFile, *result.worldCheckpoint);
+        if (!written) {
+            err << "yalta: " << written.error() << "\n";
+            return kExitErrors;
+        }
+    }
     if (result.checkpoint) {
         Status written = writeFileAtomically(*options.checkpoint, lang::print(*result.checkpoint));
         if (!written) {

@@ -177,6 +177,13 @@ void MainWindow::createActions() {
     m_stopRunAction->setObjectName(QStringLiteral("stopRunAction"));
     m_stopRunAction->setStatusTip(tr("End the run and go back to editing"));
     m_stopRunAction->setEnabled(false);
+    m_saveCheckpointAction =
+        runMenu->addAction(tr("Save Run &Checkpoint…"), this, &MainWindow::saveRunCheckpoint);
+    m_saveCheckpointAction->setObjectName(QStringLiteral("saveCheckpointAction"));
+    m_saveCheckpointAction->setStatusTip(
+        tr("Save the run, its knowledge base and world, to continue it later: open the "
+           "checkpoint and start Run mode with the world file saved beside it"));
+    m_saveCheckpointAction->setEnabled(false);
 
     QMenu *helpMenu = menuBar()->addMenu(tr("&Help"));
     QAction *aboutAction = helpMenu->addAction(tr("&About YALTA Studio"), this, &MainWindow::about);
@@ -255,6 +262,7 @@ Status MainWindow::startRun(const std::string &world, const std::string &script)
     m_diagnosticsDock->hide();
     m_startRunAction->setEnabled(false);
     m_stopRunAction->setEnabled(true);
+    m_saveCheckpointAction->setEnabled(true);
     return succeeded();
 }
 
@@ -267,6 +275,23 @@ void MainWindow::stopRun() {
     m_diagnosticsDock->show();
     m_startRunAction->setEnabled(true);
     m_stopRunAction->setEnabled(false);
+    m_saveCheckpointAction->setEnabled(false);
+}
+
+void MainWindow::saveRunCheckpoint() {
+    if (!m_runMode)
+        return;
+    m_runMode->session()->pause(); // a checkpoint is taken between reactions
+    const QString path = QFileDialog::getSaveFileName(this, tr("Save run checkpoint"), QString(),
+                                                      tr("YALTA plans (*.yalta);;All files (*)"));
+    if (path.isEmpty())
+        return;
+    const Status saved = m_runMode->session()->saveCheckpoint(path.toStdString());
+    if (!saved.ok())
+        QMessageBox::warning(this, tr("Save run checkpoint"),
+                             QString::fromStdString(saved.error()));
+    else
+        statusBar()->showMessage(tr("Run saved to %1 and its world beside it").arg(path), 5000);
 }
 
 void MainWindow::startRunInteractively() {

@@ -75,6 +75,7 @@ private:
     void documentChanged();
     void writeSettings() const;
     void startRunInteractively();
+    void saveRunCheckpoint();
 
     editor::PlanDocument *m_document;
     editor::TextView *m_textView;
@@ -88,6 +89,7 @@ private:
     QLabel *m_countsLabel;
     QAction *m_startRunAction = nullptr;
     QAction *m_stopRunAction = nullptr;
+    QAction *m_saveCheckpointAction = nullptr;
     monitor::RunMode *m_runMode = nullptr;
 };
 

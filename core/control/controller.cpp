@@ -4,6 +4,7 @@
 #include "world/primitive_call.h"
 
 #include <cmath>
+#include <utility>
 
 namespace yalta::control {
 
@@ -37,8 +38,11 @@ Controller::Controller(std::shared_ptr<lang::Program> program,
     , m_observer(observer)
     , m_options(options)
     , m_inference(*program, kb)
-    , m_classes(*program)
-    , m_interpreter(std::make_unique<exec::Interpreter>(program)) {
+    , m_classes(*program) {
+    auto main = std::make_unique<PlanRun>();
+    main->program = program;
+    main->interpreter = std::make_unique<exec::Interpreter>(program);
+    m_runs.push_back(std::move(main));
     m_kb.addObserver(this);
     m_time = m_kb.time();
 }
@@ -66,10 +70,12 @@ bool Controller::robotBusy() const {
 }
 
 std::optional<double> Controller::nextTime() const {
-    if (m_interpreter->completed() || m_error)
+    if (completed() || m_error)
         return std::nullopt;
-    bool inputs = !m_started || !m_pending.empty() || !m_operator.empty()
-                  || m_interpreter->canMoveWithoutInput() || (m_script && m_script->hasDue(m_time));
+    bool inputs = !m_started || !m_operator.empty() || (m_script && m_script->hasDue(m_time));
+    for (const auto &run : m_runs)
+        inputs = inputs || !run->inputs.empty() || !run->started
+                 || run->interpreter->canMoveWithoutInput();
     if (inputs)
         return m_time;
     if (m_interrupted)
@@ -107,22 +113,25 @@ Controller::Advance Controller::advance() {
         checkTiming();
         return Advance::Waited;
     }
-    std::vector<Signal> inputs = std::move(m_pending);
-    m_pending.clear();
+    std::vector<Signal> inputs;
     if (m_script)
-        for (Signal &s : m_script->takeDue(m_time))
-            inputs.push_back(std::move(s));
+        inputs = m_script->takeDue(m_time);
     for (Signal &s : m_operator) {
         if (s.kind != SignalKind::Rconfirm)
             m_observer.operatorInput(m_time, s);
         inputs.push_back(std::move(s));
     }
     m_operator.clear();
+    // Each run's inputs for this reaction: the controller's answers to its last outputs,
+    // then the script's and the operator's in their order. What happens from here on
+    // (a confirmed start's robot events) is for the next reaction.
+    std::vector<std::vector<Signal>> batches;
+    for (const auto &run : m_runs)
+        batches.push_back(std::exchange(run->inputs, {}));
     // Confirmations are the controller's: the robot starts what the operator confirmed.
-    std::vector<Signal> forPlan;
     for (Signal &s : inputs) {
         if (s.kind != SignalKind::Rconfirm) {
-            forPlan.push_back(std::move(s));
+            batches[runFor(s)].push_back(std::move(s));
             continue;
         }
         m_observer.operatorInput(m_time, s);
@@ -133,21 +142,41 @@ Controller::Advance Controller::advance() {
                              "Rconfirm(" + s.subject + "): no start waits for a confirmation");
     }
     m_started = true;
-    ++m_step;
     m_kb.setTime(m_time);
-    exec::Reaction reaction = m_interpreter->react(forPlan);
-    m_observer.reaction(m_step, m_time, forPlan, reaction);
-    for (const Signal &output : reaction.outputs) {
-        route(output);
-        if (m_error)
-            return Advance::Reacted;
+    // The main plan reacts at every reaction boundary, as it always has; a backup plan when
+    // it has something to react to. A backup launched now reacts at the next boundary.
+    for (std::size_t i = 0; i < batches.size() && !m_error; ++i) {
+        PlanRun &run = *m_runs[i];
+        bool due =
+            batches.size() == 1
+            || ((!run.started || !batches[i].empty() || run.interpreter->canMoveWithoutInput())
+                && (!run.interpreter->completed() || !batches[i].empty()));
+        if (due)
+            react(run, std::move(batches[i]));
     }
+    if (m_error)
+        return Advance::Reacted;
     handle(m_inference.evaluate());
     reportFirings();
     return Advance::Reacted;
 }
 
-void Controller::route(const Signal &output) {
+void Controller::react(PlanRun &run, std::vector<Signal> inputs) {
+    run.started = true;
+    ++m_step;
+    exec::Reaction reaction = run.interpreter->react(inputs);
+    if (run.backup.empty())
+        m_observer.reaction(m_step, m_time, inputs, reaction);
+    else
+        m_observer.backupReaction(run.backup, m_step, m_time, inputs, reaction);
+    for (const Signal &output : reaction.outputs) {
+        route(output, run);
+        if (m_error)
+            return;
+    }
+}
+
+void Controller::route(const Signal &output, PlanRun &run) {
     if (m_script) {
         Result<bool> scripted = m_script->respondTo(output, m_time);
         if (!scripted) {
@@ -167,7 +196,7 @@ void Controller::route(const Signal &output) {
             answer.value = value.value();
         else
             m_observer.alarm(m_time, "", "error", value.error());
-        input(std::move(answer));
+        run.inputs.push_back(std::move(answer));
         return;
     }
     case SignalKind::Qcond: {
@@ -180,11 +209,11 @@ void Controller::route(const Signal &output) {
         if (!holds)
             m_observer.alarm(m_time, "", "error",
                              "condition " + output.subject + ": " + holds.error());
-        input(std::move(answer));
+        run.inputs.push_back(std::move(answer));
         return;
     }
     case SignalKind::Qact:
-        answerAction(output);
+        answerAction(output, run);
         return;
     case SignalKind::Qalarm:
         m_observer.alarm(m_time, output.subject, output.word, output.reason.value_or(""));
@@ -196,23 +225,24 @@ void Controller::route(const Signal &output) {
     }
 }
 
-void Controller::answerAction(const Signal &output) {
+void Controller::answerAction(const Signal &output, PlanRun &run) {
     const std::string &path = output.subject;
     const lang::ClassDecl *cls = m_classes.classOf(path);
     exec::Params params = output.params.value_or(exec::Params{});
     if (!cls) {
         m_observer.alarm(m_time, path, "error", "no class is known for '" + path + "'");
         if (output.word == "pre")
-            input(Signal::ract(path, "nok", "no class is known for '" + path + "'"));
+            run.inputs.push_back(Signal::ract(path, "nok", "no class is known for '" + path + "'"));
         return;
     }
     kb::ActionInstance instance{path, cls->name.text, params};
     const std::string &word = output.word;
     if (word == "pre") {
         Status holds = m_inference.checkPreconditions(instance);
-        input(holds ? Signal::ract(path, "ok") : Signal::ract(path, "nok", holds.error()));
+        run.inputs.push_back(holds ? Signal::ract(path, "ok")
+                                   : Signal::ract(path, "nok", holds.error()));
     } else if (word == "start") {
-        start(path, *cls, params);
+        start(path, *cls, params, run);
     } else if (word == "effet") {
         auto it = m_running.find(path);
         if (it != m_running.end() && cls->duration
@@ -266,9 +296,10 @@ lang::Mode Controller::modeOf(const lang::ClassDecl &cls, const exec::Params &pa
 
 void Controller::start(const std::string &action,
                        const lang::ClassDecl &cls,
-                       const exec::Params &params) {
+                       const exec::Params &params,
+                       PlanRun &run) {
     Running &running = m_running[action];
-    running = Running{&cls, params, m_time, false, false};
+    running = Running{&cls, params, m_time, false, false, false, &run};
     m_inference.activate({action, cls.name.text, params});
     switch (modeOf(cls, params)) {
     case lang::Mode::Auto:
@@ -363,9 +394,7 @@ void Controller::handle(const std::vector<kb::ControlRequest> &requests) {
                 input(Signal::ract(r.action, "end"));
             break;
         case kb::RequestKind::Backup:
-            m_observer.alarm(m_time, r.action, "backup",
-                             by + " asks for the backup plan " + r.text
-                                 + ": backup plans are not run by this version");
+            launchBackup(r.text, by);
             break;
         case kb::RequestKind::Interrupt:
             m_observer.alarm(m_time, r.action, "interrupt", by + " interrupts the plan");

@@ -61,20 +61,58 @@ public:
     void resumeAll();
     bool interrupted() const { return m_interrupted; }
 
-    const exec::Interpreter &interpreter() const { return *m_interpreter; }
-    // The interpreter's per-node status and loop reports (the monitor's diagram listens).
-    void setInterpreterObserver(exec::InterpreterObserver *observer) {
-        m_interpreter->setObserver(observer);
-    }
+    // The main plan's interpreter.
+    const exec::Interpreter &interpreter() const { return *m_runs.front()->interpreter; }
+    // The interpreters' per-node status and loop reports (the monitor's diagram listens);
+    // a backup plan's node ids are prefixed with its name and a slash ("repli/0.0").
+    void setInterpreterObserver(exec::InterpreterObserver *observer);
+    // The main plan and every backup plan have completed.
+    bool completed() const;
+    // What the main plan and the backup plans wait for, backup nodes prefixed as above.
+    std::vector<exec::Waiting> waiting() const;
+    // A node's status and loop count by its run-time id, a backup's prefixed as above.
+    exec::NodeStatus status(const std::string &runId) const;
+    int iterations(const std::string &runId) const;
+    // The backup plans launched so far (control.md §2), in launch order; a name may come
+    // back when a backup plan is launched again after its end.
+    std::vector<std::string> backups() const;
     long long step() const { return m_step; }
     double time() const { return m_time; }
     const std::optional<std::string> &error() const { return m_error; }
     // The actions whose start waits for the operator's confirmation (mode semi).
     const std::set<std::string> &awaitingConfirmation() const { return m_awaitingConfirm; }
 
+    // Between reactions: the run as a checkpoint program (semantics.md §8): the main
+    // plan's residual term and context, `extra` (the script's progress), and
+    // `(controller ...)`, the controller's own state. The KB and the world are saved beside
+    // it (kb::worldJson, World::saveState). Refused while a backup plan runs.
+    Result<lang::Program> checkpoint(std::vector<lang::SExpr> extra = {}) const;
+    // Continues a checkpoint's run. Exact: the controller's state comes back from
+    // `(controller ...)`, and the KB and world must be those saved beside it; the run
+    // then goes on as if never stopped. Recovery: from the checkpoint's time, every waiting
+    // node asks its question again (semantics.md §8). A malformed state is a positioned
+    // error.
+    static Result<std::unique_ptr<Controller>> resume(std::shared_ptr<lang::Program> checkpoint,
+                                                      kb::KnowledgeBase &kb,
+                                                      world::World &world,
+                                                      ScriptedEnvironment *script,
+                                                      ControllerObserver &observer,
+                                                      Options options,
+                                                      exec::ResumeMode mode);
+
     void changed(const kb::Change &change) override;
 
 private:
+    // One plan the controller runs: the main one, or a backup plan launched by a rule.
+    struct PlanRun {
+        std::string backup; // "" for the main plan, else the composite instance it runs
+        std::shared_ptr<lang::Program> program;
+        std::unique_ptr<exec::Interpreter> interpreter;
+        std::unique_ptr<exec::InterpreterObserver> prefixer; // backups: ids get "name/"
+        std::vector<exec::Signal> inputs; // for its next reaction, in arrival order
+        bool started = false;
+    };
+
     struct Running {
         const lang::ClassDecl *cls = nullptr;
         exec::Params params;
@@ -82,11 +120,16 @@ private:
         bool lateRaised = false;
         bool onRobot = false; // auto: the world runs its primitive
         bool halted = false;  // stopped on the robot, where back resumes it
+        PlanRun *run = nullptr;
     };
 
-    void route(const exec::Signal &output);
-    void answerAction(const exec::Signal &output);
-    void start(const std::string &action, const lang::ClassDecl &cls, const exec::Params &params);
+    void react(PlanRun &run, std::vector<exec::Signal> inputs);
+    void route(const exec::Signal &output, PlanRun &run);
+    void answerAction(const exec::Signal &output, PlanRun &run);
+    void start(const std::string &action,
+               const lang::ClassDecl &cls,
+               const exec::Params &params,
+               PlanRun &run);
     void startOnRobot(const std::string &action);
     void stopped(const std::string &action);
     void halt(const std::string &action, const std::string &why);
@@ -94,7 +137,18 @@ private:
     void handle(const std::vector<kb::ControlRequest> &requests);
     void reportFirings();
     void checkTiming();
-    void input(exec::Signal signal) { m_pending.push_back(std::move(signal)); }
+    // An answer for the run that owns the action it names (the main plan by default).
+    void input(exec::Signal signal) { ownerOf(signal.subject).inputs.push_back(std::move(signal)); }
+    PlanRun &ownerOf(const std::string &action);
+    // The index in m_runs of the run a script's or the operator's input is for: the one
+    // that owns or waits for what it names (controller_backups.cpp).
+    std::size_t runFor(const exec::Signal &signal) const;
+    void launchBackup(const std::string &action, const std::string &by);
+    Status restoreState(const lang::SExpr &state); // controller_checkpoint.cpp
+    void observe(PlanRun &run);
+    // The run a run-time id belongs to, and the id within it.
+    std::pair<const PlanRun *, std::string> runOfId(const std::string &runId)
+        const; // gives the run the interpreter observer, prefixed for a backup
     lang::Mode modeOf(const lang::ClassDecl &cls, const exec::Params &params) const;
     bool robotBusy() const;
 
@@ -106,13 +160,13 @@ private:
     Options m_options;
     kb::InferenceEngine m_inference;
     ActionClasses m_classes;
-    std::unique_ptr<exec::Interpreter> m_interpreter;
+    std::vector<std::unique_ptr<PlanRun>> m_runs; // the main plan first, then the backups
+    exec::InterpreterObserver *m_interpreterObserver = nullptr;
 
     double m_time = 0.0;
     long long m_step = 0;
     bool m_started = false;
     bool m_interrupted = false;
-    std::vector<exec::Signal> m_pending;  // the controller's answers for the next reaction
     std::vector<exec::Signal> m_operator; // the operator's inputs for the next reaction
     std::map<std::string, Running> m_running;
     std::set<std::string> m_awaitingConfirm;

@@ -19,6 +19,15 @@ public:
                           double time,
                           const std::vector<exec::Signal> &inputs,
                           const exec::Reaction &reaction) = 0;
+    // A reaction of the backup plan `backup` (control.md §2); by default, any reaction.
+    virtual void backupReaction(const std::string &backup,
+                                long long step,
+                                double time,
+                                const std::vector<exec::Signal> &inputs,
+                                const exec::Reaction &reaction) {
+        (void)backup;
+        this->reaction(step, time, inputs, reaction);
+    }
     virtual void kbChanged(const kb::Change &change) { (void)change; }
     virtual void ruleFired(const kb::RuleFiring &firing) { (void)firing; }
     // `what`: start, stop, back, cancel, end, fail, fault, confirm.

@@ -1,6 +1,7 @@
 #include "control/embedded_run.h"
 
 #include "control/controller.h"
+#include "control/world_checkpoint.h"
 #include "world/world.h"
 
 namespace yalta::control {
@@ -9,11 +10,30 @@ RunResult runEmbedded(std::shared_ptr<lang::Program> program,
                       kb::WorldFile file,
                       ScriptedEnvironment *script,
                       const RunLimits &limits,
-                      TraceWriter &trace) {
+                      TraceWriter &trace,
+                      bool wantCheckpoint) {
     kb::KnowledgeBase kb = std::move(file.kb);
+    const std::vector<kb::FaultSpec> faults = file.faults;
     world::World world(kb, std::move(file.faults));
-    Controller controller(std::move(program), kb, world, script, trace, {});
     RunResult result;
+    std::unique_ptr<Controller> resumed;
+    if (program->isCheckpoint()) {
+        Result<exec::ResumeMode> mode = prepareResume(*program, file, world, script);
+        Result<std::unique_ptr<Controller>> controller =
+            mode ? Controller::resume(program, kb, world, script, trace, {}, mode.value())
+                 : Result<std::unique_ptr<Controller>>::failure(mode.error());
+        if (!controller) {
+            result.outcome = Outcome::BadCheckpoint;
+            result.error = controller.error();
+            return result;
+        }
+        resumed = std::move(controller).value();
+        result.recovered = mode.value() == exec::ResumeMode::Recovery;
+    } else {
+        resumed = std::make_unique<Controller>(std::move(program), kb, world, script, trace,
+                                               Controller::Options{});
+    }
+    Controller &controller = *resumed;
     auto finish = [&](Outcome outcome) {
         result.outcome = outcome;
         result.step = controller.step();
@@ -23,13 +43,27 @@ RunResult runEmbedded(std::shared_ptr<lang::Program> program,
             trace.flush(); // the trace so far is kept
             return result;
         }
-        trace.end(outcomeName(outcome), result.step, result.time,
-                  controller.interpreter().waiting(), script ? script->undelivered() : 0);
+        trace.end(outcomeName(outcome), result.step, result.time, controller.waiting(),
+                  script ? script->undelivered() : 0);
+        if (wantCheckpoint) {
+            std::vector<lang::SExpr> extra;
+            if (script)
+                extra.push_back(script->progress());
+            Result<lang::Program> checkpoint = controller.checkpoint(std::move(extra));
+            if (!checkpoint) {
+                result.checkpointError = checkpoint.error();
+                return result;
+            }
+            result.checkpoint = std::move(checkpoint).value();
+            result.worldCheckpoint = checkpointWorldText(kb, faults, world);
+        }
         return result;
     };
     for (;;) {
-        if (controller.interpreter().completed())
+        if (controller.completed())
             return finish(Outcome::Completed);
+        if (limits.stopAtStep && controller.step() >= *limits.stopAtStep)
+            return finish(Outcome::Limit);
         std::optional<double> next = controller.nextTime();
         if (!next)
             return finish(controller.interpreter().deadlocked() ? Outcome::Deadlock

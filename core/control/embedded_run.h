@@ -16,10 +16,14 @@ const char *defaultWorldText();
 // knowledge base and simulated world of `world`, the inference engine, and the script's
 // lines first when there is one, on a simulated clock as fast as possible. The outcomes
 // are runScripted's: the run stalls when nothing can happen without the operator.
+// A checkpoint program continues its run: exactly when `world` is the world file saved
+// beside it (with its "state") and the script is the same, else in recovery. Asked for,
+// the result holds the run as a checkpoint and the KB and world as a world file.
 RunResult runEmbedded(std::shared_ptr<lang::Program> program,
                       kb::WorldFile world,
                       ScriptedEnvironment *script,
                       const RunLimits &limits,
-                      TraceWriter &trace);
+                      TraceWriter &trace,
+                      bool wantCheckpoint = false);
 
 } // namespace yalta::control

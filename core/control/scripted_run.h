@@ -30,6 +30,10 @@ struct RunResult {
     bool recovered = false;
     // Asked for: the run as a checkpoint when it ended (not after an error).
     std::optional<lang::Program> checkpoint;
+    // With the embedded environment: the KB and the world's state as a world file (cli.md
+    // C.world.json); or why no checkpoint could be written (a backup plan was running).
+    std::optional<std::string> worldCheckpoint;
+    std::string checkpointError;
 };
 
 // Runs a checked program against a scripted environment on a simulated clock (cli.md

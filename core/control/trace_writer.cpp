@@ -30,8 +30,28 @@ void TraceWriter::reaction(long long step,
                            double time,
                            const std::vector<exec::Signal> &inputs,
                            const exec::Reaction &reaction) {
+    writeReaction(nullptr, step, time, inputs, reaction);
+}
+
+void TraceWriter::backupReaction(const std::string &backup,
+                                 long long step,
+                                 double time,
+                                 const std::vector<exec::Signal> &inputs,
+                                 const exec::Reaction &reaction) {
+    writeReaction(&backup, step, time, inputs, reaction);
+}
+
+void TraceWriter::writeReaction(const std::string *backup,
+                                long long step,
+                                double time,
+                                const std::vector<exec::Signal> &inputs,
+                                const exec::Reaction &reaction) {
     m_line += "{\"kind\":\"reaction\",\"step\":";
     m_line += std::to_string(step);
+    if (backup) {
+        m_line += ",\"plan\":";
+        appendJsonString(m_line, *backup);
+    }
     m_line += ",\"time\":";
     appendJsonNumber(m_line, time);
     appendSignals(m_line, "in", inputs);

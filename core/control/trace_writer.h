@@ -23,6 +23,12 @@ public:
                   double time,
                   const std::vector<exec::Signal> &inputs,
                   const exec::Reaction &reaction) override;
+    // A backup plan's reaction line carries "plan": its name after the step.
+    void backupReaction(const std::string &backup,
+                        long long step,
+                        double time,
+                        const std::vector<exec::Signal> &inputs,
+                        const exec::Reaction &reaction) override;
     void kbChanged(const kb::Change &change) override;
     void ruleFired(const kb::RuleFiring &firing) override;
     void robot(double time,
@@ -42,6 +48,11 @@ public:
     void flush() { m_out.flush(); }
 
 private:
+    void writeReaction(const std::string *backup,
+                       long long step,
+                       double time,
+                       const std::vector<exec::Signal> &inputs,
+                       const exec::Reaction &reaction);
     void flushLine();
     void startEvent(const char *kind, double time);
     void field(const char *key, const std::string &text);

@@ -110,7 +110,7 @@ Status CheckpointIn::readItem(const SExpr &item) {
     }
     if (head == "graph")
         return readGraph(item);
-    if (head == "time" || head == "script")
+    if (head == "time" || head == "script" || head == "controller")
         return succeeded(); // the run's, not the interpreter's
     return failed(item, "unknown checkpoint item '" + head + "'");
 }

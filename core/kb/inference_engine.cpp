@@ -103,6 +103,34 @@ void InferenceEngine::activate(const ActionInstance &action) {
         addRule(&rule, action.path, scope);
 }
 
+std::vector<InferenceEngine::RuleMemory> InferenceEngine::memory() const {
+    std::vector<RuleMemory> out;
+    for (const auto &[id, rule] : m_rules)
+        out.push_back({rule.action, rule.rule->name.text, rule.wasTrue, rule.wasError});
+    return out;
+}
+
+Status InferenceEngine::restoreMemory(const std::vector<RuleMemory> &memory) {
+    if (memory.size() != m_rules.size())
+        return Status::failure("the checkpoint remembers " + std::to_string(memory.size())
+                               + " active rules, the run has " + std::to_string(m_rules.size()));
+    auto it = m_rules.begin();
+    for (const RuleMemory &m : memory) {
+        if (it->second.action != m.action || it->second.rule->name.text != m.rule)
+            return Status::failure("the checkpoint remembers rule " + m.rule + " of '" + m.action
+                                   + "' where the run has rule " + it->second.rule->name.text
+                                   + " of '" + it->second.action + "'");
+        ++it;
+    }
+    it = m_rules.begin();
+    for (const RuleMemory &m : memory) {
+        it->second.wasTrue = m.wasTrue;
+        it->second.wasError = m.wasError;
+        ++it;
+    }
+    return succeeded();
+}
+
 void InferenceEngine::deactivate(const std::string &actionPath) {
     std::vector<int> ids;
     for (const auto &[id, rule] : m_rules)

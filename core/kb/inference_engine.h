@@ -54,6 +54,19 @@ public:
     // A simulation tick: sensors have new values, so the rules that read one are due too.
     std::vector<ControlRequest> tick();
 
+    // What an active rule remembers between evaluations, for a checkpoint (control.md §6):
+    // its rising edge depends on it. In activation order; action "" for a plan-wide rule.
+    struct RuleMemory {
+        std::string action;
+        std::string rule;
+        bool wasTrue = false;
+        bool wasError = false;
+    };
+    std::vector<RuleMemory> memory() const;
+    // Gives the active rules, matched in order by action and name, what they remembered;
+    // refused whole when the active rules are not those of the memory.
+    Status restoreMemory(const std::vector<RuleMemory> &memory);
+
     // How many times a rule's `when` was evaluated: the read-sets keep it to the rules due.
     std::size_t evaluationCount() const { return m_evaluations; }
     // Every firing so far, in order.

@@ -5,6 +5,7 @@
 #include "util/result.h"
 
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -15,6 +16,9 @@ namespace yalta::kb {
 struct WorldFile {
     KnowledgeBase kb;
     std::vector<FaultSpec> faults;
+    // Only in a checkpoint's world file (cli.md --checkpoint): what the simulated world
+    // holds beside the KB (world::World::saveState), to restore it exactly.
+    std::optional<nlohmann::json> worldState;
 };
 
 // Reads a world file's text. A malformed file is refused whole, with the JSON path of

@@ -151,7 +151,8 @@ private:
     Status readAll() {
         Status s = expect(m_doc, m_doc.is_object(), "", "an object");
         if (s)
-            s = checkKeys(m_doc, "", {"classes", "objects", "facts", "variables", "faults"});
+            s = checkKeys(m_doc, "",
+                          {"classes", "objects", "facts", "variables", "faults", "state"});
         if (s && !m_doc.contains("objects"))
             s = refuse("", "missing key \"objects\"");
         if (s && m_doc.contains("classes"))
@@ -164,6 +165,12 @@ private:
             s = readVariables(m_doc["variables"], "/variables");
         if (s && m_doc.contains("faults"))
             s = readFaults(m_doc["faults"], "/faults");
+        // The simulated world's own state, saved by a checkpoint: the world reads it.
+        if (s && m_doc.contains("state")) {
+            s = expect(m_doc["state"], m_doc["state"].is_object(), "/state", "an object");
+            if (s)
+                m_file.worldState = m_doc["state"];
+        }
         return s;
     }
 

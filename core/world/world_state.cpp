@@ -81,6 +81,21 @@ Status World::restoreState(const json &state) {
         // nlohmann reports a missing key or a wrong type by exception; it stops here.
         return Status::failure(std::string("world state: ") + error.what());
     }
+    // Every name must be one this world and its KB know: a hand-edited state must not
+    // leave the world holding or moving what is not there.
+    for (const auto &[name, e] : effectors) {
+        if (!m_effectors.count(name))
+            return Status::failure("world state: /effectors/" + name + ": no effector '" + name
+                                   + "' in this world");
+        if (!e.held.empty() && !m_kb.findObject(e.held))
+            return Status::failure("world state: /effectors/" + name + "/held: no object '" + e.held
+                                   + "' in the knowledge base");
+    }
+    for (const auto &[id, task] : tasks)
+        if (!task.object.empty() && !m_kb.findObject(task.object))
+            return Status::failure("world state: /tasks/" + std::to_string(id)
+                                   + "/object: no object '" + task.object
+                                   + "' in the knowledge base");
     if (faultsDone.size() != m_faults.size())
         return Status::failure("world state: it was saved with " + std::to_string(faultsDone.size())
                                + " faults, this world has " + std::to_string(m_faults.size()));

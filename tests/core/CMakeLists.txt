@@ -10,11 +10,13 @@ add_executable(yalta_core_tests
     fuzz_corpus_test.cpp
     interpreter_rules_test.cpp
     checkpoint_test.cpp
+    backup_plan_test.cpp
     controller_test.cpp
     golden_trace_test.cpp
     scripted_run_test.cpp
     plan_edit_test.cpp
     kb_test.cpp
+    world_checkpoint_test.cpp
     world_file_test.cpp
     inference_test.cpp
     world_test.cpp

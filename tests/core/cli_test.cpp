@@ -217,9 +217,6 @@ TEST_F(CliTest, runUsageErrors) {
     EXPECT_EQ(yaltaCli({"run", plan, "--max-steps", "zero", "--no-world"}).status, 2);
     EXPECT_EQ(yaltaCli({"run", plan, "--frobnicate"}).status, 2);
     EXPECT_EQ(yaltaCli({"run", plan, "--no-world", "--world", plan}).status, 2);
-    CliRun worldCheckpoint = yaltaCli({"run", plan, "--checkpoint", (m_dir / "c.yalta").string()});
-    EXPECT_EQ(worldCheckpoint.status, 2);
-    EXPECT_NE(worldCheckpoint.err.find("--no-world"), std::string::npos);
     EXPECT_EQ(yaltaCli({"run", write("bad.yalta", "(plan"), "--no-world"}).status, 1);
     EXPECT_EQ(yaltaCli({"run", plan, "--no-world", "--stop-at-step", "2"}).status, 2);
     EXPECT_EQ(yaltaCli({"run", plan, "--no-world", "--stop-at-step", "-1", "--checkpoint",
@@ -277,4 +274,29 @@ TEST_F(CliTest, runUsesTheEmbeddedWorldOrTheOneGiven) {
     EXPECT_EQ(connectors.status, 0) << connectors.err;
     EXPECT_NE(connectors.out.find(R"x("subject":"(assembled \"male\" \"femelle\")")x"),
               std::string::npos);
+}
+
+// Against the world (cli.md --checkpoint): C.yalta holds the plan with its states and the
+// controller's, C.world.json beside it the KB and the world; both continue the run exactly.
+TEST_F(CliTest, aRunAgainstTheWorldStopsAndContinuesFromItsCheckpointAndWorldFile) {
+    std::string plan = (sourceDir() / "plans" / "connecteurs.yalta").string();
+    CliRun whole = yaltaCli({"run", plan});
+    ASSERT_EQ(whole.status, 0) << whole.err;
+    std::string checkpoint = (m_dir / "mid.yalta").string();
+    CliRun first = yaltaCli({"run", plan, "--stop-at-step", "6", "--checkpoint", checkpoint});
+    EXPECT_EQ(first.status, 3) << first.err;
+    std::string world = (m_dir / "mid.world.json").string();
+    ASSERT_TRUE(std::filesystem::exists(world));
+    EXPECT_EQ(yaltaCli({"check", checkpoint}).status, 0);
+    CliRun rest = yaltaCli({"run", checkpoint, "--world", world});
+    EXPECT_EQ(rest.status, 0) << rest.err;
+    EXPECT_EQ(rest.err, "");
+    // The two halves are the whole trace, but for the first half's end line.
+    std::string head = first.out.substr(0, first.out.rfind("{\"kind\":\"end\""));
+    EXPECT_EQ(head + rest.out, whole.out);
+    // Against the embedded world instead (no saved state), the run recovers and says so.
+    CliRun recovered = yaltaCli({"run", checkpoint});
+    EXPECT_NE(recovered.out.find(R"("kind":"reaction","step":7)"), std::string::npos)
+        << recovered.out;
+    EXPECT_NE(recovered.err.find("recovery"), std::string::npos) << recovered.err;
 }

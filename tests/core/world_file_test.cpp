@@ -94,7 +94,9 @@ INSTANTIATE_TEST_SUITE_P(
         Malformed{"noObjects", R"({"facts": []})", "/: missing key \"objects\""},
         Malformed{"unknownTopKey", withChange("\"facts\":", "\"fact\":"),
                   "/fact: unknown key (expected one of classes, objects, facts, variables, "
-                  "faults)"},
+                  "faults, state)"},
+        Malformed{"stateNotAnObject", withChange("\"facts\":", "\"state\": 1, \"facts\":"),
+                  "/state: expected an object, found a number"},
         Malformed{"positionCoordinate", withChange("[0.5, 0.2, 0]", "[0.5, \"y\", 0]"),
                   "/objects/male/position/1: expected a number, found a string"},
         Malformed{"positionLength", withChange("[0.5, 0.2, 0]", "[0.5, 0.2]"),

@@ -5,6 +5,8 @@ add_executable(yalta_monitor_tests
     run_fixture.h
     run_completion_test.cpp
     operator_controls_test.cpp
+    backup_window_test.cpp
+    run_checkpoint_test.cpp
 )
 target_link_libraries(yalta_monitor_tests PRIVATE
     yalta::studio_app yalta::monitor Qt6::Test GTest::gtest yalta::warnings)
