@@ -6,6 +6,14 @@
 add_library(yalta_editor STATIC
     plan_document.cpp
     plan_document.h
+    autosave.cpp
+    autosave.h
+    diagnostic_badge_item.cpp
+    diagnostic_badge_item.h
+    diagnostic_badges.cpp
+    diagnostic_badges.h
+    diagnostic_node.cpp
+    diagnostic_node.h
     diagnostics_dock.cpp
     diagnostics_dock.h
     diagram_pane.cpp
@@ -23,8 +31,14 @@ add_library(yalta_editor STATIC
     properties_dock.cpp
     properties_dock.h
     plan_snippet.h
+    recent_files.cpp
+    recent_files.h
     sync_rule_tool.cpp
     sync_rule_tool.h
+    text_pane.cpp
+    text_pane.h
+    theme_chooser.cpp
+    theme_chooser.h
     text_view.cpp
     text_view.h
     commands/add_branch_command.cpp
@@ -43,6 +57,8 @@ add_library(yalta_editor STATIC
     commands/plan_command.h
     commands/remove_branch_command.cpp
     commands/remove_branch_command.h
+    commands/replace_text_command.cpp
+    commands/replace_text_command.h
     commands/remove_sync_rule_command.cpp
     commands/remove_sync_rule_command.h
     commands/set_actual_command.cpp

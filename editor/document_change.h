@@ -10,7 +10,7 @@ struct DocumentChange {
     enum class Kind {
         Term,         // the subtree at nodeId changed (nodes added, removed, renamed)
         Declarations, // classes, instances, conditions or sync rules; the term is as it was
-        Whole,        // a file was loaded
+        Whole,        // the whole text was replaced (a file loaded, a text applied)
     };
     Kind kind = Kind::Whole;
     std::string nodeId; // Term: the root of the subtree that changed

@@ -22,15 +22,36 @@ Status PlanDocument::load(const QString &path) {
     if (!read.ok())
         return Status::failure(read.error());
 
-    std::string fileText = std::move(read).value();
-    lang::Analysis analysis = lang::analyze(fileText);
-    std::string text = fileText;
+    m_filePath = QFileInfo(path).absoluteFilePath();
+    m_fileText = std::move(read).value();
+    m_undoStack->clear();
+    show(m_fileText);
+    return succeeded();
+}
+
+void PlanDocument::clear() {
+    m_filePath.clear();
+    m_fileText.clear();
+    m_undoStack->clear();
+    show(newPlanText());
+}
+
+std::string PlanDocument::newPlanText() {
+    return lang::print(lang::analyze("(plan main (params) (seq nothing))").program);
+}
+
+void PlanDocument::replaceText(std::string text) {
+    show(std::move(text));
+}
+
+// Analyses text and shows it: its canonical form when it parses, so that diagnostics and
+// node places point into what is shown; should the canonical text not parse (a printer
+// bug), the text itself and its places are the honest fallback.
+void PlanDocument::show(std::string text) {
+    lang::Analysis analysis = lang::analyze(text);
     if (analysis.syntaxOk) {
         std::string canonical = lang::print(analysis.program);
-        if (canonical != fileText) {
-            // The printer moves text around: analyse what is shown so that diagnostics
-            // and node places point into it. Should the canonical text not parse (a
-            // printer bug), the file's own text and places are the honest fallback.
+        if (canonical != text) {
             lang::Analysis shown = lang::analyze(canonical);
             if (shown.syntaxOk) {
                 analysis = std::move(shown);
@@ -38,17 +59,12 @@ Status PlanDocument::load(const QString &path) {
             }
         }
     }
-
-    m_filePath = QFileInfo(path).absoluteFilePath();
-    m_fileText = std::move(fileText);
     m_text = std::move(text);
     m_program = std::move(analysis.program);
     m_diagnostics = std::move(analysis.diagnostics);
     m_syntaxOk = analysis.syntaxOk;
-    m_undoStack->clear();
     emit edited(DocumentChange{DocumentChange::Kind::Whole, {}});
     emit changed();
-    return succeeded();
 }
 
 Status PlanDocument::save(const QString &path) {
@@ -65,6 +81,7 @@ Status PlanDocument::save(const QString &path) {
     m_fileText = m_text;
     m_undoStack->setClean();
     emit changed();
+    emit saved();
     return succeeded();
 }
 

@@ -38,6 +38,17 @@ public:
     // (QSaveFile); the document then belongs to that file and is unmodified. On failure
     // nothing changes and the error says why.
     Status save(const QString &path = {});
+    // Makes the document a new, untitled plan (newPlanText()) with an empty undo stack.
+    void clear();
+    // The text of a new document: the smallest valid plan (language.md §2: one plan, a
+    // seq holding `nothing`).
+    static std::string newPlanText();
+
+    // Replaces the whole text and the program read from it, as load() reads a file but
+    // keeping the file and the undo stack: for commands that replace the text (applying
+    // the text view, recovering an autosave copy). A text with syntax errors is kept as
+    // it is, like such a file.
+    void replaceText(std::string text);
 
     const QString &filePath() const { return m_filePath; }
     QString displayName() const;                               // the file's name, or "untitled"
@@ -64,9 +75,12 @@ public:
 signals:
     void edited(const yalta::editor::DocumentChange &change);
     void changed();
+    // The text was written to its file (after changed()).
+    void saved();
 
 private:
     void refresh(std::string text);
+    void show(std::string text);
 
     QUndoStack *m_undoStack;
     QString m_filePath;

@@ -1,15 +1,23 @@
 #pragma once
 
+#include "lang/diagnostic.h"
+
 #include <QPlainTextEdit>
+#include <QTextCursor>
+#include <vector>
 
 namespace yalta::editor {
 
 class PlanDocument;
 
-// The plan as text, read-only for now, in a monospace font: the canonical text of the
-// document's program when its syntax is OK, the file's raw text otherwise (both are
-// PlanDocument::text()). It reloads whenever the document emits changed(); the document
-// must outlive it. goToLine() places the cursor on a diagnostic's line and column.
+// The plan as text, editable, in a monospace font: the canonical text of the document's
+// program when its syntax is OK, the file's raw text otherwise (both are
+// PlanDocument::text()). It follows the document whenever that emits changed(), unless
+// it holds edits the user has not applied yet: then it keeps them and reports that the
+// document moved on (isBehind()), and the text pane lets the user apply or revert. Each
+// diagnostic shown (the document's, or those of a text that failed to apply) is a wavy
+// underline at its line and column with its message as tooltip. The document must
+// outlive it.
 class TextView : public QPlainTextEdit {
     Q_OBJECT
 
@@ -19,12 +27,46 @@ public:
     // Line and column are 1-based, the column counted in code points as in SourcePos;
     // both are clamped to the text.
     void goToLine(int line, int column = 1);
+    // The position in the text of that line and column, clamped the same way.
+    int positionOf(int line, int column) const;
+
+    // The user typed since the text was last loaded from the document.
+    bool hasUnappliedEdits() const { return m_edited; }
+    // The document changed while those edits were pending: the text no longer shows it.
+    bool isBehind() const { return m_behind; }
+    // Drops the unapplied edits and shows the document's text again.
+    void revert();
+
+    // Underlines these diagnostics, whose places are in the text shown.
+    void showDiagnostics(const lang::Diagnostics &diagnostics);
+    // The messages of the diagnostics underlined at a text position, one a line; empty
+    // when there are none.
+    QString diagnosticsAt(int position) const;
+
+signals:
+    // hasUnappliedEdits() or isBehind() changed.
+    void editStateChanged();
+
+protected:
+    bool viewportEvent(QEvent *event) override;
 
 private:
+    struct Marker {
+        QTextCursor range;
+        bool error = true;
+        QString message;
+    };
+
+    void documentChanged();
     void reload();
-    void highlightCurrentLine();
+    void textEdited();
+    void updateSelections();
 
     PlanDocument *m_document;
+    std::vector<Marker> m_markers;
+    bool m_edited = false;
+    bool m_behind = false;
+    bool m_reloading = false;
 };
 
 } // namespace yalta::editor

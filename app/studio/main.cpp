@@ -74,6 +74,8 @@ int main(int argc, char **argv) {
     QApplication::setWindowIcon(QIcon(QStringLiteral(":/icons/yalta-studio.svg")));
 
     MainWindow window;
+    if (screenshot)
+        window.setRecoveryPrompt({}); // nobody to ask: an autosave copy waits for next time
     const QString file = QFile::decodeName(options.file.c_str());
     const yalta::Status opened = file.isEmpty() ? yalta::succeeded() : window.openFile(file);
 
@@ -110,6 +112,8 @@ int main(int argc, char **argv) {
 
     window.readSettings();
     window.show();
+    if (file.isEmpty())
+        window.recoverAutosave(); // an untitled plan's edits left by a crash
     if (!opened.ok())
         QMessageBox::warning(&window, QObject::tr("Open plan"),
                              QString::fromStdString(opened.error()));

@@ -1,5 +1,6 @@
 #include "app/studio/main_window.h"
 
+#include "editor/diagnostic_badges.h"
 #include "editor/diagnostics_dock.h"
 #include "editor/diagram/diagram_view.h"
 #include "editor/diagram_pane.h"
@@ -7,8 +8,11 @@
 #include "editor/palette_dock.h"
 #include "editor/plan_document.h"
 #include "editor/properties_dock.h"
+#include "editor/recent_files.h"
 #include "editor/sync_rule_tool.h"
+#include "editor/text_pane.h"
 #include "editor/text_view.h"
+#include "editor/theme_chooser.h"
 #include "monitor/run_mode.h"
 #include "monitor/run_session.h"
 
@@ -31,8 +35,11 @@ namespace {
 
 constexpr int kStateVersion = 1; // bump when the docks change incompatibly
 
+const QString kOrganization = QStringLiteral("YALTA");
+const QString kApplication = QStringLiteral("YALTA Studio");
+
 QSettings studioSettings() {
-    return QSettings(QStringLiteral("YALTA"), QStringLiteral("YALTA Studio"));
+    return QSettings(kOrganization, kApplication);
 }
 
 } // namespace
@@ -40,7 +47,8 @@ QSettings studioSettings() {
 MainWindow::MainWindow(QWidget *parent)
     : QMainWindow(parent)
     , m_document(new editor::PlanDocument(this))
-    , m_textView(new editor::TextView(m_document, this))
+    , m_textPane(new editor::TextPane(m_document, this))
+    , m_textView(m_textPane->view())
     , m_diagramPane(new editor::DiagramPane(m_document, this))
     , m_editActions(new editor::EditActions(m_document, m_diagramPane->scene(), this))
     , m_propertiesDock(new editor::PropertiesDock(m_document, m_diagramPane->scene(), this))
@@ -49,11 +57,16 @@ MainWindow::MainWindow(QWidget *parent)
           new editor::SyncRuleTool(m_document, m_diagramPane->scene(), m_diagramPane->view(), this))
     , m_splitter(new QSplitter(Qt::Horizontal, this))
     , m_diagnosticsDock(new editor::DiagnosticsDock(m_document, this))
-    , m_countsLabel(new QLabel(this)) {
+    , m_countsLabel(new QLabel(this))
+    // After the diagram pane: its badges go on the items the pane has just laid out.
+    , m_diagnosticBadges(new editor::DiagnosticBadges(m_document, m_diagramPane->scene(), this))
+    , m_autosave(new editor::Autosave(m_document, this))
+    , m_recentFiles(new editor::RecentFiles(kOrganization, kApplication, this))
+    , m_themeChooser(new editor::ThemeChooser(kOrganization, kApplication, this)) {
     setObjectName(QStringLiteral("mainWindow"));
     m_splitter->setObjectName(QStringLiteral("centralSplitter"));
     m_splitter->addWidget(m_diagramPane);
-    m_splitter->addWidget(m_textView);
+    m_splitter->addWidget(m_textPane);
     m_splitter->setStretchFactor(0, 3); // the diagram gets most of the room
     m_splitter->setStretchFactor(1, 2);
     setCentralWidget(m_splitter);
@@ -74,6 +87,20 @@ MainWindow::MainWindow(QWidget *parent)
     connect(m_document->undoStack(), &QUndoStack::cleanChanged, this, &MainWindow::documentChanged);
     connect(m_diagnosticsDock, &editor::DiagnosticsDock::diagnosticActivated, this,
             &MainWindow::goToDiagnostic);
+    connect(m_recentFiles, &editor::RecentFiles::openRequested, this, &MainWindow::openRecent);
+    connect(m_autosave, &editor::Autosave::failed, this, [this](const QString &error) {
+        statusBar()->showMessage(tr("Autosave failed: %1").arg(error), 10000);
+    });
+    m_recoveryPrompt = [this](const QString &name) {
+        return QMessageBox::question(
+                   this, tr("Recover unsaved edits"),
+                   tr("YALTA Studio stopped before the edits of %1 were saved; a copy of them "
+                      "was kept. Recover them? (No drops the copy.)")
+                       .arg(name),
+                   QMessageBox::Yes | QMessageBox::No, QMessageBox::Yes)
+               == QMessageBox::Yes;
+    };
+    m_document->clear();
     documentChanged();
 }
 
@@ -86,7 +113,16 @@ MainWindow::~MainWindow() {
 }
 
 Status MainWindow::openFile(const QString &path) {
-    return m_document->load(path);
+    const Status loaded = m_document->load(path);
+    if (loaded.ok()) {
+        m_recentFiles->add(path);
+        recoverAutosave();
+    }
+    return loaded;
+}
+
+bool MainWindow::recoverAutosave() {
+    return m_autosave->offerRecovery(m_recoveryPrompt);
 }
 
 void MainWindow::readSettings() {
@@ -94,6 +130,7 @@ void MainWindow::readSettings() {
     restoreGeometry(settings.value(QStringLiteral("mainWindow/geometry")).toByteArray());
     restoreState(settings.value(QStringLiteral("mainWindow/state")).toByteArray(), kStateVersion);
     m_splitter->restoreState(settings.value(QStringLiteral("mainWindow/splitter")).toByteArray());
+    m_themeChooser->restore();
 }
 
 void MainWindow::closeEvent(QCloseEvent *event) {
@@ -101,16 +138,22 @@ void MainWindow::closeEvent(QCloseEvent *event) {
         event->ignore();
         return;
     }
+    m_autosave->discard(); // a clean close: nothing to recover
     writeSettings();
     event->accept();
 }
 
 void MainWindow::createActions() {
     QMenu *fileMenu = menuBar()->addMenu(tr("&File"));
+    QAction *newAction = fileMenu->addAction(tr("&New"), this, &MainWindow::newFile);
+    newAction->setObjectName(QStringLiteral("newAction"));
+    newAction->setShortcuts(QKeySequence::New);
+    newAction->setStatusTip(tr("Start a new, empty plan"));
     QAction *openAction = fileMenu->addAction(tr("&Open…"), this, &MainWindow::open);
     openAction->setObjectName(QStringLiteral("openAction"));
     openAction->setShortcuts(QKeySequence::Open);
     openAction->setStatusTip(tr("Open a plan file"));
+    fileMenu->addMenu(m_recentFiles->menu());
     QAction *saveAction = fileMenu->addAction(tr("&Save"), this, &MainWindow::save);
     saveAction->setObjectName(QStringLiteral("saveAction"));
     saveAction->setShortcuts(QKeySequence::Save);
@@ -123,6 +166,10 @@ void MainWindow::createActions() {
         saveAsKeys = {QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_S)};
     saveAsAction->setShortcuts(saveAsKeys);
     saveAsAction->setStatusTip(tr("Save the plan in another file"));
+    QAction *closeAction = fileMenu->addAction(tr("&Close"), this, &MainWindow::newFile);
+    closeAction->setObjectName(QStringLiteral("closeAction"));
+    closeAction->setShortcuts(QKeySequence::Close);
+    closeAction->setStatusTip(tr("Close the plan (a new, empty one takes its place)"));
     fileMenu->addSeparator();
     QAction *quitAction = fileMenu->addAction(tr("&Quit"), this, &QWidget::close);
     quitAction->setObjectName(QStringLiteral("quitAction"));
@@ -149,21 +196,29 @@ void MainWindow::createActions() {
                                           m_editActions->deleteAction()};
     editMenu->addActions(nodeActions);
     m_diagramPane->addActions(nodeActions);
+    editMenu->addSeparator();
+    editMenu->addActions({m_textPane->applyAction(), m_textPane->revertAction()});
 
     QMenu *viewMenu = menuBar()->addMenu(tr("&View"));
     QAction *diagnosticsAction = m_diagnosticsDock->toggleViewAction();
+    // The docks' titles have no mnemonic: their menu entries get one.
+    diagnosticsAction->setText(tr("&Diagnostics"));
     diagnosticsAction->setStatusTip(tr("Show or hide the diagnostics panel"));
     viewMenu->addAction(diagnosticsAction);
     QAction *propertiesAction = m_propertiesDock->toggleViewAction();
+    propertiesAction->setText(tr("&Properties"));
     propertiesAction->setStatusTip(tr("Show or hide the properties panel"));
     viewMenu->addAction(propertiesAction);
     QAction *paletteAction = m_paletteDock->toggleViewAction();
+    paletteAction->setText(tr("P&alette"));
     paletteAction->setStatusTip(tr("Show or hide the palette"));
     viewMenu->addAction(paletteAction);
     viewMenu->addSeparator();
     viewMenu->addAction(m_diagramPane->fitAction());
     viewMenu->addAction(m_diagramPane->zoomInAction());
     viewMenu->addAction(m_diagramPane->zoomOutAction());
+    viewMenu->addSeparator();
+    viewMenu->addMenu(m_themeChooser->menu());
     fileMenu->insertAction(quitAction, m_diagramPane->exportAction());
     fileMenu->insertSeparator(quitAction);
 
@@ -186,6 +241,28 @@ void MainWindow::createActions() {
     aboutQtAction->setStatusTip(tr("Show the version of Qt"));
 }
 
+void MainWindow::newFile() {
+    if (!maybeKeepEdits())
+        return;
+    m_autosave->discard();
+    m_document->clear();
+}
+
+void MainWindow::openRecent(const QString &path) {
+    if (!QFileInfo::exists(path)) {
+        m_recentFiles->remove(path);
+        statusBar()->showMessage(
+            tr("%1 no longer exists: it was removed from the recent files").arg(path), 10000);
+        return;
+    }
+    if (!maybeKeepEdits())
+        return;
+    m_autosave->discard();
+    const Status opened = openFile(path);
+    if (!opened.ok())
+        QMessageBox::warning(this, tr("Open plan"), QString::fromStdString(opened.error()));
+}
+
 void MainWindow::open() {
     const QString dir = QFileInfo(m_document->filePath()).absolutePath();
     const QString path = QFileDialog::getOpenFileName(
@@ -193,6 +270,7 @@ void MainWindow::open() {
         tr("YALTA plans (*.yalta);;All files (*)"));
     if (path.isEmpty() || !maybeKeepEdits())
         return;
+    m_autosave->discard();
     const Status opened = openFile(path);
     if (!opened.ok())
         QMessageBox::warning(this, tr("Open plan"), QString::fromStdString(opened.error()));
@@ -215,6 +293,8 @@ bool MainWindow::saveAs() {
     const Status saved = m_document->save(path);
     if (!saved.ok())
         QMessageBox::warning(this, tr("Save plan"), QString::fromStdString(saved.error()));
+    else
+        m_recentFiles->add(path);
     return saved.ok();
 }
 
@@ -249,7 +329,7 @@ Status MainWindow::startRun(const std::string &world, const std::string &script)
     m_runMode = new monitor::RunMode(std::move(session).value(), this, m_diagramPane->scene(),
                                      m_diagramPane->view());
     // The editing panels step aside: the diagram is what the operator watches.
-    m_textView->hide();
+    m_textPane->hide();
     m_paletteDock->hide();
     m_propertiesDock->hide();
     m_diagnosticsDock->hide();
@@ -261,7 +341,7 @@ Status MainWindow::startRun(const std::string &world, const std::string &script)
 void MainWindow::stopRun() {
     delete m_runMode;
     m_runMode = nullptr;
-    m_textView->show();
+    m_textPane->show();
     m_paletteDock->show();
     m_propertiesDock->show();
     m_diagnosticsDock->show();
@@ -277,6 +357,7 @@ void MainWindow::startRunInteractively() {
 
 void MainWindow::goToDiagnostic(int line, int column) {
     m_textView->goToLine(line, column);
+    m_diagnosticBadges->selectNodeAt(line, column);
     m_textView->setFocus();
 }
 

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "editor/autosave.h"
 #include "util/result.h"
 
 #include <QMainWindow>
@@ -9,6 +10,7 @@ class QLabel;
 class QSplitter;
 
 namespace yalta::editor {
+class DiagnosticBadges;
 class DiagnosticsDock;
 class DiagramPane;
 class EditActions;
@@ -16,7 +18,10 @@ class PaletteDock;
 class PropertiesDock;
 class SyncRuleTool;
 class PlanDocument;
+class RecentFiles;
+class TextPane;
 class TextView;
+class ThemeChooser;
 } // namespace yalta::editor
 
 namespace yalta::monitor {
@@ -26,10 +31,11 @@ class RunMode;
 namespace yalta::studio {
 
 // The one main window of yalta-studio. It owns the PlanDocument and wires the panels to
-// it: the diagram and the text view side by side in the middle, the diagnostics dock (a click sends
-// the text cursor to the diagnostic's place), the File / View / Help menus and the status bar's
-// error and warning counts. The work lives in the document and the panels, not here. Geometry and
-// dock layout are kept in QSettings by readSettings() and on close.
+// it: the diagram and the text pane side by side in the middle, the diagnostics dock (a click sends
+// the text cursor to the diagnostic's place and selects its node), the File / Edit / View / Run /
+// Help menus, the status bar's error and warning counts, autosave and recent files. The work lives
+// in the document and the panels, not here. Geometry and dock layout are kept in QSettings by
+// readSettings() and on close.
 class MainWindow : public QMainWindow {
     Q_OBJECT
 
@@ -38,8 +44,17 @@ public:
     ~MainWindow() override;
 
     // Loads path into the document; on failure the document is unchanged and the error
-    // says why (the caller decides how to tell the user).
+    // says why (the caller decides how to tell the user). The file goes first in the
+    // recent files, and an autosave copy of it left by a crash is offered (recoverAutosave).
     Status openFile(const QString &path);
+    // Offers the document's autosave copy, if one differs from it, through the recovery
+    // prompt; for an untitled document at start-up. Whether it was recovered.
+    bool recoverAutosave();
+    // Asks whether to recover an autosave copy; by default a dialog (tests answer
+    // without one).
+    void setRecoveryPrompt(editor::Autosave::Prompt prompt) {
+        m_recoveryPrompt = std::move(prompt);
+    }
 
     // Run mode (gui.md §3): runs the document's plan, which must be free of errors, in a
     // world file (empty: the embedded world) with a script (empty: none). The editing
@@ -48,12 +63,17 @@ public:
     void stopRun();
     monitor::RunMode *runMode() const { return m_runMode; }
 
-    // Restores geometry and dock layout. Not done by the constructor, so that screenshots
-    // and tests get the default layout.
+    // Restores geometry, dock layout and theme. Not done by the constructor, so that
+    // screenshots and tests get the default layout.
     void readSettings();
 
     editor::PlanDocument *document() const { return m_document; }
     editor::TextView *textView() const { return m_textView; }
+    editor::TextPane *textPane() const { return m_textPane; }
+    editor::Autosave *autosave() const { return m_autosave; }
+    editor::RecentFiles *recentFiles() const { return m_recentFiles; }
+    editor::ThemeChooser *themeChooser() const { return m_themeChooser; }
+    editor::DiagnosticBadges *diagnosticBadges() const { return m_diagnosticBadges; }
     editor::DiagramPane *diagramPane() const { return m_diagramPane; }
     editor::EditActions *editActions() const { return m_editActions; }
     editor::PropertiesDock *propertiesDock() const { return m_propertiesDock; }
@@ -65,7 +85,9 @@ protected:
 
 private:
     void createActions();
+    void newFile();
     void open();
+    void openRecent(const QString &path);
     bool save();
     bool saveAs();
     // Asks what to do with unsaved edits; false when the user cancels.
@@ -77,6 +99,7 @@ private:
     void startRunInteractively();
 
     editor::PlanDocument *m_document;
+    editor::TextPane *m_textPane;
     editor::TextView *m_textView;
     editor::DiagramPane *m_diagramPane;
     editor::EditActions *m_editActions;
@@ -86,6 +109,11 @@ private:
     QSplitter *m_splitter;
     editor::DiagnosticsDock *m_diagnosticsDock;
     QLabel *m_countsLabel;
+    editor::DiagnosticBadges *m_diagnosticBadges;
+    editor::Autosave *m_autosave;
+    editor::Autosave::Prompt m_recoveryPrompt;
+    editor::RecentFiles *m_recentFiles;
+    editor::ThemeChooser *m_themeChooser;
     QAction *m_startRunAction = nullptr;
     QAction *m_stopRunAction = nullptr;
     monitor::RunMode *m_runMode = nullptr;

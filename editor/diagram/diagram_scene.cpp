@@ -87,7 +87,7 @@ void DiagramScene::showLayout(DiagramLayout layout) {
     selectIds(selected);
 }
 
-// The tooltip of the topmost node or rule under the cursor, made only when asked.
+// The tooltip of the topmost node, rule or badge under the cursor, made only when asked.
 void DiagramScene::helpEvent(QGraphicsSceneHelpEvent *event) {
     const auto *view =
         event->widget() ? qobject_cast<QGraphicsView *>(event->widget()->parentWidget()) : nullptr;
@@ -99,6 +99,8 @@ void DiagramScene::helpEvent(QGraphicsSceneHelpEvent *event) {
             text = static_cast<NodeItem *>(item)->toolTipText();
         else if (item->type() == SyncItem::Type)
             text = static_cast<SyncItem *>(item)->toolTipText();
+        else
+            text = item->toolTip(); // the editor's own items (diagnostic badges)
         if (!text.isEmpty())
             break;
     }

@@ -61,7 +61,7 @@ TEST(PlanDocumentTest, TextViewShowsTheCanonicalText) {
     ASSERT_TRUE(document.load(files.write(QStringLiteral("valid.yalta"), kValidPlan)).ok());
 
     EXPECT_EQ(view.toPlainText(), QString::fromStdString(lang::print(document.program())));
-    EXPECT_TRUE(view.isReadOnly());
+    EXPECT_FALSE(view.hasUnappliedEdits()); // loading is no edit of the text
     // Every glyph as wide as the next (QFontInfo::fixedPitch() is false for some monospace
     // fonts, Noto Sans Mono among them).
     const QFontMetricsF metrics(view.font());
