@@ -27,8 +27,34 @@ add_library(yalta_editor STATIC
     sync_rule_tool.h
     text_view.cpp
     text_view.h
+    class_body_view.cpp
+    class_body_view.h
+    class_field_text.cpp
+    class_library_dock.cpp
+    class_library_dock.h
+    declaration_list_page.cpp
+    declaration_list_page.h
+    declarations_dock.cpp
+    declarations_dock.h
+    diagram_tabs.cpp
+    diagram_tabs.h
+    class_field_text.h
+    declaration_text.cpp
+    declaration_text.h
     commands/add_branch_command.cpp
     commands/add_branch_command.h
+    commands/add_declaration_command.cpp
+    commands/add_declaration_command.h
+    commands/declaration_ref.cpp
+    commands/declaration_ref.h
+    commands/declaration_table.cpp
+    commands/declaration_table.h
+    commands/remove_declaration_command.cpp
+    commands/remove_declaration_command.h
+    commands/rename_declaration_command.cpp
+    commands/rename_declaration_command.h
+    commands/replace_declaration_command.cpp
+    commands/replace_declaration_command.h
     commands/add_instance_command.cpp
     commands/add_instance_command.h
     commands/add_sync_rule_command.cpp

@@ -73,7 +73,7 @@ bool PlanDocument::isModified() const {
 }
 
 const lang::Node *PlanDocument::findNode(const std::string &id) const {
-    return m_program.plan ? commands::findNode(m_program.plan->body, id) : nullptr;
+    return commands::findTermNode(m_program, id);
 }
 
 void PlanDocument::applyEdit(const std::function<void(lang::Program &)> &edit,

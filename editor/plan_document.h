@@ -53,7 +53,8 @@ public:
     // Unsaved edits: the undo stack is not at the state of the last load.
     bool isModified() const;
 
-    // The node of the main plan with this stable id, or null.
+    // The node with this stable id, of the main plan or, as "CLASS:PATH", of a composite
+    // class's body (commands/node_path.h); null when there is none.
     const lang::Node *findNode(const std::string &id) const;
 
     // Changes the program in place, then refreshes text and diagnostics and announces the

@@ -1,8 +1,11 @@
 #include "app/studio/main_window.h"
 
+#include "editor/class_library_dock.h"
+#include "editor/declarations_dock.h"
 #include "editor/diagnostics_dock.h"
 #include "editor/diagram/diagram_view.h"
 #include "editor/diagram_pane.h"
+#include "editor/diagram_tabs.h"
 #include "editor/edit_actions.h"
 #include "editor/palette_dock.h"
 #include "editor/plan_document.h"
@@ -52,7 +55,8 @@ MainWindow::MainWindow(QWidget *parent)
     , m_countsLabel(new QLabel(this)) {
     setObjectName(QStringLiteral("mainWindow"));
     m_splitter->setObjectName(QStringLiteral("centralSplitter"));
-    m_splitter->addWidget(m_diagramPane);
+    m_diagramTabs = new editor::DiagramTabs(m_document, m_diagramPane, this);
+    m_splitter->addWidget(m_diagramTabs);
     m_splitter->addWidget(m_textView);
     m_splitter->setStretchFactor(0, 3); // the diagram gets most of the room
     m_splitter->setStretchFactor(1, 2);
@@ -61,6 +65,12 @@ MainWindow::MainWindow(QWidget *parent)
     addDockWidget(Qt::LeftDockWidgetArea, m_paletteDock);
     m_paletteDock->acceptDropsOn(m_diagramPane->view());
     addDockWidget(Qt::RightDockWidgetArea, m_propertiesDock);
+    m_classLibraryDock = new editor::ClassLibraryDock(m_document, this);
+    m_declarationsDock = new editor::DeclarationsDock(m_document, this);
+    addDockWidget(Qt::LeftDockWidgetArea, m_classLibraryDock);
+    addDockWidget(Qt::RightDockWidgetArea, m_declarationsDock);
+    connect(m_classLibraryDock, &editor::ClassLibraryDock::bodyRequested, m_diagramTabs,
+            &editor::DiagramTabs::openClass);
     m_countsLabel->setObjectName(QStringLiteral("countsLabel"));
     m_countsLabel->setToolTip(tr("Errors and warnings in the plan"));
     statusBar()->addPermanentWidget(m_countsLabel);
@@ -160,6 +170,8 @@ void MainWindow::createActions() {
     QAction *paletteAction = m_paletteDock->toggleViewAction();
     paletteAction->setStatusTip(tr("Show or hide the palette"));
     viewMenu->addAction(paletteAction);
+    viewMenu->addAction(m_classLibraryDock->toggleViewAction());
+    viewMenu->addAction(m_declarationsDock->toggleViewAction());
     viewMenu->addSeparator();
     viewMenu->addAction(m_diagramPane->fitAction());
     viewMenu->addAction(m_diagramPane->zoomInAction());
@@ -249,6 +261,9 @@ Status MainWindow::startRun(const std::string &world, const std::string &script)
     m_runMode = new monitor::RunMode(std::move(session).value(), this, m_diagramPane->scene(),
                                      m_diagramPane->view());
     // The editing panels step aside: the diagram is what the operator watches.
+    m_diagramTabs->setCurrentIndex(0);
+    m_classLibraryDock->hide();
+    m_declarationsDock->hide();
     m_textView->hide();
     m_paletteDock->hide();
     m_propertiesDock->hide();
@@ -262,6 +277,8 @@ void MainWindow::stopRun() {
     delete m_runMode;
     m_runMode = nullptr;
     m_textView->show();
+    m_classLibraryDock->show();
+    m_declarationsDock->show();
     m_paletteDock->show();
     m_propertiesDock->show();
     m_diagnosticsDock->show();

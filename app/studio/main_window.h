@@ -10,7 +10,10 @@ class QSplitter;
 
 namespace yalta::editor {
 class DiagnosticsDock;
+class ClassLibraryDock;
+class DeclarationsDock;
 class DiagramPane;
+class DiagramTabs;
 class EditActions;
 class PaletteDock;
 class PropertiesDock;
@@ -59,6 +62,9 @@ public:
     editor::PropertiesDock *propertiesDock() const { return m_propertiesDock; }
     editor::PaletteDock *paletteDock() const { return m_paletteDock; }
     editor::DiagnosticsDock *diagnosticsDock() const { return m_diagnosticsDock; }
+    editor::DiagramTabs *diagramTabs() const { return m_diagramTabs; }
+    editor::ClassLibraryDock *classLibraryDock() const { return m_classLibraryDock; }
+    editor::DeclarationsDock *declarationsDock() const { return m_declarationsDock; }
 
 protected:
     void closeEvent(QCloseEvent *event) override;
@@ -89,6 +95,9 @@ private:
     QAction *m_startRunAction = nullptr;
     QAction *m_stopRunAction = nullptr;
     monitor::RunMode *m_runMode = nullptr;
+    editor::DiagramTabs *m_diagramTabs = nullptr;
+    editor::ClassLibraryDock *m_classLibraryDock = nullptr;
+    editor::DeclarationsDock *m_declarationsDock = nullptr;
 };
 
 } // namespace yalta::studio

@@ -27,6 +27,29 @@ lang::Node *findNode(lang::Node &root, const std::string &id) {
     return const_cast<lang::Node *>(findNode(static_cast<const lang::Node &>(root), id));
 }
 
+TermAddress splitAddress(const std::string &id) {
+    const std::size_t colon = id.find(':');
+    if (colon == std::string::npos)
+        return TermAddress{{}, id};
+    return TermAddress{id.substr(0, colon), id.substr(colon + 1)};
+}
+
+std::string bodyNodeId(const std::string &className, const std::string &path) {
+    return className + ':' + path;
+}
+
+const lang::Node *findTermNode(const lang::Program &program, const std::string &id) {
+    const TermAddress address = splitAddress(id);
+    if (address.className.empty())
+        return program.plan ? findNode(program.plan->body, address.path) : nullptr;
+    const lang::ClassDecl *owner = program.findClass(address.className);
+    return owner && owner->body ? findNode(*owner->body, address.path) : nullptr;
+}
+
+lang::Node *findTermNode(lang::Program &program, const std::string &id) {
+    return const_cast<lang::Node *>(findTermNode(static_cast<const lang::Program &>(program), id));
+}
+
 std::optional<ChildPlace> placeOf(const std::string &id) {
     const std::size_t dot = id.rfind('.');
     if (dot == std::string::npos || dot + 1 == id.size())

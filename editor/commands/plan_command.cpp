@@ -21,7 +21,7 @@ void PlanCommand::editTerm(const std::string &nodeId,
                            const std::function<void(lang::Node &)> &edit) {
     m_document->applyEdit(
         [&](lang::Program &program) {
-            lang::Node *target = program.plan ? findNode(program.plan->body, nodeId) : nullptr;
+            lang::Node *target = findTermNode(program, nodeId);
             Q_ASSERT(target); // commands check their target before editing
             if (target)
                 edit(*target);

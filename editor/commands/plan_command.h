@@ -23,10 +23,10 @@ protected:
 
     PlanDocument *document() const { return m_document; }
     const lang::Program &program() const;
-    // The node of the main plan with this id, or null.
+    // The node with this id, of the main plan or of a class body ("CLASS:PATH"), or null.
     const lang::Node *node(const std::string &id) const;
 
-    // Changes the subtree at nodeId of the main plan.
+    // Changes the subtree at nodeId, of the main plan or of a class body.
     void editTerm(const std::string &nodeId, const std::function<void(lang::Node &)> &edit);
     // Changes declarations only.
     void editDeclarations(const std::function<void(lang::Program &)> &edit);

@@ -17,6 +17,8 @@ add_executable(yalta_gui_tests
     palette_dock_test.cpp
     document_save_test.cpp
     sync_rule_tool_test.cpp
+    declaration_commands_test.cpp
+    declaration_panels_test.cpp
 )
 target_link_libraries(yalta_gui_tests PRIVATE
     yalta::studio_app yalta::editor Qt6::Test GTest::gtest yalta::warnings)

@@ -1,0 +1,46 @@
+#pragma once
+
+#include <QString>
+#include <QWidget>
+
+namespace yalta::editor {
+
+class PlanDocument;
+
+namespace diagram {
+class DiagramScene;
+class DiagramView;
+} // namespace diagram
+
+// A composite class's body in its own tab: the plan's diagram (editor/diagram) of the
+// body, its nodes named "CLASS:PATH" (commands/node_path.h) so that the selection can be
+// handed to the same commands as the main plan's. It lays the body out again whenever the
+// document changes; Delete removes the selected nodes. The edits themselves live in the document,
+// so closing the tab loses nothing.
+class ClassBodyView : public QWidget {
+    Q_OBJECT
+
+public:
+    ClassBodyView(PlanDocument *document, const QString &className, QWidget *parent = nullptr);
+
+    const QString &className() const { return m_className; }
+    diagram::DiagramScene *scene() const { return m_scene; }
+    diagram::DiagramView *view() const { return m_view; }
+
+    // The class still exists, is composite and has a body.
+    bool hasBody() const;
+
+    // Deletes the selected nodes of the body (Delete), one command each.
+    void deleteSelection();
+
+private:
+    void reload();
+
+    PlanDocument *m_document;
+    QString m_className;
+    diagram::DiagramScene *m_scene;
+    diagram::DiagramView *m_view;
+    bool m_fitted = false;
+};
+
+} // namespace yalta::editor

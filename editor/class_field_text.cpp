@@ -1,0 +1,168 @@
+#include "editor/class_field_text.h"
+
+#include "lang/parser.h"
+#include "lang/printer.h"
+#include "lang/program.h"
+
+namespace yalta::editor {
+
+namespace {
+
+const char *keyword(ClassField field) {
+    switch (field) {
+    case ClassField::Kind:
+        return "kind";
+    case ClassField::Params:
+        return "params";
+    case ClassField::Duration:
+        return "duration";
+    case ClassField::Mode:
+        return "mode";
+    case ClassField::Primitive:
+        return "primitive";
+    case ClassField::Pre:
+        return "pre";
+    case ClassField::Rules:
+        return "";
+    case ClassField::Effects:
+        return "effects";
+    }
+    return "";
+}
+
+void copyField(const lang::ClassDecl &from, lang::ClassDecl &to, ClassField field) {
+    switch (field) {
+    case ClassField::Kind:
+        to.kind = from.kind;
+        break;
+    case ClassField::Params:
+        to.params = from.params;
+        break;
+    case ClassField::Duration:
+        to.duration = from.duration;
+        break;
+    case ClassField::Mode:
+        to.mode = from.mode;
+        break;
+    case ClassField::Primitive:
+        to.primitive = from.primitive;
+        break;
+    case ClassField::Pre:
+        to.pre = from.pre;
+        break;
+    case ClassField::Rules:
+        to.rules = from.rules;
+        break;
+    case ClassField::Effects:
+        to.effects = from.effects;
+        break;
+    }
+}
+
+// The class with its name, a kind, and that one field of cls: what the field's text is
+// cut out of, and what a parsed field must print as.
+lang::ClassDecl fieldOnly(const lang::ClassDecl &cls, ClassField field) {
+    lang::ClassDecl probe;
+    probe.name = cls.name;
+    probe.kind = lang::ClassKind::Atomic;
+    copyField(cls, probe, field);
+    return probe;
+}
+
+std::string printClass(const lang::ClassDecl &cls) {
+    lang::Program program;
+    program.classes.push_back(cls);
+    return lang::print(program);
+}
+
+// The printer breaks long forms over indented lines; strings hold no raw line break, so
+// each break and its indent can become one space.
+std::string oneLine(const std::string &text) {
+    std::string out;
+    for (std::size_t i = 0; i < text.size(); ++i) {
+        if (text[i] != '\n') {
+            out += text[i];
+            continue;
+        }
+        while (i + 1 < text.size() && text[i + 1] == ' ')
+            ++i;
+        out += ' ';
+    }
+    return out;
+}
+
+std::string trimmed(const std::string &text) {
+    const std::size_t first = text.find_first_not_of(" \t\n");
+    if (first == std::string::npos)
+        return {};
+    return text.substr(first, text.find_last_not_of(" \t\n") - first + 1);
+}
+
+} // namespace
+
+std::string classFieldText(const lang::ClassDecl &cls, ClassField field) {
+    if (field == ClassField::Kind)
+        return cls.kind ? lang::classKindName(*cls.kind) : std::string();
+    const std::string printed = oneLine(printClass(fieldOnly(cls, field)));
+    const std::string kindClause = "(kind atomic)";
+    const std::size_t start = printed.find(kindClause);
+    const std::size_t end = printed.rfind(')');
+    if (start == std::string::npos || end == std::string::npos)
+        return {};
+    std::string clause =
+        trimmed(printed.substr(start + kindClause.size(), end - start - kindClause.size()));
+    const std::string open = std::string("(") + keyword(field);
+    if (field != ClassField::Rules && clause.size() > open.size()
+        && clause.compare(0, open.size(), open) == 0)
+        clause = trimmed(clause.substr(open.size(), clause.size() - open.size() - 1));
+    return clause;
+}
+
+Result<lang::ClassDecl>
+withClassField(const lang::ClassDecl &cls, ClassField field, const std::string &text) {
+    const std::string content = trimmed(text);
+    lang::ClassDecl result = cls;
+    if (content.empty()) {
+        if (field == ClassField::Kind)
+            return Result<lang::ClassDecl>::failure("a class needs a kind");
+        copyField(lang::ClassDecl{}, result, field);
+        return Result<lang::ClassDecl>::success(std::move(result));
+    }
+    // The field's text goes on a line of its own: a comment in it cannot hide the
+    // parentheses that close the frame.
+    std::string source = "(class " + cls.name.text + " (kind ";
+    if (field == ClassField::Kind)
+        source += "\n" + content + "\n))";
+    else if (field == ClassField::Rules)
+        source += "atomic)\n" + content + "\n)";
+    else
+        source += std::string("atomic) (") + keyword(field) + "\n" + content + "\n))";
+    lang::ParseResult parsed = lang::parse(source);
+    if (parsed.refused || !parsed.diagnostics.empty()) {
+        const lang::Diagnostic &first = parsed.diagnostics.front();
+        return Result<lang::ClassDecl>::failure("line " + std::to_string(first.pos.line - 1)
+                                                + ", column " + std::to_string(first.pos.column)
+                                                + ": " + first.message);
+    }
+    const lang::Program &program = parsed.program;
+    if (program.classes.size() != 1 || !program.actions.empty() || !program.relations.empty()
+        || !program.events.empty() || !program.conditions.empty() || !program.syncs.empty()
+        || !program.rules.empty() || program.plan)
+        return Result<lang::ClassDecl>::failure("the text closes the class: check its "
+                                                "parentheses");
+    const lang::ClassDecl &read = program.classes.front();
+    lang::ClassDecl expected = fieldOnly(read, field);
+    if (field == ClassField::Kind)
+        expected.kind = read.kind;
+    if (printClass(expected) != printClass(read))
+        return Result<lang::ClassDecl>::failure(std::string("write only the ")
+                                                + (field == ClassField::Rules
+                                                       ? "(rule ...) forms"
+                                                       : std::string(keyword(field)) + " clause"));
+    copyField(read, result, field);
+    if (result.kind == lang::ClassKind::Composite && !result.body)
+        result.body = lang::Node::seq({lang::Node{}});
+    return Result<lang::ClassDecl>::success(std::move(result));
+}
+
+} // namespace yalta::editor

@@ -1,0 +1,30 @@
+#pragma once
+
+#include "editor/commands/declaration_ref.h"
+
+#include <QDockWidget>
+
+class QTabWidget;
+
+namespace yalta::editor {
+
+class DeclarationListPage;
+class PlanDocument;
+
+// The plan's conditions, events, relations and action instances, one tab each
+// (gui.md §2); the classes have their own dock, the class library.
+class DeclarationsDock : public QDockWidget {
+    Q_OBJECT
+
+public:
+    explicit DeclarationsDock(PlanDocument *document, QWidget *parent = nullptr);
+
+    // The page of that kind (Condition, Event, Relation or Instance), raised.
+    DeclarationListPage *showPage(commands::DeclarationKind kind);
+    DeclarationListPage *page(commands::DeclarationKind kind) const;
+
+private:
+    QTabWidget *m_tabs;
+};
+
+} // namespace yalta::editor
