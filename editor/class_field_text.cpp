@@ -61,11 +61,15 @@ void copyField(const lang::ClassDecl &from, lang::ClassDecl &to, ClassField fiel
 
 // The class with its name, a kind, and that one field of cls: what the field's text is
 // cut out of, and what a parsed field must print as.
+// Comments are left out: a field shows on one line, and the comments of what it replaces
+// are carried over by withClassField().
 lang::ClassDecl fieldOnly(const lang::ClassDecl &cls, ClassField field) {
     lang::ClassDecl probe;
     probe.name = cls.name;
     probe.kind = lang::ClassKind::Atomic;
     copyField(cls, probe, field);
+    for (lang::Rule &rule : probe.rules)
+        rule.comments.clear();
     return probe;
 }
 
@@ -160,6 +164,11 @@ withClassField(const lang::ClassDecl &cls, ClassField field, const std::string &
                                                        ? "(rule ...) forms"
                                                        : std::string(keyword(field)) + " clause"));
     copyField(read, result, field);
+    // A rule kept under its name keeps the comments above it.
+    for (lang::Rule &rule : result.rules)
+        for (const lang::Rule &old : cls.rules)
+            if (old.name.text == rule.name.text && rule.comments.empty())
+                rule.comments = old.comments;
     if (result.kind == lang::ClassKind::Composite && !result.body)
         result.body = lang::Node::seq({lang::Node{}});
     return Result<lang::ClassDecl>::success(std::move(result));

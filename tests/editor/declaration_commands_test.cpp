@@ -249,11 +249,10 @@ TEST_F(DeclarationCommandsTest, TermCommandsAddressAClassBody) {
     EXPECT_NE(a.find("(body (seq (act ActAtom aller_objet) (act ActAtom aller_retour)))"),
               std::string::npos)
         << a;
-    a = redoUndoRedo(
-        new InsertNodesCommand(&m_document, "assembler:0", 3, {act("aligner_objets")}));
-    EXPECT_NE(a.find("(act ActAtom tourner_objets) (act ActAtom aligner_objets)"),
-              std::string::npos)
-        << a;
+    redoUndoRedo(new InsertNodesCommand(&m_document, "assembler:0", 3, {act("aligner_objets")}));
+    ASSERT_NE(m_document.findNode("assembler:0.3"), nullptr);
+    EXPECT_EQ(m_document.findNode("assembler:0.3")->name.text, "aligner_objets");
+    EXPECT_EQ(m_document.program().findClass("assembler")->body->children.size(), 4u);
     // The main plan's ids are as they were.
     EXPECT_EQ(m_document.findNode("0.1")->name.text, "assemblage");
 }
