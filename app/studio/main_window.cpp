@@ -68,7 +68,9 @@ MainWindow::MainWindow(QWidget *parent)
     m_classLibraryDock = new editor::ClassLibraryDock(m_document, this);
     m_declarationsDock = new editor::DeclarationsDock(m_document, this);
     addDockWidget(Qt::LeftDockWidgetArea, m_classLibraryDock);
-    addDockWidget(Qt::RightDockWidgetArea, m_declarationsDock);
+    // Beside the diagnostics: the right column keeps its width for the properties.
+    tabifyDockWidget(m_diagnosticsDock, m_declarationsDock);
+    m_diagnosticsDock->raise();
     connect(m_classLibraryDock, &editor::ClassLibraryDock::bodyRequested, m_diagramTabs,
             &editor::DiagramTabs::openClass);
     m_countsLabel->setObjectName(QStringLiteral("countsLabel"));
