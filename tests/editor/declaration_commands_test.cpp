@@ -124,6 +124,31 @@ TEST_F(DeclarationCommandsTest, AddRenameEditRemoveACondition) {
     EXPECT_EQ(a.find("c10"), std::string::npos);
 }
 
+TEST_F(DeclarationCommandsTest, EditARelationAndAnInstance) {
+    open("connecteurs.yalta");
+    std::string a = redoUndoRedo(
+        new ReplaceDeclarationCommand(&m_document, {Kind::Relation, {}, "linked"},
+                                      fragment(Kind::Relation, "(relation linked 3)")));
+    EXPECT_NE(a.find("(relation linked 3)"), std::string::npos);
+    EXPECT_GT(m_document.errorCount(), 0); // prendre's effect now has the wrong arity
+
+    a = redoUndoRedo(new ReplaceDeclarationCommand(
+        &m_document, {Kind::Instance, "chercher", "aller_retour"},
+        fragment(Kind::Instance, "(action aller_retour aller (effecteur effecteur) (ou ou) "
+                                 "(mode \"semi\"))")));
+    EXPECT_NE(a.find("(action aller_retour aller (effecteur effecteur) (ou ou) (mode \"semi\"))"),
+              std::string::npos)
+        << a;
+    // Another name is no replacement.
+    refused(new ReplaceDeclarationCommand(&m_document, {Kind::Instance, {}, "assemblage"},
+                                          fragment(Kind::Instance, "(action autre assembler)")));
+    a = redoUndoRedo(new AddDeclarationCommand(&m_document, Kind::Instance, "assembler",
+                                               fragment(Kind::Instance, "(action extra tourner)")));
+    EXPECT_NE(a.find("  (action extra tourner)\n  (body"), std::string::npos) << a;
+    refused(new AddDeclarationCommand(&m_document, Kind::Instance, "aller",
+                                      fragment(Kind::Instance, "(action extra2 tourner)")));
+}
+
 TEST_F(DeclarationCommandsTest, RenamingAConditionRenamesItsGuards) {
     open("every_construct.yalta");
     const std::string a = redoUndoRedo(
