@@ -10,7 +10,7 @@
 
 #include <QComboBox>
 #include <QFormLayout>
-#include <QHBoxLayout>
+#include <QGridLayout>
 #include <QInputDialog>
 #include <QLabel>
 #include <QLineEdit>
@@ -61,7 +61,8 @@ ClassLibraryDock::ClassLibraryDock(PlanDocument *document, QWidget *parent)
     m_list->setObjectName(QStringLiteral("classList"));
     layout->addWidget(m_list);
 
-    auto *buttons = new QHBoxLayout;
+    // Two rows of two: the dock shares the narrow left column with the palette.
+    auto *buttons = new QGridLayout;
     auto *create = new QPushButton(tr("New…"));
     create->setToolTip(tr("Declare a new class"));
     auto *rename = new QPushButton(tr("Rename…"));
@@ -70,8 +71,10 @@ ClassLibraryDock::ClassLibraryDock(PlanDocument *document, QWidget *parent)
     remove->setToolTip(tr("Delete the class (refused while an action uses it)"));
     m_openBody->setObjectName(QStringLiteral("openBodyButton"));
     m_openBody->setToolTip(tr("Edit the composite class's body in its own tab"));
-    for (QPushButton *b : {create, rename, remove, m_openBody})
-        buttons->addWidget(b);
+    buttons->addWidget(create, 0, 0);
+    buttons->addWidget(rename, 0, 1);
+    buttons->addWidget(remove, 1, 0);
+    buttons->addWidget(m_openBody, 1, 1);
     layout->addLayout(buttons);
 
     auto *form = new QFormLayout;
@@ -93,6 +96,7 @@ ClassLibraryDock::ClassLibraryDock(PlanDocument *document, QWidget *parent)
     m_message->setWordWrap(true);
     m_message->setStyleSheet(QStringLiteral("color: #b00020"));
     layout->addWidget(m_message);
+    m_message->hide();
     layout->addStretch();
     setWidget(content);
 
@@ -163,6 +167,7 @@ void ClassLibraryDock::showSelected() {
 
 Status ClassLibraryDock::report(Status status) {
     m_message->setText(status.ok() ? QString() : QString::fromStdString(status.error()));
+    m_message->setVisible(!status.ok()); // no room taken while there is nothing to say
     return status;
 }
 

@@ -86,6 +86,7 @@ DeclarationListPage::DeclarationListPage(PlanDocument *document,
     m_message->setWordWrap(true);
     m_message->setStyleSheet(QStringLiteral("color: #b00020"));
     layout->addWidget(m_message);
+    m_message->hide();
     connect(m_document, &PlanDocument::changed, this, &DeclarationListPage::reload);
     connect(m_list, &QListWidget::itemDoubleClicked, this, &DeclarationListPage::editInteractively);
     reload();
@@ -135,6 +136,7 @@ void DeclarationListPage::reload() {
 
 Status DeclarationListPage::report(Status status) {
     m_message->setText(status.ok() ? QString() : QString::fromStdString(status.error()));
+    m_message->setVisible(!status.ok()); // no room taken while there is nothing to say
     return status;
 }
 
