@@ -12,7 +12,10 @@ class QSplitter;
 namespace yalta::editor {
 class DiagnosticBadges;
 class DiagnosticsDock;
+class ClassLibraryDock;
+class DeclarationsDock;
 class DiagramPane;
+class DiagramTabs;
 class EditActions;
 class PaletteDock;
 class PropertiesDock;
@@ -79,6 +82,9 @@ public:
     editor::PropertiesDock *propertiesDock() const { return m_propertiesDock; }
     editor::PaletteDock *paletteDock() const { return m_paletteDock; }
     editor::DiagnosticsDock *diagnosticsDock() const { return m_diagnosticsDock; }
+    editor::DiagramTabs *diagramTabs() const { return m_diagramTabs; }
+    editor::ClassLibraryDock *classLibraryDock() const { return m_classLibraryDock; }
+    editor::DeclarationsDock *declarationsDock() const { return m_declarationsDock; }
 
 protected:
     void closeEvent(QCloseEvent *event) override;
@@ -119,6 +125,9 @@ private:
     QAction *m_stopRunAction = nullptr;
     QAction *m_saveCheckpointAction = nullptr;
     monitor::RunMode *m_runMode = nullptr;
+    editor::DiagramTabs *m_diagramTabs = nullptr;
+    editor::ClassLibraryDock *m_classLibraryDock = nullptr;
+    editor::DeclarationsDock *m_declarationsDock = nullptr;
 };
 
 } // namespace yalta::studio

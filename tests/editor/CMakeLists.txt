@@ -21,6 +21,8 @@ add_executable(yalta_gui_tests
     autosave_test.cpp
     diagnostic_badges_test.cpp
     main_window_files_test.cpp
+    declaration_commands_test.cpp
+    declaration_panels_test.cpp
 )
 target_link_libraries(yalta_gui_tests PRIVATE
     yalta::studio_app yalta::editor Qt6::Test GTest::gtest yalta::warnings)
