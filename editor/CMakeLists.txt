@@ -10,7 +10,11 @@ add_library(yalta_editor STATIC
     diagnostics_dock.h
     diagram_pane.cpp
     diagram_pane.h
+    diagram_keyboard.cpp
+    diagram_keyboard.h
     document_change.h
+    drop_controller.cpp
+    drop_controller.h
     edit_actions.cpp
     edit_actions.h
     node_search.cpp
@@ -35,8 +39,13 @@ add_library(yalta_editor STATIC
     commands/add_sync_rule_command.h
     commands/delete_node_command.cpp
     commands/delete_node_command.h
+    commands/insert_at_command.cpp
+    commands/insert_at_command.h
     commands/insert_nodes_command.cpp
+    commands/insertion_target.h
     commands/insert_nodes_command.h
+    commands/move_node_command.cpp
+    commands/move_node_command.h
     commands/move_branch_command.cpp
     commands/move_branch_command.h
     commands/plan_command.cpp
@@ -53,6 +62,10 @@ add_library(yalta_editor STATIC
     commands/set_instance_class_command.h
     commands/set_node_name_command.cpp
     commands/set_node_name_command.h
+    commands/term_insertion.cpp
+    commands/term_insertion.h
+    commands/term_move.cpp
+    commands/term_move.h
     commands/node_path.cpp
     commands/node_path.h
     diagram/arrow_head.cpp
@@ -65,8 +78,14 @@ add_library(yalta_editor STATIC
     diagram/diagram_scene.h
     diagram/diagram_style.cpp
     diagram/diagram_style.h
+    diagram/box_navigation.cpp
+    diagram/box_navigation.h
     diagram/diagram_view.cpp
     diagram/diagram_view.h
+    diagram/insertion_marks_item.cpp
+    diagram/insertion_marks_item.h
+    diagram/insertion_points.cpp
+    diagram/insertion_points.h
     diagram/layout_engine.cpp
     diagram/layout_engine.h
     diagram/minimap_widget.cpp

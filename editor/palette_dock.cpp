@@ -1,19 +1,21 @@
 #include "editor/palette_dock.h"
 
 #include "editor/commands/add_instance_command.h"
-#include "editor/commands/insert_nodes_command.h"
+#include "editor/commands/insert_at_command.h"
 #include "editor/commands/node_path.h"
+#include "editor/commands/term_insertion.h"
 #include "editor/diagram/diagram_scene.h"
-#include "editor/diagram/node_item.h"
+#include "editor/drop_controller.h"
 #include "editor/palette_list.h"
 #include "editor/plan_document.h"
 
-#include <QDropEvent>
+#include <QAction>
 #include <QGraphicsView>
 #include <QIcon>
 #include <QListWidget>
-#include <QMimeData>
+#include <QMenu>
 #include <QUndoStack>
+#include <unordered_set>
 
 namespace yalta::editor {
 
@@ -86,6 +88,29 @@ std::string freshInstanceName(const lang::Program &program, const std::string &c
     }
 }
 
+// Ctrl+Alt+letter, in the order of kConstructs.
+const char kConstructKeys[] = {'P', 'C', 'A', 'T', 'R', 'N'};
+
+void collectActNames(const lang::Node &node, std::unordered_set<std::string> &names) {
+    if (node.kind == lang::NodeKind::Act)
+        names.insert(node.name.text);
+    for (const lang::Node &child : node.children)
+        collectActNames(child, names);
+}
+
+// The id the first inserted instruction gets.
+std::string insertedId(const commands::InsertionTarget &target) {
+    switch (target.kind) {
+    case commands::InsertionTarget::Kind::Instruction:
+        return target.containerId + '.' + std::to_string(target.index);
+    case commands::InsertionTarget::Kind::Body:
+        return target.containerId + ".0";
+    case commands::InsertionTarget::Kind::Branch:
+        break;
+    }
+    return target.containerId + '.' + std::to_string(target.index) + ".0";
+}
+
 lang::ActType actTypeOf(const lang::ClassDecl &cls) {
     if (cls.kind == lang::ClassKind::Continuous)
         return lang::ActType::Cont;
@@ -94,17 +119,23 @@ lang::ActType actTypeOf(const lang::ClassDecl &cls) {
     return lang::ActType::Atom;
 }
 
+QString qs(const std::string &text) {
+    return QString::fromStdString(text);
+}
+
 } // namespace
 
 PaletteDock::PaletteDock(PlanDocument *document, diagram::DiagramScene *scene, QWidget *parent)
     : QDockWidget(tr("Palette"), parent)
     , m_document(document)
     , m_scene(scene)
-    , m_list(new PaletteList(this)) {
+    , m_list(new PaletteList(this))
+    , m_insertMenu(new QMenu(tr("&Insert"), this)) {
     setObjectName(QStringLiteral("paletteDock"));
     m_list->setObjectName(QStringLiteral("paletteList"));
     m_list->setToolTip(tr("Double-click or press Enter to insert after the selected node, "
-                          "or drag onto a node of the diagram"));
+                          "or drag onto an insertion point of the diagram"));
+    m_insertMenu->setObjectName(QStringLiteral("insertMenu"));
     setWidget(m_list);
     connect(m_list, &QListWidget::itemActivated, this, &PaletteDock::activate);
     connect(m_document, &PlanDocument::changed, this, &PaletteDock::reload);
@@ -112,47 +143,8 @@ PaletteDock::PaletteDock(PlanDocument *document, diagram::DiagramScene *scene, Q
 }
 
 void PaletteDock::acceptDropsOn(QGraphicsView *view) {
-    m_dropView = view;
-    view->setAcceptDrops(true);
-    view->viewport()->setAcceptDrops(true);
-    view->viewport()->installEventFilter(this);
-}
-
-// Drops reach the view's viewport; the scene's items take none, so the palette handles
-// them before the view would hand them to the scene.
-bool PaletteDock::eventFilter(QObject *watched, QEvent *event) {
-    if (!m_dropView || watched != m_dropView->viewport())
-        return QDockWidget::eventFilter(watched, event);
-    const QString format = QString::fromLatin1(PaletteList::kMimeType);
-    switch (event->type()) {
-    case QEvent::DragEnter:
-    case QEvent::DragMove: {
-        auto *drag = static_cast<QDropEvent *>(event);
-        if (!drag->mimeData()->hasFormat(format))
-            return false;
-        drag->acceptProposedAction();
-        return true;
-    }
-    case QEvent::Drop: {
-        auto *drop = static_cast<QDropEvent *>(event);
-        if (!drop->mimeData()->hasFormat(format))
-            return false;
-        // The deepest node under the cursor is where the entry goes (after it, or at the
-        // end of a seq); on the background, at the end of the plan.
-        std::vector<std::string> target;
-        for (QGraphicsItem *item : m_dropView->items(drop->position().toPoint()))
-            if (item->type() == diagram::NodeItem::Type) {
-                target.push_back(static_cast<diagram::NodeItem *>(item)->nodeId());
-                break;
-            }
-        m_scene->selectIds(target);
-        insert(QString::fromUtf8(drop->mimeData()->data(format)));
-        drop->acceptProposedAction();
-        return true;
-    }
-    default:
-        return QDockWidget::eventFilter(watched, event);
-    }
+    delete m_dropController;
+    m_dropController = new DropController(m_document, m_scene, view, this, this);
 }
 
 void PaletteDock::reload() {
@@ -170,9 +162,52 @@ void PaletteDock::reload() {
                                       cls.kind.value_or(lang::ClassKind::Atomic))),
                                   item->text()));
     }
+    // Declared instances the plan does not use yet: declarations made elsewhere (a file,
+    // the declarations panel) are placed from here.
+    const lang::Program &program = m_document->program();
+    std::unordered_set<std::string> used;
+    if (program.plan)
+        collectActNames(program.plan->body, used);
+    for (const lang::ActionDecl &action : program.actions) {
+        if (used.contains(action.name.text) || kConstructs.contains(qs(action.name.text))
+            || program.findClass(action.name.text))
+            continue;
+        auto *item = new QListWidgetItem(qs(action.name.text), m_list);
+        item->setIcon(QIcon(QStringLiteral(":/icons/diagram/atomic.svg")));
+        item->setToolTip(tr("The declared action %1 (class %2), not yet in the plan")
+                             .arg(item->text(), qs(action.className.text)));
+    }
     const QList<QListWidgetItem *> same = m_list->findItems(current, Qt::MatchExactly);
     if (!same.isEmpty())
         m_list->setCurrentItem(same.front());
+    reloadMenu();
+}
+
+void PaletteDock::reloadMenu() {
+    m_insertMenu->clear();
+    for (int row = 0; row < m_list->count(); ++row) {
+        const QString entry = m_list->item(row)->text();
+        QAction *action = m_insertMenu->addAction(m_list->item(row)->icon(), entry, this,
+                                                  [this, entry] { insert(entry); });
+        action->setObjectName(QStringLiteral("insert_") + entry);
+        const int extra = row - static_cast<int>(kConstructs.size());
+        if (row < kConstructs.size())
+            action->setShortcut(QKeySequence(Qt::CTRL | Qt::ALT | Qt::Key(kConstructKeys[row])));
+        else if (extra < 9)
+            action->setShortcut(QKeySequence(Qt::CTRL | Qt::ALT | Qt::Key(Qt::Key_1 + extra)));
+        action->setToolTip(tr("Insert %1 after the selected node").arg(entry));
+        if (row + 1 == kConstructs.size())
+            m_insertMenu->addSeparator();
+    }
+    m_insertMenu->addSeparator();
+    QAction *find = m_insertMenu->addAction(tr("Choose from the &Palette…"), this, [this] {
+        show();
+        raise();
+        m_list->setFocus();
+    });
+    find->setObjectName(QStringLiteral("insertFromPalette"));
+    find->setShortcut(QKeySequence(Qt::CTRL | Qt::ALT | Qt::Key_I));
+    find->setToolTip(tr("Go to the palette: type an entry's name, then Enter"));
 }
 
 void PaletteDock::activate(QListWidgetItem *item) {
@@ -184,29 +219,39 @@ bool PaletteDock::insert(const QString &entry) {
     const lang::Program &program = m_document->program();
     if (!program.plan)
         return false;
-    const std::string name = entry.toStdString();
-    const lang::ClassDecl *cls = kConstructs.contains(entry) ? nullptr : program.findClass(name);
-    if (!kConstructs.contains(entry) && !cls)
-        return false;
-
     // The insertion point: as paste does.
-    std::string seqId = program.plan->body.id;
-    std::size_t index = program.plan->body.children.size();
+    commands::InsertionTarget target{commands::InsertionTarget::Kind::Instruction,
+                                     program.plan->body.id, program.plan->body.children.size()};
     const std::vector<std::string> selected = m_scene->selectedIds();
     if (!selected.empty()) {
-        const lang::Node *target = m_document->findNode(selected.back());
+        const lang::Node *node = m_document->findNode(selected.back());
         const std::optional<commands::ChildPlace> place = commands::placeOf(selected.back());
-        if (target && target->kind == lang::NodeKind::Seq) {
-            seqId = target->id;
-            index = target->children.size();
-        } else if (target && place) {
+        if (node && node->kind == lang::NodeKind::Seq) {
+            target.containerId = node->id;
+            target.index = node->children.size();
+        } else if (node && place) {
             const lang::Node *parent = m_document->findNode(place->parentId);
             if (parent && parent->kind == lang::NodeKind::Seq) {
-                seqId = place->parentId;
-                index = place->index + 1;
+                target.containerId = place->parentId;
+                target.index = place->index + 1;
             }
         }
     }
+    return insertAt(entry, target);
+}
+
+bool PaletteDock::insertAt(const QString &entry, const commands::InsertionTarget &target) {
+    const lang::Program &program = m_document->program();
+    if (!program.plan || !commands::targetExists(program.plan->body, target))
+        return false;
+    const std::string name = entry.toStdString();
+    const bool isConstruct = kConstructs.contains(entry);
+    const lang::ClassDecl *cls = isConstruct ? nullptr : program.findClass(name);
+    const lang::ActionDecl *instance = isConstruct || cls ? nullptr : program.findAction(name);
+    const lang::ClassDecl *instanceClass =
+        instance ? program.findClass(instance->className.text) : nullptr;
+    if (!isConstruct && !cls && !instance)
+        return false;
 
     QUndoStack *stack = m_document->undoStack();
     stack->beginMacro(tr("Insert %1").arg(entry));
@@ -219,12 +264,18 @@ bool PaletteDock::insert(const QString &entry) {
         node.actType = actTypeOf(*cls);
         node.name.text = action.name.text;
         stack->push(new commands::AddInstanceCommand(m_document, std::move(action)));
+    } else if (instance) {
+        node.kind = lang::NodeKind::Act;
+        node.actType = instanceClass ? actTypeOf(*instanceClass) : lang::ActType::Atom;
+        node.name.text = name;
     } else {
         node = construct(name, program);
     }
-    stack->push(new commands::InsertNodesCommand(m_document, seqId, index, {std::move(node)}));
+    std::vector<lang::Node> nodes;
+    nodes.push_back(std::move(node));
+    stack->push(new commands::InsertAtCommand(m_document, target, std::move(nodes)));
     stack->endMacro();
-    m_scene->selectIds({seqId + '.' + std::to_string(index)});
+    m_scene->selectIds({insertedId(target)});
     return true;
 }
 

@@ -1,15 +1,20 @@
 #pragma once
 
+#include "editor/commands/insertion_target.h"
+
 #include <QDockWidget>
 #include <string>
 
 class QListWidget;
 class QListWidgetItem;
 class QGraphicsView;
+class QMenu;
 
 namespace yalta::editor {
 
 class PlanDocument;
+
+class DropController;
 
 namespace diagram {
 class DiagramScene;
@@ -19,8 +24,12 @@ class DiagramScene;
 // classes. Activating an entry (double-click, or Enter) inserts it after the selected
 // instruction, or at the end of a selected seq, or at the end of the plan: a construct
 // with placeholder branches (`nothing`), a class as a new instance of it (named after the
-// class, numbered to be unique) and its act, in one undo step. The new node is selected.
-// An entry dragged onto a node of the diagram is inserted there in the same way.
+// class, numbered to be unique) and its act, in one undo step; a declared instance that
+// the plan does not use yet (listed after the classes) as its act. The new node is
+// selected. Entries dragged onto the diagram's insertion points go there (DropController).
+// The Insert menu has a shortcut for each construct (Ctrl+Alt+P, C, A, T, R, N) and for the
+// first nine classes and instances (Ctrl+Alt+1 to 9); Ctrl+Alt+I goes to the list, where
+// typing a name and Enter inserts any entry.
 class PaletteDock : public QDockWidget {
     Q_OBJECT
 
@@ -31,20 +40,24 @@ public:
     // Inserts the entry with this text ("par", "cond", ..., or a class name); false when
     // there is no plan or no such entry.
     bool insert(const QString &entry);
-    // Accepts entries dropped on this view of the diagram's scene.
+    // Inserts the entry at a drop target; false when there is no such entry or place.
+    bool insertAt(const QString &entry, const commands::InsertionTarget &target);
+    // Accepts entries, and moves of nodes, dropped on this view of the diagram's scene.
     void acceptDropsOn(QGraphicsView *view);
-
-protected:
-    bool eventFilter(QObject *watched, QEvent *event) override;
+    DropController *dropController() const { return m_dropController; }
+    // Insert ▸ one action per construct, class and unused instance, with its shortcut.
+    QMenu *insertMenu() const { return m_insertMenu; }
 
 private:
     void reload();
+    void reloadMenu();
     void activate(QListWidgetItem *item);
 
     PlanDocument *m_document;
     diagram::DiagramScene *m_scene;
     QListWidget *m_list;
-    QGraphicsView *m_dropView = nullptr;
+    QMenu *m_insertMenu;
+    DropController *m_dropController = nullptr;
 };
 
 } // namespace yalta::editor

@@ -2,7 +2,9 @@
 
 #include "editor/diagnostics_dock.h"
 #include "editor/diagram/diagram_view.h"
+#include "editor/diagram_keyboard.h"
 #include "editor/diagram_pane.h"
+#include "editor/drop_controller.h"
 #include "editor/edit_actions.h"
 #include "editor/palette_dock.h"
 #include "editor/plan_document.h"
@@ -149,6 +151,13 @@ void MainWindow::createActions() {
                                           m_editActions->deleteAction()};
     editMenu->addActions(nodeActions);
     m_diagramPane->addActions(nodeActions);
+    auto *keyboard = new editor::DiagramKeyboard(m_document, m_diagramPane->scene(),
+                                                 m_diagramPane->view(), this);
+    editMenu->addSeparator();
+    editMenu->addActions({keyboard->moveUpAction(), keyboard->moveDownAction()});
+    menuBar()->addMenu(m_paletteDock->insertMenu());
+    connect(m_paletteDock->dropController(), &editor::DropController::refused, this,
+            [this](const QString &reason) { statusBar()->showMessage(reason, 5000); });
 
     QMenu *viewMenu = menuBar()->addMenu(tr("&View"));
     QAction *diagnosticsAction = m_diagnosticsDock->toggleViewAction();

@@ -1,9 +1,10 @@
 // The editor's diagram against the editor issue's targets, on a generated plan of 5,000
 // actions in nested pars and conds: open and lay out in at most 300 ms, a full repaint
 // at fit-to-window in at most 16 ms, and an edit (insert one action) reflected in the
-// scene in at most 20 ms.
+// scene in at most 20 ms (inserting one action, and moving one by drag and drop).
 
 #include "editor/commands/insert_nodes_command.h"
+#include "editor/commands/move_node_command.h"
 #include "editor/diagram/diagram_scene.h"
 #include "editor/diagram/diagram_style.h"
 #include "editor/diagram/layout_engine.h"
@@ -115,6 +116,35 @@ void BM_InsertOneAction(benchmark::State &state) {
     }
 }
 BENCHMARK(BM_InsertOneAction)->Arg(5000)->Unit(benchmark::kMillisecond);
+
+// Moving one action as a drop on an insertion point does (the sync-rule check on a copy
+// of the term, the edit, the relayout), until the diagram shows it: into the next branch
+// (range 1 = 0), or from the first par to the last one, across the whole plan (1).
+void BM_MoveOneAction(benchmark::State &state) {
+    QTemporaryDir dir;
+    const int actions = static_cast<int>(state.range(0));
+    const QString path = writePlan(dir, actions);
+    editor::PlanDocument document;
+    editor::DiagramPane pane(&document);
+    if (!document.load(path).ok()) {
+        state.SkipWithError("cannot load the generated plan");
+        return;
+    }
+    const std::string lastPar = "0." + std::to_string(actions / 10 / 5 - 1);
+    const editor::commands::InsertionTarget target{
+        editor::commands::InsertionTarget::Kind::Instruction,
+        state.range(1) ? lastPar + ".0" : std::string("0.0.1"), 0};
+    for (auto _ : state) {
+        document.undoStack()->push(
+            new editor::commands::MoveNodeCommand(&document, "0.0.0.0", target));
+        state.PauseTiming();
+        if (document.undoStack()->count() != 1)
+            state.SkipWithError("the move was refused");
+        document.undoStack()->undo();
+        state.ResumeTiming();
+    }
+}
+BENCHMARK(BM_MoveOneAction)->Args({5000, 0})->Args({5000, 1})->Unit(benchmark::kMillisecond);
 
 } // namespace
 

@@ -17,6 +17,11 @@ add_executable(yalta_gui_tests
     palette_dock_test.cpp
     document_save_test.cpp
     sync_rule_tool_test.cpp
+    insertion_points_test.cpp
+    move_node_command_test.cpp
+    drop_controller_test.cpp
+    diagram_keyboard_test.cpp
+    newcomer_plan_test.cpp
 )
 target_link_libraries(yalta_gui_tests PRIVATE
     yalta::studio_app yalta::editor Qt6::Test GTest::gtest yalta::warnings)

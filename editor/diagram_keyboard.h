@@ -1,0 +1,56 @@
+#pragma once
+
+#include "editor/diagram/box_navigation.h"
+
+#include <QObject>
+#include <string>
+
+class QAction;
+class QGraphicsView;
+
+namespace yalta::editor {
+
+class PlanDocument;
+
+namespace diagram {
+class DiagramScene;
+}
+
+// The diagram's keyboard (gui.md §2, §5): the arrow keys select the neighbouring box
+// (diagram::neighbourBox) and bring it into view; Alt+Up and Alt+Down move the selected
+// instruction one place up or down in its sequence, one undo step each, the selection
+// following it. The document, the scene and the view must outlive it.
+class DiagramKeyboard : public QObject {
+    Q_OBJECT
+
+public:
+    DiagramKeyboard(PlanDocument *document,
+                    diagram::DiagramScene *scene,
+                    QGraphicsView *view,
+                    QObject *parent = nullptr);
+
+    QAction *moveUpAction() const { return m_moveUp; }
+    QAction *moveDownAction() const { return m_moveDown; }
+
+    // Moves the selected instruction by one place (-1 up, +1 down); false at the end of its
+    // sequence, or when no single instruction is selected.
+    bool moveSelection(int step);
+    // Selects the neighbouring box that way; with nothing selected, the plan's first box.
+    // False when there is none.
+    bool navigate(diagram::Direction direction);
+
+protected:
+    bool eventFilter(QObject *watched, QEvent *event) override;
+
+private:
+    std::string selectedInstruction() const;
+    void updateEnabled();
+
+    PlanDocument *m_document;
+    diagram::DiagramScene *m_scene;
+    QGraphicsView *m_view;
+    QAction *m_moveUp;
+    QAction *m_moveDown;
+};
+
+} // namespace yalta::editor
