@@ -183,12 +183,18 @@ void PaletteDock::reload() {
     reloadMenu();
 }
 
+// The actions belong to the dock and go later: the one being triggered is still running
+// when its insertion reloads the palette.
 void PaletteDock::reloadMenu() {
-    m_insertMenu->clear();
+    for (QAction *action : m_insertMenu->actions()) {
+        m_insertMenu->removeAction(action);
+        action->deleteLater();
+    }
     for (int row = 0; row < m_list->count(); ++row) {
         const QString entry = m_list->item(row)->text();
-        QAction *action = m_insertMenu->addAction(m_list->item(row)->icon(), entry, this,
-                                                  [this, entry] { insert(entry); });
+        auto *action = new QAction(m_list->item(row)->icon(), entry, this);
+        connect(action, &QAction::triggered, this, [this, entry] { insert(entry); });
+        m_insertMenu->addAction(action);
         action->setObjectName(QStringLiteral("insert_") + entry);
         const int extra = row - static_cast<int>(kConstructs.size());
         if (row < kConstructs.size())
@@ -200,11 +206,13 @@ void PaletteDock::reloadMenu() {
             m_insertMenu->addSeparator();
     }
     m_insertMenu->addSeparator();
-    QAction *find = m_insertMenu->addAction(tr("Choose from the &Palette…"), this, [this] {
+    auto *find = new QAction(tr("Choose from the &Palette…"), this);
+    connect(find, &QAction::triggered, this, [this] {
         show();
         raise();
         m_list->setFocus();
     });
+    m_insertMenu->addAction(find);
     find->setObjectName(QStringLiteral("insertFromPalette"));
     find->setShortcut(QKeySequence(Qt::CTRL | Qt::ALT | Qt::Key_I));
     find->setToolTip(tr("Go to the palette: type an entry's name, then Enter"));

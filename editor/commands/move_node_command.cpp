@@ -6,6 +6,7 @@
 #include "lang/sync_graph.h"
 
 #include <QCoreApplication>
+#include <map>
 #include <set>
 
 namespace yalta::editor::commands {
@@ -15,20 +16,26 @@ namespace {
 // A rule by its graph and its place there.
 using RuleKey = std::pair<std::string, std::size_t>;
 
-// The rules of the term's pars that join two actions of their own par's graph.
-void collectHeldRules(const lang::Program &program,
-                      const lang::Node &node,
-                      std::set<RuleKey> &held) {
+// What the sync rules of a term's pars mean: the rules that join two actions of their
+// own par's graph, and the graphs that can deadlock (language.md §5), by name.
+struct RuleReading {
+    std::set<RuleKey> held;
+    std::map<std::string, std::string> deadlocks;
+};
+
+void readRules(const lang::Program &program, const lang::Node &node, RuleReading &reading) {
     if (node.kind == lang::NodeKind::Par)
         if (const lang::SyncDecl *rules = lang::syncRulesOf(program, node, nullptr)) {
             const lang::SyncGraph graph = lang::SyncGraph::build(node, rules);
             for (std::size_t i = 0; i < rules->rules.size(); ++i)
                 if (graph.find(rules->rules[i].first.text) >= 0
                     && graph.find(rules->rules[i].second.text) >= 0)
-                    held.emplace(rules->name.text, i);
+                    reading.held.emplace(rules->name.text, i);
+            if (const std::optional<lang::SyncGraph::Deadlock> deadlock = graph.findDeadlock())
+                reading.deadlocks.emplace(rules->name.text, deadlock->description);
         }
     for (const lang::Node &child : node.children)
-        collectHeldRules(program, child, held);
+        readRules(program, child, reading);
 }
 
 std::string describeRule(const lang::Program &program, const RuleKey &key) {
@@ -57,16 +64,20 @@ Status MoveNodeCommand::check(const lang::Program &program,
     if (Status movable = checkMove(body, nodeId, target); !movable.ok())
         return movable;
     // The rules that hold now must still hold: try the move on a copy.
-    std::set<RuleKey> before, after;
-    collectHeldRules(program, body, before);
+    RuleReading before, after;
+    readRules(program, body, before);
     lang::Node moved = body;
     applyMove(moved, nodeId, target, newBranchGuard(program));
     lang::assignIds(moved, body.id);
-    collectHeldRules(program, moved, after);
-    for (const RuleKey &rule : before)
-        if (!after.contains(rule))
+    readRules(program, moved, after);
+    for (const RuleKey &rule : before.held)
+        if (!after.held.contains(rule))
             return Status::failure("the move would take an action of " + describeRule(program, rule)
                                    + " out of that par: remove the rule first");
+    for (const auto &[sync, cycle] : after.deadlocks)
+        if (!before.deadlocks.contains(sync))
+            return Status::failure("the move would let the rules of " + sync + " deadlock (" + cycle
+                                   + ")");
     return succeeded();
 }
 

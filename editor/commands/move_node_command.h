@@ -12,13 +12,13 @@ namespace yalta::editor::commands {
 // step: dragging a node onto an insertion point, Alt+Up and Alt+Down. The moved nodes
 // take the path ids of their new place (semantics.md §7). Sync rules name actions, not
 // places, so they stay as they are; a move that would take an action out of the par
-// whose rule names it is refused (docs/decisions.md).
+// whose rule names it, or let a par's rules deadlock, is refused (docs/decisions.md).
 class MoveNodeCommand : public PlanCommand {
 public:
     MoveNodeCommand(PlanDocument *document, std::string nodeId, InsertionTarget target);
 
-    // Why the move cannot be made (checkMove()'s reasons, or the sync rule it would
-    // break); a refused command does nothing and is dropped by the undo stack.
+    // Why the move cannot be made (checkMove()'s reasons, the sync rule it would break,
+    // the deadlock it would make); a refused command does nothing and is dropped by the undo stack.
     static Status
     check(const lang::Program &program, const std::string &nodeId, const InsertionTarget &target);
 

@@ -10,7 +10,9 @@
 #include "lang/printer.h"
 
 #include <QAction>
+#include <QMainWindow>
 #include <QMenu>
+#include <QMenuBar>
 #include <QTest>
 #include <QUndoStack>
 #include <gtest/gtest.h>
@@ -26,13 +28,15 @@ protected:
         m_scene.showPlan(m_document.program());
         QObject::connect(&m_document, &PlanDocument::changed, &m_scene,
                          [this] { m_scene.showPlan(m_document.program()); });
+        // As in the main window: the Insert menu on the menu bar, the moves on the view.
+        m_window.setCentralWidget(&m_view);
+        m_window.menuBar()->addMenu(m_dock.insertMenu());
         m_view.addActions({m_keyboard.moveUpAction(), m_keyboard.moveDownAction()});
-        m_view.addActions(m_dock.insertMenu()->actions());
-        m_view.resize(900, 700);
-        m_view.show();
-        m_view.activateWindow();
+        m_window.resize(900, 700);
+        m_window.show();
+        m_window.activateWindow();
         m_view.setFocus();
-        ASSERT_TRUE(QTest::qWaitForWindowActive(&m_view));
+        ASSERT_TRUE(QTest::qWaitForWindowActive(&m_window));
     }
 
     std::string printed(const std::string &id) const {
@@ -42,7 +46,8 @@ protected:
 
     PlanDocument m_document;
     diagram::DiagramScene m_scene;
-    diagram::DiagramView m_view{&m_scene};
+    QMainWindow m_window;
+    diagram::DiagramView &m_view = *new diagram::DiagramView(&m_scene, &m_window);
     DiagramKeyboard m_keyboard{&m_document, &m_scene, &m_view};
     PaletteDock m_dock{&m_document, &m_scene};
 };

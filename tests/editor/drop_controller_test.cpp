@@ -4,6 +4,7 @@
 #include "editor/diagram/diagram_scene.h"
 #include "editor/diagram/diagram_view.h"
 #include "editor/diagram/insertion_marks_item.h"
+#include "editor/diagram/node_item.h"
 #include "editor/drop_controller.h"
 #include "editor/palette_dock.h"
 #include "editor/palette_list.h"
@@ -124,20 +125,20 @@ TEST_F(DropControllerTest, AClassDroppedOnABranchSlotMakesANewBranch) {
 
 TEST_F(DropControllerTest, ANodeDroppedOnAPointMovesThereAsOneCommand) {
     const std::string original = m_document.text();
-    QMimeData *data = nodeDrag("0.0.0.1"); // act2, before act3
+    QMimeData *data = nodeDrag("0.0.0.1"); // act2, into a new branch of its par
     // Its own place and the places inside it are not offered.
     const std::vector<diagram::InsertionPoint> offered =
         m_dock.dropController()->targetsFor("0.0.0.1");
     EXPECT_EQ(offered.size(), 15u - 2u);
     const bool accepted =
-        dragAndDrop(data, viewPosOf({Kind::Instruction, "0.0.1", 0}, "0.0.0.1"), Qt::MoveAction);
+        dragAndDrop(data, viewPosOf({Kind::Branch, "0.0", 3}, "0.0.0.1"), Qt::MoveAction);
     delete data;
 
     EXPECT_TRUE(accepted);
     EXPECT_EQ(m_shownWhileDragging, 13u);
     EXPECT_EQ(printed("0.0.0"), "(seq (act ActAtom act1))");
-    EXPECT_EQ(printed("0.0.1"), "(seq (act ActAtom act2) (act ActAtom act3) (act ActAtom act4))");
-    EXPECT_EQ(m_scene.selectedIds(), std::vector<std::string>{"0.0.1.0"});
+    EXPECT_EQ(printed("0.0.3"), "(seq (act ActAtom act2))");
+    EXPECT_EQ(m_scene.selectedIds(), std::vector<std::string>{"0.0.3.0"});
     const std::string moved = m_document.text();
     ASSERT_EQ(m_document.undoStack()->count(), 1);
     m_document.undoStack()->undo();

@@ -66,10 +66,10 @@ protected:
 
 TEST_F(MoveNodeCommandTest, BetweenBranchesOfAParKeepsItsRules) {
     load("synchronisation.yalta");
-    // act2 before act3: (with act2 act4) still joins two actions of G1's par.
-    expectMove("0.0.0.1", {Kind::Instruction, "0.0.1", 0}, "0.0.1.0");
+    // act2 into a new branch of G1's par: (with act2 act4) still joins two of its actions.
+    expectMove("0.0.0.1", {Kind::Branch, "0.0", 3}, "0.0.3.0");
     EXPECT_EQ(printed("0.0.0"), "(seq (act ActAtom act1))");
-    EXPECT_EQ(printed("0.0.1"), "(seq (act ActAtom act2) (act ActAtom act3) (act ActAtom act4))");
+    EXPECT_EQ(printed("0.0.3"), "(seq (act ActAtom act2))");
     EXPECT_NE(
         m_document.text().find("(sync G1 (with act2 act4) (before act1 act5) (before act4 act6))"),
         std::string::npos);
@@ -78,13 +78,13 @@ TEST_F(MoveNodeCommandTest, BetweenBranchesOfAParKeepsItsRules) {
 
 TEST_F(MoveNodeCommandTest, LaterPlacesShiftWhenTheNodeLeavesTheirSeq) {
     load("every_construct.yalta");
-    const std::string tq = printed("0.1");
+    const std::size_t loopLength = m_document.findNode("0.1.0")->children.size();
     // The react at the start of the plan into the loop's body: the tq becomes 0.0.
     expectMove("0.0", {Kind::Instruction, "0.1.0", 0}, "0.0.0.0");
     EXPECT_EQ(printed("0.0.0.0"), "(react porte_fermee)");
-    EXPECT_EQ(m_document.findNode("0.1"), nullptr);
     EXPECT_EQ(m_document.findNode("0.0")->kind, lang::NodeKind::Tq);
-    EXPECT_NE(tq, printed("0.0"));
+    EXPECT_EQ(m_document.findNode("0.0.0")->children.size(), loopLength + 1);
+    EXPECT_EQ(m_document.findNode("0.0.0.1")->name.text, "G_cycle");
 }
 
 TEST_F(MoveNodeCommandTest, AnOnlyInstructionLeavesNothingAndABodyTakesTheNodesPlace) {
@@ -121,6 +121,9 @@ TEST_F(MoveNodeCommandTest, AMoveThatBreaksASyncRuleIsRefused) {
     expectRefused("0.0.0.0", {Kind::Instruction, "0", 1}, "(before act1 act5) of G1");
     // act6 alone is named by (before act4 act6).
     expectRefused("0.0.2.1", {Kind::Instruction, "0", 0}, "(before act4 act6) of G1");
+    // act2 before act3 keeps its rules in the par, but (with act2 act4) in one sequence
+    // can never hold.
+    expectRefused("0.0.0.1", {Kind::Instruction, "0.0.1", 0}, "rules of G1 deadlock");
     // The whole par goes with its rules: allowed.
     const std::string par = printed("0.0");
     m_document.undoStack()->push(
