@@ -1,9 +1,13 @@
 // The diagram's drop targets, computed from the layout alone (fixed-pitch text measure).
 
+#include "editor/diagram/insertion_marks_item.h"
 #include "editor/diagram/insertion_points.h"
 #include "editor/diagram/layout_engine.h"
 #include "tests/editor/example_plans.h"
 
+#include <QGraphicsScene>
+#include <QImage>
+#include <QPainter>
 #include <gtest/gtest.h>
 
 namespace yalta::editor::diagram {
@@ -120,6 +124,34 @@ TEST_F(InsertionPointsTest, PointsOfEveryExampleAreDistinctAndTheNearestIsPicked
     }
     const std::vector<InsertionPoint> points = insertionPoints(layoutOf(m_sync));
     EXPECT_EQ(nearestInsertionPoint(points, QPointF(-1000, -1000), 18), -1);
+}
+
+TEST_F(InsertionPointsTest, TheMarksPaintEveryPointAndLightTheHighlightedOne) {
+    const std::vector<InsertionPoint> points = insertionPoints(layoutOf(m_sync));
+    QGraphicsScene scene;
+    auto *marks = new InsertionMarksItem;
+    scene.addItem(marks);
+    marks->setPoints(points);
+    marks->setHighlighted(4);
+    EXPECT_EQ(marks->highlighted(), 4);
+    const QRectF area = marks->boundingRect();
+    QImage image(area.size().toSize(), QImage::Format_ARGB32);
+    image.fill(Qt::white);
+    QPainter painter(&image);
+    scene.render(&painter, QRectF(QPointF(0, 0), area.size()), area);
+    painter.end();
+    auto pixel = [&](QPointF at) {
+        return image.pixelColor((at - area.topLeft()).toPoint());
+    };
+    // Every point shows a mark; the highlighted one in the full colour, the others pale.
+    for (std::size_t i = 0; i < points.size(); ++i)
+        EXPECT_NE(pixel(points[i].at), QColor(Qt::white)) << i;
+    EXPECT_LT(pixel(points[4].at).red(), 60);
+    EXPECT_GT(pixel(points[5].at).red(), 150);
+    // New points clear the highlight.
+    marks->setPoints({});
+    EXPECT_EQ(marks->highlighted(), -1);
+    EXPECT_TRUE(marks->boundingRect().isEmpty() || marks->boundingRect().width() <= 4);
 }
 
 } // namespace
