@@ -23,6 +23,11 @@ add_executable(yalta_gui_tests
     main_window_files_test.cpp
     declaration_commands_test.cpp
     declaration_panels_test.cpp
+    insertion_points_test.cpp
+    move_node_command_test.cpp
+    drop_controller_test.cpp
+    diagram_keyboard_test.cpp
+    newcomer_plan_test.cpp
 )
 target_link_libraries(yalta_gui_tests PRIVATE
     yalta::studio_app yalta::editor Qt6::Test GTest::gtest yalta::warnings)
