@@ -11,6 +11,7 @@
 #include "editor/text_view.h"
 #include "monitor/run_mode.h"
 #include "monitor/run_session.h"
+#include "simulation/simulation_dock.h"
 
 #include <QAction>
 #include <QApplication>
@@ -49,6 +50,7 @@ MainWindow::MainWindow(QWidget *parent)
           new editor::SyncRuleTool(m_document, m_diagramPane->scene(), m_diagramPane->view(), this))
     , m_splitter(new QSplitter(Qt::Horizontal, this))
     , m_diagnosticsDock(new editor::DiagnosticsDock(m_document, this))
+    , m_simulationDock(new simulation::SimulationDock(m_document, m_diagramPane->scene(), this))
     , m_countsLabel(new QLabel(this)) {
     setObjectName(QStringLiteral("mainWindow"));
     m_splitter->setObjectName(QStringLiteral("centralSplitter"));
@@ -58,6 +60,9 @@ MainWindow::MainWindow(QWidget *parent)
     m_splitter->setStretchFactor(1, 2);
     setCentralWidget(m_splitter);
     addDockWidget(Qt::BottomDockWidgetArea, m_diagnosticsDock);
+    // Beside the diagnostics, a tab: it comes forward when a simulation starts.
+    tabifyDockWidget(m_diagnosticsDock, m_simulationDock);
+    m_diagnosticsDock->raise();
     addDockWidget(Qt::LeftDockWidgetArea, m_paletteDock);
     m_paletteDock->acceptDropsOn(m_diagramPane->view());
     addDockWidget(Qt::RightDockWidgetArea, m_propertiesDock);
@@ -177,6 +182,19 @@ void MainWindow::createActions() {
     m_stopRunAction->setObjectName(QStringLiteral("stopRunAction"));
     m_stopRunAction->setStatusTip(tr("End the run and go back to editing"));
     m_stopRunAction->setEnabled(false);
+
+    QMenu *simulateMenu = menuBar()->addMenu(tr("&Simulate"));
+    QAction *simulationViewAction = m_simulationDock->toggleViewAction();
+    simulationViewAction->setStatusTip(tr("Show or hide the Simulation view"));
+    simulateMenu->addAction(simulationViewAction);
+    simulateMenu->addSeparator();
+    simulateMenu->addActions({m_simulationDock->runAction(), m_simulationDock->exploreAction(),
+                              m_simulationDock->cancelAction()});
+    for (QAction *start : {m_simulationDock->runAction(), m_simulationDock->exploreAction()})
+        connect(start, &QAction::triggered, m_simulationDock, [this] {
+            m_simulationDock->show();
+            m_simulationDock->raise();
+        });
 
     QMenu *helpMenu = menuBar()->addMenu(tr("&Help"));
     QAction *aboutAction = helpMenu->addAction(tr("&About YALTA Studio"), this, &MainWindow::about);

@@ -23,6 +23,10 @@ namespace yalta::monitor {
 class RunMode;
 }
 
+namespace yalta::simulation {
+class SimulationDock;
+}
+
 namespace yalta::studio {
 
 // The one main window of yalta-studio. It owns the PlanDocument and wires the panels to
@@ -59,6 +63,7 @@ public:
     editor::PropertiesDock *propertiesDock() const { return m_propertiesDock; }
     editor::PaletteDock *paletteDock() const { return m_paletteDock; }
     editor::DiagnosticsDock *diagnosticsDock() const { return m_diagnosticsDock; }
+    simulation::SimulationDock *simulationDock() const { return m_simulationDock; }
 
 protected:
     void closeEvent(QCloseEvent *event) override;
@@ -85,6 +90,7 @@ private:
     editor::SyncRuleTool *m_syncRuleTool;
     QSplitter *m_splitter;
     editor::DiagnosticsDock *m_diagnosticsDock;
+    simulation::SimulationDock *m_simulationDock;
     QLabel *m_countsLabel;
     QAction *m_startRunAction = nullptr;
     QAction *m_stopRunAction = nullptr;

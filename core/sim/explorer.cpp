@@ -6,6 +6,10 @@ Result<ExploreResult> Explorer::explore() const {
     ExploreResult result;
     std::vector<int> prefix;
     for (;;) {
+        if (m_cancel && m_cancel->load()) {
+            result.cancelled = true;
+            return Result<ExploreResult>::success(std::move(result));
+        }
         if (result.executions >= m_budget) {
             result.budgetExhausted = true;
             return Result<ExploreResult>::success(std::move(result));

@@ -2,6 +2,7 @@
 
 #include "sim/simulator.h"
 
+#include <atomic>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,7 @@ struct ExploreResult {
     // under these choices would not end either with only its last choices changed, and
     // each costs the whole limit, so the search does not go on (raise the limit).
     bool limitReached = false;
+    bool cancelled = false; // stopped by the caller's cancel flag between two executions
     std::vector<ExploredFailure> failures; // in the order explored
 };
 
@@ -34,9 +36,14 @@ struct ExploreResult {
 // sealed are varied, deepest first: executions sharing a failing prefix are never run.
 class Explorer {
 public:
-    Explorer(const Simulator &simulator, long long budget)
+    // cancel, when given, is read before each execution (the studio's worker thread sets
+    // it from the GUI thread): the search then stops with what it has.
+    Explorer(const Simulator &simulator,
+             long long budget,
+             const std::atomic<bool> *cancel = nullptr)
         : m_simulator(simulator)
-        , m_budget(budget) {}
+        , m_budget(budget)
+        , m_cancel(cancel) {}
 
     // An error is the script's or the world's, as for Simulator::run.
     Result<ExploreResult> explore() const;
@@ -44,6 +51,7 @@ public:
 private:
     const Simulator &m_simulator;
     long long m_budget;
+    const std::atomic<bool> *m_cancel;
 };
 
 } // namespace yalta::sim

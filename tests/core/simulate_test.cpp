@@ -7,6 +7,7 @@
 #include "sim/svg_chart.h"
 #include "test_support.h"
 
+#include <atomic>
 #include <filesystem>
 #include <fstream>
 #include <gtest/gtest.h>
@@ -352,6 +353,22 @@ TEST(Simulate, exploreDoesNotRerunExecutionsThatShareAFailingPrefix) {
     Result<sim::ExploreResult> blind = sim::Explorer(*late.simulator, 1000).explore();
     ASSERT_TRUE(blind && blind.value().found);
     EXPECT_EQ(blind.value().executions, 33);
+}
+
+TEST(Simulate, exploreStopsBeforeTheNextExecutionWhenCancelled) {
+    sim::SimOptions options;
+    options.chooseDurations = true;
+    Simulation late = simulation(sixAlternatives(true), kEmptyWorld, options);
+    std::atomic<bool> cancel{true};
+    Result<sim::ExploreResult> search = sim::Explorer(*late.simulator, 1000, &cancel).explore();
+    ASSERT_TRUE(search);
+    EXPECT_TRUE(search.value().cancelled);
+    EXPECT_FALSE(search.value().found);
+    EXPECT_EQ(search.value().executions, 0);
+    cancel = false;
+    search = sim::Explorer(*late.simulator, 1000, &cancel).explore();
+    ASSERT_TRUE(search && search.value().found);
+    EXPECT_FALSE(search.value().cancelled);
 }
 
 TEST(Simulate, everyExamplePlanSimulatesAndExploresWithoutError) {

@@ -1,0 +1,197 @@
+#include "simulation/chart_scene.h"
+
+#include "exec/value.h"
+#include "simulation/chart_bar_item.h"
+#include "simulation/chart_failure_item.h"
+
+#include <QFont>
+#include <QFontMetricsF>
+#include <QGraphicsSceneMouseEvent>
+#include <QGraphicsSimpleTextItem>
+#include <QPen>
+#include <algorithm>
+#include <cmath>
+
+namespace yalta::simulation {
+
+namespace {
+
+constexpr double kMargin = 8.0;
+constexpr double kIndent = 14.0; // per composite level
+constexpr double kAxisHeight = 28.0;
+constexpr double kRowHeight = 22.0;
+constexpr double kBarHeight = 14.0;
+constexpr double kMinTickGap = 70.0; // pixels between two labelled ticks, at least
+constexpr double kMinPixelsPerSecond = 0.01;
+constexpr double kMaxPixelsPerSecond = 20'000.0;
+
+// A tick step of 1, 2 or 5 times a power of ten, at least minStep.
+double tickStep(double minStep) {
+    double power = std::pow(10.0, std::floor(std::log10(minStep)));
+    for (double factor : {1.0, 2.0, 5.0, 10.0})
+        if (factor * power >= minStep)
+            return factor * power;
+    return 10.0 * power;
+}
+
+QFont groupFont() {
+    QFont font;
+    font.setBold(true);
+    return font;
+}
+
+} // namespace
+
+ChartScene::ChartScene(QObject *parent)
+    : QGraphicsScene(parent) {
+    setBackgroundBrush(Qt::white);
+    layOut();
+}
+
+void ChartScene::showResult(const lang::Program &program, sim::SimulationResult result) {
+    m_rows = sim::chartRows(program, result);
+    m_result = std::move(result);
+    m_hasResult = true;
+    layOut();
+}
+
+void ChartScene::clearResult() {
+    m_rows.clear();
+    m_result = {};
+    m_hasResult = false;
+    layOut();
+}
+
+void ChartScene::setPixelsPerSecond(double pixelsPerSecond) {
+    m_pixelsPerSecond = std::clamp(pixelsPerSecond, kMinPixelsPerSecond, kMaxPixelsPerSecond);
+    layOut();
+}
+
+double ChartScene::endTime() const {
+    double end = m_result.endTime;
+    for (const sim::ChartRow &row : m_rows)
+        for (const auto &bar : row.bars)
+            end = std::max(end, bar.second);
+    return end;
+}
+
+double ChartScene::fittingPixelsPerSecond(double width) const {
+    double room = width - m_timeOrigin - 2 * kMargin;
+    double end = endTime();
+    if (end <= 0 || room <= 0)
+        return m_pixelsPerSecond;
+    return std::clamp(room / end, kMinPixelsPerSecond, kMaxPixelsPerSecond);
+}
+
+void ChartScene::layOut() {
+    clear();
+    m_bars.clear();
+    m_failureMarks.clear();
+    if (!m_hasResult) {
+        addSimpleText(tr("No simulation yet: choose the durations, then Run or Explore."))
+            ->setPos(kMargin, kMargin);
+        setSceneRect(itemsBoundingRect().adjusted(-kMargin, -kMargin, kMargin, kMargin));
+        return;
+    }
+    QFontMetricsF plain{QFont()};
+    QFontMetricsF bold{groupFont()};
+    double labelWidth = 0;
+    for (const sim::ChartRow &row : m_rows) {
+        const QString text = QString::fromStdString(row.label);
+        labelWidth =
+            std::max(labelWidth, row.kind == sim::ChartRow::Kind::Group
+                                     ? bold.horizontalAdvance(text)
+                                     : row.depth * kIndent + plain.horizontalAdvance(text));
+    }
+    m_timeOrigin = kMargin + labelWidth + 2 * kMargin;
+    const double end = endTime();
+    const double right = xOf(end) + kMargin;
+
+    double y = kAxisHeight;
+    for (const sim::ChartRow &row : m_rows) {
+        const QString label = QString::fromStdString(row.label);
+        const double barY = y + (kRowHeight - kBarHeight) / 2;
+        if (row.kind == sim::ChartRow::Kind::Group) {
+            QGraphicsRectItem *band =
+                addRect(0, y, right, kRowHeight, Qt::NoPen, QColor(0xee, 0xf1, 0xf6));
+            band->setZValue(-2);
+            QGraphicsSimpleTextItem *text = addSimpleText(label, groupFont());
+            text->setPos(kMargin, y + (kRowHeight - bold.height()) / 2);
+        } else {
+            QGraphicsSimpleTextItem *text = addSimpleText(label);
+            text->setPos(kMargin + row.depth * kIndent, y + (kRowHeight - plain.height()) / 2);
+            text->setToolTip(label);
+            addLine(m_timeOrigin, y + kRowHeight, right, y + kRowHeight,
+                    QPen(QColor(0xe4, 0xe4, 0xe4)))
+                ->setZValue(-1);
+        }
+        if (row.kind == sim::ChartRow::Kind::Action) {
+            for (const sim::ActionInterval &a : m_result.actions) {
+                if (a.name != row.label)
+                    continue;
+                auto *bar =
+                    new ChartBarItem(ChartBarItem::Kind::Action, label, a.start, a.end, a.ended);
+                bar->place(m_timeOrigin, m_pixelsPerSecond, barY, kBarHeight);
+                addItem(bar);
+                m_bars.push_back(bar);
+            }
+            for (const sim::PreFailure &f : m_result.failures) {
+                if (f.action != row.label)
+                    continue;
+                auto *mark = new ChartFailureItem(f);
+                mark->place(m_timeOrigin, m_pixelsPerSecond, barY, kBarHeight);
+                addItem(mark);
+                m_failureMarks.push_back(mark);
+            }
+        } else if (row.kind == sim::ChartRow::Kind::Fact) {
+            for (const auto &[from, to] : row.bars) {
+                auto *bar = new ChartBarItem(ChartBarItem::Kind::Fact, label, from, to, true);
+                bar->place(m_timeOrigin, m_pixelsPerSecond, barY, kBarHeight);
+                addItem(bar);
+                m_bars.push_back(bar);
+            }
+        }
+        y += kRowHeight;
+    }
+    drawAxis(kAxisHeight, y, end);
+    setSceneRect(QRectF(0, 0, right + kMargin, y + kMargin));
+}
+
+void ChartScene::drawAxis(double top, double bottom, double end) {
+    const QPen axisPen(QColor(0x55, 0x55, 0x55));
+    const QPen gridPen(QColor(0xd0, 0xd0, 0xd0), 0, Qt::DotLine);
+    addLine(m_timeOrigin, top, xOf(end), top, axisPen);
+    const double step = tickStep(kMinTickGap / m_pixelsPerSecond);
+    const double minor = step / 5;
+    const long long minorCount = static_cast<long long>(std::floor(end / minor + 1e-9));
+    for (long long i = 0; i <= minorCount; ++i) {
+        const double t = i * minor;
+        const double x = xOf(t);
+        const bool labelled = i % 5 == 0;
+        addLine(x, top - (labelled ? 7 : 3), x, top, axisPen);
+        if (!labelled)
+            continue;
+        addLine(x, top, x, bottom, gridPen)->setZValue(-1.5);
+        QGraphicsSimpleTextItem *text = addSimpleText(QString::fromStdString(exec::numberText(t)));
+        text->setPos(x - text->boundingRect().width() / 2, top - 9 - text->boundingRect().height());
+    }
+    QGraphicsSimpleTextItem *unit = addSimpleText(tr("time (s)"));
+    unit->setPos(kMargin, top - 9 - unit->boundingRect().height());
+}
+
+void ChartScene::mousePressEvent(QGraphicsSceneMouseEvent *event) {
+    if (event->button() == Qt::LeftButton) {
+        const QList<QGraphicsItem *> under = items(event->scenePos());
+        for (QGraphicsItem *item : under) {
+            auto *bar = dynamic_cast<ChartBarItem *>(item);
+            if (bar && bar->kind() == ChartBarItem::Kind::Action) {
+                emit actionActivated(bar->label());
+                event->accept();
+                return;
+            }
+        }
+    }
+    QGraphicsScene::mousePressEvent(event);
+}
+
+} // namespace yalta::simulation
