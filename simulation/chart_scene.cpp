@@ -1,6 +1,5 @@
 #include "simulation/chart_scene.h"
 
-#include "exec/value.h"
 #include "simulation/chart_bar_item.h"
 #include "simulation/chart_failure_item.h"
 
@@ -17,6 +16,7 @@ namespace yalta::simulation {
 namespace {
 
 constexpr double kMargin = 8.0;
+constexpr double kRightMargin = 16.0;
 constexpr double kIndent = 14.0; // per composite level
 constexpr double kAxisHeight = 28.0;
 constexpr double kRowHeight = 22.0;
@@ -76,7 +76,7 @@ double ChartScene::endTime() const {
 }
 
 double ChartScene::fittingPixelsPerSecond(double width) const {
-    double room = width - m_timeOrigin - 2 * kMargin;
+    double room = width - m_timeOrigin - kRightMargin - kMargin;
     double end = endTime();
     if (end <= 0 || room <= 0)
         return m_pixelsPerSecond;
@@ -105,7 +105,7 @@ void ChartScene::layOut() {
     }
     m_timeOrigin = kMargin + labelWidth + 2 * kMargin;
     const double end = endTime();
-    const double right = xOf(end) + kMargin;
+    const double right = xOf(end) + kRightMargin; // room for a cross at the very end
 
     double y = kAxisHeight;
     for (const sim::ChartRow &row : m_rows) {
@@ -163,6 +163,7 @@ void ChartScene::drawAxis(double top, double bottom, double end) {
     addLine(m_timeOrigin, top, xOf(end), top, axisPen);
     const double step = tickStep(kMinTickGap / m_pixelsPerSecond);
     const double minor = step / 5;
+    const int decimals = std::max(0, static_cast<int>(-std::floor(std::log10(step) + 1e-9)));
     const long long minorCount = static_cast<long long>(std::floor(end / minor + 1e-9));
     for (long long i = 0; i <= minorCount; ++i) {
         const double t = i * minor;
@@ -172,7 +173,8 @@ void ChartScene::drawAxis(double top, double bottom, double end) {
         if (!labelled)
             continue;
         addLine(x, top, x, bottom, gridPen)->setZValue(-1.5);
-        QGraphicsSimpleTextItem *text = addSimpleText(QString::fromStdString(exec::numberText(t)));
+        // As many decimals as the step has, so that 0.1 * 7 reads 0.7.
+        QGraphicsSimpleTextItem *text = addSimpleText(QString::number(t, 'f', decimals));
         text->setPos(x - text->boundingRect().width() / 2, top - 9 - text->boundingRect().height());
     }
     QGraphicsSimpleTextItem *unit = addSimpleText(tr("time (s)"));

@@ -86,8 +86,12 @@ SimulationDock::SimulationDock(editor::PlanDocument *document,
     auto *splitter = new QSplitter(Qt::Horizontal);
     splitter->addWidget(m_view);
     splitter->addWidget(m_witness);
-    splitter->setStretchFactor(0, 4);
+    splitter->setStretchFactor(0, 3);
     splitter->setStretchFactor(1, 1);
+    splitter->setSizes({900, 300});
+    // Failure reasons are long: wrap them rather than scroll sideways.
+    m_witness->setWordWrap(true);
+    m_witness->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
     layout->addWidget(splitter, 1);
     setWidget(content);
 

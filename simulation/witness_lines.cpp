@@ -37,8 +37,8 @@ QString outcomeSummary(const SimulationOutcome &outcome) {
     if (!outcome.explored)
         return runText(outcome.result);
     const sim::ExploreResult &e = *outcome.explored;
-    QString searched =
-        QObject::tr("explored %n execution(s)", nullptr, static_cast<int>(e.executions));
+    QString searched = e.executions == 1 ? QObject::tr("explored 1 execution")
+                                         : QObject::tr("explored %1 executions").arg(e.executions);
     if (e.found)
         return QObject::tr("%1: a good execution exists (shown)").arg(searched);
     if (e.cancelled)
@@ -74,6 +74,8 @@ QStringList witnessLines(const SimulationOutcome &outcome) {
                      .arg(text(f.action), text(exec::numberText(f.time)), text(f.pre), text(f.why));
     if (!outcome.result.completed())
         lines << runText(outcome.result);
+    else if (outcome.result.failures.empty())
+        lines << QObject::tr("every precondition held: the plan completes");
     return lines;
 }
 

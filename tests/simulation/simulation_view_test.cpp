@@ -15,9 +15,11 @@
 #include "simulation_fixture.h"
 #include "util/files.h"
 
+#include <QGraphicsSimpleTextItem>
 #include <QLabel>
 #include <QScrollBar>
 #include <QTest>
+#include <algorithm>
 #include <tuple>
 
 namespace yalta::simulation::test {
@@ -66,6 +68,8 @@ TEST_F(SimulationFixture, connecteursChartShowsExactlyTheIntervalsOfTheJson) {
         std::sort(expected.begin(), expected.end());
         EXPECT_EQ(shown, expected) << sim::durationModeName(mode);
         EXPECT_TRUE(chart()->result().completed());
+        EXPECT_TRUE(
+            witness().contains(QStringLiteral("every precondition held: the plan completes")));
         EXPECT_TRUE(dock()->statusLabel()->text().startsWith(QStringLiteral("completed")))
             << dock()->statusLabel()->text().toStdString();
     }
@@ -114,6 +118,27 @@ TEST_F(SimulationFixture, zoomInTimeWidensTheBars) {
     EXPECT_GT(chart()->pixelsPerSecond(), scale);
     b = bar(QStringLiteral("chercher_male.aller_objet"));
     EXPECT_NEAR(b->rect().width(), before * chart()->pixelsPerSecond(), 1e-6);
+}
+
+TEST_F(SimulationFixture, theTimeAxisIsLabelledWithRoundNumbers) {
+    openText(kNoGoodBranch); // 1.5 s long: ticks every tenth of a second or so
+    dock()->setWorldPath(writeFile(QStringLiteral("w.world.json"), kEmptyWorld));
+    simulate(false);
+    QStringList ticks;
+    for (QGraphicsItem *item : chart()->items()) {
+        auto *text = dynamic_cast<QGraphicsSimpleTextItem *>(item);
+        bool number = false;
+        if (text)
+            text->text().toDouble(&number);
+        if (number)
+            ticks << text->text();
+    }
+    ASSERT_GE(ticks.size(), 3) << ticks.join(' ').toStdString();
+    EXPECT_TRUE(std::any_of(ticks.begin(), ticks.end(), [](const QString &tick) {
+        return tick.toDouble() == 0.0;
+    })) << ticks.join(' ').toStdString();
+    for (const QString &tick : ticks)
+        EXPECT_LE(tick.size(), 4) << tick.toStdString(); // "0.7", never "0.70000000000001"
 }
 
 TEST_F(SimulationFixture, exploreShowsTheWitnessWhenOnlyOneBranchWorks) {
