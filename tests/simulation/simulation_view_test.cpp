@@ -15,6 +15,7 @@
 #include "simulation_fixture.h"
 #include "util/files.h"
 
+#include <QAction>
 #include <QGraphicsSimpleTextItem>
 #include <QLabel>
 #include <QScrollBar>
@@ -224,6 +225,19 @@ TEST_F(SimulationFixture, cancelStopsALongExploration) {
     EXPECT_TRUE(dock()->statusLabel()->text().contains(QStringLiteral("cancelled")))
         << dock()->statusLabel()->text().toStdString();
     EXPECT_TRUE(dock()->runAction()->isEnabled());
+}
+
+TEST_F(SimulationFixture, theSimulateMenuRunsTheDocumentAndBringsTheViewForward) {
+    openFile(planPath("connecteurs.yalta"));
+    dock()->hide();
+    auto *run = m_window->findChild<QAction *>(QStringLiteral("runSimulationAction"));
+    ASSERT_NE(run, nullptr);
+    QSignalSpy finished(dock(), &SimulationDock::finished);
+    run->trigger();
+    EXPECT_TRUE(dock()->isVisible());
+    ASSERT_TRUE(finished.wait(60'000));
+    EXPECT_TRUE(chart()->hasResult());
+    EXPECT_FALSE(bars(ChartBarItem::Kind::Action).empty());
 }
 
 } // namespace yalta::simulation::test
