@@ -20,6 +20,7 @@
 #include "editor/theme_chooser.h"
 #include "monitor/run_mode.h"
 #include "monitor/run_session.h"
+#include "simulation/simulation_dock.h"
 
 #include <QAction>
 #include <QApplication>
@@ -62,6 +63,7 @@ MainWindow::MainWindow(QWidget *parent)
           new editor::SyncRuleTool(m_document, m_diagramPane->scene(), m_diagramPane->view(), this))
     , m_splitter(new QSplitter(Qt::Horizontal, this))
     , m_diagnosticsDock(new editor::DiagnosticsDock(m_document, this))
+    , m_simulationDock(new simulation::SimulationDock(m_document, m_diagramPane->scene(), this))
     , m_countsLabel(new QLabel(this))
     // After the diagram pane: its badges go on the items the pane has just laid out.
     , m_diagnosticBadges(new editor::DiagnosticBadges(m_document, m_diagramPane->scene(), this))
@@ -77,6 +79,9 @@ MainWindow::MainWindow(QWidget *parent)
     m_splitter->setStretchFactor(1, 2);
     setCentralWidget(m_splitter);
     addDockWidget(Qt::BottomDockWidgetArea, m_diagnosticsDock);
+    // Beside the diagnostics, a tab: it comes forward when a simulation starts.
+    tabifyDockWidget(m_diagnosticsDock, m_simulationDock);
+    m_diagnosticsDock->raise();
     addDockWidget(Qt::LeftDockWidgetArea, m_paletteDock);
     m_paletteDock->acceptDropsOn(m_diagramPane->view());
     addDockWidget(Qt::RightDockWidgetArea, m_propertiesDock);
@@ -262,6 +267,19 @@ void MainWindow::createActions() {
         tr("Save the run, its knowledge base and world, to continue it later: open the "
            "checkpoint and start Run mode with the world file saved beside it"));
     m_saveCheckpointAction->setEnabled(false);
+
+    QMenu *simulateMenu = menuBar()->addMenu(tr("&Simulate"));
+    QAction *simulationViewAction = m_simulationDock->toggleViewAction();
+    simulationViewAction->setStatusTip(tr("Show or hide the Simulation view"));
+    simulateMenu->addAction(simulationViewAction);
+    simulateMenu->addSeparator();
+    simulateMenu->addActions({m_simulationDock->runAction(), m_simulationDock->exploreAction(),
+                              m_simulationDock->cancelAction()});
+    for (QAction *start : {m_simulationDock->runAction(), m_simulationDock->exploreAction()})
+        connect(start, &QAction::triggered, m_simulationDock, [this] {
+            m_simulationDock->show();
+            m_simulationDock->raise();
+        });
 
     QMenu *helpMenu = menuBar()->addMenu(tr("&Help"));
     QAction *aboutAction = helpMenu->addAction(tr("&About YALTA Studio"), this, &MainWindow::about);

@@ -31,6 +31,10 @@ namespace yalta::monitor {
 class RunMode;
 }
 
+namespace yalta::simulation {
+class SimulationDock;
+}
+
 namespace yalta::studio {
 
 // The one main window of yalta-studio. It owns the PlanDocument and wires the panels to
@@ -85,6 +89,7 @@ public:
     editor::DiagramTabs *diagramTabs() const { return m_diagramTabs; }
     editor::ClassLibraryDock *classLibraryDock() const { return m_classLibraryDock; }
     editor::DeclarationsDock *declarationsDock() const { return m_declarationsDock; }
+    simulation::SimulationDock *simulationDock() const { return m_simulationDock; }
 
 protected:
     void closeEvent(QCloseEvent *event) override;
@@ -115,6 +120,7 @@ private:
     editor::SyncRuleTool *m_syncRuleTool;
     QSplitter *m_splitter;
     editor::DiagnosticsDock *m_diagnosticsDock;
+    simulation::SimulationDock *m_simulationDock;
     QLabel *m_countsLabel;
     editor::DiagnosticBadges *m_diagnosticBadges;
     editor::Autosave *m_autosave;
