@@ -54,6 +54,7 @@ add_library(yalta_core STATIC
     kb/fault_spec.cpp
     kb/json_value.cpp
     kb/knowledge_base.cpp
+    kb/value_text.cpp
     kb/world_file_reader.cpp
     kb/world_file_writer.cpp
     world/primitive_call.cpp

@@ -1,6 +1,6 @@
 # yalta_monitor: Run mode. RunSession drives the execution controller from a QTimer and
 # turns its observer callbacks into Qt signals; the windows and panels of Run mode (the
-# statuses on the editor's diagram, composite windows, operator, alarm and trace docks)
+# statuses on the editor's diagram, composite windows, operator, alarm, trace, KB and world docks, the rules on running actions)
 # listen to it. Sources include it as "monitor/...".
 add_library(yalta_monitor STATIC
     alarm_dock.cpp
@@ -9,8 +9,14 @@ add_library(yalta_monitor STATIC
     composite_window.h
     composite_windows.cpp
     composite_windows.h
+    kb_view.cpp
+    kb_view.h
     operator_dock.cpp
     operator_dock.h
+    rule_badge.cpp
+    rule_badge.h
+    rule_badges.cpp
+    rule_badges.h
     run_mode.cpp
     run_mode.h
     run_node.cpp
@@ -25,6 +31,10 @@ add_library(yalta_monitor STATIC
     teleop_pad.h
     trace_dock.cpp
     trace_dock.h
+    world_canvas.cpp
+    world_canvas.h
+    world_view.cpp
+    world_view.h
 )
 add_library(yalta::monitor ALIAS yalta_monitor)
 target_include_directories(yalta_monitor PUBLIC ${PROJECT_SOURCE_DIR})

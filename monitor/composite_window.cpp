@@ -2,6 +2,7 @@
 
 #include "editor/diagram/diagram_scene.h"
 #include "editor/diagram/diagram_view.h"
+#include "monitor/rule_badges.h"
 #include "monitor/run_session.h"
 #include "monitor/status_overlay.h"
 
@@ -21,6 +22,7 @@ CompositeWindow::CompositeWindow(RunSession *session,
     , m_scene(new editor::diagram::DiagramScene(this))
     , m_view(new editor::diagram::DiagramView(m_scene, this))
     , m_overlay(new StatusOverlay(session, m_scene, actId + QLatin1Char(':'), this))
+    , m_rules(new RuleBadges(session, m_scene, actId + QLatin1Char(':'), this))
     , m_header(new QLabel(this)) {
     setObjectName(QStringLiteral("compositeWindow_") + actId);
     setWindowTitle(
@@ -32,6 +34,7 @@ CompositeWindow::CompositeWindow(RunSession *session,
     layout->addWidget(m_view);
     m_scene->showTerm(*cls.body, session->program(), &cls);
     m_overlay->showAll();
+    m_rules->showAll();
     resize(520, 360);
     m_view->fitToWindow();
     setEnded(false);

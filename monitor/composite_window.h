@@ -16,6 +16,7 @@ class DiagramView;
 
 namespace yalta::monitor {
 
+class RuleBadges;
 class RunSession;
 class StatusOverlay;
 
@@ -35,6 +36,7 @@ public:
     const QString &actId() const { return m_actId; }
     editor::diagram::DiagramScene *scene() const { return m_scene; }
     editor::diagram::DiagramView *view() const { return m_view; }
+    RuleBadges *ruleBadges() const { return m_rules; }
     bool ended() const { return m_ended; }
     void setEnded(bool ended);
 
@@ -44,6 +46,7 @@ private:
     editor::diagram::DiagramScene *m_scene;
     editor::diagram::DiagramView *m_view;
     StatusOverlay *m_overlay;
+    RuleBadges *m_rules;
     QLabel *m_header;
     bool m_ended = false;
 };

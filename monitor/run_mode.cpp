@@ -6,11 +6,14 @@
 #include "monitor/alarm_dock.h"
 #include "monitor/composite_window.h"
 #include "monitor/composite_windows.h"
+#include "monitor/kb_view.h"
 #include "monitor/operator_dock.h"
+#include "monitor/rule_badges.h"
 #include "monitor/run_session.h"
 #include "monitor/run_tool_bar.h"
 #include "monitor/status_overlay.h"
 #include "monitor/trace_dock.h"
+#include "monitor/world_view.h"
 
 #include <QAction>
 #include <QMainWindow>
@@ -32,6 +35,9 @@ RunMode::RunMode(std::unique_ptr<RunSession> session,
     , m_alarmDock(new AlarmDock(m_session.get(), window))
     , m_traceDock(new TraceDock(m_session.get(), window))
     , m_composites(new CompositeWindows(m_session.get(), window, this))
+    , m_kbView(new KbView(m_session.get(), window))
+    , m_worldView(new WorldView(m_session.get(), window))
+    , m_ruleBadges(new RuleBadges(m_session.get(), mainScene, QString(), this))
     , m_follow(new QAction(tr("Follow"), this)) {
     m_follow->setObjectName(QStringLiteral("followAction"));
     m_follow->setCheckable(true);
@@ -51,6 +57,9 @@ RunMode::RunMode(std::unique_ptr<RunSession> session,
     window->addDockWidget(Qt::BottomDockWidgetArea, m_alarmDock);
     window->addDockWidget(Qt::BottomDockWidgetArea, m_traceDock);
     window->tabifyDockWidget(m_alarmDock, m_traceDock);
+    window->addDockWidget(Qt::RightDockWidgetArea, m_worldView);
+    window->addDockWidget(Qt::BottomDockWidgetArea, m_kbView);
+    window->tabifyDockWidget(m_traceDock, m_kbView);
     m_alarmDock->raise();
     window->resizeDocks({m_operatorDock}, {320}, Qt::Horizontal);
     m_overlay->showAll();
@@ -65,8 +74,12 @@ RunMode::~RunMode() {
     delete m_operatorDock;
     delete m_alarmDock;
     delete m_traceDock;
-    if (m_mainScene)
+    delete m_kbView;
+    delete m_worldView;
+    if (m_mainScene) {
         m_mainScene->clearStatuses();
+        m_ruleBadges->clear();
+    }
 }
 
 void RunMode::showNode(const QString &runId) {

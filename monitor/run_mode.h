@@ -17,11 +17,14 @@ namespace yalta::monitor {
 
 class AlarmDock;
 class CompositeWindows;
+class KbView;
 class OperatorDock;
+class RuleBadges;
 class RunSession;
 class RunToolBar;
 class StatusOverlay;
 class TraceDock;
+class WorldView;
 
 // Run mode in a main window (gui.md §3): it takes a RunSession and puts its controls
 // into the window — the Run tool bar, the operator, alarm and trace docks, the statuses
@@ -44,6 +47,9 @@ public:
     AlarmDock *alarmDock() const { return m_alarmDock; }
     TraceDock *traceDock() const { return m_traceDock; }
     CompositeWindows *compositeWindows() const { return m_composites; }
+    KbView *kbView() const { return m_kbView; }
+    WorldView *worldView() const { return m_worldView; }
+    RuleBadges *ruleBadges() const { return m_ruleBadges; } // the main diagram's
 
     // Selects the node of a run-time id where it is drawn and brings it into view.
     void showNode(const QString &runId);
@@ -62,6 +68,9 @@ private:
     AlarmDock *m_alarmDock;
     TraceDock *m_traceDock;
     CompositeWindows *m_composites;
+    KbView *m_kbView;
+    WorldView *m_worldView;
+    RuleBadges *m_ruleBadges;
     QAction *m_follow;
 };
 

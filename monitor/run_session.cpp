@@ -2,7 +2,9 @@
 
 #include "control/embedded_run.h"
 #include "control/environment_script.h"
+#include "kb/value_text.h"
 #include "util/files.h"
+#include "world/primitive_call.h"
 
 #include <limits>
 
@@ -12,6 +14,21 @@ namespace {
 
 QString qs(const std::string &text) {
     return QString::fromStdString(text);
+}
+
+const char *typeOf(const exec::Value &value) {
+    switch (value.index()) {
+    case 1:
+        return "a truth value";
+    case 2:
+        return "a number";
+    case 3:
+        return "a string";
+    case 4:
+        return "a vector";
+    default:
+        return "null";
+    }
 }
 
 } // namespace
@@ -212,9 +229,168 @@ void RunSession::resumeAll() {
 }
 
 Status RunSession::jog(const std::string &effector, double dx, double dy, double dz) {
+    m_file.kb.setTime(m_controller->time());
     Status moved = m_world->jog(effector, Eigen::Vector3d(dx, dy, dz));
-    emit stateChanged();
-    return moved;
+    if (!moved)
+        return moved;
+    return edited("jog " + effector + " by " + exec::valueText(exec::Vec3{dx, dy, dz}));
+}
+
+Status RunSession::grasp(const std::string &effector, const std::string &object) {
+    m_file.kb.setTime(m_controller->time());
+    // An instantaneous primitive of its own: it ends (or fails) within start().
+    world::PrimitiveCall call{"operator." + effector, "grasp", {}, 0.0};
+    call.args["effector"] = effector;
+    call.args["object"] = object;
+    for (const world::WorldEvent &e : m_world->start(call))
+        if (e.kind == world::WorldEventKind::Failed)
+            return Status::failure(e.reason);
+    return edited("grasp " + object + " with " + effector);
+}
+
+Status RunSession::release(const std::string &effector) {
+    m_file.kb.setTime(m_controller->time());
+    world::PrimitiveCall call{"operator." + effector, "release", {}, 0.0};
+    call.args["effector"] = effector;
+    for (const world::WorldEvent &e : m_world->start(call))
+        if (e.kind == world::WorldEventKind::Failed)
+            return Status::failure(e.reason);
+    return edited("release with " + effector);
+}
+
+Status RunSession::edited(const std::string &what) {
+    m_controller->operatorEdited(what);
+    emit stateChanged(); // a rule may have asked for something: the run can move again
+    return succeeded();
+}
+
+Status RunSession::defineClass(const std::string &name, const std::string &parent) {
+    m_file.kb.setTime(m_controller->time());
+    Status made = m_file.kb.defineClass(name, parent, {});
+    if (!made)
+        return made;
+    return edited("class " + name + (parent.empty() ? std::string() : " : " + parent));
+}
+
+Status RunSession::createInstance(const std::string &name,
+                                  const std::string &className,
+                                  const std::string &container) {
+    kb::KnowledgeBase &kb = m_file.kb;
+    kb.setTime(m_controller->time());
+    if (!container.empty() && !kb.findObject(container))
+        return Status::failure("unknown container '" + container + "'");
+    Status made = kb.createObject(name, className, {});
+    if (!made)
+        return made;
+    if (!container.empty()) {
+        Status placed = kb.setContainer(name, container);
+        if (!placed) {
+            kb.destroyObject(name); // refused whole
+            return placed;
+        }
+    }
+    return edited("instance " + name + " : " + className
+                  + (container.empty() ? std::string() : " in " + container));
+}
+
+Status RunSession::setValueText(const std::string &path, const std::string &text) {
+    kb::KnowledgeBase &kb = m_file.kb;
+    kb.setTime(m_controller->time());
+    if (kb.isSensor(path))
+        return Status::failure("*" + path + " is a sensor: the world computes it");
+    Result<exec::Value> value = kb::parseValueText(text, kb);
+    if (!value)
+        return Status::failure(value.error());
+    // Typed: the world and the rules read a path as the type it has (a position a vector).
+    std::optional<exec::Value> before = kb.read(path);
+    if (before && !std::holds_alternative<std::monostate>(*before)
+        && before->index() != value.value().index())
+        return Status::failure("*" + path + " holds " + typeOf(*before) + ", not "
+                               + typeOf(value.value()));
+    Status set = kb.setValue(path, value.value());
+    if (!set)
+        return set;
+    return edited("set " + path + " = " + exec::valueText(value.value()));
+}
+
+Result<kb::Fact> RunSession::declaredFact(const std::string &text) const {
+    Result<kb::Fact> fact = kb::parseFactText(text, m_file.kb);
+    if (!fact)
+        return fact;
+    const kb::Fact &f = fact.value();
+    for (const lang::RelationDecl &r : m_program->relations) {
+        if (r.name.text != f.relation)
+            continue;
+        if (r.arity != static_cast<int>(f.args.size()))
+            return Result<kb::Fact>::failure("relation " + f.relation + " takes "
+                                             + std::to_string(r.arity) + " arguments, not "
+                                             + std::to_string(f.args.size()));
+        return fact;
+    }
+    return Result<kb::Fact>::failure("the plan declares no relation '" + f.relation + "'");
+}
+
+Status RunSession::addFactText(const std::string &text) {
+    m_file.kb.setTime(m_controller->time());
+    Result<kb::Fact> fact = declaredFact(text);
+    if (!fact)
+        return Status::failure(fact.error());
+    if (m_file.kb.hasFact(fact.value()))
+        return Status::failure(kb::factText(fact.value()) + " already holds");
+    Status added = m_file.kb.addFact(fact.value());
+    if (!added)
+        return added;
+    return edited("add " + kb::factText(fact.value()));
+}
+
+Status RunSession::removeFactText(const std::string &text) {
+    m_file.kb.setTime(m_controller->time());
+    Result<kb::Fact> fact = declaredFact(text);
+    if (!fact)
+        return Status::failure(fact.error());
+    if (!m_file.kb.hasFact(fact.value()))
+        return Status::failure(kb::factText(fact.value()) + " does not hold");
+    Status removed = m_file.kb.delFact(fact.value());
+    if (!removed)
+        return removed;
+    return edited("del " + kb::factText(fact.value()));
+}
+
+Result<std::vector<std::string>>
+RunSession::addStock(const std::string &stock, const std::string &className, int count) {
+    using Made = Result<std::vector<std::string>>;
+    kb::KnowledgeBase &kb = m_file.kb;
+    kb.setTime(m_controller->time());
+    if (!kb.findObject(stock))
+        return Made::failure("unknown stock '" + stock + "'");
+    if (!kb.findClass(className))
+        return Made::failure("unknown class '" + className + "'");
+    if (count < 1)
+        return Made::failure("add at least one item to the stock");
+    std::optional<exec::Value> at = kb.read(stock + ".position");
+    kb::Attributes values;
+    if (at && std::holds_alternative<exec::Vec3>(*at))
+        values["position"] = *at;
+    std::vector<std::string> names;
+    for (int k = 1; static_cast<int>(names.size()) < count; ++k) {
+        const std::string name = className + "_" + std::to_string(k);
+        if (kb.findObject(name))
+            continue;
+        Status made = kb.createObject(name, className, values);
+        if (made)
+            made = kb.setContainer(name, stock);
+        if (!made) {
+            for (const std::string &n : names)
+                kb.destroyObject(n);
+            return Made::failure(made.error());
+        }
+        names.push_back(name);
+    }
+    std::string what = "stock " + stock + " +" + std::to_string(count) + " " + className + ":";
+    for (const std::string &n : names)
+        what += " " + n;
+    edited(what);
+    return Made::success(std::move(names));
 }
 
 std::string RunSession::nodeOfAction(const std::string &action) const {
@@ -272,6 +448,10 @@ void RunSession::alarm(double time,
 
 void RunSession::operatorInput(double time, const exec::Signal &input) {
     emit signalTraced(m_controller->step() + 1, time, tr("operator"), qs(exec::toText(input)));
+}
+
+void RunSession::operatorEdit(double time, const std::string &what) {
+    emit signalTraced(m_controller->step(), time, tr("operator"), qs(what));
 }
 
 void RunSession::statusChanged(const std::string &nodeId, exec::NodeStatus status) {

@@ -13,6 +13,7 @@
 #include <memory>
 #include <set>
 #include <string>
+#include <vector>
 
 namespace yalta::monitor {
 
@@ -72,8 +73,30 @@ public:
     void confirm(const std::string &action);
     void interruptAll();
     void resumeAll();
-    // Teleoperation: moves the effector by delta at once (world::World::jog).
+    // Teleoperation: moves the effector by delta at once (world::World::jog); grasps an
+    // object within 2 cm, or releases what the effector holds, through the world's
+    // primitives. Each is logged as an operator edit; what the world refuses comes back.
     Status jog(const std::string &effector, double dx, double dy, double dz);
+    Status grasp(const std::string &effector, const std::string &object);
+    Status release(const std::string &effector);
+
+    // The operator's edits of the knowledge base (the KB view, gui.md §3), at the current
+    // simulated time: applied at once, logged as operator edits (the KB's own change lines
+    // follow), and seen by the rules before the next reaction. A bad edit is refused with
+    // the reason and changes nothing. Values and facts are typed as the language writes
+    // them (kb/value_text.h); a value keeps its path's type.
+    Status defineClass(const std::string &name, const std::string &parent);
+    Status createInstance(const std::string &name,
+                          const std::string &className,
+                          const std::string &container);
+    Status setValueText(const std::string &path, const std::string &text);
+    Status addFactText(const std::string &text);
+    Status removeFactText(const std::string &text);
+    // Stock (docs/decisions.md): `count` new instances of className put into the container
+    // `stock`, named CLASS_K with the first free K, at the stock's position when it has
+    // one. Returns their names.
+    Result<std::vector<std::string>>
+    addStock(const std::string &stock, const std::string &className, int count);
 
     // What the robot reported of an action, for the operator panel: it was halted on the
     // robot (a stop, an interruption), where back resumes it; it runs in manual mode.
@@ -129,6 +152,10 @@ private:
                const std::string &cause,
                const std::string &reason) override;
     void operatorInput(double time, const exec::Signal &input) override;
+    void operatorEdit(double time, const std::string &what) override;
+    // After a successful operator edit: the controller logs it and the rules see it.
+    Status edited(const std::string &what);
+    Result<kb::Fact> declaredFact(const std::string &text) const;
     // exec::InterpreterObserver
     void statusChanged(const std::string &nodeId, exec::NodeStatus status) override;
     void loopIteration(const std::string &nodeId, int iteration) override;

@@ -23,6 +23,18 @@ QStringList effectorsOf(const kb::KnowledgeBase &kb) {
     return names;
 }
 
+// What an effector can take: the bodies with a position that are not effectors.
+QStringList graspablesOf(const kb::KnowledgeBase &kb) {
+    QStringList names;
+    for (const std::string &name : kb.objectNames()) {
+        std::optional<exec::Value> at = kb.read(name + ".position");
+        if (at && std::holds_alternative<exec::Vec3>(*at)
+            && kb.read(name + ".effector") != std::optional<exec::Value>(true))
+            names << QString::fromStdString(name);
+    }
+    return names;
+}
+
 } // namespace
 
 TeleopPad::TeleopPad(RunSession *session, QWidget *parent)
@@ -30,6 +42,7 @@ TeleopPad::TeleopPad(RunSession *session, QWidget *parent)
     , m_session(session)
     , m_effector(new QComboBox(this))
     , m_step(new QDoubleSpinBox(this))
+    , m_object(new QComboBox(this))
     , m_feedback(new QLabel(this)) {
     setObjectName(QStringLiteral("teleopPad"));
     m_effector->setObjectName(QStringLiteral("effectorCombo"));
@@ -65,7 +78,22 @@ TeleopPad::TeleopPad(RunSession *session, QWidget *parent)
         }
         grid->addWidget(new QLabel(QLatin1String(axes[axis]), this), 2 + axis, 0);
     }
-    grid->addWidget(m_feedback, 5, 0, 1, 3);
+    m_object->setObjectName(QStringLiteral("objectCombo"));
+    m_object->setToolTip(tr("The object Grasp takes"));
+    m_object->addItems(graspablesOf(session->kb()));
+    auto *grasp = new QPushButton(tr("Grasp"), this);
+    grasp->setObjectName(QStringLiteral("graspButton"));
+    grasp->setToolTip(tr("The effector takes the object (it must be within 2 cm)"));
+    auto *release = new QPushButton(tr("Release"), this);
+    release->setObjectName(QStringLiteral("releaseButton"));
+    release->setToolTip(tr("The effector lets go of what it holds"));
+    grid->addWidget(new QLabel(tr("Object"), this), 5, 0);
+    grid->addWidget(m_object, 5, 1, 1, 2);
+    grid->addWidget(grasp, 6, 1);
+    grid->addWidget(release, 6, 2);
+    connect(grasp, &QPushButton::clicked, this, &TeleopPad::grasp);
+    connect(release, &QPushButton::clicked, this, &TeleopPad::release);
+    grid->addWidget(m_feedback, 7, 0, 1, 3);
     connect(m_effector, &QComboBox::currentTextChanged, this, &TeleopPad::showPosition);
     connect(session, &RunSession::reacted, this, &TeleopPad::showPosition);
     showPosition();
@@ -81,6 +109,23 @@ void TeleopPad::jog(int axis, int sign) {
         return;
     }
     showPosition();
+}
+
+void TeleopPad::grasp() {
+    const QString effector = m_effector->currentText();
+    const QString object = m_object->currentText();
+    const Status taken = m_session->grasp(effector.toStdString(), object.toStdString());
+    m_feedback->setText(taken.ok() ? tr("%1 holds %2").arg(effector, object)
+                                   : tr("Refused: %1").arg(QString::fromStdString(taken.error())));
+}
+
+void TeleopPad::release() {
+    const QString effector = m_effector->currentText();
+    const std::string held = m_session->world().holding(effector.toStdString());
+    const Status released = m_session->release(effector.toStdString());
+    m_feedback->setText(released.ok()
+                            ? tr("%1 released %2").arg(effector, QString::fromStdString(held))
+                            : tr("Refused: %1").arg(QString::fromStdString(released.error())));
 }
 
 void TeleopPad::showPosition() {

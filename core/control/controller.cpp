@@ -51,6 +51,12 @@ void Controller::changed(const kb::Change &change) {
     m_observer.kbChanged(change);
 }
 
+void Controller::operatorEdited(const std::string &what) {
+    m_observer.operatorEdit(m_time, what);
+    handle(m_inference.evaluate());
+    reportFirings();
+}
+
 void Controller::queueOperatorInput(Signal input) {
     m_operator.push_back(std::move(input));
 }

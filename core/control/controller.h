@@ -59,6 +59,10 @@ public:
     // sends back to each action the interrupt trapped and restarts the clock.
     void interruptAll();
     void resumeAll();
+    // The operator edited the knowledge base or the world between two reactions: logged,
+    // and the rules see the edit now rather than at the next tick (a plan waiting for the
+    // operator has no next tick); what they request is handled as usual.
+    void operatorEdited(const std::string &what);
     bool interrupted() const { return m_interrupted; }
 
     const exec::Interpreter &interpreter() const { return *m_interpreter; }

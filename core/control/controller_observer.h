@@ -36,6 +36,9 @@ public:
         (void)time, (void)action, (void)cause, (void)reason;
     }
     virtual void operatorInput(double time, const exec::Signal &input) { (void)time, (void)input; }
+    // An edit the operator made outside the plan's signals (the KB view, the teleoperation
+    // pad's grasp and release), in words: "set male.position = (vec 0.5 0 0)".
+    virtual void operatorEdit(double time, const std::string &what) { (void)time, (void)what; }
 };
 
 } // namespace yalta::control

@@ -169,4 +169,11 @@ void TraceWriter::operatorInput(double time, const exec::Signal &input) {
     flushLine();
 }
 
+void TraceWriter::operatorEdit(double time, const std::string &what) {
+    startEvent("operator", time);
+    field("edit", what);
+    m_line += '}';
+    flushLine();
+}
+
 } // namespace yalta::control

@@ -34,6 +34,7 @@ public:
                const std::string &cause,
                const std::string &reason) override;
     void operatorInput(double time, const exec::Signal &input) override;
+    void operatorEdit(double time, const std::string &what) override;
     void end(const std::string &outcome,
              long long step,
              double time,

@@ -168,6 +168,13 @@ std::string World::holding(const std::string &name) const {
     return it == m_effectors.end() ? std::string() : it->second.held;
 }
 
+std::optional<Eigen::Vector3d> World::base(const std::string &name) const {
+    auto it = m_effectors.find(name);
+    if (it == m_effectors.end())
+        return std::nullopt;
+    return it->second.base;
+}
+
 std::string World::effectorProblem(const std::string &name) const {
     if (!m_kb.findObject(name))
         return "unknown object '" + name + "'";

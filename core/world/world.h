@@ -55,6 +55,8 @@ public:
 
     // The object an effector holds, "" if none.
     std::string holding(const std::string &effector) const;
+    // Where an effector's reach is measured from; none for a body that is no effector.
+    std::optional<Eigen::Vector3d> base(const std::string &effector) const;
 
     // What the world holds beside the knowledge base (time, bases, grasps, blockages,
     // running primitives, faults done), for a checkpoint (control.md §6): a world made

@@ -5,6 +5,10 @@ add_executable(yalta_monitor_tests
     run_fixture.h
     run_completion_test.cpp
     operator_controls_test.cpp
+    kb_view_test.cpp
+    world_view_test.cpp
+    teleop_grasp_test.cpp
+    rule_badges_test.cpp
 )
 target_link_libraries(yalta_monitor_tests PRIVATE
     yalta::studio_app yalta::monitor Qt6::Test GTest::gtest yalta::warnings)

@@ -1,0 +1,219 @@
+#include "monitor/world_canvas.h"
+
+#include "kb/knowledge_base.h"
+#include "monitor/run_session.h"
+#include "world/world.h"
+
+#include <QPaintEvent>
+#include <QPainter>
+#include <algorithm>
+#include <limits>
+#include <map>
+#include <set>
+
+namespace yalta::monitor {
+
+namespace {
+
+constexpr double kMargin = 8.0;  // px around each view
+constexpr double kTitle = 16.0;  // px for a view's title
+constexpr double kMinSpan = 0.4; // m: a lone body still gets some room around it
+
+std::optional<double> numberAt(const kb::KnowledgeBase &kb, const std::string &path) {
+    std::optional<exec::Value> v = kb.read(path);
+    if (v && std::holds_alternative<double>(*v))
+        return std::get<double>(*v);
+    return std::nullopt;
+}
+
+} // namespace
+
+WorldCanvas::WorldCanvas(RunSession *session, QWidget *parent)
+    : QWidget(parent)
+    , m_session(session) {
+    setToolTip(tr("The workcell from above (x-y) and from the side (x-z): effectors with their "
+                  "reach, bodies, grasp links and safety distances"));
+    setMinimumSize(200, 120);
+    m_repaint.setSingleShot(true);
+    m_repaint.setInterval(kRepaintMs);
+    connect(&m_repaint, &QTimer::timeout, this, qOverload<>(&QWidget::update));
+    auto mark = [this] {
+        if (!m_repaint.isActive())
+            m_repaint.start();
+    };
+    connect(session, &RunSession::kbEdited, this, mark);
+    connect(session, &RunSession::stateChanged, this, mark);
+}
+
+std::vector<WorldCanvas::Body> WorldCanvas::bodies() const {
+    const kb::KnowledgeBase &kb = m_session->kb();
+    world::World &world = m_session->world();
+    std::vector<Body> out;
+    for (const std::string &name : kb.objectNames()) {
+        std::optional<exec::Value> at = kb.read(name + ".position");
+        if (!at || !std::holds_alternative<exec::Vec3>(*at))
+            continue; // a container without a place (the cell) is the tree's, not the map's
+        Body b;
+        b.name = name;
+        b.position = std::get<exec::Vec3>(*at);
+        b.effector = kb.read(name + ".effector") == std::optional<exec::Value>(true);
+        b.safety = numberAt(kb, name + ".safety").value_or(0.0);
+        if (b.effector) {
+            b.holding = world.holding(name);
+            b.reach = numberAt(kb, name + ".reach").value_or(0.0);
+            if (std::optional<Eigen::Vector3d> base = world.base(name))
+                b.base = exec::Vec3{base->x(), base->y(), base->z()};
+            else
+                b.base = b.position;
+        }
+        out.push_back(std::move(b));
+    }
+    return out;
+}
+
+void WorldCanvas::layoutViews() {
+    const std::vector<Body> all = bodies();
+    if (!all.empty()) {
+        m_minX = m_minY = m_minZ = std::numeric_limits<double>::infinity();
+        m_maxX = m_maxY = m_maxZ = -std::numeric_limits<double>::infinity();
+        for (const Body &b : all) {
+            m_minX = std::min(m_minX, b.position.x), m_maxX = std::max(m_maxX, b.position.x);
+            m_minY = std::min(m_minY, b.position.y), m_maxY = std::max(m_maxY, b.position.y);
+            m_minZ = std::min(m_minZ, b.position.z), m_maxZ = std::max(m_maxZ, b.position.z);
+        }
+    }
+    // Room around the bodies for their labels; reach circles beyond it are clipped.
+    auto pad = [](double &lo, double &hi) {
+        const double span = std::max(hi - lo, kMinSpan);
+        const double mid = (lo + hi) / 2;
+        lo = mid - span * 0.65;
+        hi = mid + span * 0.65;
+    };
+    pad(m_minX, m_maxX);
+    pad(m_minY, m_maxY);
+    pad(m_minZ, m_maxZ);
+    const QRectF area = QRectF(rect()).adjusted(kMargin, kMargin, -kMargin, -kMargin);
+    const bool sideBySide = area.width() >= area.height() * 1.2;
+    if (sideBySide) {
+        const double w = (area.width() - kMargin) / 2;
+        m_top = QRectF(area.left(), area.top() + kTitle, w, area.height() - kTitle);
+        m_side = QRectF(area.left() + w + kMargin, area.top() + kTitle, w, area.height() - kTitle);
+    } else {
+        const double h = (area.height() - kMargin) / 2 - kTitle;
+        m_top = QRectF(area.left(), area.top() + kTitle, area.width(), h);
+        m_side = QRectF(area.left(), m_top.bottom() + kMargin + kTitle, area.width(), h);
+    }
+    const double spanX = m_maxX - m_minX;
+    m_scale =
+        std::max(1.0, std::min({m_top.width() / spanX, m_top.height() / (m_maxY - m_minY),
+                                m_side.width() / spanX, m_side.height() / (m_maxZ - m_minZ)}));
+}
+
+QPointF WorldCanvas::project(const exec::Vec3 &p, bool top) const {
+    const QRectF &r = top ? m_top : m_side;
+    // Centred in its view; up on the screen is +y from above and +z from the side.
+    const double midX = (m_minX + m_maxX) / 2;
+    const double midV = top ? (m_minY + m_maxY) / 2 : (m_minZ + m_maxZ) / 2;
+    const double v = top ? p.y : p.z;
+    return {r.center().x() + (p.x - midX) * m_scale, r.center().y() - (v - midV) * m_scale};
+}
+
+QPointF WorldCanvas::topPoint(const exec::Vec3 &p) const {
+    return project(p, true);
+}
+
+QPointF WorldCanvas::sidePoint(const exec::Vec3 &p) const {
+    return project(p, false);
+}
+
+void WorldCanvas::resizeEvent(QResizeEvent *event) {
+    QWidget::resizeEvent(event);
+    update();
+}
+
+void WorldCanvas::paintEvent(QPaintEvent *) {
+    layoutViews();
+    const std::vector<Body> all = bodies();
+    QPainter painter(this);
+    painter.setRenderHint(QPainter::Antialiasing);
+    painter.fillRect(rect(), palette().base());
+    paintView(painter, all, true, m_top);
+    paintView(painter, all, false, m_side);
+}
+
+void WorldCanvas::paintView(QPainter &painter,
+                            const std::vector<Body> &all,
+                            bool top,
+                            const QRectF &view) const {
+    const QPalette &pal = palette();
+    painter.setPen(pal.color(QPalette::Text));
+    painter.drawText(QRectF(view.left(), view.top() - kTitle, view.width(), kTitle),
+                     Qt::AlignLeft | Qt::AlignVCenter,
+                     top ? tr("From above (x-y)") : tr("From the side (x-z)"));
+    painter.setPen(QPen(pal.color(QPalette::Mid), 1));
+    painter.setBrush(Qt::NoBrush);
+    painter.drawRect(view);
+    painter.save();
+    painter.setClipRect(view);
+
+    // The axes through the origin, when it is in view.
+    const QPointF origin = project({0, 0, 0}, top);
+    painter.setPen(QPen(pal.color(QPalette::Midlight), 1, Qt::DotLine));
+    painter.drawLine(QPointF(view.left(), origin.y()), QPointF(view.right(), origin.y()));
+    painter.drawLine(QPointF(origin.x(), view.top()), QPointF(origin.x(), view.bottom()));
+
+    std::map<std::string, QPointF> at;
+    for (const Body &b : all)
+        at[b.name] = project(b.position, top);
+
+    for (const Body &b : all) {
+        if (b.effector && b.base && b.reach > 0) {
+            painter.setPen(QPen(QColor(70, 110, 200, 140), 1, Qt::DashLine));
+            painter.setBrush(Qt::NoBrush);
+            const double r = b.reach * m_scale;
+            painter.drawEllipse(project(*b.base, top), r, r);
+        }
+        if (b.safety > 0) {
+            painter.setPen(QPen(QColor(200, 40, 40, 170), 1, Qt::DashDotLine));
+            painter.setBrush(QColor(200, 40, 40, 25));
+            const double r = b.safety * m_scale;
+            painter.drawEllipse(at[b.name], r, r);
+        }
+    }
+    for (const Body &b : all)
+        if (!b.holding.empty() && at.count(b.holding)) {
+            painter.setPen(QPen(QColor(230, 130, 20), 2.5));
+            painter.drawLine(at[b.name], at[b.holding]);
+        }
+    std::set<std::string> held;
+    for (const Body &b : all)
+        if (!b.holding.empty())
+            held.insert(b.holding);
+    // Effectors last: an arm holding a part at the meeting place stays visible on top.
+    std::vector<const Body *> order;
+    for (const Body &b : all)
+        if (!b.effector)
+            order.push_back(&b);
+    for (const Body &b : all)
+        if (b.effector)
+            order.push_back(&b);
+    for (const Body *body : order) {
+        const Body &b = *body;
+        const QPointF p = at[b.name];
+        if (b.effector) {
+            painter.setPen(QPen(QColor(30, 60, 140), 1.5));
+            painter.setBrush(QColor(70, 110, 200));
+            painter.drawEllipse(p, 6, 6);
+        } else {
+            painter.setPen(QPen(pal.color(QPalette::Dark), 1));
+            painter.setBrush(held.count(b.name) ? QColor(240, 160, 40) : QColor(120, 170, 120));
+            painter.drawRect(QRectF(p.x() - 4, p.y() - 4, 8, 8));
+        }
+        painter.setPen(pal.color(QPalette::Text));
+        const QString label = QString::fromStdString(b.name);
+        painter.drawText(QPointF(p.x() + 8, p.y() - 6), label);
+    }
+    painter.restore();
+}
+
+} // namespace yalta::monitor
