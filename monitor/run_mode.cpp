@@ -62,6 +62,7 @@ RunMode::RunMode(std::unique_ptr<RunSession> session,
     window->tabifyDockWidget(m_traceDock, m_kbView);
     m_alarmDock->raise();
     window->resizeDocks({m_operatorDock}, {320}, Qt::Horizontal);
+    window->resizeDocks({m_operatorDock, m_worldView}, {480, 360}, Qt::Vertical);
     m_overlay->showAll();
     connect(m_alarmDock, &AlarmDock::nodeActivated, this, &RunMode::showNode);
 }

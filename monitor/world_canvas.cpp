@@ -76,10 +76,16 @@ void WorldCanvas::layoutViews() {
     if (!all.empty()) {
         m_minX = m_minY = m_minZ = std::numeric_limits<double>::infinity();
         m_maxX = m_maxY = m_maxZ = -std::numeric_limits<double>::infinity();
+        auto include = [this](const exec::Vec3 &p) {
+            m_minX = std::min(m_minX, p.x), m_maxX = std::max(m_maxX, p.x);
+            m_minY = std::min(m_minY, p.y), m_maxY = std::max(m_maxY, p.y);
+            m_minZ = std::min(m_minZ, p.z), m_maxZ = std::max(m_maxZ, p.z);
+        };
+        // The bases too: they do not move, so the scale stays put while the arms do.
         for (const Body &b : all) {
-            m_minX = std::min(m_minX, b.position.x), m_maxX = std::max(m_maxX, b.position.x);
-            m_minY = std::min(m_minY, b.position.y), m_maxY = std::max(m_maxY, b.position.y);
-            m_minZ = std::min(m_minZ, b.position.z), m_maxZ = std::max(m_maxZ, b.position.z);
+            include(b.position);
+            if (b.base)
+                include(*b.base);
         }
     }
     // Room around the bodies for their labels; reach circles beyond it are clipped.
@@ -209,9 +215,39 @@ void WorldCanvas::paintView(QPainter &painter,
             painter.setBrush(held.count(b.name) ? QColor(240, 160, 40) : QColor(120, 170, 120));
             painter.drawRect(QRectF(p.x() - 4, p.y() - 4, 8, 8));
         }
-        painter.setPen(pal.color(QPalette::Text));
-        const QString label = QString::fromStdString(b.name);
-        painter.drawText(QPointF(p.x() + 8, p.y() - 6), label);
+    }
+    // Labels last, each moved down below the ones it would cover (bodies at one place:
+    // the arms and their connectors at the meeting place).
+    painter.setPen(pal.color(QPalette::Text));
+    const QFontMetricsF metrics(painter.font());
+    // Bodies drawn at one point (two arms seen from the side) share one label.
+    std::vector<std::pair<QPointF, QStringList>> labels;
+    for (const Body *body : order) {
+        const QPointF p = at[body->name];
+        auto same = std::find_if(labels.begin(), labels.end(),
+                                 [&](const auto &l) { return QLineF(l.first, p).length() < 4.0; });
+        if (same == labels.end())
+            labels.push_back({p, {QString::fromStdString(body->name)}});
+        else
+            same->second << QString::fromStdString(body->name);
+    }
+    std::vector<QRectF> placed;
+    for (const auto &[p, names] : labels) {
+        const QString label = names.join(QStringLiteral(", "));
+        QRectF box(p.x() + 8, p.y() - 6 - metrics.ascent(), metrics.horizontalAdvance(label),
+                   metrics.height());
+        if (box.right() > view.right()) // near the right edge: the label goes to the left
+            box.moveRight(p.x() - 8);
+        for (bool moved = true; moved;) {
+            moved = false;
+            for (const QRectF &other : placed)
+                if (other.intersects(box)) {
+                    box.moveTop(other.bottom());
+                    moved = true;
+                }
+        }
+        placed.push_back(box);
+        painter.drawText(box, Qt::AlignLeft | Qt::AlignVCenter, label);
     }
     painter.restore();
 }
