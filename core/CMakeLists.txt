@@ -24,9 +24,11 @@ add_library(yalta_core STATIC
     control/embedded_run.cpp
     ${CMAKE_CURRENT_BINARY_DIR}/default_world.cpp
     control/environment_script.cpp
+    control/json_signal.cpp
     control/json_text.cpp
     control/scripted_environment.cpp
     control/scripted_run.cpp
+    control/trace_replay.cpp
     control/trace_writer.cpp
     exec/act_checkpoint.cpp
     exec/act_runner.cpp

@@ -5,12 +5,32 @@
 add_library(yalta_monitor STATIC
     alarm_dock.cpp
     alarm_dock.h
+    breakpoint_dock.cpp
+    breakpoint_dock.h
+    breakpoint_mark_item.cpp
+    breakpoint_mark_item.h
+    breakpoint_marks.cpp
+    breakpoint_marks.h
+    breakpoint_tool.cpp
+    breakpoint_tool.h
+    breakpoints.cpp
+    breakpoints.h
     composite_window.cpp
     composite_window.h
     composite_windows.cpp
     composite_windows.h
+    control_button_item.cpp
+    control_button_item.h
+    diagram_controls.cpp
+    diagram_controls.h
     operator_dock.cpp
     operator_dock.h
+    replay_dock.cpp
+    replay_dock.h
+    replay_mode.cpp
+    replay_mode.h
+    replay_session.cpp
+    replay_session.h
     run_mode.cpp
     run_mode.h
     run_node.cpp
@@ -19,6 +39,7 @@ add_library(yalta_monitor STATIC
     run_session.h
     run_tool_bar.cpp
     run_tool_bar.h
+    status_feed.h
     status_overlay.cpp
     status_overlay.h
     teleop_pad.cpp

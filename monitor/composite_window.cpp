@@ -2,7 +2,7 @@
 
 #include "editor/diagram/diagram_scene.h"
 #include "editor/diagram/diagram_view.h"
-#include "monitor/run_session.h"
+#include "monitor/status_feed.h"
 #include "monitor/status_overlay.h"
 
 #include <QLabel>
@@ -10,7 +10,7 @@
 
 namespace yalta::monitor {
 
-CompositeWindow::CompositeWindow(RunSession *session,
+CompositeWindow::CompositeWindow(StatusFeed *session,
                                  const QString &actId,
                                  const QString &instance,
                                  const lang::ClassDecl &cls,

@@ -16,7 +16,7 @@ class DiagramView;
 
 namespace yalta::monitor {
 
-class RunSession;
+class StatusFeed;
 class StatusOverlay;
 
 // The window of one running composite action (gui.md §3): its class body's diagram, with
@@ -26,7 +26,7 @@ class CompositeWindow : public QWidget {
     Q_OBJECT
 
 public:
-    CompositeWindow(RunSession *session,
+    CompositeWindow(StatusFeed *session,
                     const QString &actId,
                     const QString &instance,
                     const lang::ClassDecl &cls,

@@ -3,17 +3,17 @@
 #include "editor/diagram/diagram_scene.h"
 #include "monitor/composite_window.h"
 #include "monitor/run_node.h"
-#include "monitor/run_session.h"
+#include "monitor/status_feed.h"
 
 #include <QWidget>
 
 namespace yalta::monitor {
 
-CompositeWindows::CompositeWindows(RunSession *session, QWidget *windowParent, QObject *parent)
+CompositeWindows::CompositeWindows(StatusFeed *session, QWidget *windowParent, QObject *parent)
     : QObject(parent)
     , m_session(session)
     , m_windowParent(windowParent) {
-    connect(session, &RunSession::nodeStatusChanged, this, &CompositeWindows::statusChanged);
+    connect(session, &StatusFeed::nodeStatusChanged, this, &CompositeWindows::statusChanged);
 }
 
 CompositeWindow *CompositeWindows::window(const QString &actId) const {

@@ -11,7 +11,7 @@ class QWidget;
 namespace yalta::monitor {
 
 class CompositeWindow;
-class RunSession;
+class StatusFeed;
 
 // Opens a CompositeWindow when a composite action of the run starts (its act node turns
 // running), nested as deep as the plan goes, and marks it ended when the action is done
@@ -21,7 +21,7 @@ class CompositeWindows : public QObject {
     Q_OBJECT
 
 public:
-    CompositeWindows(RunSession *session, QWidget *windowParent, QObject *parent = nullptr);
+    CompositeWindows(StatusFeed *session, QWidget *windowParent, QObject *parent = nullptr);
 
     // The window of a composite act node's run-time id, or null if it never started.
     CompositeWindow *window(const QString &actId) const;
@@ -38,7 +38,7 @@ private:
     void statusChanged(const QString &runId, exec::NodeStatus status);
     CompositeWindow *open(const QString &actId);
 
-    RunSession *m_session;
+    StatusFeed *m_session;
     QWidget *m_windowParent;
     std::map<QString, CompositeWindow *> m_windows;
 };

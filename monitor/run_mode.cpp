@@ -4,8 +4,11 @@
 #include "editor/diagram/diagram_view.h"
 #include "editor/diagram/node_item.h"
 #include "monitor/alarm_dock.h"
+#include "monitor/breakpoint_dock.h"
+#include "monitor/breakpoint_tool.h"
 #include "monitor/composite_window.h"
 #include "monitor/composite_windows.h"
+#include "monitor/diagram_controls.h"
 #include "monitor/operator_dock.h"
 #include "monitor/run_session.h"
 #include "monitor/run_tool_bar.h"
@@ -32,7 +35,10 @@ RunMode::RunMode(std::unique_ptr<RunSession> session,
     , m_alarmDock(new AlarmDock(m_session.get(), window))
     , m_traceDock(new TraceDock(m_session.get(), window))
     , m_composites(new CompositeWindows(m_session.get(), window, this))
-    , m_follow(new QAction(tr("Follow"), this)) {
+    , m_follow(new QAction(tr("Follow"), this))
+    , m_breakpointTool(
+          new BreakpointTool(m_session.get(), window, mainScene, mainView, m_composites, this))
+    , m_diagramControls(new DiagramControls(m_session.get(), mainScene, QString(), this)) {
     m_follow->setObjectName(QStringLiteral("followAction"));
     m_follow->setCheckable(true);
     m_follow->setToolTip(tr("Scroll the diagram to each action that starts running"));
@@ -51,14 +57,21 @@ RunMode::RunMode(std::unique_ptr<RunSession> session,
     window->addDockWidget(Qt::BottomDockWidgetArea, m_alarmDock);
     window->addDockWidget(Qt::BottomDockWidgetArea, m_traceDock);
     window->tabifyDockWidget(m_alarmDock, m_traceDock);
+    window->tabifyDockWidget(m_alarmDock, m_breakpointTool->dock());
     m_alarmDock->raise();
     window->resizeDocks({m_operatorDock}, {320}, Qt::Horizontal);
     m_overlay->showAll();
     connect(m_alarmDock, &AlarmDock::nodeActivated, this, &RunMode::showNode);
+    connect(m_breakpointTool->dock(), &BreakpointDock::nodeActivated, this, &RunMode::showNode);
+    connect(m_composites, &CompositeWindows::windowOpened, this, [this](const QString &actId) {
+        new DiagramControls(m_session.get(), m_composites->window(actId)->scene(),
+                            actId + QLatin1Char(':'), m_composites->window(actId));
+    });
 }
 
 RunMode::~RunMode() {
     // The panels listen to the session: they go first.
+    delete m_breakpointTool;
     for (const auto &[id, w] : m_composites->windows())
         delete w;
     delete m_toolBar;

@@ -16,7 +16,9 @@ class DiagramView;
 namespace yalta::monitor {
 
 class AlarmDock;
+class BreakpointTool;
 class CompositeWindows;
+class DiagramControls;
 class OperatorDock;
 class RunSession;
 class RunToolBar;
@@ -44,6 +46,9 @@ public:
     AlarmDock *alarmDock() const { return m_alarmDock; }
     TraceDock *traceDock() const { return m_traceDock; }
     CompositeWindows *compositeWindows() const { return m_composites; }
+    BreakpointTool *breakpointTool() const { return m_breakpointTool; }
+    // The operator's buttons on the main diagram (each composite window has its own).
+    DiagramControls *diagramControls() const { return m_diagramControls; }
 
     // Selects the node of a run-time id where it is drawn and brings it into view.
     void showNode(const QString &runId);
@@ -63,6 +68,8 @@ private:
     TraceDock *m_traceDock;
     CompositeWindows *m_composites;
     QAction *m_follow;
+    BreakpointTool *m_breakpointTool;
+    DiagramControls *m_diagramControls;
 };
 
 } // namespace yalta::monitor

@@ -65,6 +65,7 @@ RunSession::~RunSession() = default;
 void RunSession::play() {
     if (completed() || m_controller->error())
         return;
+    m_pauseRequested = false;
     m_target = std::max(m_target, m_controller->time());
     m_wall.start();
     m_timer.start();
@@ -73,6 +74,7 @@ void RunSession::play() {
 
 void RunSession::pause() {
     m_timer.stop();
+    m_pauseRequested = true;
     emit stateChanged();
 }
 
@@ -135,7 +137,7 @@ bool RunSession::advanceUntil(double target, int limit, int budgetMs) {
         std::optional<double> next = m_controller->nextTime();
         if (!next || m_controller->error())
             return false;
-        if (*next > target)
+        if (*next > target || m_pauseRequested)
             return true;
         m_controller->advance();
     }
@@ -143,6 +145,7 @@ bool RunSession::advanceUntil(double target, int limit, int budgetMs) {
 }
 
 void RunSession::runUntil(double time) {
+    m_pauseRequested = false;
     advanceUntil(time, std::numeric_limits<int>::max(), 0);
     m_target = m_controller->time();
     emit stateChanged();

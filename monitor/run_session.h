@@ -4,10 +4,10 @@
 #include "control/scripted_environment.h"
 #include "exec/node_status.h"
 #include "kb/world_file.h"
+#include "monitor/status_feed.h"
 #include "util/result.h"
 
 #include <QElapsedTimer>
-#include <QObject>
 #include <QString>
 #include <QTimer>
 #include <memory>
@@ -23,7 +23,7 @@ namespace yalta::monitor {
 // kMaxAdvancesPerSlot advances and about kSlotBudgetMs of wall time) so the window never
 // freezes. The controller's and the interpreter's observer callbacks become Qt signals.
 // Operator commands are queued to the controller and delivered at the next reaction.
-class RunSession : public QObject,
+class RunSession : public StatusFeed,
                    private control::ControllerObserver,
                    private exec::InterpreterObserver {
     Q_OBJECT
@@ -41,7 +41,13 @@ public:
                                                       const std::string &scriptFile);
     ~RunSession() override;
 
-    const lang::Program &program() const { return *m_program; }
+    const lang::Program &program() const override { return *m_program; }
+    exec::NodeStatus nodeStatus(const std::string &runId) const override {
+        return m_controller->interpreter().status(runId);
+    }
+    int nodeIterations(const std::string &runId) const override {
+        return m_controller->interpreter().iterations(runId);
+    }
     const control::Controller &controller() const { return *m_controller; }
     kb::KnowledgeBase &kb() { return m_file.kb; }
     world::World &world() { return *m_world; }
@@ -83,8 +89,6 @@ public:
     std::string nodeOfAction(const std::string &action) const;
 
 signals:
-    void nodeStatusChanged(const QString &nodeId, yalta::exec::NodeStatus status);
-    void nodeIteration(const QString &nodeId, int iteration);
     // After every reaction, once the statuses of its nodes have been announced.
     void reacted(long long step, double time);
     void signalTraced(long long step, double time, const QString &direction, const QString &text);
@@ -142,6 +146,8 @@ private:
     QElapsedTimer m_wall; // since the last slot
     double m_speed = 1.0;
     double m_target = 0.0; // the simulated time the wall clock has reached
+    // pause() from inside a reaction (a breakpoint): the slot's loop stops after it.
+    bool m_pauseRequested = false;
     std::set<std::string> m_halted;
     std::set<std::string> m_manual;
 };

@@ -2,11 +2,11 @@
 
 #include "editor/diagram/diagram_scene.h"
 #include "editor/diagram/node_item.h"
-#include "monitor/run_session.h"
+#include "monitor/status_feed.h"
 
 namespace yalta::monitor {
 
-StatusOverlay::StatusOverlay(RunSession *session,
+StatusOverlay::StatusOverlay(StatusFeed *session,
                              editor::diagram::DiagramScene *scene,
                              QString prefix,
                              QObject *parent)
@@ -14,8 +14,8 @@ StatusOverlay::StatusOverlay(RunSession *session,
     , m_session(session)
     , m_scene(scene)
     , m_prefix(std::move(prefix)) {
-    connect(session, &RunSession::nodeStatusChanged, this, &StatusOverlay::statusChanged);
-    connect(session, &RunSession::nodeIteration, this, &StatusOverlay::iterationChanged);
+    connect(session, &StatusFeed::nodeStatusChanged, this, &StatusOverlay::statusChanged);
+    connect(session, &StatusFeed::nodeIteration, this, &StatusOverlay::iterationChanged);
     m_pulse.setInterval(kPulseMs);
     connect(&m_pulse, &QTimer::timeout, this, &StatusOverlay::beat);
 }
@@ -71,14 +71,14 @@ void StatusOverlay::iterationChanged(const QString &runId, int iteration) {
 }
 
 void StatusOverlay::showAll() {
-    const exec::Interpreter &interpreter = m_session->controller().interpreter();
     const std::string prefix = m_prefix.toStdString();
     for (editor::diagram::NodeItem *item : m_scene->nodeItems()) {
         const std::string runId = prefix + item->nodeId();
-        item->setStatus(interpreter.status(runId));
-        animate(item->nodeId(), interpreter.status(runId));
+        const exec::NodeStatus status = m_session->nodeStatus(runId);
+        item->setStatus(status);
+        animate(item->nodeId(), status);
         if (item->box().shape == editor::diagram::BoxShape::Tq)
-            item->setIteration(interpreter.iterations(runId));
+            item->setIteration(m_session->nodeIterations(runId));
     }
 }
 

@@ -14,7 +14,7 @@ class DiagramScene;
 
 namespace yalta::monitor {
 
-class RunSession;
+class StatusFeed;
 
 // Shows a run's statuses and loop counts on one diagram (semantics.md §7): the main
 // plan's (prefix "") or a composite body's (prefix "ACTID:", the run-time ids of that
@@ -28,7 +28,7 @@ class StatusOverlay : public QObject {
 public:
     static constexpr int kPulseMs = 400;
 
-    StatusOverlay(RunSession *session,
+    StatusOverlay(StatusFeed *session,
                   editor::diagram::DiagramScene *scene,
                   QString prefix,
                   QObject *parent = nullptr);
@@ -45,7 +45,7 @@ private:
     void animate(const std::string &localId, exec::NodeStatus status);
     void beat();
 
-    RunSession *m_session;
+    StatusFeed *m_session;
     editor::diagram::DiagramScene *m_scene;
     QString m_prefix;
     std::set<std::string> m_running; // the animated actions, by local id

@@ -5,6 +5,8 @@
 #include "app/studio/studio_options.h"
 #include "monitor/composite_window.h"
 #include "monitor/composite_windows.h"
+#include "monitor/replay_mode.h"
+#include "monitor/replay_session.h"
 #include "monitor/run_mode.h"
 #include "monitor/run_session.h"
 
@@ -80,6 +82,8 @@ int main(int argc, char **argv) {
     yalta::Status running = yalta::succeeded();
     if (opened.ok() && options.run)
         running = window.startRun(options.world, options.script);
+    else if (opened.ok() && !options.replay.empty())
+        running = window.startReplay(QFile::decodeName(options.replay.c_str()));
 
     if (screenshot) {
         for (const yalta::Status &status : {opened, running}) {
@@ -92,11 +96,17 @@ int main(int argc, char **argv) {
         // cli.md §4: with --run, the picture shows the run's end, reached as fast as possible.
         if (yalta::monitor::RunMode *run = window.runMode())
             run->session()->runToEnd();
+        if (yalta::monitor::ReplayMode *replay = window.replayMode())
+            replay->session()->seek(replay->session()->count());
         // Queued, so that the layout requests posted by show() are handled first.
         QTimer::singleShot(0, &window, [&window, &options] {
             QList<QWidget *> composites;
             if (yalta::monitor::RunMode *run = window.runMode())
                 for (const auto &[id, composite] : run->compositeWindows()->windows())
+                    if (composite->isVisible())
+                        composites.append(composite);
+            if (yalta::monitor::ReplayMode *replay = window.replayMode())
+                for (const auto &[id, composite] : replay->compositeWindows()->windows())
                     if (composite->isVisible())
                         composites.append(composite);
             const yalta::Status saved =
@@ -117,5 +127,7 @@ int main(int argc, char **argv) {
         QMessageBox::warning(&window, QObject::tr("Run"), QString::fromStdString(running.error()));
     else if (yalta::monitor::RunMode *run = window.runMode())
         run->session()->play();
+    else if (yalta::monitor::ReplayMode *replay = window.replayMode())
+        replay->session()->play();
     return QApplication::exec();
 }

@@ -9,6 +9,8 @@
 #include "editor/properties_dock.h"
 #include "editor/sync_rule_tool.h"
 #include "editor/text_view.h"
+#include "monitor/replay_mode.h"
+#include "monitor/replay_session.h"
 #include "monitor/run_mode.h"
 #include "monitor/run_session.h"
 
@@ -80,6 +82,7 @@ MainWindow::MainWindow(QWidget *parent)
 MainWindow::~MainWindow() {
     // Run mode's panels and overlay use the diagram, which dies with the children.
     delete m_runMode;
+    delete m_replayMode;
     // The document dies with the window's children, after this class's part: its undo
     // stack's last signals must not reach documentChanged() then.
     m_document->undoStack()->disconnect(this);
@@ -177,6 +180,15 @@ void MainWindow::createActions() {
     m_stopRunAction->setObjectName(QStringLiteral("stopRunAction"));
     m_stopRunAction->setStatusTip(tr("End the run and go back to editing"));
     m_stopRunAction->setEnabled(false);
+    runMenu->addSeparator();
+    m_replayAction =
+        runMenu->addAction(tr("&Replay Trace..."), this, &MainWindow::startReplayInteractively);
+    m_replayAction->setObjectName(QStringLiteral("replayAction"));
+    m_replayAction->setStatusTip(tr("Replay a trace written by yalta run on the diagram"));
+    QAction *stopReplayAction =
+        runMenu->addAction(tr("Leave Re&play"), this, &MainWindow::stopReplay);
+    stopReplayAction->setObjectName(QStringLiteral("stopReplayAction"));
+    stopReplayAction->setStatusTip(tr("Close the replay and go back to editing"));
 
     QMenu *helpMenu = menuBar()->addMenu(tr("&Help"));
     QAction *aboutAction = helpMenu->addAction(tr("&About YALTA Studio"), this, &MainWindow::about);
@@ -273,6 +285,49 @@ void MainWindow::startRunInteractively() {
     const Status started = startRun();
     if (!started.ok())
         QMessageBox::warning(this, tr("Run"), QString::fromStdString(started.error()));
+}
+
+Status MainWindow::startReplay(const QString &tracePath) {
+    if (m_runMode || m_replayMode)
+        return Status::failure("a run or a replay is already going on");
+    if (!m_document->syntaxOk() || m_document->errorCount() > 0)
+        return Status::failure("the plan has errors: fix them before replaying its trace");
+    Result<std::unique_ptr<monitor::ReplaySession>> session = monitor::ReplaySession::load(
+        std::make_shared<lang::Program>(m_document->program()), tracePath.toStdString());
+    if (!session.ok())
+        return Status::failure(session.error());
+    m_replayMode =
+        new monitor::ReplayMode(std::move(session).value(), this, m_diagramPane->scene());
+    showEditingPanels(false);
+    m_startRunAction->setEnabled(false);
+    return succeeded();
+}
+
+void MainWindow::stopReplay() {
+    if (!m_replayMode)
+        return;
+    delete m_replayMode;
+    m_replayMode = nullptr;
+    showEditingPanels(true);
+    m_startRunAction->setEnabled(true);
+}
+
+void MainWindow::startReplayInteractively() {
+    const QString path = QFileDialog::getOpenFileName(this, tr("Replay trace"), QString(),
+                                                      tr("Traces (*.jsonl);;All files (*)"));
+    if (path.isEmpty())
+        return;
+    const Status started = startReplay(path);
+    if (!started.ok())
+        QMessageBox::warning(this, tr("Replay trace"), QString::fromStdString(started.error()));
+}
+
+void MainWindow::showEditingPanels(bool shown) {
+    // The diagram is what the operator watches.
+    m_textView->setVisible(shown);
+    m_paletteDock->setVisible(shown);
+    m_propertiesDock->setVisible(shown);
+    m_diagnosticsDock->setVisible(shown);
 }
 
 void MainWindow::goToDiagnostic(int line, int column) {

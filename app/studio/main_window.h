@@ -20,8 +20,9 @@ class TextView;
 } // namespace yalta::editor
 
 namespace yalta::monitor {
+class ReplayMode;
 class RunMode;
-}
+} // namespace yalta::monitor
 
 namespace yalta::studio {
 
@@ -47,6 +48,11 @@ public:
     Status startRun(const std::string &world = {}, const std::string &script = {});
     void stopRun();
     monitor::RunMode *runMode() const { return m_runMode; }
+    // Replays a JSON Lines trace of the document's plan on the diagram (gui.md §3); the
+    // error says why the trace is refused, with its line.
+    Status startReplay(const QString &tracePath);
+    void stopReplay();
+    monitor::ReplayMode *replayMode() const { return m_replayMode; }
 
     // Restores geometry and dock layout. Not done by the constructor, so that screenshots
     // and tests get the default layout.
@@ -75,6 +81,9 @@ private:
     void documentChanged();
     void writeSettings() const;
     void startRunInteractively();
+    void startReplayInteractively();
+    // Run or replay: the editing panels step aside while the diagram shows statuses.
+    void showEditingPanels(bool shown);
 
     editor::PlanDocument *m_document;
     editor::TextView *m_textView;
@@ -89,6 +98,8 @@ private:
     QAction *m_startRunAction = nullptr;
     QAction *m_stopRunAction = nullptr;
     monitor::RunMode *m_runMode = nullptr;
+    QAction *m_replayAction = nullptr;
+    monitor::ReplayMode *m_replayMode = nullptr;
 };
 
 } // namespace yalta::studio

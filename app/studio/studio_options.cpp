@@ -51,6 +51,8 @@ Result<StudioOptions> parseStudioOptions(const std::vector<std::string> &args) {
             target = &options.script;
         else if (name == "--screenshot")
             target = &options.screenshot;
+        else if (name == "--replay")
+            target = &options.replay;
         if (target) {
             std::optional<std::string> value = takeValue(args, i, inlineValue, hasInlineValue);
             if (!value)
@@ -77,7 +79,7 @@ Result<StudioOptions> parseStudioOptions(const std::vector<std::string> &args) {
 
 std::string studioUsage() {
     return "Usage: yalta-studio [--run] [--world W.json] [--script S] [--screenshot OUT.png] "
-           "[FILE]";
+           "[--replay T.jsonl] [FILE]";
 }
 
 std::string studioHelp() {
@@ -90,6 +92,8 @@ std::string studioHelp() {
              "  --run               open FILE straight in Run mode (the monitor)\n"
              "  --world W.json      initial knowledge base and world of Run mode\n"
              "  --script S          environment script of Run mode, as for `yalta run`\n"
+             "  --replay T.jsonl    replay a trace of FILE written by `yalta run` on its diagram\n"
+             "                      (with --screenshot: as it is after the last reaction)\n"
              "  --screenshot OUT.png\n"
              "                      render the main window to OUT.png once laid out, and exit;\n"
              "                      works without a display (QT_QPA_PLATFORM=offscreen)\n"

@@ -18,6 +18,7 @@ struct StudioOptions {
     std::string world;      // --world W.json, for Run mode
     std::string script;     // --script S, for Run mode
     std::string screenshot; // --screenshot OUT.png: render the window there and exit
+    std::string replay;     // --replay T.jsonl: replay that trace of FILE on its diagram
 };
 
 // Parses the arguments after the program name. Accepts `--opt VALUE` and `--opt=VALUE`,

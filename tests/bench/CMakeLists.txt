@@ -18,6 +18,13 @@ if(NOT YALTA_CORE_ONLY)
     add_executable(yalta_bench_editor bench_editor.cpp plan_generator.cpp)
     target_link_libraries(yalta_bench_editor PRIVATE yalta::editor yalta::warnings
                           benchmark::benchmark)
+
+    # Run mode in the real main window (issue 6's figures): its own main, as above.
+    add_executable(yalta_bench_monitor bench_monitor.cpp plan_generator.cpp)
+    target_link_libraries(yalta_bench_monitor PRIVATE yalta::studio_app yalta::monitor Qt6::Test
+                          yalta::warnings benchmark::benchmark)
+    target_compile_definitions(yalta_bench_monitor PRIVATE
+                               YALTA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
 
 add_executable(yalta_bench_simulate bench_simulate.cpp)

@@ -20,6 +20,7 @@ add_executable(yalta_core_tests
     world_test.cpp
     kb_world_test.cpp
     simulate_test.cpp
+    trace_replay_test.cpp
 )
 target_link_libraries(yalta_core_tests PRIVATE yalta::core yalta::cli yalta::warnings
                       GTest::gtest GTest::gtest_main)

@@ -27,6 +27,14 @@ TEST(StudioOptionsTest, ReadsEveryOption) {
     EXPECT_EQ(options.value().screenshot, "out.png");
 }
 
+TEST(StudioOptionsTest, ReadsTheTraceToReplay) {
+    const Result<StudioOptions> options = parse({"plan.yalta", "--replay", "run.jsonl"});
+    ASSERT_TRUE(options.ok()) << options.error();
+    EXPECT_EQ(options.value().replay, "run.jsonl");
+    EXPECT_FALSE(options.value().run);
+    EXPECT_FALSE(parse({"plan.yalta", "--replay"}).ok());
+}
+
 TEST(StudioOptionsTest, HelpAndVersion) {
     EXPECT_TRUE(parse({"--help"}).value().help);
     EXPECT_TRUE(parse({"-h"}).value().help);
