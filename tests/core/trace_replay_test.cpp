@@ -56,8 +56,9 @@ TEST_P(GoldenReplay, reRunsToTheTracesOutputsAndChainsItsStatuses) {
             (void)fresh;
         }
     }
-    if (replay.value().outcome() == "completed")
+    if (replay.value().outcome() == "completed") {
         EXPECT_EQ(now["0"], exec::NodeStatus::Done);
+    }
 }
 
 INSTANTIATE_TEST_SUITE_P(Traces, GoldenReplay, testing::ValuesIn(goldenTraceFolders()), caseName);

@@ -40,7 +40,17 @@ SceneStatuses sceneStatuses(const editor::diagram::DiagramScene &scene) {
     return statuses;
 }
 
-class Replay : public RunFixture {
+class ReplayFixture : public RunFixture {
+protected:
+    // Opens the §4.1 plan in the editor only: a replay is not a run.
+    void openOnly() {
+        m_window = std::make_unique<studio::MainWindow>();
+        ASSERT_TRUE(m_window->openFile(kConnecteurs).ok());
+        m_window->show();
+    }
+};
+
+class Replay : public ReplayFixture {
 protected:
     // The trace of the document's plan as `yalta run` writes it, in the embedded world.
     std::string recordTrace() {
@@ -125,7 +135,7 @@ TEST_F(Replay, reachesTheLiveRunsStatusesAtEveryStepForwardAndBack) {
 }
 
 TEST_F(Replay, theTimelineDockStepsAndSeeksTheReplay) {
-    startFile(kConnecteurs);
+    openOnly();
     const QString tracePath = m_files.write(QStringLiteral("run.jsonl"), recordTrace());
     ASSERT_TRUE(m_window->startReplay(tracePath).ok());
     ReplayDock *dock = m_window->replayMode()->dock();
@@ -151,7 +161,7 @@ TEST_F(Replay, theTimelineDockStepsAndSeeksTheReplay) {
 }
 
 TEST_F(Replay, playingMovesOnAtTheTracesPaceUpToTheEnd) {
-    startFile(kConnecteurs);
+    openOnly();
     const QString tracePath = m_files.write(QStringLiteral("run.jsonl"), recordTrace());
     ASSERT_TRUE(m_window->startReplay(tracePath).ok());
     replay()->setSpeed(100.0);
@@ -165,10 +175,10 @@ TEST_F(Replay, playingMovesOnAtTheTracesPaceUpToTheEnd) {
     EXPECT_EQ(replay()->position(), replay()->count());
 }
 
-class ReplayRefused : public RunFixture {
+class ReplayRefused : public ReplayFixture {
 protected:
     std::string refusal(const std::string &trace) {
-        startFile(kConnecteurs);
+        openOnly();
         const Status started =
             m_window->startReplay(m_files.write(QStringLiteral("bad.jsonl"), trace));
         EXPECT_FALSE(started.ok());
