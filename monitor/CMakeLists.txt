@@ -5,18 +5,38 @@
 add_library(yalta_monitor STATIC
     alarm_dock.cpp
     alarm_dock.h
+    breakpoint_dock.cpp
+    breakpoint_dock.h
+    breakpoint_mark_item.cpp
+    breakpoint_mark_item.h
+    breakpoint_marks.cpp
+    breakpoint_marks.h
+    breakpoint_tool.cpp
+    breakpoint_tool.h
+    breakpoints.cpp
+    breakpoints.h
     composite_window.cpp
     composite_window.h
     composite_windows.cpp
     composite_windows.h
     kb_view.cpp
     kb_view.h
-    operator_dock.cpp
-    operator_dock.h
     rule_badge.cpp
     rule_badge.h
     rule_badges.cpp
     rule_badges.h
+    control_button_item.cpp
+    control_button_item.h
+    diagram_controls.cpp
+    diagram_controls.h
+    operator_dock.cpp
+    operator_dock.h
+    replay_dock.cpp
+    replay_dock.h
+    replay_mode.cpp
+    replay_mode.h
+    replay_session.cpp
+    replay_session.h
     run_mode.cpp
     run_mode.h
     resumed_ids.cpp
@@ -27,6 +47,7 @@ add_library(yalta_monitor STATIC
     run_session.h
     run_tool_bar.cpp
     run_tool_bar.h
+    status_feed.h
     status_overlay.cpp
     status_overlay.h
     teleop_pad.cpp

@@ -4,6 +4,7 @@
 #include "editor/diagram/diagram_view.h"
 #include "monitor/rule_badges.h"
 #include "monitor/run_session.h"
+#include "monitor/status_feed.h"
 #include "monitor/status_overlay.h"
 
 #include <QLabel>
@@ -11,7 +12,7 @@
 
 namespace yalta::monitor {
 
-CompositeWindow::CompositeWindow(RunSession *session,
+CompositeWindow::CompositeWindow(StatusFeed *session,
                                  const QString &actId,
                                  const QString &instance,
                                  const lang::ClassDecl &cls,

@@ -4,9 +4,12 @@
 #include "editor/diagram/diagram_view.h"
 #include "editor/diagram/node_item.h"
 #include "monitor/alarm_dock.h"
+#include "monitor/breakpoint_dock.h"
+#include "monitor/breakpoint_tool.h"
 #include "monitor/composite_window.h"
 #include "monitor/composite_windows.h"
 #include "monitor/kb_view.h"
+#include "monitor/diagram_controls.h"
 #include "monitor/operator_dock.h"
 #include "monitor/rule_badges.h"
 #include "monitor/run_session.h"
@@ -38,7 +41,10 @@ RunMode::RunMode(std::unique_ptr<RunSession> session,
     , m_kbView(new KbView(m_session.get(), window))
     , m_worldView(new WorldView(m_session.get(), window))
     , m_ruleBadges(new RuleBadges(m_session.get(), mainScene, QString(), this))
-    , m_follow(new QAction(tr("Follow"), this)) {
+    , m_follow(new QAction(tr("Follow"), this))
+    , m_breakpointTool(
+          new BreakpointTool(m_session.get(), window, mainScene, mainView, m_composites, this))
+    , m_diagramControls(new DiagramControls(m_session.get(), mainScene, QString(), this)) {
     m_follow->setObjectName(QStringLiteral("followAction"));
     m_follow->setCheckable(true);
     m_follow->setToolTip(tr("Scroll the diagram to each action that starts running"));
@@ -60,15 +66,22 @@ RunMode::RunMode(std::unique_ptr<RunSession> session,
     window->addDockWidget(Qt::RightDockWidgetArea, m_worldView);
     window->addDockWidget(Qt::BottomDockWidgetArea, m_kbView);
     window->tabifyDockWidget(m_traceDock, m_kbView);
+    window->tabifyDockWidget(m_alarmDock, m_breakpointTool->dock());
     m_alarmDock->raise();
     window->resizeDocks({m_operatorDock}, {320}, Qt::Horizontal);
     window->resizeDocks({m_operatorDock, m_worldView}, {480, 360}, Qt::Vertical);
     m_overlay->showAll();
     connect(m_alarmDock, &AlarmDock::nodeActivated, this, &RunMode::showNode);
+    connect(m_breakpointTool->dock(), &BreakpointDock::nodeActivated, this, &RunMode::showNode);
+    connect(m_composites, &CompositeWindows::windowOpened, this, [this](const QString &actId) {
+        new DiagramControls(m_session.get(), m_composites->window(actId)->scene(),
+                            actId + QLatin1Char(':'), m_composites->window(actId));
+    });
 }
 
 RunMode::~RunMode() {
     // The panels listen to the session: they go first.
+    delete m_breakpointTool;
     for (const auto &[id, w] : m_composites->windows())
         delete w;
     delete m_toolBar;

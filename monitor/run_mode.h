@@ -16,8 +16,10 @@ class DiagramView;
 namespace yalta::monitor {
 
 class AlarmDock;
+class BreakpointTool;
 class CompositeWindows;
 class KbView;
+class DiagramControls;
 class OperatorDock;
 class RuleBadges;
 class RunSession;
@@ -50,6 +52,9 @@ public:
     KbView *kbView() const { return m_kbView; }
     WorldView *worldView() const { return m_worldView; }
     RuleBadges *ruleBadges() const { return m_ruleBadges; } // the main diagram's
+    BreakpointTool *breakpointTool() const { return m_breakpointTool; }
+    // The operator's buttons on the main diagram (each composite window has its own).
+    DiagramControls *diagramControls() const { return m_diagramControls; }
 
     // Selects the node of a run-time id where it is drawn and brings it into view.
     void showNode(const QString &runId);
@@ -72,6 +77,8 @@ private:
     WorldView *m_worldView;
     RuleBadges *m_ruleBadges;
     QAction *m_follow;
+    BreakpointTool *m_breakpointTool;
+    DiagramControls *m_diagramControls;
 };
 
 } // namespace yalta::monitor

@@ -101,11 +101,11 @@ Status RunSession::saveCheckpoint(const std::string &path) const {
                                control::checkpointWorldText(m_file.kb, m_file.faults, *m_world));
 }
 
-exec::NodeStatus RunSession::status(const std::string &shownId) const {
+exec::NodeStatus RunSession::nodeStatus(const std::string &shownId) const {
     return m_controller->status(m_ids.original(shownId));
 }
 
-int RunSession::iterations(const std::string &shownId) const {
+int RunSession::nodeIterations(const std::string &shownId) const {
     return m_controller->iterations(m_ids.original(shownId));
 }
 
@@ -131,6 +131,7 @@ RunSession::~RunSession() = default;
 void RunSession::play() {
     if (completed() || m_controller->error())
         return;
+    m_pauseRequested = false;
     m_target = std::max(m_target, m_controller->time());
     m_wall.start();
     m_timer.start();
@@ -139,6 +140,7 @@ void RunSession::play() {
 
 void RunSession::pause() {
     m_timer.stop();
+    m_pauseRequested = true;
     emit stateChanged();
 }
 
@@ -201,7 +203,7 @@ bool RunSession::advanceUntil(double target, int limit, int budgetMs) {
         std::optional<double> next = m_controller->nextTime();
         if (!next || m_controller->error())
             return false;
-        if (*next > target)
+        if (*next > target || m_pauseRequested)
             return true;
         m_controller->advance();
     }
@@ -209,6 +211,7 @@ bool RunSession::advanceUntil(double target, int limit, int budgetMs) {
 }
 
 void RunSession::runUntil(double time) {
+    m_pauseRequested = false;
     advanceUntil(time, std::numeric_limits<int>::max(), 0);
     m_target = m_controller->time();
     emit stateChanged();

@@ -5,10 +5,10 @@
 #include "exec/node_status.h"
 #include "kb/world_file.h"
 #include "monitor/resumed_ids.h"
+#include "monitor/status_feed.h"
 #include "util/result.h"
 
 #include <QElapsedTimer>
-#include <QObject>
 #include <QString>
 #include <QTimer>
 #include <memory>
@@ -26,7 +26,7 @@ namespace yalta::monitor {
 // kMaxAdvancesPerSlot advances and about kSlotBudgetMs of wall time) so the window never
 // freezes. The controller's and the interpreter's observer callbacks become Qt signals.
 // Operator commands are queued to the controller and delivered at the next reaction.
-class RunSession : public QObject,
+class RunSession : public StatusFeed,
                    private control::ControllerObserver,
                    private exec::InterpreterObserver {
     Q_OBJECT
@@ -46,17 +46,18 @@ public:
                                                       const std::string &scriptFile);
     ~RunSession() override;
 
-    const lang::Program &program() const { return *m_program; }
+    const lang::Program &program() const override { return *m_program; }
     // The run continues a checkpoint: exactly, or in recovery.
     std::optional<exec::ResumeMode> resumed() const { return m_resumed; }
     // Between reactions: writes the run as a checkpoint, `path` (C.yalta) and the KB and
     // world beside it (C.world.json), each atomically; the error says why not.
     Status saveCheckpoint(const std::string &path) const;
-    // A node's status and loop count by the id it has in program() (a resumed run's nodes
-    // are reported by their original ids: the session translates), and the shown id of an
-    // id the controller reports.
-    exec::NodeStatus status(const std::string &shownId) const;
-    int iterations(const std::string &shownId) const;
+    // A node's status and loop count by the id it has in program(): a resumed run's nodes
+    // are reported by their original ids (the session translates), a backup plan's with
+    // its name as a prefix.
+    exec::NodeStatus nodeStatus(const std::string &runId) const override;
+    int nodeIterations(const std::string &runId) const override;
+    // The id in program() of an id the controller reports.
     std::string shownId(const std::string &runId) const { return m_ids.shown(runId); }
     const control::Controller &controller() const { return *m_controller; }
     kb::KnowledgeBase &kb() { return m_file.kb; }
@@ -121,8 +122,6 @@ public:
     std::string nodeOfAction(const std::string &action) const;
 
 signals:
-    void nodeStatusChanged(const QString &nodeId, yalta::exec::NodeStatus status);
-    void nodeIteration(const QString &nodeId, int iteration);
     // After every reaction, once the statuses of its nodes have been announced.
     void reacted(long long step, double time);
     void signalTraced(long long step, double time, const QString &direction, const QString &text);
@@ -187,6 +186,8 @@ private:
     QElapsedTimer m_wall; // since the last slot
     double m_speed = 1.0;
     double m_target = 0.0; // the simulated time the wall clock has reached
+    // pause() from inside a reaction (a breakpoint): the slot's loop stops after it.
+    bool m_pauseRequested = false;
     std::set<std::string> m_halted;
     std::set<std::string> m_manual;
 };

@@ -28,8 +28,9 @@ class ThemeChooser;
 } // namespace yalta::editor
 
 namespace yalta::monitor {
+class ReplayMode;
 class RunMode;
-}
+} // namespace yalta::monitor
 
 namespace yalta::simulation {
 class SimulationDock;
@@ -69,6 +70,11 @@ public:
     Status startRun(const std::string &world = {}, const std::string &script = {});
     void stopRun();
     monitor::RunMode *runMode() const { return m_runMode; }
+    // Replays a JSON Lines trace of the document's plan on the diagram (gui.md §3); the
+    // error says why the trace is refused, with its line.
+    Status startReplay(const QString &tracePath);
+    void stopReplay();
+    monitor::ReplayMode *replayMode() const { return m_replayMode; }
 
     // Restores geometry, dock layout and theme. Not done by the constructor, so that
     // screenshots and tests get the default layout.
@@ -109,6 +115,9 @@ private:
     void writeSettings() const;
     void startRunInteractively();
     void saveRunCheckpoint();
+    void startReplayInteractively();
+    // Run or replay: the editing panels step aside while the diagram shows statuses.
+    void showEditingPanels(bool shown);
 
     editor::PlanDocument *m_document;
     editor::TextPane *m_textPane;
@@ -134,6 +143,8 @@ private:
     editor::DiagramTabs *m_diagramTabs = nullptr;
     editor::ClassLibraryDock *m_classLibraryDock = nullptr;
     editor::DeclarationsDock *m_declarationsDock = nullptr;
+    QAction *m_replayAction = nullptr;
+    monitor::ReplayMode *m_replayMode = nullptr;
 };
 
 } // namespace yalta::studio
