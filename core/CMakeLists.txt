@@ -24,6 +24,7 @@ add_library(yalta_core STATIC
     control/controller.cpp
     control/controller_backups.cpp
     control/controller_checkpoint.cpp
+    control/controller_edit.cpp
     control/embedded_run.cpp
     ${CMAKE_CURRENT_BINARY_DIR}/default_world.cpp
     control/environment_script.cpp
@@ -46,6 +47,7 @@ add_library(yalta_core STATIC
     exec/graph_runtime.cpp
     exec/interpreter.cpp
     exec/node_status.cpp
+    exec/plan_diff.cpp
     exec/plan_edit.cpp
     exec/sexpr_codec.cpp
     exec/signal.cpp

@@ -59,6 +59,7 @@ ClassLibraryDock::ClassLibraryDock(PlanDocument *document, QWidget *parent)
     auto *layout = new QVBoxLayout(content);
     layout->setContentsMargins(2, 2, 2, 2);
     m_list->setObjectName(QStringLiteral("classList"));
+    m_list->setToolTip(tr("The plan's action classes: select one to edit its fields"));
     layout->addWidget(m_list);
 
     // Two rows of two: the dock shares the narrow left column with the palette.
@@ -79,6 +80,7 @@ ClassLibraryDock::ClassLibraryDock(PlanDocument *document, QWidget *parent)
 
     auto *form = new QFormLayout;
     m_kind->setObjectName(QStringLiteral("classKindCombo"));
+    m_kind->setToolTip(tr("The class's kind: atomic, continuous or composite"));
     for (lang::ClassKind kind : kKinds)
         m_kind->addItem(QString::fromLatin1(lang::classKindName(kind)));
     form->addRow(tr("Kind"), m_kind);

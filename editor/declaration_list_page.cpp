@@ -65,6 +65,7 @@ DeclarationListPage::DeclarationListPage(PlanDocument *document,
         connect(m_scope, &QComboBox::activated, this, &DeclarationListPage::reload);
     }
     m_list->setObjectName(QStringLiteral("declarationList"));
+    m_list->setToolTip(tr("The declarations of this kind; double-click one to edit it"));
     layout->addWidget(m_list);
     auto *buttons = new QHBoxLayout;
     const auto button = [&](const QString &label, const QString &tip, auto slot) {

@@ -29,6 +29,8 @@ add_library(yalta_monitor STATIC
     control_button_item.h
     diagram_controls.cpp
     diagram_controls.h
+    online_edit.cpp
+    online_edit.h
     operator_dock.cpp
     operator_dock.h
     replay_dock.cpp

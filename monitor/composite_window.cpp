@@ -23,7 +23,10 @@ CompositeWindow::CompositeWindow(StatusFeed *session,
     , m_scene(new editor::diagram::DiagramScene(this))
     , m_view(new editor::diagram::DiagramView(m_scene, this))
     , m_overlay(new StatusOverlay(session, m_scene, actId + QLatin1Char(':'), this))
-    , m_rules(new RuleBadges(session, m_scene, actId + QLatin1Char(':'), this))
+    // Rules fire in a live run only; a replay's feed has no rules to show.
+    , m_rules(qobject_cast<RunSession *>(session) ? new RuleBadges(
+                  qobject_cast<RunSession *>(session), m_scene, actId + QLatin1Char(':'), this)
+                                                  : nullptr)
     , m_header(new QLabel(this)) {
     setObjectName(QStringLiteral("compositeWindow_") + actId);
     setWindowTitle(
@@ -35,7 +38,8 @@ CompositeWindow::CompositeWindow(StatusFeed *session,
     layout->addWidget(m_view);
     m_scene->showTerm(*cls.body, session->program(), &cls);
     m_overlay->showAll();
-    m_rules->showAll();
+    if (m_rules)
+        m_rules->showAll();
     resize(520, 360);
     m_view->fitToWindow();
     setEnded(false);

@@ -37,7 +37,7 @@ public:
     const QString &actId() const { return m_actId; }
     editor::diagram::DiagramScene *scene() const { return m_scene; }
     editor::diagram::DiagramView *view() const { return m_view; }
-    RuleBadges *ruleBadges() const { return m_rules; }
+    RuleBadges *ruleBadges() const { return m_rules; } // null in a replay
     bool ended() const { return m_ended; }
     void setEnded(bool ended);
 

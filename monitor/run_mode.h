@@ -60,6 +60,8 @@ public:
     void showNode(const QString &runId);
     // Checked: the main view scrolls to each action of the main plan that starts running.
     QAction *followAction() const { return m_follow; }
+    // The statuses on the main diagram.
+    StatusOverlay *statusOverlay() const { return m_overlay; }
 
 private:
     std::unique_ptr<RunSession> m_session;

@@ -3,8 +3,8 @@
 #include "control/embedded_run.h"
 #include "control/environment_script.h"
 #include "control/world_checkpoint.h"
-#include "lang/printer.h"
 #include "kb/value_text.h"
+#include "lang/printer.h"
 #include "util/files.h"
 #include "world/primitive_call.h"
 
@@ -85,6 +85,12 @@ Status RunSession::resume() {
     m_resumed = mode.value();
     m_target = m_controller->time();
     return succeeded();
+}
+
+exec::EditVerdict RunSession::applyEdit(const exec::PlanEdit &edit) {
+    exec::EditVerdict verdict = m_controller->applyEdit(edit);
+    emit stateChanged();
+    return verdict;
 }
 
 Status RunSession::saveCheckpoint(const std::string &path) const {

@@ -57,6 +57,9 @@ public:
     // its name as a prefix.
     exec::NodeStatus nodeStatus(const std::string &runId) const override;
     int nodeIterations(const std::string &runId) const override;
+    // Online modification (semantics.md §9), between reactions: the controller verifies and
+    // applies it; program() is the edited plan afterwards.
+    exec::EditVerdict applyEdit(const exec::PlanEdit &edit);
     // The id in program() of an id the controller reports.
     std::string shownId(const std::string &runId) const { return m_ids.shown(runId); }
     const control::Controller &controller() const { return *m_controller; }

@@ -74,6 +74,8 @@ SimulationDock::SimulationDock(editor::PlanDocument *document,
     m_exportAction->setEnabled(false);
 
     m_witness->setObjectName(QStringLiteral("simulationWitness"));
+    m_witness->setToolTip(tr("The witness of the search (alternative -> branch, durations), "
+                             "or why each explored choice failed"));
     m_status->setObjectName(QStringLiteral("simulationStatus"));
     m_status->setWordWrap(true);
     m_status->setTextInteractionFlags(Qt::TextSelectableByMouse);

@@ -1,8 +1,8 @@
 #include "app/studio/main_window.h"
 
-#include "editor/diagnostic_badges.h"
 #include "editor/class_library_dock.h"
 #include "editor/declarations_dock.h"
+#include "editor/diagnostic_badges.h"
 #include "editor/diagnostics_dock.h"
 #include "editor/diagram/diagram_view.h"
 #include "editor/diagram_keyboard.h"
@@ -18,6 +18,7 @@
 #include "editor/text_pane.h"
 #include "editor/text_view.h"
 #include "editor/theme_chooser.h"
+#include "monitor/online_edit.h"
 #include "monitor/replay_mode.h"
 #include "monitor/replay_session.h"
 #include "monitor/run_mode.h"
@@ -27,6 +28,7 @@
 #include <QAction>
 #include <QApplication>
 #include <QCloseEvent>
+#include <QDockWidget>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QLabel>
@@ -242,8 +244,12 @@ void MainWindow::createActions() {
     paletteAction->setText(tr("P&alette"));
     paletteAction->setStatusTip(tr("Show or hide the palette"));
     viewMenu->addAction(paletteAction);
-    viewMenu->addAction(m_classLibraryDock->toggleViewAction());
-    viewMenu->addAction(m_declarationsDock->toggleViewAction());
+    for (auto [dock, text] :
+         {std::pair{static_cast<QDockWidget *>(m_classLibraryDock), tr("Class &Library")},
+          std::pair{static_cast<QDockWidget *>(m_declarationsDock), tr("D&eclarations")}}) {
+        dock->toggleViewAction()->setText(text);
+        viewMenu->addAction(dock->toggleViewAction());
+    }
     viewMenu->addSeparator();
     viewMenu->addAction(m_diagramPane->fitAction());
     viewMenu->addAction(m_diagramPane->zoomInAction());
@@ -270,6 +276,19 @@ void MainWindow::createActions() {
         tr("Save the run, its knowledge base and world, to continue it later: open the "
            "checkpoint and start Run mode with the world file saved beside it"));
     m_saveCheckpointAction->setEnabled(false);
+    m_editRunAction = runMenu->addAction(tr("&Edit Running Plan"));
+    m_editRunAction->setObjectName(QStringLiteral("editRunAction"));
+    m_editRunAction->setCheckable(true);
+    m_editRunAction->setStatusTip(tr("Pause the run and edit the parts of the plan that have "
+                                     "not started (the rest is greyed); uncheck to cancel"));
+    m_editRunAction->setEnabled(false);
+    connect(m_editRunAction, &QAction::toggled, this, &MainWindow::editRunningPlan);
+    m_applyRunEditAction =
+        runMenu->addAction(tr("&Apply Edit to Run"), this, &MainWindow::applyRunEdit);
+    m_applyRunEditAction->setObjectName(QStringLiteral("applyRunEditAction"));
+    m_applyRunEditAction->setStatusTip(
+        tr("Verify the edit (semantics.md §9) and have the run take it, or say why not"));
+    m_applyRunEditAction->setEnabled(false);
 
     runMenu->addSeparator();
     m_replayAction =
@@ -282,6 +301,7 @@ void MainWindow::createActions() {
     stopReplayAction->setStatusTip(tr("Close the replay and go back to editing"));
     QMenu *simulateMenu = menuBar()->addMenu(tr("&Simulate"));
     QAction *simulationViewAction = m_simulationDock->toggleViewAction();
+    simulationViewAction->setText(tr("Simulation &View"));
     simulationViewAction->setStatusTip(tr("Show or hide the Simulation view"));
     simulateMenu->addAction(simulationViewAction);
     simulateMenu->addSeparator();
@@ -388,32 +408,52 @@ Status MainWindow::startRun(const std::string &world, const std::string &script)
         return Status::failure(session.error());
     m_runMode = new monitor::RunMode(std::move(session).value(), this, m_diagramPane->scene(),
                                      m_diagramPane->view());
-    // The editing panels step aside: the diagram is what the operator watches.
+    m_onlineEdit = new monitor::OnlineEdit(m_runMode->session(), m_document, m_diagramPane->scene(),
+                                           m_runMode->statusOverlay(), m_runMode);
+    connect(m_onlineEdit, &monitor::OnlineEdit::activeChanged, this, [this](bool active) {
+        m_editRunAction->setChecked(active);
+        m_applyRunEditAction->setEnabled(active);
+        showEditingPanels(active);
+    });
     m_diagramTabs->setCurrentIndex(0);
-    m_classLibraryDock->hide();
-    m_declarationsDock->hide();
-    m_textPane->hide();
-    m_paletteDock->hide();
-    m_propertiesDock->hide();
-    m_diagnosticsDock->hide();
+    showEditingPanels(false);
     m_startRunAction->setEnabled(false);
-    m_stopRunAction->setEnabled(true);
-    m_saveCheckpointAction->setEnabled(true);
+    for (QAction *action : {m_stopRunAction, m_saveCheckpointAction, m_editRunAction})
+        action->setEnabled(true);
     return succeeded();
 }
 
 void MainWindow::stopRun() {
-    delete m_runMode;
+    delete m_runMode; // and its OnlineEdit
     m_runMode = nullptr;
-    m_textPane->show();
-    m_classLibraryDock->show();
-    m_declarationsDock->show();
-    m_paletteDock->show();
-    m_propertiesDock->show();
-    m_diagnosticsDock->show();
+    m_onlineEdit = nullptr;
+    showEditingPanels(true);
     m_startRunAction->setEnabled(true);
-    m_stopRunAction->setEnabled(false);
-    m_saveCheckpointAction->setEnabled(false);
+    for (QAction *action :
+         {m_stopRunAction, m_saveCheckpointAction, m_editRunAction, m_applyRunEditAction})
+        action->setEnabled(false);
+    m_editRunAction->setChecked(false);
+}
+
+void MainWindow::editRunningPlan(bool on) {
+    if (!m_onlineEdit || on == m_onlineEdit->active())
+        return;
+    if (on)
+        m_onlineEdit->begin();
+    else
+        m_onlineEdit->cancel();
+}
+
+void MainWindow::applyRunEdit() {
+    if (!m_onlineEdit)
+        return;
+    const Result<std::string> applied = m_onlineEdit->apply();
+    if (applied.ok())
+        statusBar()->showMessage(
+            tr("Edit applied to the run: %1").arg(QString::fromStdString(applied.value())), 5000);
+    else
+        QMessageBox::warning(this, tr("Apply edit to the run"),
+                             QString::fromStdString(applied.error()));
 }
 
 void MainWindow::saveRunCheckpoint() {
@@ -475,10 +515,10 @@ void MainWindow::startReplayInteractively() {
 
 void MainWindow::showEditingPanels(bool shown) {
     // The diagram is what the operator watches.
-    m_textView->setVisible(shown);
-    m_paletteDock->setVisible(shown);
-    m_propertiesDock->setVisible(shown);
-    m_diagnosticsDock->setVisible(shown);
+    for (QWidget *panel : std::initializer_list<QWidget *>{m_textPane, m_paletteDock,
+                                                           m_propertiesDock, m_diagnosticsDock,
+                                                           m_classLibraryDock, m_declarationsDock})
+        panel->setVisible(shown);
 }
 
 void MainWindow::goToDiagnostic(int line, int column) {

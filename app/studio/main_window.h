@@ -28,6 +28,7 @@ class ThemeChooser;
 } // namespace yalta::editor
 
 namespace yalta::monitor {
+class OnlineEdit;
 class ReplayMode;
 class RunMode;
 } // namespace yalta::monitor
@@ -115,6 +116,8 @@ private:
     void writeSettings() const;
     void startRunInteractively();
     void saveRunCheckpoint();
+    void editRunningPlan(bool on);
+    void applyRunEdit();
     void startReplayInteractively();
     // Run or replay: the editing panels step aside while the diagram shows statuses.
     void showEditingPanels(bool shown);
@@ -139,6 +142,9 @@ private:
     QAction *m_startRunAction = nullptr;
     QAction *m_stopRunAction = nullptr;
     QAction *m_saveCheckpointAction = nullptr;
+    QAction *m_editRunAction = nullptr;
+    QAction *m_applyRunEditAction = nullptr;
+    monitor::OnlineEdit *m_onlineEdit = nullptr; // Run mode's, while it lasts
     monitor::RunMode *m_runMode = nullptr;
     editor::DiagramTabs *m_diagramTabs = nullptr;
     editor::ClassLibraryDock *m_classLibraryDock = nullptr;

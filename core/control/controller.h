@@ -65,6 +65,10 @@ public:
     void operatorEdited(const std::string &what);
     bool interrupted() const { return m_interrupted; }
 
+    // Online modification of the main plan (semantics.md §9): would the edit be accepted,
+    // and the edit itself, logged as the operator's when accepted (controller_edit.cpp).
+    exec::EditVerdict verifyEdit(const exec::PlanEdit &edit) const;
+    exec::EditVerdict applyEdit(const exec::PlanEdit &edit);
     // The main plan's interpreter.
     const exec::Interpreter &interpreter() const { return *m_runs.front()->interpreter; }
     // The interpreters' per-node status and loop reports (the monitor's diagram listens);

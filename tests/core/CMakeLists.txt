@@ -14,6 +14,7 @@ add_executable(yalta_core_tests
     controller_test.cpp
     golden_trace_test.cpp
     scripted_run_test.cpp
+    plan_diff_test.cpp
     plan_edit_test.cpp
     kb_test.cpp
     world_checkpoint_test.cpp

@@ -16,6 +16,7 @@
 #include <QMenuBar>
 #include <QPlainTextEdit>
 #include <QStatusBar>
+#include <QTabBar>
 #include <QUndoStack>
 #include <functional>
 #include <gtest/gtest.h>
@@ -162,6 +163,7 @@ TEST(MainWindowFilesTest, EveryControlHasATooltip) {
         const bool part = qobject_cast<QComboBox *>(widget->parentWidget())
                           || qobject_cast<QLineEdit *>(widget->parentWidget())
                           || qobject_cast<QAbstractSpinBox *>(widget->parentWidget())
+                          || qobject_cast<QTabBar *>(widget->parentWidget())
                           || widget->objectName().startsWith(QStringLiteral("qt_"));
         if (control && !part && widget->toolTip().isEmpty())
             missing.append(QStringLiteral("%1 %2").arg(

@@ -7,6 +7,7 @@ add_executable(yalta_monitor_tests
     operator_controls_test.cpp
     backup_window_test.cpp
     run_checkpoint_test.cpp
+    online_edit_test.cpp
     kb_view_test.cpp
     world_view_test.cpp
     teleop_grasp_test.cpp
