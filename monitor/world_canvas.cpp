@@ -238,6 +238,8 @@ void WorldCanvas::paintView(QPainter &painter,
                    metrics.height());
         if (box.right() > view.right()) // near the right edge: the label goes to the left
             box.moveRight(p.x() - 8);
+        if (box.left() < view.left()) // a long label in a narrow view: kept whole, inside
+            box.moveLeft(view.left());
         for (bool moved = true; moved;) {
             moved = false;
             for (const QRectF &other : placed)

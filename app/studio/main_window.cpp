@@ -515,9 +515,9 @@ void MainWindow::startReplayInteractively() {
 
 void MainWindow::showEditingPanels(bool shown) {
     // The diagram is what the operator watches.
-    for (QWidget *panel : std::initializer_list<QWidget *>{m_textPane, m_paletteDock,
-                                                           m_propertiesDock, m_diagnosticsDock,
-                                                           m_classLibraryDock, m_declarationsDock})
+    for (QWidget *panel : std::initializer_list<QWidget *>{
+             m_textPane, m_paletteDock, m_propertiesDock, m_diagnosticsDock, m_classLibraryDock,
+             m_declarationsDock, m_simulationDock})
         panel->setVisible(shown);
 }
 
