@@ -18,24 +18,10 @@ using nlohmann::json;
 namespace {
 
 // Once the arm holds the connector, a plan-wide rule sends it back home by a backup plan
-// that first waits for the operator's event `clear`.
-const char *kPlan = R"((relation free 1)
-(relation holds 2)
-(event clear "the operator says the way home is clear")
-(class aller (kind atomic) (params effecteur ou) (duration 0.5 4)
-  (primitive move (effector effecteur) (target ou)))
-(class prendre (kind atomic) (params effecteur quoi) (duration 0 5)
-  (primitive grasp (effector effecteur) (object quoi))
-  (pre (free effecteur)) (effects (add (holds effecteur quoi)) (del (free effecteur))))
-(class repli (kind composite)
-  (action retour aller (effecteur "bras1") (ou (vec 0 0 0)))
-  (body (seq (react clear) (act ActAtom retour))))
-(action go aller (effecteur "bras1") (ou (vec 0.5 0 0)))
-(action take prendre (effecteur "bras1") (quoi "male"))
-(action home repli)
-(rule secours (when (holds "bras1" "male")) (then (backup home)))
-(plan fetch (params) (seq (act ActAtom go) (act ActAtom take)))
-)";
+// that first waits for the operator's event `clear` (tests/data/backup_home.yalta).
+std::string backupPlan() {
+    return readText(sourceDir() / "tests" / "data" / "backup_home.yalta");
+}
 
 const char *kWorld = R"({"classes": {"arm": {}, "thing": {}},
   "objects": {"bras1": {"class": "arm", "effector": true, "position": [0, 0, 0],
@@ -50,7 +36,7 @@ struct Traced {
 };
 
 Traced runWith(const std::string &script) {
-    lang::Analysis analysis = lang::analyze(kPlan);
+    lang::Analysis analysis = lang::analyze(backupPlan());
     EXPECT_FALSE(lang::hasErrors(analysis.diagnostics)) << describe(analysis.diagnostics);
     Result<kb::WorldFile> world = kb::readWorldFile(kWorld);
     EXPECT_TRUE(world) << (world ? "" : world.error());
@@ -127,7 +113,7 @@ TEST(BackupPlan, aBackupWaitingForTheOperatorStallsTheRunAndSaysWhatItWaitsFor) 
 }
 
 TEST(BackupPlan, theControllerNamesItsBackupsAndReportsTheirStatusesPrefixed) {
-    lang::Analysis analysis = lang::analyze(kPlan);
+    lang::Analysis analysis = lang::analyze(backupPlan());
     ASSERT_FALSE(lang::hasErrors(analysis.diagnostics));
     Result<kb::WorldFile> file = kb::readWorldFile(kWorld);
     ASSERT_TRUE(file);

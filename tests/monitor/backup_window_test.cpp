@@ -10,34 +10,11 @@
 
 namespace yalta::monitor::test {
 
-namespace {
-
-// Once the arm holds the connector, a plan-wide rule sends it home by the backup plan
-// `home`, which first waits for the operator's event `clear`.
-const char *kBackupPlan = R"((relation free 1)
-(relation holds 2)
-(event clear "the way home is clear")
-(class aller (kind atomic) (params effecteur ou) (duration 0.5 4)
-  (primitive move (effector effecteur) (target ou)))
-(class prendre (kind atomic) (params effecteur quoi) (duration 0 5)
-  (primitive grasp (effector effecteur) (object quoi))
-  (pre (free effecteur)) (effects (add (holds effecteur quoi)) (del (free effecteur))))
-(class repli (kind composite)
-  (action retour aller (effecteur "bras1") (ou (vec 0 0 0)))
-  (body (seq (react clear) (act ActAtom retour))))
-(action go aller (effecteur "bras1") (ou (vec 0.5 0 0)))
-(action take prendre (effecteur "bras1") (quoi "male"))
-(action home repli)
-(rule secours (when (holds "bras1" "male")) (then (backup home)))
-(plan fetch (params) (seq (act ActAtom go) (act ActAtom take)))
-)";
-
-} // namespace
-
 class BackupWindow : public RunFixture {};
 
 TEST_F(BackupWindow, aBackupPlanOpensItsWindowTakesTheOperatorsEventAndShowsItsEnd) {
-    start(kBackupPlan, armWorld());
+    startFile(QStringLiteral(YALTA_SOURCE_DIR "/tests/data/backup_home.yalta"),
+              m_files.write(QStringLiteral("w.world.json"), armWorld()).toStdString());
     const QString home = QStringLiteral("home/0.0");
     ASSERT_TRUE(stepUntil([&] { return run()->compositeWindows()->window(home) != nullptr; }));
     CompositeWindow *window = run()->compositeWindows()->window(home);
