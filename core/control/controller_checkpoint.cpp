@@ -214,8 +214,9 @@ Status Controller::restoreState(const SExpr &state) {
                                      "or (rule ...)");
         }
     }
-    m_started = true;
-    m_runs.front()->started = true;
+    // A checkpoint before the first reaction (--stop-at-step 0) still has it to come.
+    m_started = m_step > 0;
+    m_runs.front()->started = m_step > 0;
     // The rules become active again in the order they did, then remember their values.
     for (const std::string &action : activation) {
         auto it = m_running.find(action);

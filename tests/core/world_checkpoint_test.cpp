@@ -65,7 +65,7 @@ void resumesExactlyAtEveryStep(const std::string &plan,
     WorldRun full = runIn(plan, world, script, std::nullopt, false);
     const long long steps = full.result.step;
     ASSERT_GT(steps, 1);
-    for (long long k = 1; k <= steps; ++k) {
+    for (long long k = 0; k <= steps; ++k) {
         SCOPED_TRACE("stopped at step " + std::to_string(k));
         WorldRun first = runIn(plan, world, script, k, true);
         ASSERT_FALSE(first.checkpoint.empty()) << first.result.checkpointError;
