@@ -2,6 +2,7 @@
 # that the tests can run them in-process.
 add_library(yalta_cli STATIC
     cli/cli_arguments.cpp
+    cli/cli_inputs.cpp
     cli/cli_commands.cpp
     cli/dot_writer.cpp
     cli/run_command.cpp

@@ -2,6 +2,7 @@
 
 #include "cli/cli_arguments.h"
 #include "cli/cli_commands.h"
+#include "cli/cli_inputs.h"
 #include "control/embedded_run.h"
 #include "control/environment_script.h"
 #include "control/scripted_run.h"
@@ -101,36 +102,17 @@ int runCommand(const std::vector<std::string> &args, std::ostream &out, std::ost
 
     control::EnvironmentScript script;
     if (options.script) {
-        Result<std::string> scriptText = readFile(*options.script);
-        if (!scriptText) {
-            err << "yalta: " << scriptText.error() << "\n";
+        std::optional<control::EnvironmentScript> read = readScriptOption(*options.script, err);
+        if (!read)
             return kExitErrors;
-        }
-        Result<control::EnvironmentScript> parsed =
-            control::parseEnvironmentScript(scriptText.value());
-        if (!parsed) {
-            printLocated(err, *options.script, parsed.error());
-            return kExitErrors;
-        }
-        script = parsed.value();
+        script = std::move(*read);
     }
 
     std::optional<kb::WorldFile> world;
     if (!options.noWorld) {
-        std::string worldName = options.world.value_or("the embedded world");
-        Result<std::string> worldText =
-            options.world ? readFile(*options.world)
-                          : Result<std::string>::success(control::defaultWorldText());
-        if (!worldText) {
-            err << "yalta: " << worldText.error() << "\n";
+        world = readWorldOption(options.world, err);
+        if (!world)
             return kExitErrors;
-        }
-        Result<kb::WorldFile> read = kb::readWorldFile(worldText.value());
-        if (!read) {
-            err << worldName << ": error: " << read.error() << "\n";
-            return kExitErrors;
-        }
-        world = std::move(read).value();
     }
 
     std::ofstream traceFile;

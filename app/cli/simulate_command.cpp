@@ -2,8 +2,7 @@
 
 #include "cli/cli_arguments.h"
 #include "cli/cli_commands.h"
-#include "control/embedded_run.h"
-#include "control/environment_script.h"
+#include "cli/cli_inputs.h"
 #include "lang/analysis.h"
 #include "sim/explorer.h"
 #include "sim/simulation_csv.h"
@@ -175,35 +174,16 @@ int simulateCommand(const std::vector<std::string> &args, std::ostream &out, std
 
     std::optional<control::EnvironmentScript> script;
     if (options.script) {
-        Result<std::string> scriptText = readFile(*options.script);
-        if (!scriptText) {
-            err << "yalta: " << scriptText.error() << "\n";
+        script = readScriptOption(*options.script, err);
+        if (!script)
             return kExitErrors;
-        }
-        Result<control::EnvironmentScript> parsed =
-            control::parseEnvironmentScript(scriptText.value());
-        if (!parsed) {
-            printLocated(err, *options.script, parsed.error());
-            return kExitErrors;
-        }
-        script = std::move(parsed).value();
     }
 
-    std::string worldName = options.world.value_or("the embedded world");
-    Result<std::string> worldText = options.world
-                                        ? readFile(*options.world)
-                                        : Result<std::string>::success(control::defaultWorldText());
-    if (!worldText) {
-        err << "yalta: " << worldText.error() << "\n";
-        return kExitErrors;
-    }
     // Read once to refuse a bad world with its reason; each execution reads its own copy.
-    Result<kb::WorldFile> world = kb::readWorldFile(worldText.value());
-    if (!world) {
-        err << worldName << ": error: " << world.error() << "\n";
+    std::optional<kb::WorldFile> world = readWorldOption(options.world, err);
+    if (!world)
         return kExitErrors;
-    }
-    nlohmann::json worldJson = kb::worldJson(world.value().kb, world.value().faults);
+    nlohmann::json worldJson = kb::worldJson(world->kb, world->faults);
 
     auto program = std::make_shared<lang::Program>(std::move(analysis.program));
     sim::Simulator simulator(program, std::move(worldJson), std::move(script), options.sim);
