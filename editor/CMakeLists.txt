@@ -109,6 +109,8 @@ add_library(yalta_editor STATIC
     commands/term_move.cpp
     commands/term_move.h
     commands/node_path.cpp
+    commands/term_scope.cpp
+    commands/term_scope.h
     commands/node_path.h
     diagram/arrow_head.cpp
     diagram/arrow_head.h

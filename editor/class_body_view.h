@@ -13,10 +13,11 @@ class DiagramView;
 } // namespace diagram
 
 // A composite class's body in its own tab: the plan's diagram (editor/diagram) of the
-// body, its nodes named "CLASS:PATH" (commands/node_path.h) so that the selection can be
-// handed to the same commands as the main plan's. It lays the body out again whenever the
-// document changes; Delete removes the selected nodes. The edits themselves live in the document,
-// so closing the tab loses nothing.
+// body, its nodes named "CLASS:PATH" (commands/node_path.h) so that the palette, the
+// properties, the clipboard and the keyboard hand its selection to the same commands as
+// the main plan's (DiagramTabs makes it the active diagram). It lays the body out again
+// whenever the document changes. The edits themselves live in the document, so closing
+// the tab loses nothing.
 class ClassBodyView : public QWidget {
     Q_OBJECT
 
@@ -29,9 +30,6 @@ public:
 
     // The class still exists, is composite and has a body.
     bool hasBody() const;
-
-    // Deletes the selected nodes of the body (Delete), one command each.
-    void deleteSelection();
 
 private:
     void reload();

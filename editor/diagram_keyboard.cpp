@@ -37,6 +37,18 @@ DiagramKeyboard::DiagramKeyboard(PlanDocument *document,
     updateEnabled();
 }
 
+void DiagramKeyboard::setDiagram(diagram::DiagramScene *scene, QGraphicsView *view) {
+    if (scene == m_scene && view == m_view)
+        return;
+    disconnect(m_scene, nullptr, this, nullptr);
+    m_view->removeEventFilter(this);
+    m_scene = scene;
+    m_view = view;
+    connect(m_scene, &QGraphicsScene::selectionChanged, this, &DiagramKeyboard::updateEnabled);
+    m_view->installEventFilter(this);
+    updateEnabled();
+}
+
 std::string DiagramKeyboard::selectedInstruction() const {
     const std::vector<std::string> selected = m_scene->selectedIds();
     if (selected.size() != 1)

@@ -19,7 +19,7 @@ class DiagramScene;
 // The diagram's keyboard (gui.md §2, §5): the arrow keys select the neighbouring box
 // (diagram::neighbourBox) and bring it into view; Alt+Up and Alt+Down move the selected
 // instruction one place up or down in its sequence, one undo step each, the selection
-// following it. The document, the scene and the view must outlive it.
+// following it. The document must outlive it.
 class DiagramKeyboard : public QObject {
     Q_OBJECT
 
@@ -31,6 +31,10 @@ public:
 
     QAction *moveUpAction() const { return m_moveUp; }
     QAction *moveDownAction() const { return m_moveDown; }
+
+    // The diagram the keys and actions act on from now on (the main plan's, or a composite
+    // class body's tab); both must outlive the keyboard or be replaced.
+    void setDiagram(diagram::DiagramScene *scene, QGraphicsView *view);
 
     // Moves the selected instruction by one place (-1 up, +1 down); false at the end of its
     // sequence, or when no single instruction is selected.

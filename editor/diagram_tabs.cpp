@@ -15,7 +15,8 @@ namespace yalta::editor {
 
 DiagramTabs::DiagramTabs(PlanDocument *document, DiagramPane *planPane, QWidget *parent)
     : QTabWidget(parent)
-    , m_document(document) {
+    , m_document(document)
+    , m_planPane(planPane) {
     setObjectName(QStringLiteral("diagramTabs"));
     setDocumentMode(true);
     setTabsClosable(true);
@@ -32,6 +33,20 @@ DiagramTabs::DiagramTabs(PlanDocument *document, DiagramPane *planPane, QWidget 
         }
     });
     connect(m_document, &PlanDocument::changed, this, &DiagramTabs::closeStaleTabs);
+    connect(this, &QTabWidget::currentChanged, this,
+            [this] { emit currentDiagramChanged(currentScene(), currentView()); });
+}
+
+diagram::DiagramScene *DiagramTabs::currentScene() const {
+    if (auto *tab = qobject_cast<ClassBodyView *>(currentWidget()))
+        return tab->scene();
+    return m_planPane->scene();
+}
+
+diagram::DiagramView *DiagramTabs::currentView() const {
+    if (auto *tab = qobject_cast<ClassBodyView *>(currentWidget()))
+        return tab->view();
+    return m_planPane->view();
 }
 
 ClassBodyView *DiagramTabs::classTab(const QString &className) const {
@@ -50,9 +65,10 @@ ClassBodyView *DiagramTabs::openClass(const QString &className) {
             delete tab;
             return nullptr;
         }
+        watch(tab->view());
+        emit classTabOpened(tab);
         addTab(tab, className);
         setTabToolTip(indexOf(tab), tr("The body of the composite class %1").arg(className));
-        watch(tab->view());
     }
     setCurrentWidget(tab);
     return tab;

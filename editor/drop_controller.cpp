@@ -3,6 +3,7 @@
 #include "editor/commands/move_node_command.h"
 #include "editor/commands/node_path.h"
 #include "editor/commands/term_move.h"
+#include "editor/commands/term_scope.h"
 #include "editor/diagram/diagram_scene.h"
 #include "editor/diagram/insertion_marks_item.h"
 #include "editor/diagram/node_item.h"
@@ -55,11 +56,11 @@ DropController::~DropController() {
 std::vector<diagram::InsertionPoint> DropController::targetsFor(const std::string &movedId) const {
     std::vector<diagram::InsertionPoint> points =
         diagram::insertionPoints(m_scene->diagramLayout());
-    const lang::Program &program = m_document->program();
-    if (movedId.empty() || !program.plan)
+    if (movedId.empty())
         return points;
+    const commands::AddressedTerm term(m_document->program(), commands::scopeOf(movedId));
     std::erase_if(points, [&](const diagram::InsertionPoint &point) {
-        return !commands::checkMove(program.plan->body, movedId, point.target).ok();
+        return !term.root() || !commands::checkMove(*term.root(), movedId, point.target).ok();
     });
     return points;
 }
@@ -166,7 +167,7 @@ bool DropController::drop(QDropEvent *event) {
     if (entry) {
         const QString name = QString::fromUtf8(data->data(paletteFormat()));
         if (picked >= 0)
-            m_palette->insertAt(name, points[static_cast<std::size_t>(picked)].target);
+            m_palette->insertAt(name, points[static_cast<std::size_t>(picked)].target, *m_scene);
         else
             dropAwayFromPoints(name, event->position().toPoint());
         event->setDropAction(Qt::CopyAction);
@@ -190,7 +191,7 @@ bool DropController::drop(QDropEvent *event) {
 }
 
 // The deepest node under the cursor is where the entry goes (after it, or at the end of
-// a seq); on the background, at the end of the plan.
+// a seq); on the background, at the end of the term.
 void DropController::dropAwayFromPoints(const QString &entry, QPoint viewPos) {
     std::vector<std::string> target;
     for (QGraphicsItem *item : m_view->items(viewPos))
@@ -199,7 +200,7 @@ void DropController::dropAwayFromPoints(const QString &entry, QPoint viewPos) {
             break;
         }
     m_scene->selectIds(target);
-    m_palette->insert(entry);
+    m_palette->insertInto(entry, *m_scene);
 }
 
 void DropController::hideTargets() {

@@ -59,6 +59,15 @@ EditActions::EditActions(PlanDocument *document, diagram::DiagramScene *scene, Q
     updateEnabled();
 }
 
+void EditActions::setScene(diagram::DiagramScene *scene) {
+    if (scene == m_scene)
+        return;
+    disconnect(m_scene, nullptr, this, nullptr);
+    m_scene = scene;
+    connect(m_scene, &QGraphicsScene::selectionChanged, this, &EditActions::updateEnabled);
+    updateEnabled();
+}
+
 std::vector<std::string> EditActions::selectedSubtrees() const {
     std::vector<std::string> roots;
     for (const std::string &id : m_scene->selectedIds()) {
@@ -88,10 +97,11 @@ void EditActions::cut() {
 bool EditActions::paste() {
     std::optional<std::vector<lang::Node>> nodes =
         parseInstructions(QGuiApplication::clipboard()->text().toStdString());
-    if (!nodes || !m_document->program().plan)
+    std::string seqId = m_scene->rootId();
+    const lang::Node *root = seqId.empty() ? nullptr : m_document->findNode(seqId);
+    if (!nodes || !root)
         return false;
-    std::string seqId = m_document->program().plan->body.id;
-    std::size_t index = m_document->program().plan->body.children.size();
+    std::size_t index = root->children.size();
     const std::vector<std::string> selected = selectedSubtrees();
     if (!selected.empty()) {
         const std::string &target = selected.back();

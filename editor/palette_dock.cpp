@@ -4,6 +4,7 @@
 #include "editor/commands/insert_at_command.h"
 #include "editor/commands/node_path.h"
 #include "editor/commands/term_insertion.h"
+#include "editor/commands/term_scope.h"
 #include "editor/diagram/diagram_scene.h"
 #include "editor/drop_controller.h"
 #include "editor/palette_list.h"
@@ -49,8 +50,11 @@ std::string freshAltNumber(const lang::Node &node, long &largest) {
 }
 
 // The construct with placeholders: a declared condition or event where one is needed,
-// else a name the checker will point at.
-lang::Node construct(const std::string &keyword, const lang::Program &program) {
+// else a name the checker will point at. term is the term it goes into: alternative
+// numbers are unique there.
+lang::Node construct(const std::string &keyword,
+                     const lang::Program &program,
+                     const lang::Node &term) {
     lang::Node node;
     const std::string condition =
         program.conditions.empty() ? std::string("T") : program.conditions.front().name.text;
@@ -67,7 +71,7 @@ lang::Node construct(const std::string &keyword, const lang::Program &program) {
         node.kind = lang::NodeKind::Alt;
         node.state = lang::State::Begin;
         long largest = 0;
-        node.name.text = freshAltNumber(program.plan->body, largest);
+        node.name.text = freshAltNumber(term, largest);
         node.children = {branch(), branch()};
     } else if (keyword == "tq") {
         node.kind = lang::NodeKind::Tq;
@@ -80,10 +84,14 @@ lang::Node construct(const std::string &keyword, const lang::Program &program) {
     return node; // "nothing": the default node
 }
 
-std::string freshInstanceName(const lang::Program &program, const std::string &className) {
+// Unique in the scope, and among the plan's instances too: a body's instance named like
+// one of the plan's would be legal, but two of the same name confuse a reader.
+std::string freshInstanceName(const lang::Program &program,
+                              const std::string &scope,
+                              const std::string &className) {
     for (int n = 1;; ++n) {
         const std::string name = className + "_" + std::to_string(n);
-        if (!program.findAction(name))
+        if (!commands::findInstance(program, scope, name) && !program.findAction(name))
             return name;
     }
 }
@@ -142,9 +150,29 @@ PaletteDock::PaletteDock(PlanDocument *document, diagram::DiagramScene *scene, Q
     reload();
 }
 
-void PaletteDock::acceptDropsOn(QGraphicsView *view) {
-    delete m_dropController;
-    m_dropController = new DropController(m_document, m_scene, view, this, this);
+DropController *PaletteDock::acceptDropsOn(QGraphicsView *view, diagram::DiagramScene *scene) {
+    auto *controller = new DropController(m_document, scene ? scene : m_scene, view, this, this);
+    connect(controller, &DropController::refused, this, &PaletteDock::refused);
+    // A class body's tab takes its controller with it when it closes.
+    connect(view, &QObject::destroyed, controller, &QObject::deleteLater);
+    if (!m_dropController)
+        m_dropController = controller;
+    return controller;
+}
+
+DropController *PaletteDock::dropController() const {
+    return m_dropController;
+}
+
+void PaletteDock::setScene(diagram::DiagramScene *scene) {
+    if (scene == m_scene)
+        return;
+    m_scene = scene;
+    reload();
+}
+
+std::string PaletteDock::scope() const {
+    return commands::scopeOf(m_scene->rootId());
 }
 
 void PaletteDock::reload() {
@@ -162,19 +190,24 @@ void PaletteDock::reload() {
                                       cls.kind.value_or(lang::ClassKind::Atomic))),
                                   item->text()));
     }
-    // Declared instances the plan does not use yet: declarations made elsewhere (a file,
-    // the declarations panel) are placed from here.
+    // Declared instances the shown term does not use yet: declarations made elsewhere (a
+    // file, the declarations panel) are placed from here. A class body names only its own.
     const lang::Program &program = m_document->program();
+    const std::string shownScope = scope();
     std::unordered_set<std::string> used;
-    if (program.plan)
-        collectActNames(program.plan->body, used);
-    for (const lang::ActionDecl &action : program.actions) {
+    if (const commands::AddressedTerm term(program, shownScope); term.root())
+        collectActNames(*term.root(), used);
+    static const std::vector<lang::ActionDecl> none;
+    const std::vector<lang::ActionDecl> *instances = commands::instancesIn(program, shownScope);
+    for (const lang::ActionDecl &action : instances ? *instances : none) {
         if (used.contains(action.name.text) || kConstructs.contains(qs(action.name.text))
             || program.findClass(action.name.text))
             continue;
         auto *item = new QListWidgetItem(qs(action.name.text), m_list);
         item->setIcon(QIcon(QStringLiteral(":/icons/diagram/atomic.svg")));
-        item->setToolTip(tr("The declared action %1 (class %2), not yet in the plan")
+        item->setToolTip((shownScope.empty()
+                              ? tr("The declared action %1 (class %2), not yet in the plan")
+                              : tr("The local action %1 (class %2), not yet in the body"))
                              .arg(item->text(), qs(action.className.text)));
     }
     const QList<QListWidgetItem *> same = m_list->findItems(current, Qt::MatchExactly);
@@ -224,18 +257,23 @@ void PaletteDock::activate(QListWidgetItem *item) {
 }
 
 bool PaletteDock::insert(const QString &entry) {
-    const lang::Program &program = m_document->program();
-    if (!program.plan)
+    return insertInto(entry, *m_scene);
+}
+
+bool PaletteDock::insertInto(const QString &entry, diagram::DiagramScene &scene) {
+    const std::string rootId = scene.rootId();
+    const lang::Node *root = rootId.empty() ? nullptr : m_document->findNode(rootId);
+    if (!root)
         return false;
     // The insertion point: as paste does.
-    commands::InsertionTarget target{commands::InsertionTarget::Kind::Instruction,
-                                     program.plan->body.id, program.plan->body.children.size()};
-    const std::vector<std::string> selected = m_scene->selectedIds();
+    commands::InsertionTarget target{commands::InsertionTarget::Kind::Instruction, rootId,
+                                     root->children.size()};
+    const std::vector<std::string> selected = scene.selectedIds();
     if (!selected.empty()) {
         const lang::Node *node = m_document->findNode(selected.back());
         const std::optional<commands::ChildPlace> place = commands::placeOf(selected.back());
         if (node && node->kind == lang::NodeKind::Seq) {
-            target.containerId = node->id;
+            target.containerId = selected.back();
             target.index = node->children.size();
         } else if (node && place) {
             const lang::Node *parent = m_document->findNode(place->parentId);
@@ -245,17 +283,26 @@ bool PaletteDock::insert(const QString &entry) {
             }
         }
     }
-    return insertAt(entry, target);
+    return insertAt(entry, target, scene);
 }
 
 bool PaletteDock::insertAt(const QString &entry, const commands::InsertionTarget &target) {
+    return insertAt(entry, target, *m_scene);
+}
+
+bool PaletteDock::insertAt(const QString &entry,
+                           const commands::InsertionTarget &target,
+                           diagram::DiagramScene &scene) {
     const lang::Program &program = m_document->program();
-    if (!program.plan || !commands::targetExists(program.plan->body, target))
+    const std::string targetScope = commands::scopeOf(target.containerId);
+    const commands::AddressedTerm term(program, targetScope);
+    if (!term.root() || !commands::targetExists(*term.root(), target))
         return false;
     const std::string name = entry.toStdString();
     const bool isConstruct = kConstructs.contains(entry);
     const lang::ClassDecl *cls = isConstruct ? nullptr : program.findClass(name);
-    const lang::ActionDecl *instance = isConstruct || cls ? nullptr : program.findAction(name);
+    const lang::ActionDecl *instance =
+        isConstruct || cls ? nullptr : commands::findInstance(program, targetScope, name);
     const lang::ClassDecl *instanceClass =
         instance ? program.findClass(instance->className.text) : nullptr;
     if (!isConstruct && !cls && !instance)
@@ -266,24 +313,24 @@ bool PaletteDock::insertAt(const QString &entry, const commands::InsertionTarget
     lang::Node node;
     if (cls) {
         lang::ActionDecl action;
-        action.name.text = freshInstanceName(program, name);
+        action.name.text = freshInstanceName(program, targetScope, name);
         action.className.text = name;
         node.kind = lang::NodeKind::Act;
         node.actType = actTypeOf(*cls);
         node.name.text = action.name.text;
-        stack->push(new commands::AddInstanceCommand(m_document, std::move(action)));
+        stack->push(new commands::AddInstanceCommand(m_document, std::move(action), targetScope));
     } else if (instance) {
         node.kind = lang::NodeKind::Act;
         node.actType = instanceClass ? actTypeOf(*instanceClass) : lang::ActType::Atom;
         node.name.text = name;
     } else {
-        node = construct(name, program);
+        node = construct(name, program, *term.root());
     }
     std::vector<lang::Node> nodes;
     nodes.push_back(std::move(node));
     stack->push(new commands::InsertAtCommand(m_document, target, std::move(nodes)));
     stack->endMacro();
-    m_scene->selectIds({insertedId(target)});
+    scene.selectIds({insertedId(target)});
     return true;
 }
 

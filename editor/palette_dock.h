@@ -3,6 +3,7 @@
 #include "editor/commands/insertion_target.h"
 
 #include <QDockWidget>
+#include <QPointer>
 #include <string>
 
 class QListWidget;
@@ -21,12 +22,14 @@ class DiagramScene;
 }
 
 // The palette (gui.md §2): the constructs of the language and the document's action
-// classes. Activating an entry (double-click, or Enter) inserts it after the selected
-// instruction, or at the end of a selected seq, or at the end of the plan: a construct
+// classes. Activating an entry (double-click, or Enter) inserts it into the active diagram
+// (the main plan's, or a composite class body's tab: setScene()) after the selected
+// instruction, or at the end of a selected seq, or at the end of the term: a construct
 // with placeholder branches (`nothing`), a class as a new instance of it (named after the
-// class, numbered to be unique) and its act, in one undo step; a declared instance that
-// the plan does not use yet (listed after the classes) as its act. The new node is
-// selected. Entries dragged onto the diagram's insertion points go there (DropController).
+// class, numbered to be unique, declared in the term's scope: the plan, or the class as a
+// local instance of its body) and its act, in one undo step; a declared instance of that
+// scope that the term does not use yet (listed after the classes) as its act. The new node
+// is selected. Entries dragged onto a diagram's insertion points go there (DropController).
 // The Insert menu has a shortcut for each construct (Ctrl+Alt+P, C, A, T, R, N) and for the
 // first nine classes and instances (Ctrl+Alt+1 to 9); Ctrl+Alt+I goes to the list, where
 // typing a name and Enter inserts any entry.
@@ -37,16 +40,34 @@ public:
     PaletteDock(PlanDocument *document, diagram::DiagramScene *scene, QWidget *parent = nullptr);
 
     QListWidget *list() const { return m_list; }
-    // Inserts the entry with this text ("par", "cond", ..., or a class name); false when
-    // there is no plan or no such entry.
+    // The diagram that insert() and the list of unused instances follow.
+    void setScene(diagram::DiagramScene *scene);
+    diagram::DiagramScene *scene() const { return m_scene; }
+    // The scope of that diagram's term (term_scope.h).
+    std::string scope() const;
+
+    // Inserts the entry with this text ("par", "cond", ..., or a class name) in the active
+    // diagram, or in that scene; false when it shows no term or there is no such entry.
     bool insert(const QString &entry);
-    // Inserts the entry at a drop target; false when there is no such entry or place.
+    bool insertInto(const QString &entry, diagram::DiagramScene &scene);
+    // Inserts the entry at a drop target (of the plan or of a class body: its id says) and
+    // selects it in the active diagram, or in that scene; false when there is no such entry
+    // or place.
     bool insertAt(const QString &entry, const commands::InsertionTarget &target);
-    // Accepts entries, and moves of nodes, dropped on this view of the diagram's scene.
-    void acceptDropsOn(QGraphicsView *view);
-    DropController *dropController() const { return m_dropController; }
+    bool insertAt(const QString &entry,
+                  const commands::InsertionTarget &target,
+                  diagram::DiagramScene &scene);
+    // Accepts entries, and moves of nodes, dropped on this view of a diagram's scene (the
+    // active one when none is given), until the view goes.
+    DropController *acceptDropsOn(QGraphicsView *view, diagram::DiagramScene *scene = nullptr);
+    // The controller of the first view accepted: the main plan's.
+    DropController *dropController() const;
     // Insert ▸ one action per construct, class and unused instance, with its shortcut.
     QMenu *insertMenu() const { return m_insertMenu; }
+
+signals:
+    // A drop refused by one of the views' controllers, for the status bar.
+    void refused(const QString &reason);
 
 private:
     void reload();
@@ -57,7 +78,7 @@ private:
     diagram::DiagramScene *m_scene;
     QListWidget *m_list;
     QMenu *m_insertMenu;
-    DropController *m_dropController = nullptr;
+    QPointer<DropController> m_dropController;
 };
 
 } // namespace yalta::editor

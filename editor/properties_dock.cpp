@@ -1,11 +1,14 @@
 #include "editor/properties_dock.h"
 
 #include "editor/commands/add_sync_rule_command.h"
+#include "editor/commands/declaration_table.h"
+#include "editor/commands/rename_declaration_command.h"
 #include "editor/commands/remove_sync_rule_command.h"
 #include "editor/commands/set_actual_command.h"
 #include "editor/commands/set_guard_command.h"
 #include "editor/commands/set_instance_class_command.h"
 #include "editor/commands/set_node_name_command.h"
+#include "editor/commands/term_scope.h"
 #include "editor/diagram/diagram_scene.h"
 #include "editor/plan_document.h"
 #include "editor/plan_snippet.h"
@@ -84,6 +87,15 @@ PropertiesDock::PropertiesDock(PlanDocument *document,
     rebuild();
 }
 
+void PropertiesDock::setScene(diagram::DiagramScene *scene) {
+    if (scene == m_scene)
+        return;
+    disconnect(m_scene, nullptr, this, nullptr);
+    m_scene = scene;
+    connect(m_scene, &QGraphicsScene::selectionChanged, this, &PropertiesDock::rebuild);
+    rebuild();
+}
+
 void PropertiesDock::push(QUndoCommand *command) {
     m_document->undoStack()->push(command);
 }
@@ -152,22 +164,30 @@ void PropertiesDock::rebuild() {
 void PropertiesDock::addActionRows(QFormLayout *form, const lang::Node &node) {
     const lang::Program &program = m_document->program();
     const std::string id = node.id, instance = node.name.text;
-    form->addRow(
-        tr("Instance"),
-        lineEdit(QStringLiteral("instanceEdit"), instance, [this, id](const std::string &name) {
-            push(new commands::SetNodeNameCommand(m_document, id, name));
-        }));
-    const lang::ActionDecl *action = program.findAction(instance);
+    const std::string scope = commands::scopeOf(id);
+    QLineEdit *instanceEdit =
+        lineEdit(QStringLiteral("instanceEdit"), instance,
+                 [this, id](const std::string &name) { renameAct(id, name); });
+    instanceEdit->setToolTip(scope.empty()
+                                 ? tr("A new name renames the action instance; the name of "
+                                      "another declared instance makes this act run it")
+                                 : tr("A new name renames the local action of %1; the name of "
+                                      "another of its local actions makes this act run it")
+                                       .arg(qs(scope)));
+    form->addRow(tr("Instance"), instanceEdit);
+    const lang::ActionDecl *action = commands::findInstance(program, scope, instance);
     if (!action) {
-        form->addRow(new QLabel(tr("No action instance of this name is declared.")));
+        form->addRow(new QLabel(scope.empty()
+                                    ? tr("No action instance of this name is declared.")
+                                    : tr("%1 declares no local action of this name.").arg(qs(scope))));
         return;
     }
-    form->addRow(
-        tr("Class"),
-        nameCombo(QStringLiteral("classCombo"), namesOf(program.classes), action->className.text,
-                  [this, instance](const std::string &cls) {
-                      push(new commands::SetInstanceClassCommand(m_document, instance, cls));
-                  }));
+    form->addRow(tr("Class"),
+                 nameCombo(QStringLiteral("classCombo"), namesOf(program.classes),
+                           action->className.text, [this, instance, scope](const std::string &cls) {
+                               push(new commands::SetInstanceClassCommand(m_document, instance,
+                                                                          cls, scope));
+                           }));
     const lang::ClassDecl *cls = program.findClass(action->className.text);
     if (!cls)
         return;
@@ -179,24 +199,46 @@ void PropertiesDock::addActionRows(QFormLayout *form, const lang::Node &node) {
         const std::string name = param.text;
         QLineEdit *edit =
             lineEdit(QStringLiteral("param_") + qs(name), value,
-                     [this, instance, name](const std::string &text) {
-                         push(new commands::SetActualCommand(m_document, instance, name, text));
+                     [this, instance, name, scope](const std::string &text) {
+                         push(new commands::SetActualCommand(m_document, instance, name, text,
+                                                             scope));
                      });
         edit->setToolTip(tr("An expression (language.md §4); applied when you press Enter"));
         form->addRow(qs(name), edit);
     }
 }
 
+// A name declared in the act's scope makes the act run that instance; a new name renames
+// the instance the act runs, declaration and uses, when it is declared and the name free.
+void PropertiesDock::renameAct(const std::string &nodeId, const std::string &name) {
+    const lang::Program &program = m_document->program();
+    const lang::Node *act = m_document->findNode(nodeId);
+    const std::string scope = commands::scopeOf(nodeId);
+    const commands::DeclarationRef declared{commands::DeclarationKind::Instance, scope,
+                                            act ? act->name.text : std::string()};
+    if (act && !commands::findInstance(program, scope, name)
+        && commands::findInstance(program, scope, declared.name)
+        && commands::canRename(program, declared, name).ok())
+        push(new commands::RenameDeclarationCommand(m_document, declared, name));
+    else
+        push(new commands::SetNodeNameCommand(m_document, nodeId, name));
+}
+
 void PropertiesDock::addParRows(QFormLayout *form, const lang::Node &node) {
     const lang::Program &program = m_document->program();
     const std::string id = node.id, sync = node.name.text;
+    const std::string scope = commands::scopeOf(id);
+    static const std::vector<lang::SyncDecl> none;
+    const std::vector<lang::SyncDecl> *syncs =
+        commands::syncsIn(program, scope);
     form->addRow(tr("Sync graph"),
                  nameCombo(QStringLiteral("syncCombo"),
-                           QStringList{QStringLiteral("none")} + namesOf(program.syncs), sync,
-                           [this, id](const std::string &name) {
+                           QStringList{QStringLiteral("none")} + namesOf(syncs ? *syncs : none),
+                           sync, [this, id](const std::string &name) {
                                push(new commands::SetNodeNameCommand(m_document, id, name));
                            }));
-    const lang::SyncDecl *rules = lang::syncRulesOf(program, node, nullptr);
+    const lang::SyncDecl *rules =
+        lang::syncRulesOf(program, node, commands::scopeOwner(program, scope));
     if (!rules)
         return;
     for (std::size_t i = 0; i < rules->rules.size(); ++i) {
@@ -212,8 +254,8 @@ void PropertiesDock::addParRows(QFormLayout *form, const lang::Node &node) {
         auto *remove = new QPushButton(tr("Remove"));
         remove->setObjectName(QStringLiteral("removeRule_%1").arg(i));
         remove->setToolTip(tr("Remove this rule from the sync graph"));
-        connect(remove, &QPushButton::clicked, this, [this, sync, i] {
-            push(new commands::RemoveSyncRuleCommand(m_document, sync, i));
+        connect(remove, &QPushButton::clicked, this, [this, sync, i, scope] {
+            push(new commands::RemoveSyncRuleCommand(m_document, sync, i, scope));
         });
         layout->addWidget(remove);
         form->addRow(i == 0 ? tr("Rules") : QString(), row);
@@ -240,12 +282,12 @@ void PropertiesDock::addParRows(QFormLayout *form, const lang::Node &node) {
     add->setObjectName(QStringLiteral("addRuleButton"));
     add->setToolTip(tr("Add the rule to the par's sync graph"));
     const std::size_t count = rules->rules.size();
-    connect(add, &QPushButton::clicked, this, [this, sync, count, kind, first, second] {
+    connect(add, &QPushButton::clicked, this, [this, sync, count, kind, first, second, scope] {
         lang::SyncRule rule;
         rule.kind = kind->currentIndex() == 0 ? lang::SyncKind::Before : lang::SyncKind::With;
         rule.first.text = first->currentText().toStdString();
         rule.second.text = second->currentText().toStdString();
-        push(new commands::AddSyncRuleCommand(m_document, sync, count, rule));
+        push(new commands::AddSyncRuleCommand(m_document, sync, count, rule, scope));
     });
     for (QWidget *w : {static_cast<QWidget *>(kind), static_cast<QWidget *>(first),
                        static_cast<QWidget *>(second), static_cast<QWidget *>(add)})

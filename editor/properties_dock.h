@@ -18,11 +18,13 @@ namespace diagram {
 class DiagramScene;
 }
 
-// The properties of the one node selected in the diagram, editable: an action's instance
-// name, class and actual parameters; a react's event; an alt's number; a par's sync graph
-// and its rules (add, remove); a cond's or a tq's conditions. Each change is one command
-// on the document's undo stack. The form is rebuilt when the selection or the document
-// changes; the document and the scene must outlive it.
+// The properties of the one node selected in the active diagram (the main plan's, or a
+// composite class body's: setScene()), editable: an action's instance name, class and
+// actual parameters; a react's event; an alt's number; a par's sync graph and its rules
+// (add, remove); a cond's or a tq's conditions. A body's actions and sync graphs are the
+// class's own (term_scope.h). Each change is one command on the document's undo stack.
+// The form is rebuilt when the selection or the document changes; the document and the
+// scene must outlive it.
 class PropertiesDock : public QDockWidget {
     Q_OBJECT
 
@@ -32,11 +34,15 @@ public:
     // The id of the node shown; empty when none or several are selected.
     const std::string &nodeId() const { return m_nodeId; }
 
+    // The diagram whose selection the dock shows from now on.
+    void setScene(diagram::DiagramScene *scene);
+
 private:
     void rebuild();
     void addActionRows(QFormLayout *form, const lang::Node &node);
     void addParRows(QFormLayout *form, const lang::Node &node);
     void addGuardRows(QFormLayout *form, const lang::Node &node);
+    void renameAct(const std::string &nodeId, const std::string &name);
     void push(QUndoCommand *command);
 
     PlanDocument *m_document;

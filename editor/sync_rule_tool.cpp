@@ -3,6 +3,7 @@
 #include "editor/commands/add_sync_rule_command.h"
 #include "editor/commands/node_path.h"
 #include "editor/commands/set_node_name_command.h"
+#include "editor/commands/term_scope.h"
 #include "editor/diagram/diagram_scene.h"
 #include "editor/diagram/node_item.h"
 #include "editor/plan_document.h"
@@ -56,18 +57,20 @@ bool SyncRuleTool::addRule(const std::string &fromId,
     rule.second.text = to->name.text;
     QUndoStack *stack = m_document->undoStack();
     const std::string parId = par->id;
+    // A body's pars name the class's own sync graphs.
+    const std::string scope = commands::scopeOf(parId);
     std::string sync = par->name.text;
     stack->beginMacro(tr("Add sync rule"));
     if (sync == "none") {
         int n = 1;
         do
             sync = "G" + std::to_string(n++);
-        while (program.findSync(sync));
+        while (commands::findSyncIn(program, scope, sync));
         stack->push(new commands::SetNodeNameCommand(m_document, parId, sync));
     }
-    const lang::SyncDecl *decl = m_document->program().findSync(sync);
-    stack->push(
-        new commands::AddSyncRuleCommand(m_document, sync, decl ? decl->rules.size() : 0, rule));
+    const lang::SyncDecl *decl = commands::findSyncIn(m_document->program(), scope, sync);
+    stack->push(new commands::AddSyncRuleCommand(m_document, sync, decl ? decl->rules.size() : 0,
+                                                 rule, scope));
     stack->endMacro();
     return true;
 }

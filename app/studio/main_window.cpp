@@ -1,9 +1,11 @@
 #include "app/studio/main_window.h"
 
+#include "editor/class_body_view.h"
 #include "editor/class_library_dock.h"
 #include "editor/declarations_dock.h"
 #include "editor/diagnostic_badges.h"
 #include "editor/diagnostics_dock.h"
+#include "editor/diagram/diagram_scene.h"
 #include "editor/diagram/diagram_view.h"
 #include "editor/diagram_keyboard.h"
 #include "editor/diagram_pane.h"
@@ -97,6 +99,10 @@ MainWindow::MainWindow(QWidget *parent)
     m_diagnosticsDock->raise();
     connect(m_classLibraryDock, &editor::ClassLibraryDock::bodyRequested, m_diagramTabs,
             &editor::DiagramTabs::openClass);
+    connect(m_diagramTabs, &editor::DiagramTabs::classTabOpened, this,
+            &MainWindow::equipClassTab);
+    connect(m_diagramTabs, &editor::DiagramTabs::currentDiagramChanged, this,
+            &MainWindow::activateDiagram);
     m_countsLabel->setObjectName(QStringLiteral("countsLabel"));
     m_countsLabel->setToolTip(tr("Errors and warnings in the plan"));
     statusBar()->addPermanentWidget(m_countsLabel);
@@ -134,6 +140,24 @@ MainWindow::~MainWindow() {
     // The document dies with the window's children, after this class's part: its undo
     // stack's last signals must not reach documentChanged() then.
     m_document->undoStack()->disconnect(this);
+}
+
+// A class body's tab gets what the plan's diagram has: drops from the palette and moves,
+// sync rules drawn with the mouse, and the clipboard actions' shortcuts.
+void MainWindow::equipClassTab(editor::ClassBodyView *tab) {
+    m_paletteDock->acceptDropsOn(tab->view(), tab->scene());
+    new editor::SyncRuleTool(m_document, tab->scene(), tab->view(), tab);
+    tab->addActions({m_editActions->cutAction(), m_editActions->copyAction(),
+                     m_editActions->pasteAction(), m_editActions->deleteAction()});
+}
+
+// The panels and actions that follow the selection act on the current tab's diagram.
+void MainWindow::activateDiagram(editor::diagram::DiagramScene *scene,
+                                 editor::diagram::DiagramView *view) {
+    m_editActions->setScene(scene);
+    m_propertiesDock->setScene(scene);
+    m_paletteDock->setScene(scene);
+    m_keyboard->setDiagram(scene, view);
 }
 
 Status MainWindow::openFile(const QString &path) {
@@ -222,12 +246,12 @@ void MainWindow::createActions() {
     m_diagramPane->addActions(nodeActions);
     editMenu->addSeparator();
     editMenu->addActions({m_textPane->applyAction(), m_textPane->revertAction()});
-    auto *keyboard = new editor::DiagramKeyboard(m_document, m_diagramPane->scene(),
-                                                 m_diagramPane->view(), this);
+    m_keyboard = new editor::DiagramKeyboard(m_document, m_diagramPane->scene(),
+                                             m_diagramPane->view(), this);
     editMenu->addSeparator();
-    editMenu->addActions({keyboard->moveUpAction(), keyboard->moveDownAction()});
+    editMenu->addActions({m_keyboard->moveUpAction(), m_keyboard->moveDownAction()});
     menuBar()->addMenu(m_paletteDock->insertMenu());
-    connect(m_paletteDock->dropController(), &editor::DropController::refused, this,
+    connect(m_paletteDock, &editor::PaletteDock::refused, this,
             [this](const QString &reason) { statusBar()->showMessage(reason, 5000); });
 
     QMenu *viewMenu = menuBar()->addMenu(tr("&View"));

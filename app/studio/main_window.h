@@ -10,6 +10,8 @@ class QLabel;
 class QSplitter;
 
 namespace yalta::editor {
+class ClassBodyView;
+class DiagramKeyboard;
 class DiagnosticBadges;
 class DiagnosticsDock;
 class ClassLibraryDock;
@@ -25,6 +27,10 @@ class RecentFiles;
 class TextPane;
 class TextView;
 class ThemeChooser;
+namespace diagram {
+class DiagramScene;
+class DiagramView;
+} // namespace diagram
 } // namespace yalta::editor
 
 namespace yalta::monitor {
@@ -103,6 +109,8 @@ protected:
 
 private:
     void createActions();
+    void equipClassTab(editor::ClassBodyView *tab);
+    void activateDiagram(editor::diagram::DiagramScene *scene, editor::diagram::DiagramView *view);
     void newFile();
     void open();
     void openRecent(const QString &path);
@@ -130,6 +138,7 @@ private:
     editor::PropertiesDock *m_propertiesDock;
     editor::PaletteDock *m_paletteDock;
     editor::SyncRuleTool *m_syncRuleTool;
+    editor::DiagramKeyboard *m_keyboard = nullptr;
     QSplitter *m_splitter;
     editor::DiagnosticsDock *m_diagnosticsDock;
     simulation::SimulationDock *m_simulationDock;

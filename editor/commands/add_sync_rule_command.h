@@ -4,7 +4,8 @@
 
 namespace yalta::editor::commands {
 
-// Adds a `before` or `with` rule to a plan-level sync graph at index, declaring the
+// Adds a `before` or `with` rule at index to a sync graph of a scope (term_scope.h: the
+// plan, or a composite class for its local graphs), declaring the
 // graph first when there is none of that name (the par must then name it, which
 // SetNodeNameCommand does).
 class AddSyncRuleCommand : public PlanCommand {
@@ -12,7 +13,8 @@ public:
     AddSyncRuleCommand(PlanDocument *document,
                        std::string syncName,
                        std::size_t index,
-                       lang::SyncRule rule);
+                       lang::SyncRule rule,
+                       std::string scope = {});
 
     void redo() override;
     void undo() override;
@@ -21,6 +23,7 @@ private:
     std::string m_syncName;
     std::size_t m_index;
     lang::SyncRule m_rule;
+    std::string m_scope;
     bool m_declared = false; // the graph was declared by this command
 };
 

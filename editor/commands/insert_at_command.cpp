@@ -1,6 +1,7 @@
 #include "editor/commands/insert_at_command.h"
 
 #include "editor/commands/term_insertion.h"
+#include "editor/commands/term_scope.h"
 
 #include <QCoreApplication>
 
@@ -14,11 +15,11 @@ InsertAtCommand::InsertAtCommand(PlanDocument *document,
     , m_instructions(std::move(instructions)) {}
 
 void InsertAtCommand::redo() {
-    const lang::Program &plan = program();
-    if (!applies(plan.plan && targetExists(plan.plan->body, m_target)))
+    const AddressedTerm term(program(), scopeOf(m_target.containerId));
+    if (!applies(term.root() && targetExists(*term.root(), m_target)))
         return;
     m_before = *node(m_target.containerId);
-    const lang::Guard guard = newBranchGuard(plan);
+    const lang::Guard guard = newBranchGuard(program());
     editTerm(m_target.containerId, [this, &guard](lang::Node &container) {
         insertAt(container, m_target, m_instructions, guard);
     });

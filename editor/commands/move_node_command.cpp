@@ -3,6 +3,7 @@
 #include "editor/commands/node_path.h"
 #include "editor/commands/term_insertion.h"
 #include "editor/commands/term_move.h"
+#include "editor/commands/term_scope.h"
 #include "lang/sync_graph.h"
 
 #include <QCoreApplication>
@@ -23,9 +24,12 @@ struct RuleReading {
     std::map<std::string, std::string> deadlocks;
 };
 
-void readRules(const lang::Program &program, const lang::Node &node, RuleReading &reading) {
+void readRules(const lang::Program &program,
+               const lang::ClassDecl *owner,
+               const lang::Node &node,
+               RuleReading &reading) {
     if (node.kind == lang::NodeKind::Par)
-        if (const lang::SyncDecl *rules = lang::syncRulesOf(program, node, nullptr)) {
+        if (const lang::SyncDecl *rules = lang::syncRulesOf(program, node, owner)) {
             const lang::SyncGraph graph = lang::SyncGraph::build(node, rules);
             for (std::size_t i = 0; i < rules->rules.size(); ++i)
                 if (graph.find(rules->rules[i].first.text) >= 0
@@ -35,11 +39,12 @@ void readRules(const lang::Program &program, const lang::Node &node, RuleReading
                 reading.deadlocks.emplace(rules->name.text, deadlock->description);
         }
     for (const lang::Node &child : node.children)
-        readRules(program, child, reading);
+        readRules(program, owner, child, reading);
 }
 
-std::string describeRule(const lang::Program &program, const RuleKey &key) {
-    const lang::SyncDecl *decl = program.findSync(key.first);
+std::string
+describeRule(const lang::Program &program, const std::string &scope, const RuleKey &key) {
+    const lang::SyncDecl *decl = findSyncIn(program, scope, key.first);
     const lang::SyncRule &rule = decl->rules[key.second];
     return std::string("(") + (rule.kind == lang::SyncKind::Before ? "before " : "with ")
            + rule.first.text + ' ' + rule.second.text + ") of " + key.first;
@@ -58,21 +63,28 @@ MoveNodeCommand::MoveNodeCommand(PlanDocument *document, std::string nodeId, Ins
 Status MoveNodeCommand::check(const lang::Program &program,
                               const std::string &nodeId,
                               const InsertionTarget &target) {
-    if (!program.plan)
-        return Status::failure("the document has no plan");
-    const lang::Node &body = program.plan->body;
+    const std::string scope = scopeOf(nodeId);
+    if (scopeOf(target.containerId) != scope)
+        return Status::failure("a node moves within its own plan or class body");
+    const AddressedTerm term(program, scope);
+    if (!term.root())
+        return Status::failure(scope.empty() ? "the document has no plan"
+                                             : "the class " + scope + " has no body");
+    const lang::Node &body = *term.root();
     if (Status movable = checkMove(body, nodeId, target); !movable.ok())
         return movable;
     // The rules that hold now must still hold: try the move on a copy.
+    const lang::ClassDecl *owner = scopeOwner(program, scope);
     RuleReading before, after;
-    readRules(program, body, before);
+    readRules(program, owner, body, before);
     lang::Node moved = body;
     applyMove(moved, nodeId, target, newBranchGuard(program));
     lang::assignIds(moved, body.id);
-    readRules(program, moved, after);
+    readRules(program, owner, moved, after);
     for (const RuleKey &rule : before.held)
         if (!after.held.contains(rule))
-            return Status::failure("the move would take an action of " + describeRule(program, rule)
+            return Status::failure("the move would take an action of "
+                                   + describeRule(program, scope, rule)
                                    + " out of that par: remove the rule first");
     for (const auto &[sync, cycle] : after.deadlocks)
         if (!before.deadlocks.contains(sync))

@@ -1,6 +1,7 @@
 #include "editor/commands/plan_command.h"
 
 #include "editor/commands/node_path.h"
+#include "editor/commands/term_scope.h"
 #include "editor/plan_document.h"
 
 namespace yalta::editor::commands {
@@ -21,10 +22,22 @@ void PlanCommand::editTerm(const std::string &nodeId,
                            const std::function<void(lang::Node &)> &edit) {
     m_document->applyEdit(
         [&](lang::Program &program) {
-            lang::Node *target = findTermNode(program, nodeId);
+            const std::string scope = splitAddress(nodeId).className;
+            lang::ClassDecl *owner = nullptr;
+            for (lang::ClassDecl &cls : program.classes)
+                if (!scope.empty() && cls.name.text == scope && cls.body)
+                    owner = &cls;
+            // A body is numbered from "CLASS:0" while it is edited, so that the edit reads
+            // the same ids as the command holds (the ids of its diagram); from "0" again after.
+            if (owner)
+                lang::assignIds(*owner->body, rootIdOf(scope));
+            lang::Node *target =
+                owner ? findNode(*owner->body, nodeId) : findTermNode(program, nodeId);
             Q_ASSERT(target); // commands check their target before editing
             if (target)
                 edit(*target);
+            if (owner)
+                lang::assignIds(*owner->body);
         },
         DocumentChange{DocumentChange::Kind::Term, nodeId});
 }

@@ -6,11 +6,14 @@
 
 namespace yalta::editor::commands {
 
-// Removes rule index of a plan-level sync graph; the graph's declaration stays, even
+// Removes rule index of a sync graph of a scope (term_scope.h); the graph's declaration stays, even
 // empty, since pars still name it.
 class RemoveSyncRuleCommand : public PlanCommand {
 public:
-    RemoveSyncRuleCommand(PlanDocument *document, std::string syncName, std::size_t index);
+    RemoveSyncRuleCommand(PlanDocument *document,
+                          std::string syncName,
+                          std::size_t index,
+                          std::string scope = {});
 
     void redo() override;
     void undo() override;
@@ -18,6 +21,7 @@ public:
 private:
     std::string m_syncName;
     std::size_t m_index;
+    std::string m_scope;
     std::optional<lang::SyncRule> m_rule;
 };
 

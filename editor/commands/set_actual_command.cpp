@@ -1,5 +1,6 @@
 #include "editor/commands/set_actual_command.h"
 
+#include "editor/commands/term_scope.h"
 #include "editor/plan_snippet.h"
 
 #include <QCoreApplication>
@@ -9,11 +10,13 @@ namespace yalta::editor::commands {
 
 namespace {
 
-lang::ActionDecl *findAction(lang::Program &program, const std::string &name) {
-    for (lang::ActionDecl &action : program.actions)
+lang::ActionDecl &instanceOf(lang::Program &program,
+                             const std::string &scope,
+                             const std::string &name) {
+    for (lang::ActionDecl &action : *instancesIn(program, scope))
         if (action.name.text == name)
-            return &action;
-    return nullptr;
+            return action;
+    Q_UNREACHABLE(); // redo() checked that the instance exists
 }
 
 } // namespace
@@ -21,14 +24,16 @@ lang::ActionDecl *findAction(lang::Program &program, const std::string &name) {
 SetActualCommand::SetActualCommand(PlanDocument *document,
                                    std::string instance,
                                    std::string param,
-                                   const std::string &expression)
+                                   const std::string &expression,
+                                   std::string scope)
     : PlanCommand(document, QCoreApplication::translate("commands", "Set parameter"))
     , m_instance(std::move(instance))
     , m_param(std::move(param))
+    , m_scope(std::move(scope))
     , m_value(parseExpression(expression)) {}
 
 void SetActualCommand::redo() {
-    const lang::ActionDecl *action = program().findAction(m_instance);
+    const lang::ActionDecl *action = findInstance(program(), m_scope, m_instance);
     if (!applies(action && m_value && !m_param.empty()))
         return;
     const auto it = std::find_if(action->actuals.begin(), action->actuals.end(),
@@ -36,7 +41,7 @@ void SetActualCommand::redo() {
     m_index = static_cast<std::size_t>(it - action->actuals.begin());
     m_old = it == action->actuals.end() ? std::nullopt : std::optional<lang::Binding>(*it);
     editDeclarations([this](lang::Program &edited) {
-        std::vector<lang::Binding> &actuals = findAction(edited, m_instance)->actuals;
+        std::vector<lang::Binding> &actuals = instanceOf(edited, m_scope, m_instance).actuals;
         if (m_old)
             actuals[m_index].value = *m_value;
         else
@@ -46,7 +51,7 @@ void SetActualCommand::redo() {
 
 void SetActualCommand::undo() {
     editDeclarations([this](lang::Program &edited) {
-        std::vector<lang::Binding> &actuals = findAction(edited, m_instance)->actuals;
+        std::vector<lang::Binding> &actuals = instanceOf(edited, m_scope, m_instance).actuals;
         if (m_old)
             actuals[m_index] = *m_old;
         else

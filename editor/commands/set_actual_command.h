@@ -6,7 +6,7 @@
 
 namespace yalta::editor::commands {
 
-// Sets an actual parameter of a plan-level action instance to an expression given as
+// Sets an actual parameter of an action instance of a scope (term_scope.h) to an expression given as
 // text, `(P EXPR)` (added after the others when the instance had none for P). Text that
 // is no expression makes no edit.
 class SetActualCommand : public PlanCommand {
@@ -14,7 +14,8 @@ public:
     SetActualCommand(PlanDocument *document,
                      std::string instance,
                      std::string param,
-                     const std::string &expression);
+                     const std::string &expression,
+                     std::string scope = {});
 
     void redo() override;
     void undo() override;
@@ -22,6 +23,7 @@ public:
 private:
     std::string m_instance;
     std::string m_param;
+    std::string m_scope;
     std::optional<lang::Expr> m_value;
     std::optional<lang::Binding> m_old; // none: the instance had no such parameter
     std::size_t m_index = 0;

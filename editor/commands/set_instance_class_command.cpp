@@ -1,18 +1,22 @@
 #include "editor/commands/set_instance_class_command.h"
 
+#include "editor/commands/term_scope.h"
+
 #include <QCoreApplication>
 
 namespace yalta::editor::commands {
 
 SetInstanceClassCommand::SetInstanceClassCommand(PlanDocument *document,
                                                  std::string instance,
-                                                 std::string className)
+                                                 std::string className,
+                                                 std::string scope)
     : PlanCommand(document, QCoreApplication::translate("commands", "Set class"))
     , m_instance(std::move(instance))
-    , m_className(std::move(className)) {}
+    , m_className(std::move(className))
+    , m_scope(std::move(scope)) {}
 
 void SetInstanceClassCommand::redo() {
-    const lang::ActionDecl *action = program().findAction(m_instance);
+    const lang::ActionDecl *action = findInstance(program(), m_scope, m_instance);
     if (!applies(action && !m_className.empty() && action->className.text != m_className))
         return;
     m_oldClassName = action->className.text;
@@ -25,7 +29,7 @@ void SetInstanceClassCommand::undo() {
 
 void SetInstanceClassCommand::setClass(const std::string &className) {
     editDeclarations([this, &className](lang::Program &program) {
-        for (lang::ActionDecl &action : program.actions)
+        for (lang::ActionDecl &action : *instancesIn(program, m_scope))
             if (action.name.text == m_instance)
                 action.className.text = className;
     });

@@ -4,10 +4,14 @@
 
 namespace yalta::editor::commands {
 
-// Sets the class of a plan-level action instance (the act nodes naming it follow).
+// Sets the class of an action instance of a scope (term_scope.h: the plan, or a composite
+// class for its local instances); the act nodes naming it follow.
 class SetInstanceClassCommand : public PlanCommand {
 public:
-    SetInstanceClassCommand(PlanDocument *document, std::string instance, std::string className);
+    SetInstanceClassCommand(PlanDocument *document,
+                            std::string instance,
+                            std::string className,
+                            std::string scope = {});
 
     void redo() override;
     void undo() override;
@@ -17,6 +21,7 @@ private:
 
     std::string m_instance;
     std::string m_className;
+    std::string m_scope;
     std::string m_oldClassName;
 };
 

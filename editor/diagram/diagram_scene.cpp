@@ -27,6 +27,10 @@ void DiagramScene::showPlan(const lang::Program &program) {
     showLayout(engine.layoutPlan(program));
 }
 
+std::string DiagramScene::rootId() const {
+    return m_layout.boxes.empty() ? std::string() : m_layout.boxes.front().id;
+}
+
 void DiagramScene::showTerm(const lang::Node &root,
                             const lang::Program &program,
                             const lang::ClassDecl *owner) {

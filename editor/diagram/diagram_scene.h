@@ -34,6 +34,9 @@ public:
     showTerm(const lang::Node &root, const lang::Program &program, const lang::ClassDecl *owner);
 
     const DiagramLayout &diagramLayout() const { return m_layout; }
+    // The id of the term's root seq ("0", or "CLASS:0" for a class body); empty when the
+    // scene shows no term.
+    std::string rootId() const;
     const DiagramStyle &style() const { return m_style; }
 
     // The item of a node, or null when the term has no such node.

@@ -12,8 +12,10 @@
 #include "editor/diagram/node_item.h"
 #include "editor/diagram_pane.h"
 #include "editor/diagram_tabs.h"
+#include "editor/edit_actions.h"
 #include "editor/plan_document.h"
 
+#include <QAction>
 #include <QComboBox>
 #include <QLineEdit>
 #include <QListWidget>
@@ -159,9 +161,11 @@ TEST_F(DeclarationPanelsTest, DoubleClickingACompositeActionOpensItsBody) {
     // An edit in the document shows in the open tab; closing the tab loses nothing.
     document().undoStack()->push(new commands::DeleteNodeCommand(&document(), "chercher:0.2"));
     EXPECT_EQ(static_cast<int>(body->scene()->nodeItems().size()), bodyNodes - 1);
-    // Delete in the tab removes the selected body node.
+    // Delete in the tab removes the selected body node: the edit actions follow the tab.
+    tabs.setCurrentWidget(body);
     body->scene()->selectIds({"chercher:0.0"});
-    body->deleteSelection();
+    ASSERT_TRUE(m_window.editActions()->deleteAction()->isEnabled());
+    m_window.editActions()->deleteAction()->trigger();
     EXPECT_EQ(document().text().find("(act ActAtom aller_objet)"), std::string::npos);
     EXPECT_EQ(static_cast<int>(body->scene()->nodeItems().size()), bodyNodes - 2);
     emit tabs.tabCloseRequested(tabs.indexOf(body));
