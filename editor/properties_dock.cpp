@@ -119,18 +119,20 @@ void PropertiesDock::rebuild() {
     const std::vector<std::string> selected = m_scene->selectedIds();
     const lang::Node *node =
         selected.size() == 1 ? m_document->findNode(selected.front()) : nullptr;
-    m_nodeId = node ? node->id : std::string();
+    // The selection's id, not the node's: a class body's nodes are "CLASS:PATH" in its
+    // diagram and for the commands, and numbered from "0" in the program.
+    m_nodeId = node ? selected.front() : std::string();
     if (!node) {
         form->addRow(new QLabel(selected.empty() ? tr("Select a node of the diagram.")
                                                  : tr("%1 nodes selected.").arg(selected.size())));
         return;
     }
     auto *title = new QLabel(
-        QStringLiteral("<b>%1</b> %2").arg(qs(lang::nodeKeyword(node->kind)), qs(node->id)));
+        QStringLiteral("<b>%1</b> %2").arg(qs(lang::nodeKeyword(node->kind)), qs(m_nodeId)));
     title->setObjectName(QStringLiteral("propertiesTitle"));
     form->addRow(title);
     const lang::Program &program = m_document->program();
-    const std::string id = node->id;
+    const std::string id = m_nodeId;
     auto rename = [this, id](const std::string &name) {
         push(new commands::SetNodeNameCommand(m_document, id, name));
     };
@@ -163,7 +165,7 @@ void PropertiesDock::rebuild() {
 
 void PropertiesDock::addActionRows(QFormLayout *form, const lang::Node &node) {
     const lang::Program &program = m_document->program();
-    const std::string id = node.id, instance = node.name.text;
+    const std::string id = m_nodeId, instance = node.name.text;
     const std::string scope = commands::scopeOf(id);
     QLineEdit *instanceEdit =
         lineEdit(QStringLiteral("instanceEdit"), instance,
@@ -226,7 +228,7 @@ void PropertiesDock::renameAct(const std::string &nodeId, const std::string &nam
 
 void PropertiesDock::addParRows(QFormLayout *form, const lang::Node &node) {
     const lang::Program &program = m_document->program();
-    const std::string id = node.id, sync = node.name.text;
+    const std::string id = m_nodeId, sync = node.name.text;
     const std::string scope = commands::scopeOf(id);
     static const std::vector<lang::SyncDecl> none;
     const std::vector<lang::SyncDecl> *syncs =
@@ -298,7 +300,7 @@ void PropertiesDock::addParRows(QFormLayout *form, const lang::Node &node) {
 void PropertiesDock::addGuardRows(QFormLayout *form, const lang::Node &node) {
     const QStringList conditions =
         QStringList{QStringLiteral("T")} + namesOf(m_document->program().conditions);
-    const std::string id = node.id;
+    const std::string id = m_nodeId;
     for (std::size_t i = 0; i < node.guards.size(); ++i) {
         const QString label =
             node.kind == lang::NodeKind::Tq ? tr("Loop while") : tr("Branch %1 if").arg(i + 1);

@@ -39,12 +39,15 @@ bool SyncRuleTool::addRule(const std::string &fromId,
     const lang::Program &program = m_document->program();
     std::optional<commands::ChildPlace> place = commands::placeOf(fromId);
     const lang::Node *par = nullptr;
+    std::string parId; // as the diagram names it (a body's node ids are "CLASS:PATH")
     while (place && !par) {
         const lang::Node *ancestor = m_document->findNode(place->parentId);
         if (ancestor && ancestor->kind == lang::NodeKind::Par) {
             const lang::SyncGraph graph = lang::SyncGraph::build(*ancestor, nullptr);
-            if (graph.find(from->name.text) >= 0 && graph.find(to->name.text) >= 0)
+            if (graph.find(from->name.text) >= 0 && graph.find(to->name.text) >= 0) {
                 par = ancestor;
+                parId = place->parentId;
+            }
         }
         place = commands::placeOf(place->parentId);
     }
@@ -56,7 +59,6 @@ bool SyncRuleTool::addRule(const std::string &fromId,
     rule.first.text = from->name.text;
     rule.second.text = to->name.text;
     QUndoStack *stack = m_document->undoStack();
-    const std::string parId = par->id;
     // A body's pars name the class's own sync graphs.
     const std::string scope = commands::scopeOf(parId);
     std::string sync = par->name.text;

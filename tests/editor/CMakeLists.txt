@@ -28,6 +28,7 @@ add_executable(yalta_gui_tests
     drop_controller_test.cpp
     diagram_keyboard_test.cpp
     newcomer_plan_test.cpp
+    class_body_editing_test.cpp
 )
 target_link_libraries(yalta_gui_tests PRIVATE
     yalta::studio_app yalta::editor Qt6::Test GTest::gtest yalta::warnings)
