@@ -18,6 +18,8 @@ add_library(yalta_editor STATIC
     diagnostics_dock.h
     diagram_pane.cpp
     diagram_pane.h
+    diagram_view_actions.cpp
+    diagram_view_actions.h
     diagram_keyboard.cpp
     diagram_keyboard.h
     document_change.h

@@ -3,8 +3,10 @@
 #include "editor/commands/term_scope.h"
 #include "editor/diagram/diagram_scene.h"
 #include "editor/diagram/diagram_view.h"
+#include "editor/diagram_view_actions.h"
 #include "editor/plan_document.h"
 
+#include <QToolBar>
 #include <QVBoxLayout>
 
 namespace yalta::editor {
@@ -14,10 +16,14 @@ ClassBodyView::ClassBodyView(PlanDocument *document, const QString &className, Q
     , m_document(document)
     , m_className(className)
     , m_scene(new diagram::DiagramScene(this))
-    , m_view(new diagram::DiagramView(m_scene, this)) {
+    , m_view(new diagram::DiagramView(m_scene, this))
+    , m_viewActions(new DiagramViewActions(m_scene, m_view, this)) {
     setObjectName(QStringLiteral("classBody_") + className);
+    m_viewActions->setExportBaseName(className);
     auto *layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
+    layout->setSpacing(0);
+    layout->addWidget(m_viewActions->makeToolBar(this));
     layout->addWidget(m_view);
     connect(m_document, &PlanDocument::changed, this, &ClassBodyView::reload);
     reload();

@@ -5,6 +5,7 @@
 
 namespace yalta::editor {
 
+class DiagramViewActions;
 class PlanDocument;
 
 namespace diagram {
@@ -27,6 +28,8 @@ public:
     const QString &className() const { return m_className; }
     diagram::DiagramScene *scene() const { return m_scene; }
     diagram::DiagramView *view() const { return m_view; }
+    // Fit, zoom and export of this body's diagram, on the tab's tool bar.
+    DiagramViewActions *viewActions() const { return m_viewActions; }
 
     // The class still exists, is composite and has a body.
     bool hasBody() const;
@@ -38,6 +41,7 @@ private:
     QString m_className;
     diagram::DiagramScene *m_scene;
     diagram::DiagramView *m_view;
+    DiagramViewActions *m_viewActions;
     bool m_fitted = false;
 };
 

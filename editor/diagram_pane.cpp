@@ -1,20 +1,18 @@
 #include "editor/diagram_pane.h"
 
-#include "editor/diagram/diagram_export.h"
 #include "editor/diagram/diagram_scene.h"
 #include "editor/diagram/diagram_view.h"
 #include "editor/diagram/minimap_widget.h"
 #include "editor/diagram/node_item.h"
+#include "editor/diagram_view_actions.h"
 #include "editor/node_search.h"
 #include "editor/plan_document.h"
 
 #include <QAction>
 #include <QEvent>
-#include <QFileDialog>
 #include <QFileInfo>
 #include <QGraphicsScene>
 #include <QLineEdit>
-#include <QMessageBox>
 #include <QToolBar>
 #include <QVBoxLayout>
 
@@ -25,30 +23,11 @@ DiagramPane::DiagramPane(PlanDocument *document, QWidget *parent)
     , m_document(document)
     , m_scene(new diagram::DiagramScene(this))
     , m_view(new diagram::DiagramView(m_scene, this))
-    , m_fitAction(new QAction(tr("&Fit to Window"), this))
-    , m_zoomInAction(new QAction(tr("Zoom &In"), this))
-    , m_zoomOutAction(new QAction(tr("Zoom &Out"), this))
-    , m_exportAction(new QAction(tr("&Export Diagram…"), this))
     , m_search(new QLineEdit(this))
     , m_minimap(new diagram::MinimapWidget(m_view, m_view)) {
     setObjectName(QStringLiteral("diagramPane"));
-    m_fitAction->setObjectName(QStringLiteral("fitAction"));
-    m_fitAction->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_0));
-    m_fitAction->setToolTip(tr("Show the whole plan (Ctrl+0)"));
-    m_zoomInAction->setObjectName(QStringLiteral("zoomInAction"));
-    m_zoomInAction->setShortcuts(QKeySequence::ZoomIn);
-    m_zoomInAction->setToolTip(tr("Zoom in (Ctrl+wheel up)"));
-    m_zoomOutAction->setObjectName(QStringLiteral("zoomOutAction"));
-    m_zoomOutAction->setShortcuts(QKeySequence::ZoomOut);
-    m_zoomOutAction->setToolTip(tr("Zoom out (Ctrl+wheel down)"));
-    m_exportAction->setObjectName(QStringLiteral("exportDiagramAction"));
-    m_exportAction->setToolTip(tr("Save the diagram as an SVG or PNG picture"));
-    for (QAction *action : {m_fitAction, m_zoomInAction, m_zoomOutAction})
-        action->setShortcutContext(Qt::WidgetWithChildrenShortcut);
-
-    auto *toolBar = new QToolBar(this);
-    toolBar->setObjectName(QStringLiteral("diagramToolBar"));
-    toolBar->addActions({m_fitAction, m_zoomInAction, m_zoomOutAction, m_exportAction});
+    m_viewActions = new DiagramViewActions(m_scene, m_view, this);
+    QToolBar *toolBar = m_viewActions->makeToolBar(this);
     toolBar->addSeparator();
     m_search->setObjectName(QStringLiteral("searchEdit"));
     m_search->setPlaceholderText(tr("Find a node…"));
@@ -71,12 +50,6 @@ DiagramPane::DiagramPane(PlanDocument *document, QWidget *parent)
     layout->setSpacing(0);
     layout->addWidget(toolBar);
     layout->addWidget(m_view);
-    addActions({m_fitAction, m_zoomInAction, m_zoomOutAction});
-
-    connect(m_fitAction, &QAction::triggered, m_view, &diagram::DiagramView::fitToWindow);
-    connect(m_zoomInAction, &QAction::triggered, m_view, [this] { m_view->zoomBy(1.25); });
-    connect(m_zoomOutAction, &QAction::triggered, m_view, [this] { m_view->zoomBy(0.8); });
-    connect(m_exportAction, &QAction::triggered, this, &DiagramPane::exportInteractively);
     connect(m_document, &PlanDocument::changed, this, &DiagramPane::reload);
     // The minimap sits in the view's bottom right corner, shown when the plan overflows.
     m_view->installEventFilter(this);
@@ -91,6 +64,7 @@ void DiagramPane::reload() {
     m_scene->showPlan(m_document->program());
     if (m_document->filePath() != m_shownFile) {
         m_shownFile = m_document->filePath();
+        m_viewActions->setExportBaseName(QFileInfo(m_shownFile).completeBaseName());
         m_view->fitToWindow(); // and again when the window is laid out
     }
 }
@@ -121,25 +95,7 @@ int DiagramPane::search(const QString &query) {
 }
 
 bool DiagramPane::exportTo(const QString &path, QString *error) {
-    const bool svg =
-        QFileInfo(path).suffix().compare(QLatin1String("svg"), Qt::CaseInsensitive) == 0;
-    const Status written =
-        svg ? diagram::exportSvg(*m_scene, path) : diagram::exportPng(*m_scene, path);
-    if (!written.ok() && error)
-        *error = QString::fromStdString(written.error());
-    return written.ok();
-}
-
-void DiagramPane::exportInteractively() {
-    const QString base = QFileInfo(m_document->filePath()).completeBaseName();
-    const QString path = QFileDialog::getSaveFileName(
-        this, tr("Export diagram"), base.isEmpty() ? QStringLiteral("plan.svg") : base + ".svg",
-        tr("SVG drawing (*.svg);;PNG image (*.png)"));
-    if (path.isEmpty())
-        return;
-    QString error;
-    if (!exportTo(path, &error))
-        QMessageBox::warning(this, tr("Export diagram"), error);
+    return m_viewActions->exportTo(path, error);
 }
 
 } // namespace yalta::editor

@@ -7,6 +7,7 @@ class QLineEdit;
 
 namespace yalta::editor {
 
+class DiagramViewActions;
 class PlanDocument;
 
 namespace diagram {
@@ -28,10 +29,7 @@ public:
 
     diagram::DiagramScene *scene() const { return m_scene; }
     diagram::DiagramView *view() const { return m_view; }
-    QAction *fitAction() const { return m_fitAction; }
-    QAction *zoomInAction() const { return m_zoomInAction; }
-    QAction *zoomOutAction() const { return m_zoomOutAction; }
-    QAction *exportAction() const { return m_exportAction; }
+    DiagramViewActions *viewActions() const { return m_viewActions; }
     QLineEdit *searchEdit() const { return m_search; }
     diagram::MinimapWidget *minimap() const { return m_minimap; }
 
@@ -47,15 +45,11 @@ protected:
 private:
     void reload();
     void placeMinimap();
-    void exportInteractively();
 
     PlanDocument *m_document;
     diagram::DiagramScene *m_scene;
     diagram::DiagramView *m_view;
-    QAction *m_fitAction;
-    QAction *m_zoomInAction;
-    QAction *m_zoomOutAction;
-    QAction *m_exportAction;
+    DiagramViewActions *m_viewActions = nullptr;
     QLineEdit *m_search;
     diagram::MinimapWidget *m_minimap;
     QString m_shownFile; // the file whose diagram is shown: a new file is fitted

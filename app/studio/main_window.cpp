@@ -10,6 +10,7 @@
 #include "editor/diagram_keyboard.h"
 #include "editor/diagram_pane.h"
 #include "editor/diagram_tabs.h"
+#include "editor/diagram_view_actions.h"
 #include "editor/drop_controller.h"
 #include "editor/edit_actions.h"
 #include "editor/palette_dock.h"
@@ -158,6 +159,23 @@ void MainWindow::activateDiagram(editor::diagram::DiagramScene *scene,
     m_propertiesDock->setScene(scene);
     m_paletteDock->setScene(scene);
     m_keyboard->setDiagram(scene, view);
+    auto *tab = qobject_cast<editor::ClassBodyView *>(m_diagramTabs->currentWidget());
+    showViewActions(tab ? tab->viewActions() : m_diagramPane->viewActions());
+}
+
+// The View menu's fit and zoom, and File ▸ Export, are the current tab's.
+void MainWindow::showViewActions(editor::DiagramViewActions *actions) {
+    if (m_shownViewActions) {
+        for (QAction *old : {m_shownViewActions->fitAction(), m_shownViewActions->zoomInAction(),
+                             m_shownViewActions->zoomOutAction()})
+            m_viewMenu->removeAction(old);
+        m_fileMenu->removeAction(m_shownViewActions->exportAction());
+    }
+    m_shownViewActions = actions;
+    m_viewMenu->insertActions(m_viewActionsAnchor,
+                              {actions->fitAction(), actions->zoomInAction(),
+                               actions->zoomOutAction()});
+    m_fileMenu->insertAction(m_exportAnchor, actions->exportAction());
 }
 
 Status MainWindow::openFile(const QString &path) {
@@ -275,13 +293,12 @@ void MainWindow::createActions() {
         viewMenu->addAction(dock->toggleViewAction());
     }
     viewMenu->addSeparator();
-    viewMenu->addAction(m_diagramPane->fitAction());
-    viewMenu->addAction(m_diagramPane->zoomInAction());
-    viewMenu->addAction(m_diagramPane->zoomOutAction());
-    viewMenu->addSeparator();
+    m_viewMenu = viewMenu;
+    m_fileMenu = fileMenu;
+    m_viewActionsAnchor = viewMenu->addSeparator();
     viewMenu->addMenu(m_themeChooser->menu());
-    fileMenu->insertAction(quitAction, m_diagramPane->exportAction());
-    fileMenu->insertSeparator(quitAction);
+    m_exportAnchor = fileMenu->insertSeparator(quitAction);
+    showViewActions(m_diagramPane->viewActions());
 
     QMenu *runMenu = menuBar()->addMenu(tr("&Run"));
     m_startRunAction =

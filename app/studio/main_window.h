@@ -4,14 +4,17 @@
 #include "util/result.h"
 
 #include <QMainWindow>
+#include <QPointer>
 
 class QAction;
+class QMenu;
 class QLabel;
 class QSplitter;
 
 namespace yalta::editor {
 class ClassBodyView;
 class DiagramKeyboard;
+class DiagramViewActions;
 class DiagnosticBadges;
 class DiagnosticsDock;
 class ClassLibraryDock;
@@ -111,6 +114,7 @@ private:
     void createActions();
     void equipClassTab(editor::ClassBodyView *tab);
     void activateDiagram(editor::diagram::DiagramScene *scene, editor::diagram::DiagramView *view);
+    void showViewActions(editor::DiagramViewActions *actions);
     void newFile();
     void open();
     void openRecent(const QString &path);
@@ -139,6 +143,12 @@ private:
     editor::PaletteDock *m_paletteDock;
     editor::SyncRuleTool *m_syncRuleTool;
     editor::DiagramKeyboard *m_keyboard = nullptr;
+    QMenu *m_viewMenu = nullptr;
+    QMenu *m_fileMenu = nullptr;
+    QAction *m_viewActionsAnchor = nullptr; // the View menu's fit and zoom go before it
+    QAction *m_exportAnchor = nullptr;      // File ▸ Export goes before it
+    // The current tab's; a closed tab's go with it (its actions leave the menus then).
+    QPointer<editor::DiagramViewActions> m_shownViewActions;
     QSplitter *m_splitter;
     editor::DiagnosticsDock *m_diagnosticsDock;
     simulation::SimulationDock *m_simulationDock;

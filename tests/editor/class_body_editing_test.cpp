@@ -11,6 +11,7 @@
 #include "editor/diagram/node_item.h"
 #include "editor/diagram_pane.h"
 #include "editor/diagram_tabs.h"
+#include "editor/diagram_view_actions.h"
 #include "editor/edit_actions.h"
 #include "editor/palette_dock.h"
 #include "editor/palette_list.h"
@@ -27,10 +28,12 @@
 #include <QDropEvent>
 #include <QLineEdit>
 #include <QListWidget>
+#include <QMenu>
 #include <QMimeData>
 #include <QPushButton>
 #include <QTest>
 #include <QUndoStack>
+#include <algorithm>
 #include <gtest/gtest.h>
 #include <utility>
 #include <vector>
@@ -287,8 +290,20 @@ TEST_F(ClassBodyEditingTest, ClosingABodysTabGivesThePanelsBackToThePlan) {
     ASSERT_NE(body, nullptr);
     body->scene()->selectIds({"chercher:0.1"});
     EXPECT_EQ(m_window.propertiesDock()->nodeId(), "chercher:0.1");
+    // The View menu fits and zooms the body now, not the plan.
+    const auto inAMenu = [](QAction *action) {
+        const QList<QObject *> holders = action->associatedObjects();
+        return std::any_of(holders.begin(), holders.end(),
+                           [](QObject *holder) { return qobject_cast<QMenu *>(holder); });
+    };
+    EXPECT_TRUE(inAMenu(body->viewActions()->fitAction()));
+    EXPECT_TRUE(inAMenu(body->viewActions()->exportAction()));
+    DiagramViewActions *planActions = m_window.diagramPane()->viewActions();
+    EXPECT_FALSE(inAMenu(planActions->fitAction()));
     emit tabs().tabCloseRequested(tabs().indexOf(body));
     QCoreApplication::sendPostedEvents(nullptr, QEvent::DeferredDelete);
+    EXPECT_TRUE(inAMenu(planActions->fitAction()));
+    EXPECT_TRUE(inAMenu(planActions->zoomOutAction()));
     EXPECT_EQ(tabs().currentScene(), m_window.diagramPane()->scene());
     EXPECT_EQ(palette().scene(), m_window.diagramPane()->scene());
     // Inserting now goes to the plan.
