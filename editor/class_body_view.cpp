@@ -1,6 +1,7 @@
 #include "editor/class_body_view.h"
 
 #include "editor/commands/term_scope.h"
+#include "editor/diagnostic_badges.h"
 #include "editor/diagram/diagram_scene.h"
 #include "editor/diagram/diagram_view.h"
 #include "editor/diagram_view_actions.h"
@@ -27,6 +28,8 @@ ClassBodyView::ClassBodyView(PlanDocument *document, const QString &className, Q
     layout->addWidget(m_view);
     connect(m_document, &PlanDocument::changed, this, &ClassBodyView::reload);
     reload();
+    // After the relayout's connection: the badges go on the items just laid out.
+    m_badges = new DiagnosticBadges(m_document, m_scene, this);
 }
 
 bool ClassBodyView::hasBody() const {

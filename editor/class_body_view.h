@@ -5,6 +5,7 @@
 
 namespace yalta::editor {
 
+class DiagnosticBadges;
 class DiagramViewActions;
 class PlanDocument;
 
@@ -30,6 +31,8 @@ public:
     diagram::DiagramView *view() const { return m_view; }
     // Fit, zoom and export of this body's diagram, on the tab's tool bar.
     DiagramViewActions *viewActions() const { return m_viewActions; }
+    // The badges of the diagnostics that belong to the body's nodes.
+    DiagnosticBadges *diagnosticBadges() const { return m_badges; }
 
     // The class still exists, is composite and has a body.
     bool hasBody() const;
@@ -42,6 +45,7 @@ private:
     diagram::DiagramScene *m_scene;
     diagram::DiagramView *m_view;
     DiagramViewActions *m_viewActions;
+    DiagnosticBadges *m_badges = nullptr;
     bool m_fitted = false;
 };
 

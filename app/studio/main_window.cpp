@@ -2,8 +2,10 @@
 
 #include "editor/class_body_view.h"
 #include "editor/class_library_dock.h"
+#include "editor/commands/term_scope.h"
 #include "editor/declarations_dock.h"
 #include "editor/diagnostic_badges.h"
+#include "editor/diagnostic_node.h"
 #include "editor/diagnostics_dock.h"
 #include "editor/diagram/diagram_scene.h"
 #include "editor/diagram/diagram_view.h"
@@ -564,7 +566,15 @@ void MainWindow::showEditingPanels(bool shown) {
 
 void MainWindow::goToDiagnostic(int line, int column) {
     m_textView->goToLine(line, column);
-    m_diagnosticBadges->selectNodeAt(line, column);
+    // A diagnostic in a class body shows its node in the body's tab.
+    const std::string nodeId = m_document->syntaxOk() ? editor::diagnosticNodeId(
+                                   m_document->program(), lang::SourcePos{line, column})
+                                                      : std::string();
+    const std::string scope = editor::commands::scopeOf(nodeId);
+    if (scope.empty())
+        m_diagnosticBadges->selectNodeAt(line, column);
+    else if (editor::ClassBodyView *tab = m_diagramTabs->openClass(QString::fromStdString(scope)))
+        tab->diagnosticBadges()->selectNodeAt(line, column);
     m_textView->setFocus();
 }
 

@@ -5,6 +5,10 @@
 
 #include "app/studio/main_window.h"
 #include "editor/class_body_view.h"
+#include "editor/diagnostic_badge_item.h"
+#include "editor/diagnostic_badges.h"
+#include "editor/diagnostic_node.h"
+#include "editor/diagnostics_dock.h"
 #include "editor/diagram/diagram_scene.h"
 #include "editor/diagram/diagram_view.h"
 #include "editor/diagram/insertion_points.h"
@@ -282,6 +286,36 @@ TEST_F(ClassBodyEditingTest, ASyncRuleDrawnInABodyGoesToTheClassesOwnGraph) {
     document().undoStack()->undo();
     document().undoStack()->undo();
     EXPECT_EQ(document().text(), before);
+}
+
+TEST_F(ClassBodyEditingTest, ADiagnosticInABodyIsShownOnItsNodeInTheBodysTab) {
+    open("(yalta 1)\n"
+         "(class pas (kind atomic) (duration 1 2))\n"
+         "(class double (kind composite)\n"
+         "  (action un pas)\n"
+         "  (body (seq (act ActAtom un) (act ActAtom ghost))))\n"
+         "(action d double)\n"
+         "(plan p (seq (act ActComp d)))\n");
+    ASSERT_EQ(document().errorCount(), 1) << document().text();
+    const lang::Diagnostic &ghost = document().diagnostics().front();
+    EXPECT_EQ(diagnosticNodeId(document().program(), ghost.pos), "double:0.1");
+    // Activated in the diagnostics dock: the body's tab opens on the node, with its badge.
+    emit m_window.diagnosticsDock()->diagnosticActivated(ghost.pos.line, ghost.pos.column);
+    ClassBodyView *body = tabs().classTab(QStringLiteral("double"));
+    ASSERT_NE(body, nullptr);
+    EXPECT_EQ(tabs().currentWidget(), body);
+    EXPECT_EQ(body->scene()->selectedIds(), std::vector<std::string>{"double:0.1"});
+    DiagnosticBadgeItem *badge = body->diagnosticBadges()->badge("double:0.1");
+    ASSERT_NE(badge, nullptr);
+    EXPECT_TRUE(badge->isError());
+    EXPECT_EQ(badge->scene(), body->scene());
+    // The plan's diagram has no badge for it.
+    EXPECT_TRUE(m_window.diagnosticBadges()->badges().empty());
+    // Fixed in the body (the act deleted), the badge goes.
+    body->scene()->selectIds({"double:0.1"});
+    m_window.editActions()->deleteAction()->trigger();
+    EXPECT_EQ(document().errorCount(), 0);
+    EXPECT_TRUE(body->diagnosticBadges()->badges().empty());
 }
 
 TEST_F(ClassBodyEditingTest, ClosingABodysTabGivesThePanelsBackToThePlan) {

@@ -42,6 +42,25 @@ TEST(DiagnosticNodeTest, APlaceBelongsToTheInnermostNodeHoldingIt) {
     EXPECT_EQ(diagnosticNodeId(analysis.program, {}), "");
 }
 
+TEST(DiagnosticNodeTest, APlaceInAClassBodyBelongsToTheBodysNode) {
+    const std::string text = "(class pas (kind atomic) (duration 1 2))\n"
+                             "(class double (kind composite)\n"
+                             "  (body (seq (act ActAtom un) (act ActAtom ghost)))\n"
+                             "  (action un pas))\n"
+                             "(action d double)\n"
+                             "(plan p (seq (act ActComp d)))\n";
+    const lang::Analysis analysis = lang::analyze(text);
+    ASSERT_TRUE(analysis.syntaxOk);
+    const std::string bodyLine = "  (body (seq (act ActAtom un) (act ActAtom ghost)))";
+    const int ghost = static_cast<int>(bodyLine.find("ghost")) + 1;
+    EXPECT_EQ(diagnosticNodeId(analysis.program, {3, ghost}), "double:0.1");
+    EXPECT_EQ(diagnosticNodeId(analysis.program, {3, 10}), "double:0"); // the body's seq
+    // The class's other clauses, even after its body, and the declarations after it.
+    EXPECT_EQ(diagnosticNodeId(analysis.program, {4, 11}), "");
+    EXPECT_EQ(diagnosticNodeId(analysis.program, {5, 9}), "");
+    EXPECT_EQ(diagnosticNodeId(analysis.program, {2, 8}), ""); // the class's name
+}
+
 TEST(DiagnosticBadgesTest, AnErrorPutsABadgeOnItsNode) {
     test::PlanFiles files;
     PlanDocument document;
