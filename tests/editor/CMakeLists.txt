@@ -9,6 +9,7 @@ add_executable(yalta_gui_tests
     main_window_test.cpp
     studio_options_test.cpp
     example_plans.h
+    palette_drop.h
     diagram_layout_test.cpp
     diagram_scene_test.cpp
     plan_commands_test.cpp

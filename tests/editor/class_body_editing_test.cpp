@@ -11,29 +11,26 @@
 #include "editor/diagnostics_dock.h"
 #include "editor/diagram/diagram_scene.h"
 #include "editor/diagram/diagram_view.h"
-#include "editor/diagram/insertion_points.h"
 #include "editor/diagram/node_item.h"
 #include "editor/diagram_pane.h"
 #include "editor/diagram_tabs.h"
 #include "editor/diagram_view_actions.h"
 #include "editor/edit_actions.h"
 #include "editor/palette_dock.h"
-#include "editor/palette_list.h"
 #include "editor/plan_document.h"
 #include "editor/properties_dock.h"
 #include "lang/analysis.h"
 #include "lang/printer.h"
 #include "tests/editor/example_plans.h"
+#include "tests/editor/palette_drop.h"
 #include "tests/editor/plan_files.h"
 
 #include <QAction>
-#include <QApplication>
 #include <QComboBox>
-#include <QDropEvent>
+#include <QCoreApplication>
 #include <QLineEdit>
 #include <QListWidget>
 #include <QMenu>
-#include <QMimeData>
 #include <QPushButton>
 #include <QTest>
 #include <QUndoStack>
@@ -83,27 +80,8 @@ protected:
     // Drags the palette entry onto the insertion point of target in the current tab's
     // diagram and drops it there, as the mouse would.
     void drop(const QString &entry, const commands::InsertionTarget &target) {
-        diagram::DiagramView &view = *tabs().currentView();
-        QPointF at;
-        bool found = false;
-        for (const diagram::InsertionPoint &point :
-             diagram::insertionPoints(tabs().currentScene()->diagramLayout()))
-            if (point.target == target) {
-                at = point.at;
-                found = true;
-            }
-        ASSERT_TRUE(found) << target.containerId << " " << target.index;
-        view.centerOn(at);
-        const QPoint pos = view.mapFromScene(at);
-        const QList<QListWidgetItem *> items = palette().list()->findItems(entry, Qt::MatchExactly);
-        ASSERT_EQ(items.size(), 1) << entry.toStdString();
-        QMimeData *data = static_cast<PaletteList *>(palette().list())->mimeData({items.front()});
-        QDragEnterEvent enter(pos, Qt::CopyAction, data, Qt::LeftButton, Qt::NoModifier);
-        QApplication::sendEvent(view.viewport(), &enter);
-        QDropEvent dropEvent(QPointF(pos), Qt::CopyAction, data, Qt::LeftButton, Qt::NoModifier);
-        QApplication::sendEvent(view.viewport(), &dropEvent);
-        EXPECT_TRUE(dropEvent.isAccepted());
-        delete data;
+        test::dropPaletteEntry(palette(), *tabs().currentView(), entry,
+                               test::insertionPointOf(*tabs().currentScene(), target));
     }
 
     template<class T>

@@ -7,18 +7,15 @@
 #include "editor/diagram_keyboard.h"
 #include "editor/drop_controller.h"
 #include "editor/palette_dock.h"
-#include "editor/palette_list.h"
 #include "editor/plan_document.h"
 #include "editor/properties_dock.h"
 #include "lang/analysis.h"
 #include "lang/printer.h"
 #include "tests/editor/example_plans.h"
+#include "tests/editor/palette_drop.h"
 #include "tests/editor/plan_files.h"
 
-#include <QApplication>
-#include <QDropEvent>
 #include <QLabel>
-#include <QMimeData>
 #include <QTest>
 #include <QUndoStack>
 #include <gtest/gtest.h>
@@ -55,25 +52,7 @@ protected:
     // Drags the palette entry to the insertion point of target and drops it there, as the
     // mouse would: the view first scrolls the point into sight.
     void drop(const QString &entry, const commands::InsertionTarget &target) {
-        QPointF at;
-        bool found = false;
-        for (const diagram::InsertionPoint &point : m_dock.dropController()->targetsFor({}))
-            if (point.target == target) {
-                at = point.at;
-                found = true;
-            }
-        ASSERT_TRUE(found) << target.containerId << " " << target.index;
-        m_view.centerOn(at);
-        const QPoint pos = m_view.mapFromScene(at);
-        const QList<QListWidgetItem *> items = m_dock.list()->findItems(entry, Qt::MatchExactly);
-        ASSERT_EQ(items.size(), 1) << entry.toStdString();
-        QMimeData *data = static_cast<PaletteList *>(m_dock.list())->mimeData({items.front()});
-        QDragEnterEvent enter(pos, Qt::CopyAction, data, Qt::LeftButton, Qt::NoModifier);
-        QApplication::sendEvent(m_view.viewport(), &enter);
-        QDropEvent dropEvent(QPointF(pos), Qt::CopyAction, data, Qt::LeftButton, Qt::NoModifier);
-        QApplication::sendEvent(m_view.viewport(), &dropEvent);
-        EXPECT_TRUE(dropEvent.isAccepted());
-        delete data;
+        test::dropPaletteEntry(m_dock, m_view, entry, test::insertionPointOf(m_scene, target));
     }
 
     test::PlanFiles m_files;
