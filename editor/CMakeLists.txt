@@ -29,6 +29,8 @@ add_library(yalta_editor STATIC
     edit_actions.h
     node_search.cpp
     node_search.h
+    node_search_box.cpp
+    node_search_box.h
     palette_dock.cpp
     palette_dock.h
     palette_list.cpp

@@ -5,6 +5,7 @@
 #include "editor/diagram/diagram_scene.h"
 #include "editor/diagram/diagram_view.h"
 #include "editor/diagram_view_actions.h"
+#include "editor/node_search_box.h"
 #include "editor/plan_document.h"
 
 #include <QToolBar>
@@ -24,7 +25,10 @@ ClassBodyView::ClassBodyView(PlanDocument *document, const QString &className, Q
     auto *layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
     layout->setSpacing(0);
-    layout->addWidget(m_viewActions->makeToolBar(this));
+    QToolBar *toolBar = m_viewActions->makeToolBar(this);
+    toolBar->addSeparator();
+    toolBar->addWidget(new NodeSearchBox(m_document, m_scene, m_view, this));
+    layout->addWidget(toolBar);
     layout->addWidget(m_view);
     connect(m_document, &PlanDocument::changed, this, &ClassBodyView::reload);
     reload();

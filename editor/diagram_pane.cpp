@@ -5,14 +5,13 @@
 #include "editor/diagram/minimap_widget.h"
 #include "editor/diagram/node_item.h"
 #include "editor/diagram_view_actions.h"
-#include "editor/node_search.h"
+#include "editor/node_search_box.h"
 #include "editor/plan_document.h"
 
 #include <QAction>
 #include <QEvent>
 #include <QFileInfo>
 #include <QGraphicsScene>
-#include <QLineEdit>
 #include <QToolBar>
 #include <QVBoxLayout>
 
@@ -23,28 +22,13 @@ DiagramPane::DiagramPane(PlanDocument *document, QWidget *parent)
     , m_document(document)
     , m_scene(new diagram::DiagramScene(this))
     , m_view(new diagram::DiagramView(m_scene, this))
-    , m_search(new QLineEdit(this))
+    , m_search(new NodeSearchBox(document, m_scene, m_view, this))
     , m_minimap(new diagram::MinimapWidget(m_view, m_view)) {
     setObjectName(QStringLiteral("diagramPane"));
     m_viewActions = new DiagramViewActions(m_scene, m_view, this);
     QToolBar *toolBar = m_viewActions->makeToolBar(this);
     toolBar->addSeparator();
-    m_search->setObjectName(QStringLiteral("searchEdit"));
-    m_search->setPlaceholderText(tr("Find a node…"));
-    m_search->setClearButtonEnabled(true);
-    m_search->setMaximumWidth(240);
-    m_search->setToolTip(tr("Find actions by instance name, class or parameter value, and "
-                            "events (Enter selects them)"));
     toolBar->addWidget(m_search);
-    auto *findAction = new QAction(tr("Find"), this);
-    findAction->setShortcuts(QKeySequence::Find);
-    findAction->setShortcutContext(Qt::WidgetWithChildrenShortcut);
-    connect(findAction, &QAction::triggered, m_search, [this] {
-        m_search->setFocus();
-        m_search->selectAll();
-    });
-    addAction(findAction);
-    connect(m_search, &QLineEdit::returnPressed, this, [this] { search(m_search->text()); });
     auto *layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
     layout->setSpacing(0);
@@ -85,13 +69,7 @@ void DiagramPane::placeMinimap() {
 }
 
 int DiagramPane::search(const QString &query) {
-    const std::vector<std::string> found =
-        findNodes(m_document->program(), query.trimmed().toStdString());
-    m_scene->selectIds(found);
-    if (!found.empty())
-        if (const diagram::NodeItem *first = m_scene->nodeItem(found.front()))
-            m_view->ensureVisible(first->box().rect);
-    return static_cast<int>(found.size());
+    return m_search->search(query);
 }
 
 bool DiagramPane::exportTo(const QString &path, QString *error) {

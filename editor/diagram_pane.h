@@ -1,9 +1,10 @@
 #pragma once
 
+#include "editor/node_search_box.h"
+
 #include <QWidget>
 
 class QAction;
-class QLineEdit;
 
 namespace yalta::editor {
 
@@ -30,7 +31,7 @@ public:
     diagram::DiagramScene *scene() const { return m_scene; }
     diagram::DiagramView *view() const { return m_view; }
     DiagramViewActions *viewActions() const { return m_viewActions; }
-    QLineEdit *searchEdit() const { return m_search; }
+    NodeSearchBox *searchEdit() const { return m_search; }
     diagram::MinimapWidget *minimap() const { return m_minimap; }
 
     // Selects the nodes findNodes() finds and brings the first into view; how many.
@@ -50,7 +51,7 @@ private:
     diagram::DiagramScene *m_scene;
     diagram::DiagramView *m_view;
     DiagramViewActions *m_viewActions = nullptr;
-    QLineEdit *m_search;
+    NodeSearchBox *m_search;
     diagram::MinimapWidget *m_minimap;
     QString m_shownFile; // the file whose diagram is shown: a new file is fitted
 };

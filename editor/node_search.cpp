@@ -1,5 +1,6 @@
 #include "editor/node_search.h"
 
+#include "editor/commands/term_scope.h"
 #include "editor/plan_snippet.h"
 
 #include <algorithm>
@@ -18,14 +19,17 @@ bool contains(std::string_view text, std::string_view query) {
            != text.end();
 }
 
-bool matches(const lang::Program &program, const lang::Node &node, std::string_view query) {
+bool matches(const lang::Program &program,
+             const std::string &scope,
+             const lang::Node &node,
+             std::string_view query) {
     if (node.kind == lang::NodeKind::React)
         return contains(node.name.text, query);
     if (node.kind != lang::NodeKind::Act)
         return false;
     if (contains(node.name.text, query))
         return true;
-    const lang::ActionDecl *action = program.findAction(node.name.text);
+    const lang::ActionDecl *action = commands::findInstance(program, scope, node.name.text);
     if (!action)
         return false;
     if (contains(action->className.text, query))
@@ -37,21 +41,24 @@ bool matches(const lang::Program &program, const lang::Node &node, std::string_v
 }
 
 void collect(const lang::Program &program,
+             const std::string &scope,
              const lang::Node &node,
              std::string_view query,
              std::vector<std::string> &found) {
-    if (matches(program, node, query))
+    if (matches(program, scope, node, query))
         found.push_back(node.id);
     for (const lang::Node &child : node.children)
-        collect(program, child, query, found);
+        collect(program, scope, child, query, found);
 }
 
 } // namespace
 
-std::vector<std::string> findNodes(const lang::Program &program, std::string_view query) {
+std::vector<std::string>
+findNodes(const lang::Program &program, std::string_view query, const std::string &scope) {
     std::vector<std::string> found;
-    if (!query.empty() && program.plan)
-        collect(program, program.plan->body, query, found);
+    const commands::AddressedTerm term(program, scope);
+    if (!query.empty() && term.root())
+        collect(program, scope, *term.root(), query, found);
     return found;
 }
 

@@ -16,6 +16,7 @@
 #include "editor/diagram_tabs.h"
 #include "editor/diagram_view_actions.h"
 #include "editor/edit_actions.h"
+#include "editor/node_search_box.h"
 #include "editor/palette_dock.h"
 #include "editor/plan_document.h"
 #include "editor/properties_dock.h"
@@ -300,6 +301,15 @@ TEST_F(ClassBodyEditingTest, ClosingABodysTabGivesThePanelsBackToThePlan) {
     open(test::readPlanText(QStringLiteral(YALTA_SOURCE_DIR "/plans/connecteurs.yalta")));
     ClassBodyView *body = openBody(QStringLiteral("chercher"));
     ASSERT_NE(body, nullptr);
+    // The tab's search box finds the body's nodes, by class or parameter value too.
+    auto *search = body->findChild<NodeSearchBox *>();
+    ASSERT_NE(search, nullptr);
+    QTest::keyClicks(search, QStringLiteral("prendre"));
+    QTest::keyClick(search, Qt::Key_Return);
+    EXPECT_EQ(body->scene()->selectedIds(), std::vector<std::string>{"chercher:0.1"});
+    EXPECT_EQ(search->search(QStringLiteral("objet")), 2); // aller_objet, (quoi objet)
+    EXPECT_EQ(body->scene()->selectedIds(),
+              (std::vector<std::string>{"chercher:0.0", "chercher:0.1"}));
     body->scene()->selectIds({"chercher:0.1"});
     EXPECT_EQ(m_window.propertiesDock()->nodeId(), "chercher:0.1");
     // The View menu fits and zooms the body now, not the plan.

@@ -1,0 +1,50 @@
+#include "editor/node_search_box.h"
+
+#include "editor/commands/term_scope.h"
+#include "editor/diagram/diagram_scene.h"
+#include "editor/diagram/diagram_view.h"
+#include "editor/diagram/node_item.h"
+#include "editor/node_search.h"
+#include "editor/plan_document.h"
+
+#include <QAction>
+
+namespace yalta::editor {
+
+NodeSearchBox::NodeSearchBox(PlanDocument *document,
+                             diagram::DiagramScene *scene,
+                             diagram::DiagramView *view,
+                             QWidget *owner)
+    : QLineEdit(owner)
+    , m_document(document)
+    , m_scene(scene)
+    , m_view(view) {
+    setObjectName(QStringLiteral("searchEdit"));
+    setPlaceholderText(tr("Find a node…"));
+    setClearButtonEnabled(true);
+    setMaximumWidth(240);
+    setToolTip(tr("Find actions by instance name, class or parameter value, and events "
+                  "(Enter selects them)"));
+    auto *findAction = new QAction(tr("Find"), this);
+    findAction->setShortcuts(QKeySequence::Find);
+    findAction->setShortcutContext(Qt::WidgetWithChildrenShortcut);
+    connect(findAction, &QAction::triggered, this, [this] {
+        setFocus();
+        selectAll();
+    });
+    owner->addAction(findAction);
+    connect(this, &QLineEdit::returnPressed, this, [this] { search(text()); });
+}
+
+int NodeSearchBox::search(const QString &query) {
+    const std::vector<std::string> found =
+        findNodes(m_document->program(), query.trimmed().toStdString(),
+                  commands::scopeOf(m_scene->rootId()));
+    m_scene->selectIds(found);
+    if (!found.empty())
+        if (const diagram::NodeItem *first = m_scene->nodeItem(found.front()))
+            m_view->ensureVisible(first->box().rect);
+    return static_cast<int>(found.size());
+}
+
+} // namespace yalta::editor
