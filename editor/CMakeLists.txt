@@ -45,6 +45,8 @@ add_library(yalta_editor STATIC
     theme_chooser.h
     text_view.cpp
     text_view.h
+    line_margin.cpp
+    line_margin.h
     class_body_view.cpp
     class_body_view.h
     class_field_text.cpp
@@ -63,6 +65,8 @@ add_library(yalta_editor STATIC
     commands/add_branch_command.h
     commands/add_declaration_command.cpp
     commands/add_declaration_command.h
+    commands/declaration_comments.cpp
+    commands/declaration_comments.h
     commands/declaration_ref.cpp
     commands/declaration_ref.h
     commands/declaration_table.cpp

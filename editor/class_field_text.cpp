@@ -1,5 +1,6 @@
 #include "editor/class_field_text.h"
 
+#include "editor/commands/declaration_comments.h"
 #include "lang/parser.h"
 #include "lang/printer.h"
 #include "lang/program.h"
@@ -59,6 +60,29 @@ void copyField(const lang::ClassDecl &from, lang::ClassDecl &to, ClassField fiel
     }
 }
 
+// The clause a field edits; Count for the rules, which are no single clause.
+lang::ClassClause clauseOf(ClassField field) {
+    switch (field) {
+    case ClassField::Kind:
+        return lang::ClassClause::Kind;
+    case ClassField::Params:
+        return lang::ClassClause::Params;
+    case ClassField::Duration:
+        return lang::ClassClause::Duration;
+    case ClassField::Mode:
+        return lang::ClassClause::Mode;
+    case ClassField::Primitive:
+        return lang::ClassClause::Primitive;
+    case ClassField::Pre:
+        return lang::ClassClause::Pre;
+    case ClassField::Rules:
+        return lang::ClassClause::Count;
+    case ClassField::Effects:
+        return lang::ClassClause::Effects;
+    }
+    return lang::ClassClause::Count;
+}
+
 // The class with its name, a kind, and that one field of cls: what the field's text is
 // cut out of, and what a parsed field must print as.
 // Comments are left out: a field shows on one line, and the comments of what it replaces
@@ -76,6 +100,14 @@ lang::ClassDecl fieldOnly(const lang::ClassDecl &cls, ClassField field) {
 std::string printClass(const lang::ClassDecl &cls) {
     lang::Program program;
     program.classes.push_back(cls);
+    return lang::print(program);
+}
+
+// The class as printed without any comment: what a typed field is compared by.
+std::string printBare(const lang::ClassDecl &cls) {
+    lang::Program program;
+    program.classes.push_back(cls);
+    commands::dropComments(program, commands::DeclarationKind::Class);
     return lang::print(program);
 }
 
@@ -130,6 +162,7 @@ withClassField(const lang::ClassDecl &cls, ClassField field, const std::string &
         if (field == ClassField::Kind)
             return Result<lang::ClassDecl>::failure("a class needs a kind");
         copyField(lang::ClassDecl{}, result, field);
+        commands::keepCommentsOfMissingClauses(result);
         return Result<lang::ClassDecl>::success(std::move(result));
     }
     // The field's text goes on a line of its own: a comment in it cannot hide the
@@ -158,17 +191,27 @@ withClassField(const lang::ClassDecl &cls, ClassField field, const std::string &
     lang::ClassDecl expected = fieldOnly(read, field);
     if (field == ClassField::Kind)
         expected.kind = read.kind;
-    if (printClass(expected) != printClass(read))
+    if (printBare(expected) != printBare(read))
         return Result<lang::ClassDecl>::failure(std::string("write only the ")
                                                 + (field == ClassField::Rules
                                                        ? "(rule ...) forms"
                                                        : std::string(keyword(field)) + " clause"));
     copyField(read, result, field);
-    // A rule kept under its name keeps the comments above it.
+    // Comments typed after the field's content (the parser keeps them for the class's
+    // closing parenthesis) replace the clause's; untyped, the clause keeps its own. A rule
+    // keeps the comments above it under its name unless the text gives it some.
+    if (!read.trailing.empty()) {
+        if (field != ClassField::Rules)
+            result.clauseComments[static_cast<int>(clauseOf(field))] = read.trailing;
+        else if (!result.rules.empty())
+            result.rules.back().comments.insert(result.rules.back().comments.end(),
+                                                read.trailing.begin(), read.trailing.end());
+    }
     for (lang::Rule &rule : result.rules)
         for (const lang::Rule &old : cls.rules)
             if (old.name.text == rule.name.text && rule.comments.empty())
                 rule.comments = old.comments;
+    commands::keepCommentsOfMissingClauses(result);
     if (result.kind == lang::ClassKind::Composite && !result.body)
         result.body = lang::Node::seq({lang::Node{}});
     return Result<lang::ClassDecl>::success(std::move(result));

@@ -18,7 +18,9 @@ std::string classFieldText(const lang::ClassDecl &cls, ClassField field);
 // The class with that field read from text, with the language's parser, as a file would
 // say it; empty text removes the clause (a kind is required). The error is the parser's
 // message, or says that the text holds more than the field. Turning a class composite
-// gives it an empty body if it has none.
+// gives it an empty body if it has none. Comments: a comment typed in the text
+// replaces the clause's; without one the clause keeps its comments, and those of a
+// removed clause move before the class's closing parenthesis.
 Result<lang::ClassDecl>
 withClassField(const lang::ClassDecl &cls, ClassField field, const std::string &text);
 

@@ -35,6 +35,10 @@ QString templateText(DeclarationKind kind) {
         return QStringLiteral("(class name (kind atomic))");
     case DeclarationKind::Instance:
         return QStringLiteral("(action name class (param value))");
+    case DeclarationKind::Sync:
+        return QStringLiteral("(sync name (before action1 action2) (with action3 action4))");
+    case DeclarationKind::Rule:
+        return QStringLiteral("(rule name (when (< *battery 10)) (then (alarm \"low battery\")))");
     }
     return {};
 }
@@ -57,10 +61,12 @@ DeclarationListPage::DeclarationListPage(PlanDocument *document,
     setObjectName(QStringLiteral("declarations_") + commands::declarationKeyword(kind));
     auto *layout = new QVBoxLayout(this);
     layout->setContentsMargins(2, 2, 2, 2);
-    if (kind == DeclarationKind::Instance) {
+    if (kind == DeclarationKind::Instance || kind == DeclarationKind::Sync) {
         m_scope = new QComboBox(this);
         m_scope->setObjectName(QStringLiteral("scopeCombo"));
-        m_scope->setToolTip(tr("The plan's instances, or a composite class's local ones"));
+        m_scope->setToolTip(kind == DeclarationKind::Instance
+                                ? tr("The plan's instances, or a composite class's local ones")
+                                : tr("The plan's sync graphs, or a composite class's local ones"));
         layout->addWidget(m_scope);
         connect(m_scope, &QComboBox::activated, this, &DeclarationListPage::reload);
     }
@@ -126,9 +132,10 @@ void DeclarationListPage::reload() {
     m_list->clear();
     const std::string where = scope().toStdString();
     for (const std::string &name : commands::declarationNames(program, m_kind, where)) {
-        auto *item = new QListWidgetItem(
-            oneLine(declarationText(program, commands::DeclarationRef{m_kind, where, name})),
-            m_list);
+        const commands::DeclarationRef ref{m_kind, where, name};
+        // The row shows the declaration; its comments, kept by every edit, in the tooltip.
+        auto *item = new QListWidgetItem(oneLine(declarationText(program, ref, false)), m_list);
+        item->setToolTip(QString::fromStdString(declarationText(program, ref)));
         item->setData(Qt::UserRole, QString::fromStdString(name));
         if (item->data(Qt::UserRole).toString() == selected)
             m_list->setCurrentItem(item);

@@ -13,11 +13,13 @@ namespace yalta::editor {
 
 class PlanDocument;
 
-// One kind of declaration (relations, events, conditions, or the action instances of the
-// plan or of a composite class) as a list of their canonical texts, with Add, Edit,
-// Rename and Remove. Each is one command on the document's undo stack; a refused edit
-// (a bad text, a name taken, a declaration still in use) changes nothing and the page
-// says why. The dialogs call the same public functions the tests do.
+// One kind of declaration (relations, events, conditions, plan-wide rules, or the action
+// instances or sync graphs of the plan or of a composite class) as a list of their
+// canonical texts, with Add, Edit, Rename and Remove. Each is one command on the
+// document's undo stack; a refused edit (a bad text, a name taken, a declaration still in
+// use) changes nothing and the page says why. An edit typed without comments keeps the
+// declaration's (ReplaceDeclarationCommand). The dialogs call the same public functions
+// the tests do.
 class DeclarationListPage : public QWidget {
     Q_OBJECT
 
@@ -33,7 +35,10 @@ public:
     Status rename(const QString &name, const QString &newName);
     Status remove(const QString &name);
 
-    // Instances only: the scope listed, empty for the plan's, else a composite class.
+    commands::DeclarationKind kind() const { return m_kind; }
+
+    // Instances and sync graphs only: the scope listed, empty for the plan's, else a
+    // composite class.
     void setScope(const QString &className);
     QString scope() const;
 

@@ -1,5 +1,6 @@
 #include "editor/declaration_text.h"
 
+#include "editor/commands/declaration_comments.h"
 #include "editor/commands/declaration_table.h"
 #include "lang/parser.h"
 #include "lang/printer.h"
@@ -28,11 +29,17 @@ Result<lang::Program> parseDeclaration(commands::DeclarationKind kind, const std
     const std::string keyword = commands::declarationKeyword(kind);
     if (formCount(parsed.program) != 1 || commands::fragmentName(parsed.program, kind).empty())
         return Result<lang::Program>::failure("write one (" + keyword + " ...) form");
+    commands::attachTrailingComments(parsed.program, kind);
     return Result<lang::Program>::success(std::move(parsed.program));
 }
 
-std::string declarationText(const lang::Program &program, const commands::DeclarationRef &ref) {
-    std::string text = lang::print(commands::copyDeclaration(program, ref));
+std::string declarationText(const lang::Program &program,
+                            const commands::DeclarationRef &ref,
+                            bool withComments) {
+    lang::Program fragment = commands::copyDeclaration(program, ref);
+    if (!withComments)
+        commands::dropComments(fragment, ref.kind);
+    std::string text = lang::print(fragment);
     while (!text.empty() && text.back() == '\n')
         text.pop_back();
     return text;

@@ -12,12 +12,16 @@ namespace yalta::editor {
 // reads plan pieces), and declarations shown as the canonical text a file would hold.
 
 // One declaration of that kind, `(condition c1 (at bras1 RDV))`, as a fragment (a
-// Program holding it alone). The error is the parser's message with its place in text,
-// or says what the text holds instead of one such declaration.
+// Program holding it alone). Every comment typed goes with it: those inside or after the
+// form stand above it. The error is the parser's message with its place in text, or says
+// what the text holds instead of one such declaration.
 Result<lang::Program> parseDeclaration(commands::DeclarationKind kind, const std::string &text);
 
-// The declaration's canonical text (the declaration must exist).
-std::string declarationText(const lang::Program &program, const commands::DeclarationRef &ref);
+// The declaration's canonical text (the declaration must exist), with its comments or
+// without.
+std::string declarationText(const lang::Program &program,
+                            const commands::DeclarationRef &ref,
+                            bool withComments = true);
 
 // A new class with only its kind, and for a composite an empty body, `(seq nothing)`,
 // for its tab to show and for the palette to fill.

@@ -19,16 +19,27 @@ DeclarationsDock::DeclarationsDock(PlanDocument *document, QWidget *parent)
                    tr("Relations"));
     m_tabs->addTab(new DeclarationListPage(document, DeclarationKind::Instance, m_tabs),
                    tr("Instances"));
+    m_tabs->addTab(new DeclarationListPage(document, DeclarationKind::Sync, m_tabs),
+                   tr("Sync Graphs"));
+    m_tabs->addTab(new DeclarationListPage(document, DeclarationKind::Rule, m_tabs), tr("Rules"));
+    const QString tips[] = {tr("Named conditions, for cond and tq"),
+                            tr("Events a react can wait for"),
+                            tr("Knowledge-base predicates usable in expressions"),
+                            tr("The plan's action instances, or a composite class's local ones"),
+                            tr("The plan's sync graphs, or a composite class's local ones"),
+                            tr("The plan-wide rules, always active")};
+    for (int i = 0; i < m_tabs->count(); ++i)
+        m_tabs->setTabToolTip(i, tips[i]);
     setWidget(m_tabs);
 }
 
 DeclarationListPage *DeclarationsDock::page(DeclarationKind kind) const {
-    const int index = kind == DeclarationKind::Condition  ? 0
-                      : kind == DeclarationKind::Event    ? 1
-                      : kind == DeclarationKind::Relation ? 2
-                      : kind == DeclarationKind::Instance ? 3
-                                                          : -1;
-    return index < 0 ? nullptr : static_cast<DeclarationListPage *>(m_tabs->widget(index));
+    for (int i = 0; i < m_tabs->count(); ++i) {
+        auto *candidate = static_cast<DeclarationListPage *>(m_tabs->widget(i));
+        if (candidate->kind() == kind)
+            return candidate;
+    }
+    return nullptr;
 }
 
 DeclarationListPage *DeclarationsDock::showPage(DeclarationKind kind) {

@@ -11,15 +11,16 @@ namespace yalta::editor {
 class DeclarationListPage;
 class PlanDocument;
 
-// The plan's conditions, events, relations and action instances, one tab each
-// (gui.md §2); the classes have their own dock, the class library.
+// The plan's conditions, events, relations, action instances, sync graphs and plan-wide
+// rules, one tab each (gui.md §2); instances and sync graphs also those of a composite
+// class. The classes have their own dock, the class library.
 class DeclarationsDock : public QDockWidget {
     Q_OBJECT
 
 public:
     explicit DeclarationsDock(PlanDocument *document, QWidget *parent = nullptr);
 
-    // The page of that kind (Condition, Event, Relation or Instance), raised.
+    // The page of that kind (any but Class), raised.
     DeclarationListPage *showPage(commands::DeclarationKind kind);
     DeclarationListPage *page(commands::DeclarationKind kind) const;
 

@@ -1,9 +1,11 @@
 #include "editor/text_view.h"
 
+#include "editor/line_margin.h"
 #include "editor/plan_document.h"
 
 #include <QFontDatabase>
 #include <QHelpEvent>
+#include <QPainter>
 #include <QTextBlock>
 #include <QToolTip>
 #include <algorithm>
@@ -18,11 +20,17 @@ bool endsToken(QChar c) {
     return c.isSpace() || c == QLatin1Char('(') || c == QLatin1Char(')');
 }
 
+// One colour per severity, for the underlines and the margin's markers alike.
+QColor markerColor(bool error) {
+    return error ? QColor(0xd0, 0x20, 0x20) : QColor(0xd0, 0x90, 0x00);
+}
+
 } // namespace
 
 TextView::TextView(PlanDocument *document, QWidget *parent)
     : QPlainTextEdit(parent)
-    , m_document(document) {
+    , m_document(document)
+    , m_margin(new LineMargin(this)) {
     setObjectName(QStringLiteral("textView"));
     setLineWrapMode(QPlainTextEdit::NoWrap);
     QFont font = QFontDatabase::systemFont(QFontDatabase::FixedFont);
@@ -34,6 +42,9 @@ TextView::TextView(PlanDocument *document, QWidget *parent)
     connect(m_document, &PlanDocument::changed, this, &TextView::documentChanged);
     connect(this, &QPlainTextEdit::textChanged, this, &TextView::textEdited);
     connect(this, &QPlainTextEdit::cursorPositionChanged, this, &TextView::updateSelections);
+    connect(this, &QPlainTextEdit::blockCountChanged, this, &TextView::updateMarginWidth);
+    connect(this, &QPlainTextEdit::updateRequest, this, &TextView::updateMargin);
+    updateMarginWidth();
     reload();
 }
 
@@ -108,6 +119,7 @@ void TextView::showDiagnostics(const lang::Diagnostics &diagnostics) {
                                  .arg(QString::fromStdString(diagnostic.message))});
     }
     updateSelections();
+    m_margin->update();
 }
 
 QString TextView::diagnosticsAt(int position) const {
@@ -146,11 +158,107 @@ void TextView::updateSelections() {
         QTextEdit::ExtraSelection underline;
         underline.cursor = marker.range;
         underline.format.setUnderlineStyle(QTextCharFormat::WaveUnderline);
-        underline.format.setUnderlineColor(marker.error ? QColor(0xd0, 0x20, 0x20)
-                                                        : QColor(0xd0, 0x90, 0x00));
+        underline.format.setUnderlineColor(markerColor(marker.error));
         selections.append(underline);
     }
     setExtraSelections(selections);
+}
+
+std::map<int, TextView::LineMarks> TextView::marksByLine() const {
+    std::map<int, LineMarks> marks;
+    for (const Marker &marker : m_markers) {
+        LineMarks &line =
+            marks[document()->findBlock(marker.range.selectionStart()).blockNumber() + 1];
+        line.error = line.error || marker.error;
+        line.messages.append(marker.message);
+    }
+    return marks;
+}
+
+std::vector<int> TextView::markedLines() const {
+    std::vector<int> lines;
+    for (const auto &[line, marks] : marksByLine())
+        lines.push_back(line);
+    return lines;
+}
+
+QString TextView::diagnosticsOnLine(int line) const {
+    const std::map<int, LineMarks> marks = marksByLine();
+    const auto found = marks.find(line);
+    return found == marks.end() ? QString() : found->second.messages.join(QLatin1Char('\n'));
+}
+
+// A marker's column as wide as a line is high, then the digits of the last line's number,
+// then a gap before the text.
+int TextView::marginWidth() const {
+    const int digits = static_cast<int>(QString::number(std::max(1, blockCount())).size());
+    return fontMetrics().height() + digits * fontMetrics().horizontalAdvance(QLatin1Char('9')) + 6;
+}
+
+int TextView::lineAt(int y) const {
+    QTextBlock block = firstVisibleBlock();
+    qreal top = blockBoundingGeometry(block).translated(contentOffset()).top();
+    while (block.isValid() && top <= y) {
+        const qreal bottom = top + blockBoundingRect(block).height();
+        if (y < bottom)
+            return block.blockNumber() + 1;
+        block = block.next();
+        top = bottom;
+    }
+    return 0;
+}
+
+void TextView::paintMargin(QPainter &painter, const QRect &rect) const {
+    painter.fillRect(rect, palette().color(QPalette::Window));
+    painter.setRenderHint(QPainter::Antialiasing);
+    const std::map<int, LineMarks> marks = marksByLine();
+    const int lineHeight = fontMetrics().height();
+    const qreal disc = lineHeight * 0.6;
+    const int numbersLeft = lineHeight;
+    const int numbersWidth = m_margin->width() - numbersLeft - 4;
+    QTextBlock block = firstVisibleBlock();
+    qreal top = blockBoundingGeometry(block).translated(contentOffset()).top();
+    while (block.isValid() && top <= rect.bottom()) {
+        const qreal height = blockBoundingRect(block).height();
+        if (block.isVisible() && top + height >= rect.top()) {
+            const int line = block.blockNumber() + 1;
+            painter.setPen(palette().color(QPalette::PlaceholderText));
+            painter.drawText(QRectF(numbersLeft, top, numbersWidth, lineHeight),
+                             Qt::AlignRight | Qt::AlignVCenter, QString::number(line));
+            if (const auto found = marks.find(line); found != marks.end()) {
+                painter.setPen(Qt::NoPen);
+                painter.setBrush(markerColor(found->second.error));
+                painter.drawEllipse(
+                    QRectF((lineHeight - disc) / 2, top + (lineHeight - disc) / 2, disc, disc));
+            }
+        }
+        block = block.next();
+        top += height;
+    }
+}
+
+void TextView::resizeEvent(QResizeEvent *event) {
+    QPlainTextEdit::resizeEvent(event);
+    placeMargin();
+}
+
+// The viewport leaves room on its left for the margin, which stands there, as high.
+void TextView::updateMarginWidth() {
+    setViewportMargins(marginWidth(), 0, 0, 0);
+    placeMargin();
+}
+
+void TextView::placeMargin() {
+    const QRect contents = contentsRect();
+    m_margin->setGeometry(contents.left(), contents.top(), marginWidth(), contents.height());
+}
+
+// The viewport scrolled by dy, or its rect needs repainting: the margin follows.
+void TextView::updateMargin(const QRect &rect, int dy) {
+    if (dy != 0)
+        m_margin->scroll(0, dy);
+    else
+        m_margin->update(0, rect.y(), m_margin->width(), rect.height());
 }
 
 } // namespace yalta::editor

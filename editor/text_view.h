@@ -3,11 +3,16 @@
 #include "lang/diagnostic.h"
 
 #include <QPlainTextEdit>
+#include <QStringList>
 #include <QTextCursor>
+#include <map>
 #include <vector>
+
+class QPainter;
 
 namespace yalta::editor {
 
+class LineMargin;
 class PlanDocument;
 
 // The plan as text, editable, in a monospace font: the canonical text of the document's
@@ -16,8 +21,8 @@ class PlanDocument;
 // it holds edits the user has not applied yet: then it keeps them and reports that the
 // document moved on (isBehind()), and the text pane lets the user apply or revert. Each
 // diagnostic shown (the document's, or those of a text that failed to apply) is a wavy
-// underline at its line and column with its message as tooltip. The document must
-// outlive it.
+// underline at its line and column with its message as tooltip, and a marker in the left
+// margin (LineMargin), which also numbers the lines. The document must outlive it.
 class TextView : public QPlainTextEdit {
     Q_OBJECT
 
@@ -43,12 +48,27 @@ public:
     // when there are none.
     QString diagnosticsAt(int position) const;
 
+    // The margin's view of the diagnostics, by 1-based line (a diagnostic stays on its
+    // line while the user types above it): the lines that carry one, in order, and the
+    // messages on one line, one a line (empty when there are none).
+    std::vector<int> markedLines() const;
+    QString diagnosticsOnLine(int line) const;
+
+    LineMargin *margin() const { return m_margin; }
+    // Wide enough for the markers and the last line's number: it grows with the text.
+    int marginWidth() const;
+    // The 1-based line shown at height y of the viewport (and of the margin), or 0.
+    int lineAt(int y) const;
+    // Paints the margin's rect: its background, the visible lines' numbers and markers.
+    void paintMargin(QPainter &painter, const QRect &rect) const;
+
 signals:
     // hasUnappliedEdits() or isBehind() changed.
     void editStateChanged();
 
 protected:
     bool viewportEvent(QEvent *event) override;
+    void resizeEvent(QResizeEvent *event) override;
 
 private:
     struct Marker {
@@ -56,13 +76,23 @@ private:
         bool error = true;
         QString message;
     };
+    // What a line of the margin shows: an error marker if any of its diagnostics is one.
+    struct LineMarks {
+        bool error = false;
+        QStringList messages;
+    };
 
+    std::map<int, LineMarks> marksByLine() const;
+    void updateMarginWidth();
+    void placeMargin();
+    void updateMargin(const QRect &rect, int dy);
     void documentChanged();
     void reload();
     void textEdited();
     void updateSelections();
 
     PlanDocument *m_document;
+    LineMargin *m_margin;
     std::vector<Marker> m_markers;
     bool m_edited = false;
     bool m_behind = false;

@@ -14,6 +14,10 @@ const char *declarationKeyword(DeclarationKind kind) {
         return "class";
     case DeclarationKind::Instance:
         return "action";
+    case DeclarationKind::Sync:
+        return "sync";
+    case DeclarationKind::Rule:
+        return "rule";
     }
     return "";
 }

@@ -8,10 +8,39 @@ namespace yalta::editor::commands {
 
 namespace {
 
-// The scope's list of that kind, or null (an instance scope that is no composite class).
-// Written once for const and mutable programs.
+// The composite class named scope, or null. Written once for const and mutable programs.
+template<class P>
+auto *compositeScope(P &program, const std::string &scope) {
+    decltype(&program.classes.front()) found = nullptr;
+    for (auto &cls : program.classes)
+        if (cls.name.text == scope && cls.kind == lang::ClassKind::Composite)
+            found = &cls;
+    return found;
+}
+
+// The scope's list of that kind; false when there is none (a scope that is no composite
+// class, or any scope for a plan-wide rule). Written once for const and mutable programs.
 template<class P, class F>
 bool withList(P &program, DeclarationKind kind, const std::string &scope, F &&f) {
+    if (kind == DeclarationKind::Instance || kind == DeclarationKind::Sync) {
+        if (scope.empty()) {
+            if (kind == DeclarationKind::Instance)
+                f(program.actions);
+            else
+                f(program.syncs);
+            return true;
+        }
+        auto *cls = compositeScope(program, scope);
+        if (!cls)
+            return false;
+        if (kind == DeclarationKind::Instance)
+            f(cls->actions);
+        else
+            f(cls->syncs);
+        return true;
+    }
+    if (!scope.empty())
+        return false;
     switch (kind) {
     case DeclarationKind::Relation:
         f(program.relations);
@@ -25,19 +54,12 @@ bool withList(P &program, DeclarationKind kind, const std::string &scope, F &&f)
     case DeclarationKind::Class:
         f(program.classes);
         return true;
+    case DeclarationKind::Rule:
+        f(program.rules);
+        return true;
     case DeclarationKind::Instance:
-        if (scope.empty()) {
-            f(program.actions);
-            return true;
-        }
-        for (auto &cls : program.classes)
-            if (cls.name.text == scope) {
-                if (cls.kind != lang::ClassKind::Composite)
-                    return false;
-                f(cls.actions);
-                return true;
-            }
-        return false;
+    case DeclarationKind::Sync:
+        break; // scoped: above
     }
     return false;
 }
@@ -134,6 +156,19 @@ void forEachUse(P &program, const DeclarationRef &ref, F &&f) {
             });
         });
         return;
+    case DeclarationKind::Sync:
+        forEachTerm(program, [&](auto &root, const std::string &scope) {
+            if (scope != ref.scope)
+                return;
+            const std::string where = scope.empty() ? "the plan" : "the body of " + scope;
+            forEachNode(root, [&](auto &node) {
+                if (node.kind == lang::NodeKind::Par && node.name.text == name)
+                    f(node.name.text, where);
+            });
+        });
+        return;
+    case DeclarationKind::Rule:
+        return; // nothing names a rule
     case DeclarationKind::Class:
         for (auto &action : program.actions)
             if (action.className.text == name)
@@ -273,7 +308,10 @@ Status canAdd(const lang::Program &program,
                                + "' is no name: a letter or '_', then letters, digits, '_' or "
                                  "'-'");
     if (!withList(program, kind, scope, [](const auto &) {}))
-        return Status::failure("'" + scope + "' is no composite class");
+        return Status::failure(kind == DeclarationKind::Instance || kind == DeclarationKind::Sync
+                                   ? "'" + scope + "' is no composite class"
+                                   : std::string("a ") + declarationKeyword(kind)
+                                         + " belongs to the plan, not to a class");
     if (declarationIndex(program, DeclarationRef{kind, scope, name}))
         return Status::failure(std::string("there is already a ") + declarationKeyword(kind)
                                + " named '" + name + "'");

@@ -1,5 +1,6 @@
 #include "editor/commands/replace_declaration_command.h"
 
+#include "editor/commands/declaration_comments.h"
 #include "editor/commands/declaration_table.h"
 #include "lang/printer.h"
 
@@ -22,6 +23,10 @@ void ReplaceDeclarationCommand::redo() {
         return;
     m_index = *index;
     m_old = copyDeclaration(program(), m_ref);
+    // A text typed without comments changes the declaration, not what is said about it;
+    // comments typed with it replace the old ones.
+    if (!carriesComments(m_new, m_ref.kind))
+        copyComments(m_old, m_new, m_ref.kind);
     // An edit that writes the same text is no edit: keep it off the undo stack.
     if (!applies(lang::print(m_old) != lang::print(m_new)))
         return;

@@ -5,6 +5,7 @@ add_executable(yalta_gui_tests
     plan_files.h
     plan_document_test.cpp
     text_view_test.cpp
+    text_margin_test.cpp
     diagnostics_dock_test.cpp
     main_window_test.cpp
     studio_options_test.cpp
@@ -23,6 +24,8 @@ add_executable(yalta_gui_tests
     main_window_files_test.cpp
     declaration_commands_test.cpp
     declaration_panels_test.cpp
+    declaration_comments_test.cpp
+    sync_declarations_test.cpp
     insertion_points_test.cpp
     move_node_command_test.cpp
     drop_controller_test.cpp
