@@ -174,9 +174,13 @@ TEST_F(SyncDeclarationsTest, WhatIsRefusedSaysWhy) {
         syncs,
         [&] { return syncs.add(QStringLiteral("(rule r (when true) (then (alarm \"x\")))")); },
         "write one (sync ...) form");
+    // The parser's message, with its place in the text typed.
+    const std::string before = m_document.text();
     const Status broken = syncs.add(QStringLiteral("(sync G3 (before a1"));
-    EXPECT_FALSE(broken.ok());
-    EXPECT_EQ(syncs.message().left(2), QStringLiteral("1:")) << syncs.message().toStdString();
+    ASSERT_FALSE(broken.ok());
+    EXPECT_EQ(broken.error().rfind("1:", 0), 0u) << broken.error();
+    EXPECT_EQ(syncs.message().toStdString(), broken.error());
+    EXPECT_EQ(m_document.text(), before);
     refused(
         syncs,
         [&] {
