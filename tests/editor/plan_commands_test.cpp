@@ -5,8 +5,10 @@
 #include "editor/commands/add_instance_command.h"
 #include "editor/commands/add_sync_rule_command.h"
 #include "editor/commands/delete_node_command.h"
+#include "editor/commands/insert_at_command.h"
 #include "editor/commands/insert_nodes_command.h"
 #include "editor/commands/move_branch_command.h"
+#include "editor/commands/move_node_command.h"
 #include "editor/commands/remove_branch_command.h"
 #include "editor/commands/remove_sync_rule_command.h"
 #include "editor/commands/set_actual_command.h"
@@ -261,6 +263,83 @@ TEST_F(PlanCommandsTest, AddAnInstance) {
     // A second instance of that name is refused.
     m_document.undoStack()->push(new AddInstanceCommand(&m_document, action));
     EXPECT_EQ(m_document.undoStack()->count(), 1);
+}
+
+// A composite class's body and its local declarations (language.md §2), edited by the
+// same commands given the class as scope and "CLASS:PATH" ids.
+const std::string kCompositePlan = "(class pas (kind atomic) (params x) (duration 1 2))\n"
+                                   "(class autre (kind atomic) (params x) (duration 1 2))\n"
+                                   "(class double (kind composite)\n"
+                                   "  (action un pas (x 1))\n"
+                                   "  (action deux pas (x 2))\n"
+                                   "  (sync G1 (before un deux))\n"
+                                   "  (body (seq (par G1 (seq (act ActAtom un)) "
+                                   "(seq (act ActAtom deux))))))\n"
+                                   "(action d double)\n"
+                                   "(plan p (seq (act ActComp d)))\n";
+
+TEST_F(PlanCommandsTest, InstanceAndSyncCommandsActInAClassScope) {
+    openText(kCompositePlan);
+    ASSERT_EQ(m_document.errorCount(), 0);
+    lang::ActionDecl trois;
+    trois.name.text = "trois";
+    trois.className.text = "pas";
+    trois.actuals.push_back(lang::Binding{lang::Name{"x", {}}, lang::Expr{}});
+    trois.actuals.front().value.kind = lang::ExprKind::Number;
+    trois.actuals.front().value.number = 3;
+    std::string a = redoUndoRedo(new AddInstanceCommand(&m_document, trois, "double"));
+    EXPECT_NE(a.find("(action deux pas (x 2))\n  (action trois pas (x 3))"), std::string::npos)
+        << a;
+    EXPECT_EQ(m_document.program().findAction("trois"), nullptr); // not the plan's
+
+    m_document.undoStack()->clear();
+    a = redoUndoRedo(new SetInstanceClassCommand(&m_document, "un", "autre", "double"));
+    EXPECT_NE(a.find("(action un autre (x 1))"), std::string::npos) << a;
+
+    m_document.undoStack()->clear();
+    a = redoUndoRedo(new SetActualCommand(&m_document, "deux", "x", "(+ 2 1)", "double"));
+    EXPECT_NE(a.find("(action deux pas (x (+ 2 1)))"), std::string::npos) << a;
+
+    m_document.undoStack()->clear();
+    a = redoUndoRedo(new AddSyncRuleCommand(&m_document, "G1", 1,
+                                            rule(lang::SyncKind::With, "deux", "un"), "double"));
+    EXPECT_NE(a.find("(sync G1 (before un deux) (with deux un))"), std::string::npos) << a;
+    EXPECT_TRUE(m_document.program().syncs.empty());
+
+    m_document.undoStack()->clear();
+    a = redoUndoRedo(new RemoveSyncRuleCommand(&m_document, "G1", 0, "double"));
+    EXPECT_NE(a.find("  (sync G1 (with deux un))"), std::string::npos) << a;
+
+    // The plan's scope has no such instance or graph: nothing is pushed.
+    m_document.undoStack()->clear();
+    m_document.undoStack()->push(new SetInstanceClassCommand(&m_document, "un", "autre"));
+    m_document.undoStack()->push(new RemoveSyncRuleCommand(&m_document, "G1", 0));
+    m_document.undoStack()->push(new AddInstanceCommand(&m_document, trois, "pas")); // atomic
+    EXPECT_EQ(m_document.undoStack()->count(), 0);
+}
+
+TEST_F(PlanCommandsTest, TermCommandsReadABodysNodesByTheirClassScopedIds) {
+    openText(kCompositePlan);
+    std::vector<lang::Node> inserted;
+    inserted.push_back(nothing());
+    std::string a = redoUndoRedo(new InsertAtCommand(
+        &m_document, {InsertionTarget::Kind::Branch, "double:0.0", 2}, std::move(inserted)));
+    EXPECT_NE(a.find("(seq (act ActAtom deux)) (seq nothing))"), std::string::npos) << a;
+
+    m_document.undoStack()->clear();
+    // deux goes after un in the first branch: the rule still joins two actions of the par;
+    // the branch it leaves keeps nothing.
+    a = redoUndoRedo(new MoveNodeCommand(&m_document, "double:0.0.1.0",
+                                         {InsertionTarget::Kind::Instruction, "double:0.0.0", 1}));
+    EXPECT_NE(a.find("(par G1 (seq (act ActAtom un) (act ActAtom deux)) (seq nothing) (seq "
+                     "nothing))"),
+              std::string::npos)
+        << a;
+    // Out of the body into the plan: refused, with the reason.
+    const Status across = MoveNodeCommand::check(m_document.program(), "double:0.0.0.0",
+                                                 {InsertionTarget::Kind::Instruction, "0", 1});
+    ASSERT_FALSE(across.ok());
+    EXPECT_EQ(across.error(), "a node moves within its own plan or class body");
 }
 
 // Report §4.2 from a document that holds only its class and an empty plan, through the
