@@ -111,6 +111,8 @@ add_library(yalta_editor STATIC
     commands/set_instance_class_command.cpp
     commands/set_instance_class_command.h
     commands/set_node_name_command.cpp
+    commands/set_plan_header_command.cpp
+    commands/set_plan_header_command.h
     commands/set_node_name_command.h
     commands/term_insertion.cpp
     commands/term_insertion.h

@@ -8,6 +8,7 @@
 #include "editor/commands/set_guard_command.h"
 #include "editor/commands/set_instance_class_command.h"
 #include "editor/commands/set_node_name_command.h"
+#include "editor/commands/set_plan_header_command.h"
 #include "editor/commands/term_scope.h"
 #include "editor/diagram/diagram_scene.h"
 #include "editor/plan_document.h"
@@ -123,8 +124,15 @@ void PropertiesDock::rebuild() {
     // diagram and for the commands, and numbered from "0" in the program.
     m_nodeId = node ? selected.front() : std::string();
     if (!node) {
-        form->addRow(new QLabel(selected.empty() ? tr("Select a node of the diagram.")
-                                                 : tr("%1 nodes selected.").arg(selected.size())));
+        // The plan itself, when nothing of its diagram is selected (its root draws nothing).
+        const bool plan = selected.empty() && commands::scopeOf(m_scene->rootId()).empty()
+                          && m_document->program().plan;
+        form->addRow(new QLabel(
+            plan ? tr("The plan; select a node of the diagram for its properties.")
+                 : selected.empty() ? tr("Select a node of the diagram.")
+                                    : tr("%1 nodes selected.").arg(selected.size())));
+        if (plan)
+            addPlanRows(form);
         return;
     }
     auto *title = new QLabel(
@@ -157,6 +165,8 @@ void PropertiesDock::rebuild() {
         break;
     case lang::NodeKind::Seq:
         form->addRow(new QLabel(tr("A sequence of %1 instructions.").arg(node->children.size())));
+        if (m_nodeId == commands::rootIdOf({}))
+            addPlanRows(form);
         break;
     case lang::NodeKind::Nothing:
         break;
@@ -295,6 +305,97 @@ void PropertiesDock::addParRows(QFormLayout *form, const lang::Node &node) {
                        static_cast<QWidget *>(second), static_cast<QWidget *>(add)})
         layout->addWidget(w);
     form->addRow(tr("New rule"), row);
+}
+
+// The plan's name and parameters, each with its default expression (language.md §2).
+void PropertiesDock::addPlanRows(QFormLayout *form) {
+    const std::optional<lang::PlanDecl> &plan = m_document->program().plan;
+    if (!plan)
+        return;
+    auto *message = new QLabel;
+    message->setObjectName(QStringLiteral("planMessage"));
+    message->setWordWrap(true);
+    const std::string name = plan->name.text;
+    const std::vector<lang::Binding> params = plan->params;
+    // A refused edit says why and changes nothing; the message goes with the next edit.
+    auto propose = [this, message](const std::string &newName,
+                                   const std::vector<lang::Binding> &newParams) {
+        const Status valid = commands::SetPlanHeaderCommand::check(newName, newParams);
+        if (!valid.ok()) {
+            message->setText(qs(valid.error()));
+            return;
+        }
+        push(new commands::SetPlanHeaderCommand(m_document, newName, newParams));
+    };
+    auto valueOf = [message](const std::string &text) {
+        std::optional<lang::Expr> value = parseExpression(text);
+        if (!value)
+            message->setText(tr("'%1' is no expression (language.md §4)").arg(qs(text)));
+        return value;
+    };
+    QLineEdit *planName = lineEdit(QStringLiteral("planNameEdit"), name,
+                                   [propose, params](const std::string &newName) {
+                                       propose(newName, params);
+                                   });
+    planName->setToolTip(tr("The plan's name; applied when you press Enter"));
+    form->addRow(tr("Plan"), planName);
+    for (std::size_t i = 0; i < params.size(); ++i) {
+        const QString param = qs(params[i].name.text);
+        auto *row = new QWidget;
+        auto *layout = new QHBoxLayout(row);
+        layout->setContentsMargins(0, 0, 0, 0);
+        QLineEdit *value = lineEdit(QStringLiteral("planParam_") + param,
+                                    printExpression(params[i].value),
+                                    [propose, valueOf, name, params, i](const std::string &text) {
+                                        std::vector<lang::Binding> changed = params;
+                                        if (std::optional<lang::Expr> v = valueOf(text)) {
+                                            changed[i].value = std::move(*v);
+                                            propose(name, changed);
+                                        }
+                                    });
+        value->setToolTip(tr("The parameter's default, an expression (language.md §4)"));
+        layout->addWidget(value);
+        auto *remove = new QPushButton(tr("Remove"));
+        remove->setObjectName(QStringLiteral("removePlanParam_") + param);
+        remove->setToolTip(tr("Remove the parameter %1 from the plan").arg(param));
+        connect(remove, &QPushButton::clicked, this, [propose, name, params, i] {
+            std::vector<lang::Binding> changed = params;
+            changed.erase(changed.begin() + static_cast<std::ptrdiff_t>(i));
+            propose(name, changed);
+        });
+        layout->addWidget(remove);
+        form->addRow(param, row);
+    }
+
+    auto *row = new QWidget;
+    auto *layout = new QHBoxLayout(row);
+    layout->setContentsMargins(0, 0, 0, 0);
+    auto *newName = new QLineEdit;
+    newName->setObjectName(QStringLiteral("newPlanParamName"));
+    newName->setPlaceholderText(tr("name"));
+    newName->setToolTip(tr("The new parameter's name"));
+    auto *newValue = new QLineEdit;
+    newValue->setObjectName(QStringLiteral("newPlanParamValue"));
+    newValue->setPlaceholderText(tr("default"));
+    newValue->setToolTip(tr("The new parameter's default, an expression (language.md §4)"));
+    auto *add = new QPushButton(tr("Add"));
+    add->setObjectName(QStringLiteral("addPlanParamButton"));
+    add->setToolTip(tr("Add the parameter to the plan"));
+    connect(add, &QPushButton::clicked, this,
+            [propose, valueOf, name, params, newName, newValue] {
+                std::optional<lang::Expr> value = valueOf(newValue->text().trimmed().toStdString());
+                if (!value)
+                    return;
+                std::vector<lang::Binding> changed = params;
+                changed.push_back(lang::Binding{
+                    lang::Name{newName->text().trimmed().toStdString(), {}}, std::move(*value)});
+                propose(name, changed);
+            });
+    for (QWidget *w : {static_cast<QWidget *>(newName), static_cast<QWidget *>(newValue),
+                       static_cast<QWidget *>(add)})
+        layout->addWidget(w);
+    form->addRow(tr("New parameter"), row);
+    form->addRow(message);
 }
 
 void PropertiesDock::addGuardRows(QFormLayout *form, const lang::Node &node) {

@@ -222,6 +222,8 @@ void forEachUse(P &program, const DeclarationRef &ref, F &&f) {
     }
 }
 
+} // namespace
+
 bool isDeclaredName(const std::string &name) {
     if (name.empty() || !(std::isalpha(static_cast<unsigned char>(name[0])) || name[0] == '_'))
         return false;
@@ -229,8 +231,6 @@ bool isDeclaredName(const std::string &name) {
         return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-';
     });
 }
-
-} // namespace
 
 std::vector<std::string>
 declarationNames(const lang::Program &program, DeclarationKind kind, const std::string &scope) {

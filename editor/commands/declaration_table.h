@@ -17,6 +17,10 @@ namespace yalta::editor::commands {
 // A declaration travels as a fragment: a Program that holds that one declaration and
 // nothing else, the shape the parser gives a declaration typed as text.
 
+// A declared-name symbol (language.md §1): a letter or '_', then letters, digits, '_'
+// or '-'.
+bool isDeclaredName(const std::string &name);
+
 // The names declared in that kind and scope, in file order.
 std::vector<std::string>
 declarationNames(const lang::Program &program, DeclarationKind kind, const std::string &scope);

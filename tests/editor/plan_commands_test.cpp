@@ -15,6 +15,7 @@
 #include "editor/commands/set_guard_command.h"
 #include "editor/commands/set_instance_class_command.h"
 #include "editor/commands/set_node_name_command.h"
+#include "editor/commands/set_plan_header_command.h"
 #include "editor/plan_document.h"
 #include "lang/printer.h"
 #include "tests/editor/example_plans.h"
@@ -251,6 +252,26 @@ TEST_F(PlanCommandsTest, AddAndRemoveSyncRules) {
     a = redoUndoRedo(
         new AddSyncRuleCommand(&m_document, "G2", 0, rule(lang::SyncKind::With, "act1", "act3")));
     EXPECT_NE(a.find("(sync G2 (with act1 act3))"), std::string::npos) << a;
+}
+
+TEST_F(PlanCommandsTest, SetThePlansNameAndParameters) {
+    open(QStringLiteral("synchronisation.yalta"));
+    lang::Binding speed{lang::Name{"vitesse", {}}, lang::Expr{}};
+    speed.value.number = 0.25;
+    std::vector<lang::Binding> params = m_document.program().plan->params;
+    params.push_back(speed);
+    const std::string a = redoUndoRedo(new SetPlanHeaderCommand(&m_document, "sync2", params));
+    EXPECT_NE(a.find("(plan sync2\n  (params (vitesse 0.25))"), std::string::npos) << a;
+    // Two parameters of one name, a name that is none, or no change: nothing is pushed.
+    m_document.undoStack()->clear();
+    params.push_back(speed);
+    m_document.undoStack()->push(new SetPlanHeaderCommand(&m_document, "sync2", params));
+    m_document.undoStack()->push(new SetPlanHeaderCommand(&m_document, "2x", {}));
+    m_document.undoStack()->push(
+        new SetPlanHeaderCommand(&m_document, "sync2", m_document.program().plan->params));
+    EXPECT_EQ(m_document.undoStack()->count(), 0);
+    EXPECT_EQ(SetPlanHeaderCommand::check("sync2", params).error(),
+              "the plan has a parameter 'vitesse' already");
 }
 
 TEST_F(PlanCommandsTest, AddAnInstance) {

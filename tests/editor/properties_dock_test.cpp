@@ -46,10 +46,47 @@ protected:
     PropertiesDock m_dock{&m_document, &m_scene};
 };
 
-TEST_F(PropertiesDockTest, ShowsNothingWithoutASelection) {
-    open(QStringLiteral("synchronisation.yalta"));
+TEST_F(PropertiesDockTest, WithoutASelectionShowsThePlansNameAndParameters) {
+    open(QStringLiteral("connecteurs.yalta"));
     EXPECT_TRUE(m_dock.nodeId().empty());
-    EXPECT_EQ(m_dock.findChild<QLineEdit *>(), nullptr);
+    QLineEdit *name = field<QLineEdit>(QStringLiteral("planNameEdit"));
+    ASSERT_NE(name, nullptr);
+    EXPECT_EQ(name->text(), QStringLiteral("connecteurs"));
+    QLineEdit *rdv = field<QLineEdit>(QStringLiteral("planParam_RDV"));
+    ASSERT_NE(rdv, nullptr);
+    EXPECT_EQ(rdv->text(), QStringLiteral("(vec 0.4 0 0.3)"));
+    const std::string original = m_document.text();
+
+    type(name, QStringLiteral("assemblage"));
+    EXPECT_EQ(m_document.program().plan->name.text, "assemblage");
+    type(field<QLineEdit>(QStringLiteral("planParam_RDV")), QStringLiteral("(vec 0.5 0 0.3)"));
+    EXPECT_NE(m_document.text().find("(RDV (vec 0.5 0 0.3))"), std::string::npos);
+    const auto add = [this](const QString &param, const QString &value) {
+        field<QLineEdit>(QStringLiteral("newPlanParamName"))->setText(param);
+        field<QLineEdit>(QStringLiteral("newPlanParamValue"))->setText(value);
+        field<QPushButton>(QStringLiteral("addPlanParamButton"))->click();
+    };
+    add(QStringLiteral("vitesse"), QStringLiteral("0.2"));
+    ASSERT_EQ(m_document.program().plan->params.size(), 6u);
+    EXPECT_EQ(m_document.program().plan->params.back().name.text, "vitesse");
+
+    // Refused, saying why, and nothing changes.
+    const std::string before = m_document.text();
+    add(QStringLiteral("bras1"), QStringLiteral("1"));
+    EXPECT_EQ(field<QLabel>(QStringLiteral("planMessage"))->text(),
+              QStringLiteral("the plan has a parameter 'bras1' already"));
+    add(QStringLiteral("lent"), QStringLiteral("(vec 1"));
+    EXPECT_TRUE(field<QLabel>(QStringLiteral("planMessage"))->text().contains("no expression"));
+    type(field<QLineEdit>(QStringLiteral("planNameEdit")), QStringLiteral("2x"));
+    EXPECT_TRUE(field<QLabel>(QStringLiteral("planMessage"))->text().startsWith("'2x' is no name"));
+    EXPECT_EQ(m_document.text(), before);
+
+    field<QPushButton>(QStringLiteral("removePlanParam_vitesse"))->click();
+    EXPECT_EQ(m_document.program().plan->params.size(), 5u);
+    // Four edits, four undo steps.
+    for (int i = 0; i < 4; ++i)
+        m_document.undoStack()->undo();
+    EXPECT_EQ(m_document.text(), original);
 }
 
 TEST_F(PropertiesDockTest, RenamesAnActionInstanceAndSetsItsClass) {
