@@ -11,6 +11,7 @@ add_executable(yalta_gui_tests
     studio_options_test.cpp
     example_plans.h
     palette_drop.h
+    studio_fixture.h
     diagram_layout_test.cpp
     diagram_scene_test.cpp
     plan_commands_test.cpp
@@ -33,6 +34,7 @@ add_executable(yalta_gui_tests
     diagram_keyboard_test.cpp
     newcomer_plan_test.cpp
     class_body_editing_test.cpp
+    newcomer_from_scratch_test.cpp
 )
 target_link_libraries(yalta_gui_tests PRIVATE
     yalta::studio_app yalta::editor Qt6::Test GTest::gtest yalta::warnings)

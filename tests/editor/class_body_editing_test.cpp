@@ -25,6 +25,7 @@
 #include "tests/editor/example_plans.h"
 #include "tests/editor/palette_drop.h"
 #include "tests/editor/plan_files.h"
+#include "tests/editor/studio_fixture.h"
 
 #include <QAction>
 #include <QComboBox>
@@ -44,7 +45,7 @@ namespace yalta::editor {
 namespace {
 
 using Kind = commands::InsertionTarget::Kind;
-using Actuals = std::vector<std::pair<QString, QString>>;
+using test::Actuals;
 
 // text with the part from `from` up to (not including) `to` removed; both must be there.
 std::string cut(std::string text, const std::string &from, const std::string &to) {
@@ -57,65 +58,7 @@ std::string cut(std::string text, const std::string &from, const std::string &to
     return text;
 }
 
-class ClassBodyEditingTest : public ::testing::Test {
-protected:
-    void open(const std::string &text) {
-        ASSERT_TRUE(m_window.openFile(m_files.write(QStringLiteral("plan.yalta"), text)).ok());
-        m_window.resize(1400, 900);
-        m_window.show();
-        m_window.activateWindow();
-        ASSERT_TRUE(QTest::qWaitForWindowActive(&m_window));
-    }
-    PlanDocument &document() { return *m_window.document(); }
-    DiagramTabs &tabs() { return *m_window.diagramTabs(); }
-    PaletteDock &palette() { return *m_window.paletteDock(); }
-
-    ClassBodyView *openBody(const QString &className) {
-        ClassBodyView *tab = tabs().openClass(className);
-        EXPECT_NE(tab, nullptr) << className.toStdString();
-        if (tab)
-            tab->view()->setFocus();
-        return tab;
-    }
-
-    // Drags the palette entry onto the insertion point of target in the current tab's
-    // diagram and drops it there, as the mouse would.
-    void drop(const QString &entry, const commands::InsertionTarget &target) {
-        test::dropPaletteEntry(palette(), *tabs().currentView(), entry,
-                               test::insertionPointOf(*tabs().currentScene(), target));
-    }
-
-    template<class T>
-    T *field(const QString &name) {
-        T *widget = m_window.propertiesDock()->findChild<T *>(name);
-        EXPECT_NE(widget, nullptr) << name.toStdString();
-        return widget;
-    }
-    // Types into a field of the properties dock and presses Enter; the dock rebuilds its
-    // form after each edit, so the field is looked up each time.
-    void type(const QString &fieldName, const QString &text) {
-        QLineEdit *edit = field<QLineEdit>(fieldName);
-        ASSERT_NE(edit, nullptr);
-        edit->selectAll();
-        QTest::keyClicks(edit, text);
-        QTest::keyClick(edit, Qt::Key_Return);
-    }
-
-    // A class dropped from the palette at target, its new instance renamed and its actual
-    // parameters typed, all in the properties dock.
-    void placeAction(const QString &cls,
-                     const commands::InsertionTarget &target,
-                     const QString &instance,
-                     const Actuals &actuals) {
-        drop(cls, target);
-        type(QStringLiteral("instanceEdit"), instance);
-        for (const auto &[param, value] : actuals)
-            type(QStringLiteral("param_") + param, value);
-    }
-
-    test::PlanFiles m_files;
-    studio::MainWindow m_window;
-};
+using ClassBodyEditingTest = test::StudioFixture;
 
 TEST_F(ClassBodyEditingTest, ANewcomerDrawsEveryTermOfTheConnectorAssemblyWithTheMouse) {
     const std::string file =
