@@ -141,8 +141,10 @@ MainWindow::~MainWindow() {
     delete m_runMode;
     delete m_replayMode;
     // The document dies with the window's children, after this class's part: its undo
-    // stack's last signals must not reach documentChanged() then.
+    // stack's last signals must not reach documentChanged() then, nor the tabs' last
+    // change of current tab the panels that died before them.
     m_document->undoStack()->disconnect(this);
+    m_diagramTabs->disconnect(this);
 }
 
 // A class body's tab gets what the plan's diagram has: drops from the palette and moves,
