@@ -1,5 +1,6 @@
 #include "editor/diagram_keyboard.h"
 
+#include "editor/commands/move_branch_command.h"
 #include "editor/commands/move_node_command.h"
 #include "editor/commands/node_path.h"
 #include "editor/diagram/box_navigation.h"
@@ -22,15 +23,25 @@ DiagramKeyboard::DiagramKeyboard(PlanDocument *document,
     , m_scene(scene)
     , m_view(view)
     , m_moveUp(new QAction(tr("Move &Up"), this))
-    , m_moveDown(new QAction(tr("Move &Down"), this)) {
+    , m_moveDown(new QAction(tr("Move &Down"), this))
+    , m_branchLeft(new QAction(tr("Move Branch &Left"), this))
+    , m_branchRight(new QAction(tr("Move Branch &Right"), this)) {
     m_moveUp->setObjectName(QStringLiteral("moveUpAction"));
     m_moveUp->setShortcut(QKeySequence(Qt::ALT | Qt::Key_Up));
     m_moveUp->setToolTip(tr("Move the selected instruction up in its sequence (Alt+Up)"));
     m_moveDown->setObjectName(QStringLiteral("moveDownAction"));
     m_moveDown->setShortcut(QKeySequence(Qt::ALT | Qt::Key_Down));
     m_moveDown->setToolTip(tr("Move the selected instruction down in its sequence (Alt+Down)"));
+    m_branchLeft->setObjectName(QStringLiteral("moveBranchLeftAction"));
+    m_branchLeft->setShortcut(QKeySequence(Qt::ALT | Qt::Key_Left));
+    m_branchLeft->setToolTip(tr("Move the selected branch one place left (Alt+Left)"));
+    m_branchRight->setObjectName(QStringLiteral("moveBranchRightAction"));
+    m_branchRight->setShortcut(QKeySequence(Qt::ALT | Qt::Key_Right));
+    m_branchRight->setToolTip(tr("Move the selected branch one place right (Alt+Right)"));
     connect(m_moveUp, &QAction::triggered, this, [this] { moveSelection(-1); });
     connect(m_moveDown, &QAction::triggered, this, [this] { moveSelection(+1); });
+    connect(m_branchLeft, &QAction::triggered, this, [this] { moveBranch(-1); });
+    connect(m_branchRight, &QAction::triggered, this, [this] { moveBranch(+1); });
     connect(m_scene, &QGraphicsScene::selectionChanged, this, &DiagramKeyboard::updateEnabled);
     connect(m_document, &PlanDocument::changed, this, &DiagramKeyboard::updateEnabled);
     m_view->installEventFilter(this);
@@ -75,6 +86,36 @@ bool DiagramKeyboard::moveSelection(int step) {
     auto *command = new commands::MoveNodeCommand(m_document, id, target);
     m_document->undoStack()->push(command);
     m_scene->selectIds({command->movedId()});
+    return true;
+}
+
+// A branch of a par, cond or alt (a tq's body has no siblings).
+std::string DiagramKeyboard::selectedBranch() const {
+    const std::vector<std::string> selected = m_scene->selectedIds();
+    if (selected.size() != 1)
+        return {};
+    const std::optional<commands::ChildPlace> place = commands::placeOf(selected.front());
+    const lang::Node *parent = place ? m_document->findNode(place->parentId) : nullptr;
+    const bool branching = parent
+                           && (parent->kind == lang::NodeKind::Par
+                               || parent->kind == lang::NodeKind::Cond
+                               || parent->kind == lang::NodeKind::Alt);
+    return branching ? selected.front() : std::string();
+}
+
+bool DiagramKeyboard::moveBranch(int step) {
+    const std::string id = selectedBranch();
+    if (id.empty())
+        return false;
+    const commands::ChildPlace place = *commands::placeOf(id);
+    const lang::Node *choice = m_document->findNode(place.parentId);
+    if ((step < 0 && place.index == 0)
+        || (step > 0 && place.index + 1 >= choice->children.size()))
+        return false;
+    const std::size_t to = step < 0 ? place.index - 1 : place.index + 1;
+    m_document->undoStack()->push(
+        new commands::MoveBranchCommand(m_document, place.parentId, place.index, to));
+    m_scene->selectIds({place.parentId + '.' + std::to_string(to)});
     return true;
 }
 
@@ -128,6 +169,9 @@ void DiagramKeyboard::updateEnabled() {
     const bool one = !selectedInstruction().empty();
     m_moveUp->setEnabled(one);
     m_moveDown->setEnabled(one);
+    const bool branch = !selectedBranch().empty();
+    m_branchLeft->setEnabled(branch);
+    m_branchRight->setEnabled(branch);
 }
 
 } // namespace yalta::editor

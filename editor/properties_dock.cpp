@@ -1,7 +1,11 @@
 #include "editor/properties_dock.h"
 
+#include "editor/commands/add_branch_command.h"
 #include "editor/commands/add_sync_rule_command.h"
 #include "editor/commands/declaration_table.h"
+#include "editor/commands/move_branch_command.h"
+#include "editor/commands/node_path.h"
+#include "editor/commands/remove_branch_command.h"
 #include "editor/commands/rename_declaration_command.h"
 #include "editor/commands/remove_sync_rule_command.h"
 #include "editor/commands/set_actual_command.h"
@@ -9,6 +13,7 @@
 #include "editor/commands/set_instance_class_command.h"
 #include "editor/commands/set_node_name_command.h"
 #include "editor/commands/set_plan_header_command.h"
+#include "editor/commands/term_insertion.h"
 #include "editor/commands/term_scope.h"
 #include "editor/diagram/diagram_scene.h"
 #include "editor/plan_document.h"
@@ -155,11 +160,16 @@ void PropertiesDock::rebuild() {
     case lang::NodeKind::Alt:
         form->addRow(tr("Alternative number"),
                      lineEdit(QStringLiteral("altNumberEdit"), node->name.text, rename));
+        addAddBranchRow(form, *node);
         break;
     case lang::NodeKind::Par:
         addParRows(form, *node);
+        addAddBranchRow(form, *node);
         break;
     case lang::NodeKind::Cond:
+        addGuardRows(form, *node);
+        addAddBranchRow(form, *node);
+        break;
     case lang::NodeKind::Tq:
         addGuardRows(form, *node);
         break;
@@ -167,6 +177,7 @@ void PropertiesDock::rebuild() {
         form->addRow(new QLabel(tr("A sequence of %1 instructions.").arg(node->children.size())));
         if (m_nodeId == commands::rootIdOf({}))
             addPlanRows(form);
+        addBranchRows(form);
         break;
     case lang::NodeKind::Nothing:
         break;
@@ -305,6 +316,66 @@ void PropertiesDock::addParRows(QFormLayout *form, const lang::Node &node) {
                        static_cast<QWidget *>(second), static_cast<QWidget *>(add)})
         layout->addWidget(w);
     form->addRow(tr("New rule"), row);
+}
+
+// A new branch holding `nothing`, at the end; a cond's before its otherwise branch, so
+// that it can run, guarded by the first declared condition.
+void PropertiesDock::addAddBranchRow(QFormLayout *form, const lang::Node &node) {
+    const std::string id = m_nodeId;
+    std::size_t at = node.children.size();
+    std::optional<lang::Guard> guard;
+    if (node.kind == lang::NodeKind::Cond) {
+        if (!node.guards.empty() && node.guards.back().isOtherwise())
+            at = node.guards.size() - 1;
+        guard = commands::newBranchGuard(m_document->program());
+    }
+    auto *add = new QPushButton(tr("Add Branch"));
+    add->setObjectName(QStringLiteral("addBranchButton"));
+    add->setToolTip(tr("Add a branch holding nothing, to fill by drops"));
+    connect(add, &QPushButton::clicked, this, [this, id, at, guard] {
+        push(new commands::AddBranchCommand(m_document, id, at, lang::Node::seq({lang::Node{}}),
+                                            guard));
+    });
+    form->addRow(tr("Branches"), add);
+}
+
+// A branch of a par, cond or alt: its place among its siblings, moved left or right (a
+// cond's guard goes with it), or removed.
+void PropertiesDock::addBranchRows(QFormLayout *form) {
+    const std::optional<commands::ChildPlace> place = commands::placeOf(m_nodeId);
+    const lang::Node *choice = place ? m_document->findNode(place->parentId) : nullptr;
+    if (!choice || choice->kind == lang::NodeKind::Seq || choice->kind == lang::NodeKind::Tq)
+        return;
+    const std::size_t index = place->index, count = choice->children.size();
+    const std::string choiceId = place->parentId;
+    auto *row = new QWidget;
+    auto *layout = new QHBoxLayout(row);
+    layout->setContentsMargins(0, 0, 0, 0);
+    auto button = [this, layout](const QString &name, const QString &text, const QString &tip,
+                                 bool enabled, std::function<void()> clicked) {
+        auto *b = new QPushButton(text);
+        b->setObjectName(name);
+        b->setToolTip(tip);
+        b->setEnabled(enabled);
+        connect(b, &QPushButton::clicked, this, std::move(clicked));
+        layout->addWidget(b);
+    };
+    button(QStringLiteral("moveBranchLeft"), tr("Left"), tr("Move the branch one place left"),
+           index > 0, [this, choiceId, index] {
+               push(new commands::MoveBranchCommand(m_document, choiceId, index, index - 1));
+               m_scene->selectIds({choiceId + '.' + std::to_string(index - 1)});
+           });
+    button(QStringLiteral("moveBranchRight"), tr("Right"), tr("Move the branch one place right"),
+           index + 1 < count, [this, choiceId, index] {
+               push(new commands::MoveBranchCommand(m_document, choiceId, index, index + 1));
+               m_scene->selectIds({choiceId + '.' + std::to_string(index + 1)});
+           });
+    button(QStringLiteral("removeBranchButton"), tr("Remove"),
+           tr("Remove the branch and what it holds"), count > 1, [this, choiceId, index] {
+               m_scene->clearSelection();
+               push(new commands::RemoveBranchCommand(m_document, choiceId, index));
+           });
+    form->addRow(tr("Branch %1 of %2").arg(index + 1).arg(count), row);
 }
 
 // The plan's name and parameters, each with its default expression (language.md §2).

@@ -21,7 +21,8 @@ class DiagramScene;
 // The properties of the one node selected in the active diagram (the main plan's, or a
 // composite class body's: setScene()), editable: an action's instance name, class and
 // actual parameters; a react's event; an alt's number; a par's sync graph and its rules
-// (add, remove); a cond's or a tq's conditions; with nothing selected in the main plan's
+// (add, remove); a cond's or a tq's conditions; a par's, cond's or alt's new branch, and a
+// branch's place (left, right) or removal; with nothing selected in the main plan's
 // diagram, the plan's name and parameters. A body's actions and sync graphs are the
 // class's own (term_scope.h). Each change is one command on the document's undo stack.
 // The form is rebuilt when the selection or the document changes; the document and the
@@ -44,6 +45,8 @@ private:
     void addParRows(QFormLayout *form, const lang::Node &node);
     void addGuardRows(QFormLayout *form, const lang::Node &node);
     void addPlanRows(QFormLayout *form);
+    void addAddBranchRow(QFormLayout *form, const lang::Node &node);
+    void addBranchRows(QFormLayout *form);
     void renameAct(const std::string &nodeId, const std::string &name);
     void push(QUndoCommand *command);
 

@@ -271,7 +271,8 @@ void MainWindow::createActions() {
     m_keyboard = new editor::DiagramKeyboard(m_document, m_diagramPane->scene(),
                                              m_diagramPane->view(), this);
     editMenu->addSeparator();
-    editMenu->addActions({m_keyboard->moveUpAction(), m_keyboard->moveDownAction()});
+    editMenu->addActions({m_keyboard->moveUpAction(), m_keyboard->moveDownAction(),
+                          m_keyboard->moveBranchLeftAction(), m_keyboard->moveBranchRightAction()});
     menuBar()->addMenu(m_paletteDock->insertMenu());
     connect(m_paletteDock, &editor::PaletteDock::refused, this,
             [this](const QString &reason) { statusBar()->showMessage(reason, 5000); });

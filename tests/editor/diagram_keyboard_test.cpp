@@ -31,7 +31,8 @@ protected:
         // As in the main window: the Insert menu on the menu bar, the moves on the view.
         m_window.setCentralWidget(&m_view);
         m_window.menuBar()->addMenu(m_dock.insertMenu());
-        m_view.addActions({m_keyboard.moveUpAction(), m_keyboard.moveDownAction()});
+        m_view.addActions({m_keyboard.moveUpAction(), m_keyboard.moveDownAction(),
+                           m_keyboard.moveBranchLeftAction(), m_keyboard.moveBranchRightAction()});
         m_window.resize(900, 700);
         m_window.show();
         m_window.activateWindow();
@@ -92,6 +93,26 @@ TEST_F(DiagramKeyboardTest, AltUpAndAltDownReorderTheSelectedInstruction) {
     m_scene.selectIds({"0.0.1"});
     EXPECT_FALSE(m_keyboard.moveUpAction()->isEnabled());
     EXPECT_FALSE(m_keyboard.moveSelection(+1));
+}
+
+TEST_F(DiagramKeyboardTest, AltLeftAndAltRightReorderTheSelectedBranch) {
+    const std::string original = m_document.text();
+    const std::string second = printed("0.0.1");
+    m_scene.selectIds({"0.0.1"}); // the par's second branch
+    EXPECT_TRUE(m_keyboard.moveBranchLeftAction()->isEnabled());
+    QTest::keyClick(&m_view, Qt::Key_Left, Qt::AltModifier);
+    EXPECT_EQ(printed("0.0.0"), second);
+    EXPECT_EQ(selected(), std::vector<std::string>{"0.0.0"});
+    // The first branch goes no further left.
+    QTest::keyClick(&m_view, Qt::Key_Left, Qt::AltModifier);
+    EXPECT_EQ(m_document.undoStack()->count(), 1);
+    QTest::keyClick(&m_view, Qt::Key_Right, Qt::AltModifier);
+    EXPECT_EQ(m_document.text(), original);
+    EXPECT_EQ(selected(), std::vector<std::string>{"0.0.1"});
+    // An instruction is no branch.
+    m_scene.selectIds({"0.0.1.0"});
+    EXPECT_FALSE(m_keyboard.moveBranchRightAction()->isEnabled());
+    EXPECT_FALSE(m_keyboard.moveBranch(+1));
 }
 
 TEST_F(DiagramKeyboardTest, EveryConstructAndClassHasAnInsertShortcut) {

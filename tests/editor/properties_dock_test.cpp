@@ -165,6 +165,40 @@ TEST_F(PropertiesDockTest, SetsTheConditionsOfACondAndATq) {
     EXPECT_EQ(loop->currentText(), QStringLiteral("encore"));
 }
 
+TEST_F(PropertiesDockTest, AddsMovesAndRemovesBranches) {
+    open(QStringLiteral("every_construct.yalta"));
+    const std::string original = m_document.text();
+    // The cond 0.1.0.1 has three branches, the last `otherwise`: a new one goes before it,
+    // guarded by the first declared condition.
+    select("0.1.0.1");
+    field<QPushButton>(QStringLiteral("addBranchButton"))->click();
+    const lang::Node *cond = m_document.findNode("0.1.0.1");
+    ASSERT_EQ(cond->children.size(), 4u);
+    EXPECT_EQ(cond->guards[2].condition.text, m_document.program().conditions.front().name.text);
+    EXPECT_TRUE(cond->guards[3].isOtherwise());
+    EXPECT_EQ(cond->children[2].children.front().kind, lang::NodeKind::Nothing);
+
+    // The new branch, one place left: its guard goes with it.
+    select("0.1.0.1.2");
+    EXPECT_TRUE(field<QPushButton>(QStringLiteral("moveBranchRight"))->isEnabled());
+    const std::string first = m_document.findNode("0.1.0.1")->guards[1].condition.text;
+    field<QPushButton>(QStringLiteral("moveBranchLeft"))->click();
+    cond = m_document.findNode("0.1.0.1");
+    EXPECT_EQ(cond->children[1].children.front().kind, lang::NodeKind::Nothing);
+    EXPECT_EQ(cond->guards[2].condition.text, first);
+    EXPECT_EQ(m_scene.selectedIds(), std::vector<std::string>{"0.1.0.1.1"});
+    // And removed.
+    field<QPushButton>(QStringLiteral("removeBranchButton"))->click();
+    EXPECT_EQ(m_document.findNode("0.1.0.1")->children.size(), 3u);
+    for (int i = 0; i < 3; ++i)
+        m_document.undoStack()->undo();
+    EXPECT_EQ(m_document.text(), original);
+
+    // The first branch cannot go further left.
+    select("0.1.0.1.0");
+    EXPECT_FALSE(field<QPushButton>(QStringLiteral("moveBranchLeft"))->isEnabled());
+}
+
 TEST_F(PropertiesDockTest, SetsAReactEventAndAnAltNumber) {
     open(QStringLiteral("every_construct.yalta"));
     select("0.0");
