@@ -6,6 +6,7 @@
 #include <QFile>
 #include <QStringList>
 #include <gtest/gtest.h>
+#include <sstream>
 #include <string>
 
 namespace yalta::editor::test {
@@ -31,6 +32,18 @@ inline lang::Program loadExample(const QString &path) {
     EXPECT_TRUE(analysis.syntaxOk) << path.toStdString();
     EXPECT_FALSE(lang::hasErrors(analysis.diagnostics)) << path.toStdString();
     return std::move(analysis.program);
+}
+
+// A plan text without its comment lines, as someone who types no comment writes it.
+inline std::string withoutCommentLines(const std::string &text) {
+    std::istringstream in(text);
+    std::string line, bare;
+    while (std::getline(in, line)) {
+        const std::size_t first = line.find_first_not_of(' ');
+        if (first == std::string::npos || line[first] != ';')
+            bare += line + '\n';
+    }
+    return bare;
 }
 
 } // namespace yalta::editor::test

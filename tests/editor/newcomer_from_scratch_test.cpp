@@ -16,7 +16,6 @@
 
 #include <QComboBox>
 #include <QPushButton>
-#include <sstream>
 
 namespace yalta::editor {
 namespace {
@@ -27,14 +26,7 @@ using test::Actuals;
 // The file as a newcomer would write it: no comments, and no `(yalta 1)` header (the
 // studio's new document has none).
 std::string expectedText(const std::string &file) {
-    std::istringstream in(file);
-    std::string line, bare;
-    while (std::getline(in, line)) {
-        const std::size_t first = line.find_first_not_of(' ');
-        if (first == std::string::npos || line[first] != ';')
-            bare += line + '\n';
-    }
-    lang::Program program = lang::analyze(bare).program;
+    lang::Program program = lang::analyze(test::withoutCommentLines(file)).program;
     program.header.reset();
     return lang::print(program);
 }

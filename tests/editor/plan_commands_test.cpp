@@ -45,6 +45,8 @@ lang::SyncRule rule(lang::SyncKind kind, const std::string &first, const std::st
     return lang::SyncRule{kind, lang::Name{first, {}}, lang::Name{second, {}}, {}};
 }
 
+using test::withoutCommentLines;
+
 // The canonical text without its comment lines.
 std::string withoutComments(const std::string &text) {
     std::istringstream in(text);
@@ -365,6 +367,78 @@ TEST_F(PlanCommandsTest, TermCommandsReadABodysNodesByTheirClassScopedIds) {
 
 // Report §4.2 from a document that holds only its class and an empty plan, through the
 // commands the palette and menus use; the result is plans/synchronisation.yalta.
+// The plan with every construct (plans/every_construct.yalta) from its declarations and an
+// empty body, through the insertions the palette makes (a construct with placeholders,
+// an act), the branch commands and the names: the result is the file's text, its
+// comments aside.
+TEST_F(PlanCommandsTest, BuildThePlanWithEveryConstructThroughCommands) {
+    const std::string file = withoutCommentLines(
+        test::readPlanText(QStringLiteral(YALTA_SOURCE_DIR "/plans/every_construct.yalta")));
+    const std::size_t body = file.find("  (seq\n    (react porte_fermee)");
+    ASSERT_NE(body, std::string::npos);
+    openText(file.substr(0, body) + "  (seq nothing))\n");
+    const std::string start = m_document.text();
+    const auto node = [](lang::NodeKind kind, const std::string &name, int branches) {
+        lang::Node n;
+        n.kind = kind;
+        n.name.text = name;
+        if (kind == lang::NodeKind::Par || kind == lang::NodeKind::Alt)
+            n.state = lang::State::Begin;
+        for (int i = 0; i < branches; ++i)
+            n.children.push_back(lang::Node::seq({nothing()}));
+        return n;
+    };
+    const auto guarded = [&node](lang::NodeKind kind, std::vector<std::string> conditions) {
+        lang::Node n = node(kind, {}, static_cast<int>(conditions.size()));
+        for (const std::string &condition : conditions) {
+            lang::Guard guard;
+            guard.condition.text = condition;
+            n.guards.push_back(guard);
+        }
+        return n;
+    };
+    QUndoStack &stack = *m_document.undoStack();
+    const auto insert = [this, &stack](InsertionTarget::Kind kind, const std::string &container,
+                                       std::size_t index, std::vector<lang::Node> nodes) {
+        stack.push(new InsertAtCommand(&m_document, {kind, container, index}, std::move(nodes)));
+    };
+    using K = InsertionTarget::Kind;
+    using N = lang::NodeKind;
+    insert(K::Body, "0", 0, {node(N::React, "porte_fermee", 0)});
+    insert(K::Instruction, "0", 1, {guarded(N::Tq, {"encore"})});
+    insert(K::Instruction, "0", 2, {node(N::Alt, "fin_de_poste", 2)});
+    // The loop's body: the cycle's par, the cond, the stock and the count.
+    insert(K::Body, "0.1.0", 0, {node(N::Par, "G_cycle", 2)});
+    insert(K::Body, "0.1.0.0.0", 0, {act("b1_approche"), act("b1_prise"), act("b1_transport")});
+    insert(K::Body, "0.1.0.0.1", 0,
+           {act("b2_attente"), node(N::Par, "none", 2), act("b2_recul")});
+    insert(K::Body, "0.1.0.0.1.1.0", 0, {act("b2_suivi", lang::ActType::Cont)});
+    insert(K::Body, "0.1.0.0.1.1.1", 0, {act("mesure")});
+    insert(K::Instruction, "0.1.0", 1, {guarded(N::Cond, {"piece_decentree", "T"})});
+    lang::Guard heavy;
+    heavy.condition.text = "piece_lourde";
+    stack.push(new AddBranchCommand(&m_document, "0.1.0.1", 1, lang::Node::seq({nothing()}), heavy));
+    insert(K::Body, "0.1.0.1.0", 0, {act("recentrage")});
+    insert(K::Body, "0.1.0.1.1", 0, {node(N::Alt, "1", 2)});
+    insert(K::Body, "0.1.0.1.1.0.0", 0, {act("inspection")});
+    insert(K::Instruction, "0.1.0", 2,
+           {act("mise_en_stock", lang::ActType::Comp), act("comptage")});
+    // The end of shift.
+    insert(K::Body, "0.2.0", 0, {act("rangement", lang::ActType::Comp)});
+    insert(K::Body, "0.2.1", 0, {node(N::React, "reprise", 0), act("pause_fin")});
+    EXPECT_EQ(stack.count(), 16);
+
+    const std::string expected = lang::print(lang::analyze(file).program);
+    EXPECT_EQ(m_document.text(), expected);
+    EXPECT_EQ(m_document.errorCount(), 0);
+    while (stack.canUndo())
+        stack.undo();
+    EXPECT_EQ(m_document.text(), start);
+    while (stack.canRedo())
+        stack.redo();
+    EXPECT_EQ(m_document.text(), expected);
+}
+
 TEST_F(PlanCommandsTest, BuildTheSynchronisationPlanThroughCommands) {
     openText("(yalta 1)\n(class step (kind atomic) (duration 1 3))\n"
              "(plan synchronisation (params) (seq nothing))\n");
