@@ -6,6 +6,7 @@
 #include "kb/value_text.h"
 #include "lang/printer.h"
 #include "util/files.h"
+#include "util/located_error.h"
 #include "world/primitive_call.h"
 
 #include <limits>
@@ -47,7 +48,7 @@ Result<std::unique_ptr<RunSession>> RunSession::create(std::shared_ptr<lang::Pro
     Result<kb::WorldFile> world = kb::readWorldFile(worldText.value());
     if (!world)
         return Made::failure((worldFile.empty() ? std::string("the embedded world") : worldFile)
-                             + ": " + world.error());
+                             + ": error: " + world.error());
     std::unique_ptr<control::ScriptedEnvironment> script;
     if (!scriptFile.empty()) {
         Result<std::string> scriptText = readFile(scriptFile);
@@ -56,7 +57,7 @@ Result<std::unique_ptr<RunSession>> RunSession::create(std::shared_ptr<lang::Pro
         Result<control::EnvironmentScript> parsed =
             control::parseEnvironmentScript(scriptText.value());
         if (!parsed)
-            return Made::failure(scriptFile + ":" + parsed.error());
+            return Made::failure(locatedError(scriptFile, parsed.error()));
         script = std::make_unique<control::ScriptedEnvironment>(parsed.value());
     }
     std::unique_ptr<RunSession> session(

@@ -4,6 +4,7 @@
 #include "editor/plan_document.h"
 #include "kb/world_file.h"
 #include "util/files.h"
+#include "util/located_error.h"
 
 #include <algorithm>
 
@@ -13,14 +14,6 @@ namespace {
 
 Result<SimulationRequest> refuse(std::string why) {
     return Result<SimulationRequest>::failure(std::move(why));
-}
-
-// "LINE:COL: message" from the script parser, placed in its file as a compiler would.
-std::string located(const std::string &file, const std::string &error) {
-    std::size_t colon = error.find(": ");
-    if (colon == std::string::npos)
-        return file + ": error: " + error;
-    return file + ":" + error.substr(0, colon) + ": error: " + error.substr(colon + 2);
 }
 
 } // namespace
@@ -52,7 +45,7 @@ Result<SimulationRequest> prepareSimulation(const editor::PlanDocument &document
             return refuse(text.error());
         Result<control::EnvironmentScript> parsed = control::parseEnvironmentScript(text.value());
         if (!parsed)
-            return refuse(located(settings.scriptPath, parsed.error()));
+            return refuse(locatedError(settings.scriptPath, parsed.error()));
         request.script = std::move(parsed).value();
     }
     Result<std::string> worldText = settings.worldPath.empty()

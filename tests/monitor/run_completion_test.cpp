@@ -99,6 +99,24 @@ TEST_F(ConnectorAssembly, theStatusesOnTheDiagramFollowTheRunStepByStep) {
         EXPECT_FALSE(item->pulse()) << item->nodeId();
 }
 
+TEST(RunModeInTheMainWindow, aBadScriptOrWorldIsRefusedWithItsFileAndPlace) {
+    editor::test::PlanFiles files;
+    studio::MainWindow window;
+    ASSERT_TRUE(window.openFile(kConnecteurs).ok());
+    const QString script = files.write(QStringLiteral("bad.script"), "at 1 nonsense\n");
+    const Status badScript = window.startRun({}, script.toStdString());
+    ASSERT_FALSE(badScript.ok());
+    // Placed as the CLI places it (cli.md §1): FILE:LINE:COL: error: ...
+    EXPECT_EQ(badScript.error().rfind(script.toStdString() + ":1:", 0), 0u) << badScript.error();
+    EXPECT_NE(badScript.error().find(": error: "), std::string::npos) << badScript.error();
+    const QString world = files.write(QStringLiteral("bad.world.json"), "{\"effectors\": 3}\n");
+    const Status badWorld = window.startRun(world.toStdString());
+    ASSERT_FALSE(badWorld.ok());
+    EXPECT_EQ(badWorld.error().rfind(world.toStdString() + ": error: /", 0), 0u)
+        << badWorld.error();
+    EXPECT_EQ(window.runMode(), nullptr);
+}
+
 TEST(RunModeInTheMainWindow, aPlanWithErrorsIsRefusedAndLeavingRunModeBringsTheEditorBack) {
     editor::test::PlanFiles files;
     studio::MainWindow window;
