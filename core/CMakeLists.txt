@@ -29,6 +29,7 @@ add_library(yalta_core STATIC
     control/embedded_run.cpp
     ${CMAKE_CURRENT_BINARY_DIR}/default_world.cpp
     control/environment_script.cpp
+    control/run_input_files.cpp
     control/json_signal.cpp
     control/json_text.cpp
     control/scripted_environment.cpp

@@ -1,12 +1,11 @@
 #include "monitor/run_session.h"
 
-#include "control/embedded_run.h"
 #include "control/environment_script.h"
+#include "control/run_input_files.h"
 #include "control/world_checkpoint.h"
 #include "kb/value_text.h"
 #include "lang/printer.h"
 #include "util/files.h"
-#include "util/located_error.h"
 #include "world/primitive_call.h"
 
 #include <limits>
@@ -40,24 +39,14 @@ Result<std::unique_ptr<RunSession>> RunSession::create(std::shared_ptr<lang::Pro
                                                        const std::string &worldFile,
                                                        const std::string &scriptFile) {
     using Made = Result<std::unique_ptr<RunSession>>;
-    Result<std::string> worldText = worldFile.empty()
-                                        ? Result<std::string>::success(control::defaultWorldText())
-                                        : readFile(worldFile);
-    if (!worldText)
-        return Made::failure(worldText.error());
-    Result<kb::WorldFile> world = kb::readWorldFile(worldText.value());
+    Result<kb::WorldFile> world = control::readWorldFileOrEmbedded(worldFile);
     if (!world)
-        return Made::failure((worldFile.empty() ? std::string("the embedded world") : worldFile)
-                             + ": error: " + world.error());
+        return Made::failure(world.error());
     std::unique_ptr<control::ScriptedEnvironment> script;
     if (!scriptFile.empty()) {
-        Result<std::string> scriptText = readFile(scriptFile);
-        if (!scriptText)
-            return Made::failure(scriptText.error());
-        Result<control::EnvironmentScript> parsed =
-            control::parseEnvironmentScript(scriptText.value());
+        Result<control::EnvironmentScript> parsed = control::readScriptFile(scriptFile);
         if (!parsed)
-            return Made::failure(locatedError(scriptFile, parsed.error()));
+            return Made::failure(parsed.error());
         script = std::make_unique<control::ScriptedEnvironment>(parsed.value());
     }
     std::unique_ptr<RunSession> session(

@@ -1,10 +1,8 @@
 #include "simulation/simulation_request.h"
 
-#include "control/embedded_run.h"
+#include "control/run_input_files.h"
 #include "editor/plan_document.h"
 #include "kb/world_file.h"
-#include "util/files.h"
-#include "util/located_error.h"
 
 #include <algorithm>
 
@@ -40,26 +38,16 @@ Result<SimulationRequest> prepareSimulation(const editor::PlanDocument &document
 
     SimulationRequest request;
     if (!settings.scriptPath.empty()) {
-        Result<std::string> text = readFile(settings.scriptPath);
-        if (!text)
-            return refuse(text.error());
-        Result<control::EnvironmentScript> parsed = control::parseEnvironmentScript(text.value());
+        Result<control::EnvironmentScript> parsed = control::readScriptFile(settings.scriptPath);
         if (!parsed)
-            return refuse(locatedError(settings.scriptPath, parsed.error()));
+            return refuse(parsed.error());
         request.script = std::move(parsed).value();
     }
-    Result<std::string> worldText = settings.worldPath.empty()
-                                        ? Result<std::string>::success(control::defaultWorldText())
-                                        : readFile(settings.worldPath);
-    if (!worldText)
-        return refuse(worldText.error());
     // Read once here to refuse a bad world with its reason; each execution reads its own
     // copy of the JSON.
-    Result<kb::WorldFile> world = kb::readWorldFile(worldText.value());
+    Result<kb::WorldFile> world = control::readWorldFileOrEmbedded(settings.worldPath);
     if (!world)
-        return refuse(
-            (settings.worldPath.empty() ? std::string("the embedded world") : settings.worldPath)
-            + ": error: " + world.error());
+        return refuse(world.error());
     request.world = kb::worldJson(world.value().kb, world.value().faults);
     request.program = std::make_shared<lang::Program>(document.program());
     request.options.durations = settings.durations;
