@@ -48,7 +48,8 @@ void ClassBodyView::reload() {
     // Numbered under the class's name, the items carry ids that address this body and no
     // other term.
     const commands::AddressedTerm body(program, m_className.toStdString());
-    m_scene->showTerm(*body.root(), program, commands::scopeOwner(program, m_className.toStdString()));
+    m_scene->showTerm(*body.root(), program,
+                      commands::scopeOwner(program, m_className.toStdString()));
     if (!m_fitted) {
         m_fitted = true;
         m_view->fitToWindow();

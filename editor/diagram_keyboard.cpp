@@ -96,10 +96,10 @@ std::string DiagramKeyboard::selectedBranch() const {
         return {};
     const std::optional<commands::ChildPlace> place = commands::placeOf(selected.front());
     const lang::Node *parent = place ? m_document->findNode(place->parentId) : nullptr;
-    const bool branching = parent
-                           && (parent->kind == lang::NodeKind::Par
-                               || parent->kind == lang::NodeKind::Cond
-                               || parent->kind == lang::NodeKind::Alt);
+    const bool branching =
+        parent
+        && (parent->kind == lang::NodeKind::Par || parent->kind == lang::NodeKind::Cond
+            || parent->kind == lang::NodeKind::Alt);
     return branching ? selected.front() : std::string();
 }
 
@@ -109,8 +109,7 @@ bool DiagramKeyboard::moveBranch(int step) {
         return false;
     const commands::ChildPlace place = *commands::placeOf(id);
     const lang::Node *choice = m_document->findNode(place.parentId);
-    if ((step < 0 && place.index == 0)
-        || (step > 0 && place.index + 1 >= choice->children.size()))
+    if ((step < 0 && place.index == 0) || (step > 0 && place.index + 1 >= choice->children.size()))
         return false;
     const std::size_t to = step < 0 ? place.index - 1 : place.index + 1;
     m_document->undoStack()->push(

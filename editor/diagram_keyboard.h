@@ -19,7 +19,8 @@ class DiagramScene;
 // The diagram's keyboard (gui.md §2, §5): the arrow keys select the neighbouring box
 // (diagram::neighbourBox) and bring it into view; Alt+Up and Alt+Down move the selected
 // instruction one place up or down in its sequence, Alt+Left and Alt+Right the selected
-// branch among its par's, cond's or alt's, one undo step each, the selection following it. The document must outlive it.
+// branch among its par's, cond's or alt's, one undo step each, the selection following it. The
+// document must outlive it.
 class DiagramKeyboard : public QObject {
     Q_OBJECT
 

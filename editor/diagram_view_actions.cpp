@@ -61,11 +61,9 @@ bool DiagramViewActions::exportTo(const QString &path, QString *error) {
 }
 
 void DiagramViewActions::exportInteractively() {
-    const QString base =
-        m_exportBaseName.isEmpty() ? QStringLiteral("plan") : m_exportBaseName;
-    const QString path = QFileDialog::getSaveFileName(
-        m_owner, tr("Export diagram"), base + ".svg",
-        tr("SVG drawing (*.svg);;PNG image (*.png)"));
+    const QString base = m_exportBaseName.isEmpty() ? QStringLiteral("plan") : m_exportBaseName;
+    const QString path = QFileDialog::getSaveFileName(m_owner, tr("Export diagram"), base + ".svg",
+                                                      tr("SVG drawing (*.svg);;PNG image (*.png)"));
     if (path.isEmpty())
         return;
     QString error;

@@ -37,9 +37,8 @@ NodeSearchBox::NodeSearchBox(PlanDocument *document,
 }
 
 int NodeSearchBox::search(const QString &query) {
-    const std::vector<std::string> found =
-        findNodes(m_document->program(), query.trimmed().toStdString(),
-                  commands::scopeOf(m_scene->rootId()));
+    const std::vector<std::string> found = findNodes(
+        m_document->program(), query.trimmed().toStdString(), commands::scopeOf(m_scene->rootId()));
     m_scene->selectIds(found);
     if (!found.empty())
         if (const diagram::NodeItem *first = m_scene->nodeItem(found.front()))

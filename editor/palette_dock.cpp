@@ -52,9 +52,8 @@ std::string freshAltNumber(const lang::Node &node, long &largest) {
 // The construct with placeholders: a declared condition or event where one is needed,
 // else a name the checker will point at. term is the term it goes into: alternative
 // numbers are unique there.
-lang::Node construct(const std::string &keyword,
-                     const lang::Program &program,
-                     const lang::Node &term) {
+lang::Node
+construct(const std::string &keyword, const lang::Program &program, const lang::Node &term) {
     lang::Node node;
     const std::string condition =
         program.conditions.empty() ? std::string("T") : program.conditions.front().name.text;

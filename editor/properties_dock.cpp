@@ -6,8 +6,8 @@
 #include "editor/commands/move_branch_command.h"
 #include "editor/commands/node_path.h"
 #include "editor/commands/remove_branch_command.h"
-#include "editor/commands/rename_declaration_command.h"
 #include "editor/commands/remove_sync_rule_command.h"
+#include "editor/commands/rename_declaration_command.h"
 #include "editor/commands/set_actual_command.h"
 #include "editor/commands/set_guard_command.h"
 #include "editor/commands/set_instance_class_command.h"
@@ -132,10 +132,10 @@ void PropertiesDock::rebuild() {
         // The plan itself, when nothing of its diagram is selected (its root draws nothing).
         const bool plan = selected.empty() && commands::scopeOf(m_scene->rootId()).empty()
                           && m_document->program().plan;
-        form->addRow(new QLabel(
-            plan ? tr("The plan; select a node of the diagram for its properties.")
-                 : selected.empty() ? tr("Select a node of the diagram.")
-                                    : tr("%1 nodes selected.").arg(selected.size())));
+        form->addRow(
+            new QLabel(plan ? tr("The plan; select a node of the diagram for its properties.")
+                       : selected.empty() ? tr("Select a node of the diagram.")
+                                          : tr("%1 nodes selected.").arg(selected.size())));
         if (plan)
             addPlanRows(form);
         return;
@@ -200,17 +200,17 @@ void PropertiesDock::addActionRows(QFormLayout *form, const lang::Node &node) {
     form->addRow(tr("Instance"), instanceEdit);
     const lang::ActionDecl *action = commands::findInstance(program, scope, instance);
     if (!action) {
-        form->addRow(new QLabel(scope.empty()
-                                    ? tr("No action instance of this name is declared.")
-                                    : tr("%1 declares no local action of this name.").arg(qs(scope))));
+        form->addRow(new QLabel(
+            scope.empty() ? tr("No action instance of this name is declared.")
+                          : tr("%1 declares no local action of this name.").arg(qs(scope))));
         return;
     }
-    form->addRow(tr("Class"),
-                 nameCombo(QStringLiteral("classCombo"), namesOf(program.classes),
-                           action->className.text, [this, instance, scope](const std::string &cls) {
-                               push(new commands::SetInstanceClassCommand(m_document, instance,
-                                                                          cls, scope));
-                           }));
+    form->addRow(
+        tr("Class"),
+        nameCombo(QStringLiteral("classCombo"), namesOf(program.classes), action->className.text,
+                  [this, instance, scope](const std::string &cls) {
+                      push(new commands::SetInstanceClassCommand(m_document, instance, cls, scope));
+                  }));
     const lang::ClassDecl *cls = program.findClass(action->className.text);
     if (!cls)
         return;
@@ -220,12 +220,11 @@ void PropertiesDock::addActionRows(QFormLayout *form, const lang::Node &node) {
             if (actual.name.text == param.text)
                 value = printExpression(actual.value);
         const std::string name = param.text;
-        QLineEdit *edit =
-            lineEdit(QStringLiteral("param_") + qs(name), value,
-                     [this, instance, name, scope](const std::string &text) {
-                         push(new commands::SetActualCommand(m_document, instance, name, text,
-                                                             scope));
-                     });
+        QLineEdit *edit = lineEdit(
+            QStringLiteral("param_") + qs(name), value,
+            [this, instance, name, scope](const std::string &text) {
+                push(new commands::SetActualCommand(m_document, instance, name, text, scope));
+            });
         edit->setToolTip(tr("An expression (language.md §4); applied when you press Enter"));
         form->addRow(qs(name), edit);
     }
@@ -252,8 +251,7 @@ void PropertiesDock::addParRows(QFormLayout *form, const lang::Node &node) {
     const std::string id = m_nodeId, sync = node.name.text;
     const std::string scope = commands::scopeOf(id);
     static const std::vector<lang::SyncDecl> none;
-    const std::vector<lang::SyncDecl> *syncs =
-        commands::syncsIn(program, scope);
+    const std::vector<lang::SyncDecl> *syncs = commands::syncsIn(program, scope);
     form->addRow(tr("Sync graph"),
                  nameCombo(QStringLiteral("syncCombo"),
                            QStringList{QStringLiteral("none")} + namesOf(syncs ? *syncs : none),
@@ -404,10 +402,9 @@ void PropertiesDock::addPlanRows(QFormLayout *form) {
             message->setText(tr("'%1' is no expression (language.md §4)").arg(qs(text)));
         return value;
     };
-    QLineEdit *planName = lineEdit(QStringLiteral("planNameEdit"), name,
-                                   [propose, params](const std::string &newName) {
-                                       propose(newName, params);
-                                   });
+    QLineEdit *planName =
+        lineEdit(QStringLiteral("planNameEdit"), name,
+                 [propose, params](const std::string &newName) { propose(newName, params); });
     planName->setToolTip(tr("The plan's name; applied when you press Enter"));
     form->addRow(tr("Plan"), planName);
     for (std::size_t i = 0; i < params.size(); ++i) {
@@ -415,15 +412,15 @@ void PropertiesDock::addPlanRows(QFormLayout *form) {
         auto *row = new QWidget;
         auto *layout = new QHBoxLayout(row);
         layout->setContentsMargins(0, 0, 0, 0);
-        QLineEdit *value = lineEdit(QStringLiteral("planParam_") + param,
-                                    printExpression(params[i].value),
-                                    [propose, valueOf, name, params, i](const std::string &text) {
-                                        std::vector<lang::Binding> changed = params;
-                                        if (std::optional<lang::Expr> v = valueOf(text)) {
-                                            changed[i].value = std::move(*v);
-                                            propose(name, changed);
-                                        }
-                                    });
+        QLineEdit *value =
+            lineEdit(QStringLiteral("planParam_") + param, printExpression(params[i].value),
+                     [propose, valueOf, name, params, i](const std::string &text) {
+                         std::vector<lang::Binding> changed = params;
+                         if (std::optional<lang::Expr> v = valueOf(text)) {
+                             changed[i].value = std::move(*v);
+                             propose(name, changed);
+                         }
+                     });
         value->setToolTip(tr("The parameter's default, an expression (language.md §4)"));
         layout->addWidget(value);
         auto *remove = new QPushButton(tr("Remove"));
@@ -452,16 +449,15 @@ void PropertiesDock::addPlanRows(QFormLayout *form) {
     auto *add = new QPushButton(tr("Add"));
     add->setObjectName(QStringLiteral("addPlanParamButton"));
     add->setToolTip(tr("Add the parameter to the plan"));
-    connect(add, &QPushButton::clicked, this,
-            [propose, valueOf, name, params, newName, newValue] {
-                std::optional<lang::Expr> value = valueOf(newValue->text().trimmed().toStdString());
-                if (!value)
-                    return;
-                std::vector<lang::Binding> changed = params;
-                changed.push_back(lang::Binding{
-                    lang::Name{newName->text().trimmed().toStdString(), {}}, std::move(*value)});
-                propose(name, changed);
-            });
+    connect(add, &QPushButton::clicked, this, [propose, valueOf, name, params, newName, newValue] {
+        std::optional<lang::Expr> value = valueOf(newValue->text().trimmed().toStdString());
+        if (!value)
+            return;
+        std::vector<lang::Binding> changed = params;
+        changed.push_back(lang::Binding{lang::Name{newName->text().trimmed().toStdString(), {}},
+                                        std::move(*value)});
+        propose(name, changed);
+    });
     for (QWidget *w : {static_cast<QWidget *>(newName), static_cast<QWidget *>(newValue),
                        static_cast<QWidget *>(add)})
         layout->addWidget(w);

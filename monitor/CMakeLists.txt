@@ -31,6 +31,8 @@ add_library(yalta_monitor STATIC
     diagram_controls.h
     online_edit.cpp
     online_edit.h
+    operator_choices.cpp
+    operator_choices.h
     operator_dock.cpp
     operator_dock.h
     replay_dock.cpp

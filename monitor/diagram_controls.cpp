@@ -3,7 +3,7 @@
 #include "editor/diagram/diagram_scene.h"
 #include "editor/diagram/node_item.h"
 #include "monitor/control_button_item.h"
-#include "monitor/run_node.h"
+#include "monitor/operator_choices.h"
 #include "monitor/run_session.h"
 
 #include <algorithm>
@@ -109,57 +109,18 @@ void DiagramControls::rebuild() {
     clear();
     RunSession *session = m_session;
     const control::Controller &controller = session->controller();
-    for (const exec::Waiting &w : controller.interpreter().waiting()) {
-        editor::diagram::NodeItem *node = localItem(w.node);
-        if (!node)
-            continue;
-        const QString name = QString::fromStdString(w.name);
-        const std::string subject = w.name;
-        if (w.what == "alt") {
-            const RunNode run = findRunNode(session->program(), w.node);
-            const int branches = run.node ? static_cast<int>(run.node->children.size()) : 0;
-            for (int i = 1; i <= branches; ++i)
-                connect(add(node, QStringLiteral("branch_%1_%2").arg(name).arg(i),
-                            tr("Branch %1").arg(i), tr("Take branch %1").arg(i)),
-                        &ControlButtonItem::clicked, session,
-                        [session, subject, i] { session->chooseBranch(subject, i); });
-        } else if (w.what == "event") {
-            connect(add(node, QStringLiteral("event_") + name, tr("Send %1").arg(name),
-                        tr("Send the event %1").arg(name)),
-                    &ControlButtonItem::clicked, session,
-                    [session, subject] { session->sendEvent(subject); });
-        } else if (w.what == "action" && (w.state == "trap" || w.state == "exec")) {
-            auto word = [&](const char *verb, const QString &text, const QString &tip) {
-                ControlButtonItem *b =
-                    add(node, QLatin1String(verb) + QLatin1Char('_') + name, text, tip);
-                const std::string v = verb;
-                connect(b, &ControlButtonItem::clicked, session,
-                        [session, subject, v] { session->actOn(subject, v); });
-                return b;
-            };
-            if (w.state == "trap") {
-                word("redo", tr("Redo"), tr("Start the action again from its precondition"));
-                word("back", tr("Back"), tr("Resume the action where it was stopped"))
-                    ->setEnabledLook(session->halted(w.name));
-                word("terminate", tr("Terminate"), tr("Give the action up as ended"));
-            } else if (session->manual(w.name)) {
-                word("end", tr("End"), tr("Declare the manual action ended"));
-                word("terminate", tr("Terminate"), tr("Give the manual action up"));
-            } else {
-                word("stop", tr("Stop"), tr("Stop the running action (it traps)"));
-            }
-        }
-    }
-    for (const std::string &action : controller.awaitingConfirmation()) {
-        editor::diagram::NodeItem *node = localItem(session->nodeOfAction(action));
-        if (!node)
-            continue;
-        const QString name = QString::fromStdString(action);
-        connect(add(node, QStringLiteral("confirm_") + name, tr("Confirm"),
-                    tr("Let the robot start %1").arg(name)),
-                &ControlButtonItem::clicked, session,
-                [session, action] { session->confirm(action); });
-    }
+    auto place = [this, session](editor::diagram::NodeItem *node, const OperatorChoice &choice) {
+        ControlButtonItem *b = add(node, choice.name, choice.text, choice.tip);
+        b->setEnabledLook(choice.enabled);
+        connect(b, &ControlButtonItem::clicked, session, choice.press);
+    };
+    for (const exec::Waiting &w : controller.interpreter().waiting())
+        if (editor::diagram::NodeItem *node = localItem(w.node))
+            for (const OperatorChoice &choice : choicesFor(session, w, w.node))
+                place(node, choice);
+    for (const std::string &action : controller.awaitingConfirmation())
+        if (editor::diagram::NodeItem *node = localItem(session->nodeOfAction(action)))
+            place(node, confirmChoice(session, action));
 }
 
 } // namespace yalta::monitor

@@ -1,6 +1,6 @@
 #include "monitor/operator_dock.h"
 
-#include "monitor/run_node.h"
+#include "monitor/operator_choices.h"
 #include "monitor/run_session.h"
 #include "monitor/teleop_pad.h"
 
@@ -125,54 +125,27 @@ void OperatorDock::rebuild() {
         return row;
     };
     RunSession *session = m_session;
+    auto addChoices = [&](const QString &label, const std::vector<OperatorChoice> &choices) {
+        if (choices.empty())
+            return;
+        QWidget *row = addRow(label);
+        for (const OperatorChoice &choice : choices) {
+            QPushButton *b = addButton(row, choice.name, choice.text, choice.tip);
+            b->setEnabled(choice.enabled);
+            connect(b, &QPushButton::clicked, session, choice.press);
+        }
+    };
     for (const exec::Waiting &w : controller.waiting()) {
         const QString name = QString::fromStdString(w.name);
-        const std::string subject = w.name;
-        if (w.what == "alt") {
-            const RunNode node = findRunNode(session->program(), session->shownId(w.node));
-            const int branches = node.node ? static_cast<int>(node.node->children.size()) : 0;
-            QWidget *row = addRow(tr("Alternative %1").arg(name));
-            for (int i = 1; i <= branches; ++i) {
-                auto *b = addButton(row, QStringLiteral("branch_%1_%2").arg(name).arg(i),
-                                    tr("Branch %1").arg(i), tr("Take branch %1").arg(i));
-                connect(b, &QPushButton::clicked, session,
-                        [session, subject, i] { session->chooseBranch(subject, i); });
-            }
-        } else if (w.what == "event") {
-            QWidget *row = addRow(tr("Event %1").arg(name));
-            auto *b = addButton(row, QStringLiteral("event_") + name, tr("Send"),
-                                tr("Send the event %1").arg(name));
-            connect(b, &QPushButton::clicked, session,
-                    [session, subject] { session->sendEvent(subject); });
-        } else if (w.what == "action" && (w.state == "trap" || w.state == "exec")) {
-            QWidget *row = addRow(tr("%1 (%2)").arg(name, QString::fromStdString(w.state)));
-            auto word = [&](const char *verb, const QString &text, const QString &tip) {
-                auto *b = addButton(row, QLatin1String(verb) + QLatin1Char('_') + name, text, tip);
-                const std::string v = verb;
-                connect(b, &QPushButton::clicked, session,
-                        [session, subject, v] { session->actOn(subject, v); });
-                return b;
-            };
-            if (w.state == "trap") {
-                word("redo", tr("Redo"), tr("Start the action again from its precondition"));
-                word("back", tr("Back"), tr("Resume the action where it was stopped"))
-                    ->setEnabled(session->halted(w.name));
-                word("terminate", tr("Terminate"), tr("Give the action up as ended"));
-            } else if (session->manual(w.name)) {
-                word("end", tr("End"), tr("Declare the manual action ended"));
-                word("terminate", tr("Terminate"), tr("Give the manual action up"));
-            } else {
-                word("stop", tr("Stop"), tr("Stop the running action (it traps)"));
-            }
-        }
+        const QString label = w.what == "alt" ? tr("Alternative %1").arg(name)
+                              : w.what == "event"
+                                  ? tr("Event %1").arg(name)
+                                  : tr("%1 (%2)").arg(name, QString::fromStdString(w.state));
+        addChoices(label, choicesFor(session, w, session->shownId(w.node)));
     }
-    for (const std::string &action : controller.awaitingConfirmation()) {
-        const QString name = QString::fromStdString(action);
-        QWidget *row = addRow(tr("%1 waits for confirmation").arg(name));
-        auto *b = addButton(row, QStringLiteral("confirm_") + name, tr("Confirm"),
-                            tr("Let the robot start %1").arg(name));
-        connect(b, &QPushButton::clicked, session, [session, action] { session->confirm(action); });
-    }
+    for (const std::string &action : controller.awaitingConfirmation())
+        addChoices(tr("%1 waits for confirmation").arg(QString::fromStdString(action)),
+                   {confirmChoice(session, action)});
     if (m_waitingLayout->count() == 0)
         m_waitingLayout->addWidget(new QLabel(tr("nothing"), m_waiting));
 }

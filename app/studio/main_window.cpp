@@ -102,8 +102,7 @@ MainWindow::MainWindow(QWidget *parent)
     m_diagnosticsDock->raise();
     connect(m_classLibraryDock, &editor::ClassLibraryDock::bodyRequested, m_diagramTabs,
             &editor::DiagramTabs::openClass);
-    connect(m_diagramTabs, &editor::DiagramTabs::classTabOpened, this,
-            &MainWindow::equipClassTab);
+    connect(m_diagramTabs, &editor::DiagramTabs::classTabOpened, this, &MainWindow::equipClassTab);
     connect(m_diagramTabs, &editor::DiagramTabs::currentDiagramChanged, this,
             &MainWindow::activateDiagram);
     m_countsLabel->setObjectName(QStringLiteral("countsLabel"));
@@ -176,9 +175,8 @@ void MainWindow::showViewActions(editor::DiagramViewActions *actions) {
         m_fileMenu->removeAction(m_shownViewActions->exportAction());
     }
     m_shownViewActions = actions;
-    m_viewMenu->insertActions(m_viewActionsAnchor,
-                              {actions->fitAction(), actions->zoomInAction(),
-                               actions->zoomOutAction()});
+    m_viewMenu->insertActions(m_viewActionsAnchor, {actions->fitAction(), actions->zoomInAction(),
+                                                    actions->zoomOutAction()});
     m_fileMenu->insertAction(m_exportAnchor, actions->exportAction());
 }
 
@@ -570,9 +568,10 @@ void MainWindow::showEditingPanels(bool shown) {
 void MainWindow::goToDiagnostic(int line, int column) {
     m_textView->goToLine(line, column);
     // A diagnostic in a class body shows its node in the body's tab.
-    const std::string nodeId = m_document->syntaxOk() ? editor::diagnosticNodeId(
-                                   m_document->program(), lang::SourcePos{line, column})
-                                                      : std::string();
+    const std::string nodeId =
+        m_document->syntaxOk()
+            ? editor::diagnosticNodeId(m_document->program(), lang::SourcePos{line, column})
+            : std::string();
     const std::string scope = editor::commands::scopeOf(nodeId);
     if (scope.empty())
         m_diagnosticBadges->selectNodeAt(line, column);

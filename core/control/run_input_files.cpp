@@ -24,8 +24,8 @@ Result<kb::WorldFile> readWorldFileOrEmbedded(const std::string &path) {
     Result<kb::WorldFile> world = kb::readWorldFile(text.value());
     if (!world)
         return Result<kb::WorldFile>::failure(
-            (path.empty() ? std::string("the embedded world") : path) + ": error: "
-            + world.error());
+            (path.empty() ? std::string("the embedded world") : path)
+            + ": error: " + world.error());
     return world;
 }
 

@@ -10,9 +10,8 @@ namespace yalta::editor::commands {
 
 namespace {
 
-lang::ActionDecl &instanceOf(lang::Program &program,
-                             const std::string &scope,
-                             const std::string &name) {
+lang::ActionDecl &
+instanceOf(lang::Program &program, const std::string &scope, const std::string &name) {
     for (lang::ActionDecl &action : *instancesIn(program, scope))
         if (action.name.text == name)
             return action;

@@ -6,9 +6,9 @@
 
 namespace yalta::editor::commands {
 
-// Sets an actual parameter of an action instance of a scope (term_scope.h) to an expression given as
-// text, `(P EXPR)` (added after the others when the instance had none for P). Text that
-// is no expression makes no edit.
+// Sets an actual parameter of an action instance of a scope (term_scope.h) to an expression given
+// as text, `(P EXPR)` (added after the others when the instance had none for P). Text that is no
+// expression makes no edit.
 class SetActualCommand : public PlanCommand {
 public:
     SetActualCommand(PlanDocument *document,

@@ -13,7 +13,9 @@ namespace yalta::editor::commands {
 // is already there.
 class SetPlanHeaderCommand : public PlanCommand {
 public:
-    SetPlanHeaderCommand(PlanDocument *document, std::string name, std::vector<lang::Binding> params);
+    SetPlanHeaderCommand(PlanDocument *document,
+                         std::string name,
+                         std::vector<lang::Binding> params);
 
     static Status check(const std::string &name, const std::vector<lang::Binding> &params);
 

@@ -69,8 +69,7 @@ std::vector<lang::SyncDecl> *syncsIn(lang::Program &program, const std::string &
     return scopeSyncs(program, scope);
 }
 
-const std::vector<lang::SyncDecl> *syncsIn(const lang::Program &program,
-                                           const std::string &scope) {
+const std::vector<lang::SyncDecl> *syncsIn(const lang::Program &program, const std::string &scope) {
     return scopeSyncs(program, scope);
 }
 

@@ -91,11 +91,9 @@ TEST_F(ClassBodyEditingTest, ANewcomerDrawsEveryTermOfTheConnectorAssemblyWithTh
     EXPECT_EQ(m_window.propertiesDock()->nodeId(), "chercher:0.0");
     // Renamed in the properties: the declaration and the act follow.
     type(QStringLiteral("instanceEdit"), QStringLiteral("aller_objet"));
-    EXPECT_EQ(document().program().findClass("chercher")->actions.front().name.text,
-              "aller_objet");
-    for (const auto &[param, value] : Actuals{{"effecteur", "effecteur"},
-                                               {"ou", "ou"},
-                                               {"mode", "\"auto\""}})
+    EXPECT_EQ(document().program().findClass("chercher")->actions.front().name.text, "aller_objet");
+    for (const auto &[param, value] :
+         Actuals{{"effecteur", "effecteur"}, {"ou", "ou"}, {"mode", "\"auto\""}})
         type(QStringLiteral("param_") + param, value);
     placeAction(QStringLiteral("prendre"), {Kind::Instruction, "chercher:0", 1},
                 QStringLiteral("prendre_objet"),

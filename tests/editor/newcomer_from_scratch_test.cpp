@@ -56,9 +56,9 @@ TEST_F(NewcomerFromScratchTest, DrawsTheConnectorAssemblyAndSavesTheFilesText) {
         const QString name = QString::fromStdString(cls.name.text);
         ASSERT_TRUE(library.createClass(name, *cls.kind).ok()) << cls.name.text;
         library.selectClass(name);
-        for (ClassField field : {ClassField::Params, ClassField::Duration, ClassField::Mode,
-                                 ClassField::Primitive, ClassField::Pre, ClassField::Rules,
-                                 ClassField::Effects}) {
+        for (ClassField field :
+             {ClassField::Params, ClassField::Duration, ClassField::Mode, ClassField::Primitive,
+              ClassField::Pre, ClassField::Rules, ClassField::Effects}) {
             const QString text = QString::fromStdString(classFieldText(cls, field));
             if (text.isEmpty())
                 continue;
@@ -100,10 +100,10 @@ TEST_F(NewcomerFromScratchTest, DrawsTheConnectorAssemblyAndSavesTheFilesText) {
     tabs().currentScene()->clearSelection();
     type(QStringLiteral("planNameEdit"), QStringLiteral("connecteurs"));
     for (const auto &[param, value] : Actuals{{"bras1", "\"bras1\""},
-                                               {"bras2", "\"bras2\""},
-                                               {"pos1", "*male.position"},
-                                               {"pos2", "*femelle.position"},
-                                               {"RDV", "(vec 0.4 0 0.3)"}}) {
+                                              {"bras2", "\"bras2\""},
+                                              {"pos1", "*male.position"},
+                                              {"pos2", "*femelle.position"},
+                                              {"RDV", "(vec 0.4 0 0.3)"}}) {
         field<QLineEdit>(QStringLiteral("newPlanParamName"))->setText(param);
         field<QLineEdit>(QStringLiteral("newPlanParamValue"))->setText(value);
         field<QPushButton>(QStringLiteral("addPlanParamButton"))->click();
@@ -113,12 +113,9 @@ TEST_F(NewcomerFromScratchTest, DrawsTheConnectorAssemblyAndSavesTheFilesText) {
     placeAction(QStringLiteral("chercher"), {Kind::Body, "0.0.0", 0},
                 QStringLiteral("chercher_male"),
                 {{"effecteur", "bras1"}, {"ou", "pos1"}, {"objet", "\"male\""}, {"retour", "RDV"}});
-    placeAction(QStringLiteral("chercher"), {Kind::Body, "0.0.1", 0},
-                QStringLiteral("chercher_femelle"),
-                {{"effecteur", "bras2"},
-                 {"ou", "pos2"},
-                 {"objet", "\"femelle\""},
-                 {"retour", "RDV"}});
+    placeAction(
+        QStringLiteral("chercher"), {Kind::Body, "0.0.1", 0}, QStringLiteral("chercher_femelle"),
+        {{"effecteur", "bras2"}, {"ou", "pos2"}, {"objet", "\"femelle\""}, {"retour", "RDV"}});
     placeAction(QStringLiteral("assembler"), {Kind::Instruction, "0", 1},
                 QStringLiteral("assemblage"),
                 {{"effecteur1", "bras1"},

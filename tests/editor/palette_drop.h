@@ -31,10 +31,8 @@ inline QPointF insertionPointOf(const diagram::DiagramScene &scene,
 
 // Drags the palette's entry onto the scene point `at` of the view (scrolled into sight
 // first) and drops it there.
-inline void dropPaletteEntry(PaletteDock &palette,
-                             QGraphicsView &view,
-                             const QString &entry,
-                             QPointF at) {
+inline void
+dropPaletteEntry(PaletteDock &palette, QGraphicsView &view, const QString &entry, QPointF at) {
     view.centerOn(at);
     const QPoint pos = view.mapFromScene(at);
     const QList<QListWidgetItem *> items = palette.list()->findItems(entry, Qt::MatchExactly);

@@ -410,14 +410,14 @@ TEST_F(PlanCommandsTest, BuildThePlanWithEveryConstructThroughCommands) {
     // The loop's body: the cycle's par, the cond, the stock and the count.
     insert(K::Body, "0.1.0", 0, {node(N::Par, "G_cycle", 2)});
     insert(K::Body, "0.1.0.0.0", 0, {act("b1_approche"), act("b1_prise"), act("b1_transport")});
-    insert(K::Body, "0.1.0.0.1", 0,
-           {act("b2_attente"), node(N::Par, "none", 2), act("b2_recul")});
+    insert(K::Body, "0.1.0.0.1", 0, {act("b2_attente"), node(N::Par, "none", 2), act("b2_recul")});
     insert(K::Body, "0.1.0.0.1.1.0", 0, {act("b2_suivi", lang::ActType::Cont)});
     insert(K::Body, "0.1.0.0.1.1.1", 0, {act("mesure")});
     insert(K::Instruction, "0.1.0", 1, {guarded(N::Cond, {"piece_decentree", "T"})});
     lang::Guard heavy;
     heavy.condition.text = "piece_lourde";
-    stack.push(new AddBranchCommand(&m_document, "0.1.0.1", 1, lang::Node::seq({nothing()}), heavy));
+    stack.push(
+        new AddBranchCommand(&m_document, "0.1.0.1", 1, lang::Node::seq({nothing()}), heavy));
     insert(K::Body, "0.1.0.1.0", 0, {act("recentrage")});
     insert(K::Body, "0.1.0.1.1", 0, {node(N::Alt, "1", 2)});
     insert(K::Body, "0.1.0.1.1.0.0", 0, {act("inspection")});

@@ -54,7 +54,7 @@ protected:
     // diagram and drops it there, as the mouse would.
     void drop(const QString &entry, const commands::InsertionTarget &target) {
         dropPaletteEntry(palette(), *tabs().currentView(), entry,
-                               insertionPointOf(*tabs().currentScene(), target));
+                         insertionPointOf(*tabs().currentScene(), target));
     }
 
     template<class T>
