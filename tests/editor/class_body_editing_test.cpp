@@ -118,19 +118,7 @@ TEST_F(ClassBodyEditingTest, ANewcomerDrawsEveryTermOfTheConnectorAssemblyWithTh
     QTest::keyClick(chercher->view(), Qt::Key_V, Qt::ControlModifier);
     EXPECT_EQ(document().text(), drawn);
 
-    // assembler: align, insert, turn, each with the class's five parameters.
-    ASSERT_NE(openBody(QStringLiteral("assembler")), nullptr);
-    const Actuals five = {{"effecteur1", "effecteur1"},
-                          {"objet1", "objet1"},
-                          {"effecteur2", "effecteur2"},
-                          {"objet2", "objet2"},
-                          {"mode", "mode"}};
-    placeAction(QStringLiteral("aligner"), {Kind::Body, "assembler:0", 0},
-                QStringLiteral("aligner_objets"), five);
-    placeAction(QStringLiteral("inserer"), {Kind::Instruction, "assembler:0", 1},
-                QStringLiteral("inserer_objets"), five);
-    placeAction(QStringLiteral("tourner"), {Kind::Instruction, "assembler:0", 2},
-                QStringLiteral("tourner_objets"), five);
+    drawAssemblerBody();
 
     // The plan: the palette offers the plan's own unused instances there, not the bodies'.
     tabs().setCurrentIndex(0);

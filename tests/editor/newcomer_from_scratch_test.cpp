@@ -82,18 +82,7 @@ TEST_F(NewcomerFromScratchTest, DrawsTheConnectorAssemblyAndSavesTheFilesText) {
     placeAction(QStringLiteral("aller"), {Kind::Instruction, "chercher:0", 2},
                 QStringLiteral("aller_retour"),
                 {{"effecteur", "effecteur"}, {"ou", "retour"}, {"mode", "\"auto\""}});
-    ASSERT_NE(openBody(QStringLiteral("assembler")), nullptr);
-    const Actuals five = {{"effecteur1", "effecteur1"},
-                          {"objet1", "objet1"},
-                          {"effecteur2", "effecteur2"},
-                          {"objet2", "objet2"},
-                          {"mode", "mode"}};
-    placeAction(QStringLiteral("aligner"), {Kind::Body, "assembler:0", 0},
-                QStringLiteral("aligner_objets"), five);
-    placeAction(QStringLiteral("inserer"), {Kind::Instruction, "assembler:0", 1},
-                QStringLiteral("inserer_objets"), five);
-    placeAction(QStringLiteral("tourner"), {Kind::Instruction, "assembler:0", 2},
-                QStringLiteral("tourner_objets"), five);
+    drawAssemblerBody();
 
     // The plan: its name and parameters with nothing selected, then its term.
     tabs().setCurrentIndex(0);

@@ -85,6 +85,24 @@ protected:
             type(QStringLiteral("param_") + param, value);
     }
 
+    // The body of the report's §4.1 composite `assembler`, in its empty body's tab: align,
+    // insert, turn, each with the class's five parameters.
+    void drawAssemblerBody() {
+        using Kind = commands::InsertionTarget::Kind;
+        ASSERT_NE(openBody(QStringLiteral("assembler")), nullptr);
+        const Actuals five = {{"effecteur1", "effecteur1"},
+                              {"objet1", "objet1"},
+                              {"effecteur2", "effecteur2"},
+                              {"objet2", "objet2"},
+                              {"mode", "mode"}};
+        placeAction(QStringLiteral("aligner"), {Kind::Body, "assembler:0", 0},
+                    QStringLiteral("aligner_objets"), five);
+        placeAction(QStringLiteral("inserer"), {Kind::Instruction, "assembler:0", 1},
+                    QStringLiteral("inserer_objets"), five);
+        placeAction(QStringLiteral("tourner"), {Kind::Instruction, "assembler:0", 2},
+                    QStringLiteral("tourner_objets"), five);
+    }
+
     PlanFiles m_files;
     studio::MainWindow m_window;
 };
