@@ -24,6 +24,7 @@ add_executable(yalta_core_tests
     world_test.cpp
     kb_world_test.cpp
     simulate_test.cpp
+    alternative_plans.h
     value_text_test.cpp
     trace_replay_test.cpp
 )

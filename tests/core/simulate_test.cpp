@@ -5,6 +5,7 @@
 #include "sim/explorer.h"
 #include "sim/simulation_csv.h"
 #include "sim/svg_chart.h"
+#include "alternative_plans.h"
 #include "test_support.h"
 
 #include <atomic>
@@ -20,7 +21,9 @@ using namespace yalta::test;
 
 namespace {
 
-const char *const kEmptyWorld = R"({"objects": {}})";
+using test::kEmptyWorld;
+using test::kNoGoodBranch;
+using test::kOneGoodBranch;
 
 // A checked plan and its simulator over a world (the embedded one by default).
 struct Simulation {
@@ -69,28 +72,6 @@ const sim::FactTimeline *timeline(const sim::SimulationResult &r, const std::str
             return &f;
     return nullptr;
 }
-
-// Only branch 2 of alternative 1 makes (ready "b"), which use_b needs afterwards.
-const char *const kOneGoodBranch = R"((yalta 1)
-(relation ready 1)
-(class make (kind atomic) (params what) (duration 1 2) (effects (add (ready what))))
-(class use (kind atomic) (params what) (duration 1 1) (pre (ready what)))
-(action make_a make (what "a"))
-(action make_b make (what "b"))
-(action use_b use (what "b"))
-(plan p (params)
-  (seq (alt 1 (seq (act ActAtom make_a)) (seq (act ActAtom make_b))) (act ActAtom use_b))))";
-
-// Neither branch makes (ready "c").
-const char *const kNoGoodBranch = R"((yalta 1)
-(relation ready 1)
-(class make (kind atomic) (params what) (duration 1 2) (effects (add (ready what))))
-(class use (kind atomic) (params what) (duration 1 1) (pre (ready what)))
-(action make_a make (what "a"))
-(action make_b make (what "b"))
-(action use_c use (what "c"))
-(plan p (params)
-  (seq (alt 1 (seq (act ActAtom make_a)) (seq (act ActAtom make_b))) (act ActAtom use_c))))";
 
 // check needs done_a before longer ends: slow takes [2, 10] s, longer [1, 5] s; only
 // slow at its minimum and longer at its maximum put slow's end first.

@@ -7,6 +7,7 @@
 #include "simulation/chart_bar_item.h"
 #include "simulation/chart_scene.h"
 #include "simulation/simulation_dock.h"
+#include "tests/core/alternative_plans.h"
 #include "tests/editor/plan_files.h"
 
 #include <QListWidget>
@@ -18,30 +19,9 @@
 
 namespace yalta::simulation::test {
 
-// An empty world: the plans below declare their own relations.
-inline const std::string kEmptyWorld = R"({"objects": {}})";
-
-// Only branch 2 of alternative 1 makes (ready "b"), which use_b needs afterwards.
-inline const std::string kOneGoodBranch = R"((yalta 1)
-(relation ready 1)
-(class make (kind atomic) (params what) (duration 1 2) (effects (add (ready what))))
-(class use (kind atomic) (params what) (duration 1 1) (pre (ready what)))
-(action make_a make (what "a"))
-(action make_b make (what "b"))
-(action use_b use (what "b"))
-(plan p (params)
-  (seq (alt 1 (seq (act ActAtom make_a)) (seq (act ActAtom make_b))) (act ActAtom use_b))))";
-
-// Neither branch makes (ready "c").
-inline const std::string kNoGoodBranch = R"((yalta 1)
-(relation ready 1)
-(class make (kind atomic) (params what) (duration 1 2) (effects (add (ready what))))
-(class use (kind atomic) (params what) (duration 1 1) (pre (ready what)))
-(action make_a make (what "a"))
-(action make_b make (what "b"))
-(action use_c use (what "c"))
-(plan p (params)
-  (seq (alt 1 (seq (act ActAtom make_a)) (seq (act ActAtom make_b))) (act ActAtom use_c))))";
+using yalta::test::kEmptyWorld;
+using yalta::test::kNoGoodBranch;
+using yalta::test::kOneGoodBranch;
 
 inline QString planPath(const char *name) {
     return QStringLiteral(YALTA_SOURCE_DIR "/plans/") + QLatin1String(name);
