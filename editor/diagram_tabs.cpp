@@ -1,7 +1,7 @@
 #include "editor/diagram_tabs.h"
 
 #include "editor/class_body_view.h"
-#include "editor/commands/node_path.h"
+#include "editor/commands/term_scope.h"
 #include "editor/diagram/diagram_view.h"
 #include "editor/diagram/node_item.h"
 #include "editor/diagram_pane.h"
@@ -80,12 +80,8 @@ QString DiagramTabs::compositeClassOf(const std::string &nodeId) const {
         return {};
     const lang::Program &program = m_document->program();
     // A body's own instances hide the plan's, as in the checker.
-    const lang::ActionDecl *action = nullptr;
-    const std::string scope = commands::splitAddress(nodeId).className;
-    if (const lang::ClassDecl *owner = scope.empty() ? nullptr : program.findClass(scope))
-        for (const lang::ActionDecl &local : owner->actions)
-            if (!action && local.name.text == node->name.text)
-                action = &local;
+    const lang::ActionDecl *action =
+        commands::findInstance(program, commands::scopeOf(nodeId), node->name.text);
     if (!action)
         action = program.findAction(node->name.text);
     const lang::ClassDecl *cls = action ? program.findClass(action->className.text) : nullptr;

@@ -4,6 +4,7 @@
 #include "editor/commands/insert_nodes_command.h"
 #include "editor/commands/node_path.h"
 #include "editor/commands/remove_branch_command.h"
+#include "editor/commands/term_insertion.h"
 #include "editor/diagram/diagram_scene.h"
 #include "editor/plan_document.h"
 #include "editor/plan_snippet.h"
@@ -97,24 +98,14 @@ void EditActions::cut() {
 bool EditActions::paste() {
     std::optional<std::vector<lang::Node>> nodes =
         parseInstructions(QGuiApplication::clipboard()->text().toStdString());
-    std::string seqId = m_scene->rootId();
-    const lang::Node *root = seqId.empty() ? nullptr : m_document->findNode(seqId);
-    if (!nodes || !root)
-        return false;
-    std::size_t index = root->children.size();
     const std::vector<std::string> selected = selectedSubtrees();
-    if (!selected.empty()) {
-        const std::string &target = selected.back();
-        const lang::Node *node = m_document->findNode(target);
-        const std::optional<commands::ChildPlace> place = commands::placeOf(target);
-        if (node && node->kind == lang::NodeKind::Seq) {
-            seqId = target;
-            index = node->children.size();
-        } else if (place) {
-            seqId = place->parentId;
-            index = place->index + 1;
-        }
-    }
+    const std::optional<commands::InsertionTarget> target =
+        commands::insertionAfter(m_document->program(), m_scene->rootId(),
+                                 selected.empty() ? std::string() : selected.back());
+    if (!nodes || !target)
+        return false;
+    const std::string &seqId = target->containerId;
+    const std::size_t index = target->index;
     const std::size_t count = nodes->size();
     m_document->undoStack()->push(
         new commands::InsertNodesCommand(m_document, seqId, index, std::move(*nodes)));

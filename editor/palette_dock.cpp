@@ -260,29 +260,10 @@ bool PaletteDock::insert(const QString &entry) {
 }
 
 bool PaletteDock::insertInto(const QString &entry, diagram::DiagramScene &scene) {
-    const std::string rootId = scene.rootId();
-    const lang::Node *root = rootId.empty() ? nullptr : m_document->findNode(rootId);
-    if (!root)
-        return false;
-    // The insertion point: as paste does.
-    commands::InsertionTarget target{commands::InsertionTarget::Kind::Instruction, rootId,
-                                     root->children.size()};
     const std::vector<std::string> selected = scene.selectedIds();
-    if (!selected.empty()) {
-        const lang::Node *node = m_document->findNode(selected.back());
-        const std::optional<commands::ChildPlace> place = commands::placeOf(selected.back());
-        if (node && node->kind == lang::NodeKind::Seq) {
-            target.containerId = selected.back();
-            target.index = node->children.size();
-        } else if (node && place) {
-            const lang::Node *parent = m_document->findNode(place->parentId);
-            if (parent && parent->kind == lang::NodeKind::Seq) {
-                target.containerId = place->parentId;
-                target.index = place->index + 1;
-            }
-        }
-    }
-    return insertAt(entry, target, scene);
+    const std::optional<commands::InsertionTarget> target = commands::insertionAfter(
+        m_document->program(), scene.rootId(), selected.empty() ? std::string() : selected.back());
+    return target && insertAt(entry, *target, scene);
 }
 
 bool PaletteDock::insertAt(const QString &entry, const commands::InsertionTarget &target) {

@@ -31,6 +31,28 @@ lang::Guard newBranchGuard(const lang::Program &program) {
     return guard;
 }
 
+std::optional<InsertionTarget> insertionAfter(const lang::Program &program,
+                                              const std::string &rootId,
+                                              const std::string &selectedId) {
+    const lang::Node *root = rootId.empty() ? nullptr : findTermNode(program, rootId);
+    if (!root)
+        return std::nullopt;
+    InsertionTarget target{Kind::Instruction, rootId, root->children.size()};
+    const lang::Node *node = selectedId.empty() ? nullptr : findTermNode(program, selectedId);
+    const std::optional<ChildPlace> place = placeOf(selectedId);
+    if (node && node->kind == lang::NodeKind::Seq) {
+        target.containerId = selectedId;
+        target.index = node->children.size();
+    } else if (node && place) {
+        const lang::Node *parent = findTermNode(program, place->parentId);
+        if (parent && parent->kind == lang::NodeKind::Seq) {
+            target.containerId = place->parentId;
+            target.index = place->index + 1;
+        }
+    }
+    return target;
+}
+
 bool targetExists(const lang::Node &root, const InsertionTarget &target) {
     const lang::Node *container = findNode(root, target.containerId);
     if (!container)
