@@ -97,7 +97,7 @@ std::optional<double> Controller::nextTime() const {
         if (std::optional<double> scheduled = m_script->nextTime())
             consider(std::max(*scheduled, m_time));
     for (const auto &[action, running] : m_running)
-        if (!running.lateRaised && running.cls && running.cls->duration
+        if (!running.lateRaised && !running.ranBeforeTrap && running.cls && running.cls->duration
             && std::isfinite(running.cls->duration->max))
             consider(onClock(std::max(running.startedAt + running.cls->duration->max, m_time)
                              + m_options.tick));
@@ -252,13 +252,15 @@ void Controller::answerAction(const Signal &output, PlanRun &run) {
     } else if (word == "effet") {
         auto it = m_running.find(path);
         if (it != m_running.end() && cls->duration
-            && m_time - it->second.startedAt < cls->duration->min
+            && it->second.runTime(m_time) < cls->duration->min
             && cls->kind != lang::ClassKind::Continuous)
             m_observer.alarm(m_time, path, "early",
                              "ended before its duration's minimum (" + textOf(cls->duration->min)
                                  + " s)");
         handle(m_inference.applyEffects(instance));
         if (cls->kind != lang::ClassKind::Continuous) {
+            // Terminated after a stop: the motion halted on the robot is dropped.
+            dropHaltedMotion(path, "terminated");
             m_inference.deactivate(path);
             m_running.erase(path);
         }
@@ -273,9 +275,15 @@ void Controller::answerAction(const Signal &output, PlanRun &run) {
         if (it == m_running.end())
             return;
         m_inference.activate(instance);
-        if (!it->second.onRobot)
+        Running &running = it->second;
+        if (running.ranBeforeTrap) {
+            // Its clock runs again from where the stop left it.
+            running.startedAt = m_time - *running.ranBeforeTrap;
+            running.ranBeforeTrap.reset();
+        }
+        if (!running.onRobot)
             return;
-        it->second.halted = false;
+        running.halted = false;
         if (m_world.isRunning(path)) {
             m_world.back(path);
             m_observer.robot(m_time, path, "back", "");
@@ -304,8 +312,15 @@ void Controller::start(const std::string &action,
                        const lang::ClassDecl &cls,
                        const exec::Params &params,
                        PlanRun &run) {
+    auto already = m_running.find(action);
+    if (cls.kind == lang::ClassKind::Continuous && already != m_running.end()
+        && already->second.onRobot && m_world.isRunning(action))
+        return; // launched again by a loop while it still runs: one motion (γ is a set)
+    // Redone after a stop (semantics.md §10): the robot treats the halted action as not
+    // running, so the motion it left behind is dropped and the action starts afresh.
+    dropHaltedMotion(action, "restarted");
     Running &running = m_running[action];
-    running = Running{&cls, params, m_time, false, false, false, &run};
+    running = Running{&cls, params, m_time, false, false, false, &run, std::nullopt};
     m_inference.activate({action, cls.name.text, params});
     switch (modeOf(cls, params)) {
     case lang::Mode::Auto:
@@ -362,6 +377,17 @@ void Controller::stopped(const std::string &action) {
     // rules are no longer active.
     halt(action, "trapped");
     m_inference.deactivate(action);
+    auto it = m_running.find(action);
+    if (it != m_running.end() && !it->second.ranBeforeTrap)
+        it->second.ranBeforeTrap = m_time - it->second.startedAt; // lateness pauses
+}
+
+void Controller::dropHaltedMotion(const std::string &action, const std::string &why) {
+    auto it = m_running.find(action);
+    if (it == m_running.end() || !it->second.halted || !m_world.isRunning(action))
+        return;
+    m_world.cancel(action);
+    m_observer.robot(m_time, action, "cancel", why);
 }
 
 void Controller::handle(const std::vector<world::WorldEvent> &events) {
@@ -418,8 +444,8 @@ void Controller::reportFirings() {
 
 void Controller::checkTiming() {
     for (auto &[action, running] : m_running) {
-        if (running.lateRaised || !running.cls || !running.cls->duration
-            || m_time - running.startedAt <= running.cls->duration->max)
+        if (running.lateRaised || running.ranBeforeTrap || !running.cls || !running.cls->duration
+            || running.runTime(m_time) <= running.cls->duration->max)
             continue;
         running.lateRaised = true;
         std::string reason = "running longer than its duration's maximum ("

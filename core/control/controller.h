@@ -124,11 +124,17 @@ private:
     struct Running {
         const lang::ClassDecl *cls = nullptr;
         exec::Params params;
+        // While it runs, now - startedAt is how long it has run: a span spent trapped
+        // after a stop does not count (back moves startedAt on by that span).
         double startedAt = 0.0;
         bool lateRaised = false;
         bool onRobot = false; // auto: the world runs its primitive
         bool halted = false;  // stopped on the robot, where back resumes it
         PlanRun *run = nullptr;
+        // Trapped after a stop: the time it had run then, its clock paused until back.
+        std::optional<double> ranBeforeTrap;
+
+        double runTime(double now) const { return ranBeforeTrap.value_or(now - startedAt); }
     };
 
     void react(PlanRun &run, std::vector<exec::Signal> inputs);
@@ -141,6 +147,8 @@ private:
     void startOnRobot(const std::string &action);
     void stopped(const std::string &action);
     void halt(const std::string &action, const std::string &why);
+    // A motion the world still holds for the action (halted by a stop) is cancelled.
+    void dropHaltedMotion(const std::string &action, const std::string &why);
     void handle(const std::vector<world::WorldEvent> &events);
     void handle(const std::vector<kb::ControlRequest> &requests);
     void reportFirings();

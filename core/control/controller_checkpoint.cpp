@@ -88,6 +88,8 @@ Result<lang::Program> Controller::checkpoint(std::vector<SExpr> extra) const {
             items.push_back(exec::symbolExpr("robot"));
         if (running.halted)
             items.push_back(exec::symbolExpr("halted"));
+        if (running.ranBeforeTrap)
+            items.push_back(formExpr("trapped-after", {numberExpr(*running.ranBeforeTrap)}));
         state.push_back(formExpr("running", std::move(items)));
     }
     state.push_back(namesExpr("confirm", {m_awaitingConfirm.begin(), m_awaitingConfirm.end()}));
@@ -183,7 +185,16 @@ Status Controller::restoreState(const SExpr &state) {
                               hasFlag(item, "late", 5),
                               hasFlag(item, "robot", 5),
                               hasFlag(item, "halted", 5),
-                              m_runs.front().get()};
+                              m_runs.front().get(),
+                              std::nullopt};
+            for (std::size_t f = 5; f < item.items.size(); ++f) {
+                if (!isForm(item.items[f], "trapped-after") || item.items[f].items.size() != 2)
+                    continue;
+                Result<double> ran = exec::numberOf(item.items[f].items[1], "a run time");
+                if (!ran)
+                    return Status::failure(ran.error());
+                running.ranBeforeTrap = ran.value();
+            }
         } else if (isForm(item, "confirm") || isForm(item, "interrupted")) {
             Result<std::vector<std::string>> names = namesFrom(item);
             if (!names)

@@ -62,16 +62,16 @@ RunResult runEmbedded(std::shared_ptr<lang::Program> program,
     for (;;) {
         if (controller.completed())
             return finish(Outcome::Completed);
-        if (limits.stopAtStep && controller.step() >= *limits.stopAtStep)
+        // cli.md §3: a limit ends the run at its last reaction's time, before the clock
+        // or the script moves on.
+        if (controller.step() >= limits.maxSteps
+            || (limits.stopAtStep && controller.step() >= *limits.stopAtStep))
             return finish(Outcome::Limit);
         std::optional<double> next = controller.nextTime();
         if (!next)
             return finish(controller.interpreter().deadlocked() ? Outcome::Deadlock
                                                                 : Outcome::Stalled);
         if (limits.maxTime && *next > *limits.maxTime)
-            return finish(Outcome::Limit);
-        bool reacts = *next <= controller.time();
-        if (reacts && controller.step() >= limits.maxSteps)
             return finish(Outcome::Limit);
         controller.advance();
         if (controller.error())

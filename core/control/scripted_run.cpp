@@ -126,7 +126,10 @@ RunResult runScripted(std::shared_ptr<lang::Program> program,
         reactNow = true;
         if (interpreter->completed())
             return finish(Outcome::Completed);
-        if (limits.stopAtStep && result.step >= *limits.stopAtStep)
+        // cli.md §3: a limit ends the run at its last reaction's time, the inputs due
+        // later still undelivered.
+        if (result.step >= limits.maxSteps
+            || (limits.stopAtStep && result.step >= *limits.stopAtStep))
             return finish(Outcome::Limit);
         double next = result.time;
         if (!interpreter->canMoveWithoutInput() && !environment.hasDue(result.time)) {

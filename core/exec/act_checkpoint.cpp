@@ -11,7 +11,24 @@ using lang::SExpr;
 
 namespace {
 
-lang::State termState(bool reading, bool delay, bool armed, bool exec, bool trap) {
+// The signals an action reads its data for, by ActRunner::Purpose.
+const char *const kPurposeNames[] = {"pre", "start", "effet", "back", "launch"};
+
+// The term state of an action reading its data: the state before the rule it reads for
+// (await for pre and start, final for effet, trap for back and a terminated launch).
+lang::State readingTermState(int purpose) {
+    switch (purpose) {
+    case 0:
+    case 1:
+        return lang::State::Await;
+    case 2:
+        return lang::State::Final;
+    default:
+        return lang::State::Trap;
+    }
+}
+
+lang::State termState(bool delay, bool armed, bool exec, bool trap, bool await) {
     if (delay)
         return lang::State::Delay;
     if (armed)
@@ -20,7 +37,7 @@ lang::State termState(bool reading, bool delay, bool armed, bool exec, bool trap
         return lang::State::Exec;
     if (trap)
         return lang::State::Trap;
-    return reading ? lang::State::Await : lang::State::Nil;
+    return await ? lang::State::Await : lang::State::Nil;
 }
 
 std::string nodePlace(const lang::Node &node) {
@@ -36,17 +53,24 @@ lang::Node ActRunner::residual(CheckpointOut &out) const {
     act.id = id();
     act.actType = m_node.actType;
     act.name.text = m_path;
-    act.state =
-        termState(m_state == State::Reading || m_state == State::Await || m_state == State::Asking,
-                  m_state == State::Delay, m_state == State::Armed, m_state == State::Exec,
-                  m_state == State::Trap);
+    bool reading = m_state == State::Reading;
+    int purpose = static_cast<int>(m_readingFor);
+    act.state = reading ? readingTermState(purpose)
+                        : termState(m_state == State::Delay, m_state == State::Armed,
+                                    m_state == State::Exec, m_state == State::Trap,
+                                    m_state == State::Await);
     if (m_state != State::Nil && m_state != State::Delay)
         out.attribute(id(), formExpr("asked", {numberExpr(static_cast<double>(m_askedAt))}));
-    if (m_state == State::Reading)
+    if (reading) {
         out.attribute(id(), m_reader.toExpr());
-    else if (m_state != State::Nil && m_state != State::Delay)
+        if (m_readingFor != Purpose::Pre)
+            out.attribute(id(), formExpr("reading", {symbolExpr(kPurposeNames[purpose])}));
+    } else if (m_state != State::Nil && m_state != State::Delay) {
         out.attribute(id(), formExpr("params", {paramsExpr(m_params)}));
-    if (m_state == State::Trap) {
+    }
+    bool trapped = m_state == State::Trap
+                   || (reading && (m_readingFor == Purpose::Back || m_readingFor == Purpose::Launch));
+    if (trapped) {
         std::vector<SExpr> trap{symbolExpr(m_trapped == Trapped::ByStop ? "interrupt" : "pre")};
         if (m_trapReason)
             trap.push_back(stringExpr(*m_trapReason));
@@ -79,6 +103,43 @@ void ActRunner::restoreExtras(CheckpointIn &in) {
     }
 }
 
+void ActRunner::restoreTrapCause(CheckpointIn &in) {
+    const SExpr *trap = in.attribute(id(), "trap");
+    m_trapped = Trapped::ByPrecondition;
+    if (trap && trap->items.size() >= 2 && trap->items[1].kind == SExpr::Kind::Symbol)
+        m_trapped = trap->items[1].text == "interrupt" ? Trapped::ByStop : Trapped::ByPrecondition;
+    if (trap && trap->items.size() >= 3 && trap->items[2].kind == SExpr::Kind::String)
+        m_trapReason = trap->items[2].text;
+}
+
+bool ActRunner::restoreReading(CheckpointIn &in) {
+    const SExpr *reading = in.attribute(id(), "reading");
+    if (!reading)
+        return false;
+    int purpose = -1;
+    if (reading->items.size() == 2 && reading->items[1].kind == SExpr::Kind::Symbol)
+        for (int p = 1; p < 5; ++p)
+            if (reading->items[1].text == kPurposeNames[p])
+                purpose = p;
+    if (purpose < 0 || readingTermState(purpose) != m_node.state) {
+        in.fail(nodePlace(m_node) + "expected (reading start|effet|back|launch) that fits the "
+                                    "action's state " + lang::stateName(m_node.state));
+        return true;
+    }
+    if (purpose >= 3)
+        restoreTrapCause(in);
+    m_readingFor = static_cast<Purpose>(purpose);
+    m_reader.restore(in.attribute(id(), "read"), in);
+    setState(State::Reading);
+    if (in.recovery) {
+        // Recovery: the values are asked again, all of them.
+        std::vector<std::string> paths = m_reader.paths();
+        m_reader.start(std::move(paths));
+        m_askedAt = m_reader.ask(m_machine);
+    }
+    return true;
+}
+
 void ActRunner::restore(CheckpointIn &in) {
     if (m_node.state == lang::State::Nil) {
         begin();
@@ -89,6 +150,8 @@ void ActRunner::restore(CheckpointIn &in) {
                        + "' has no declaration with a known class");
     bool composite = m_class->kind == lang::ClassKind::Composite;
     restoreExtras(in);
+    if (restoreReading(in))
+        return;
     ParState *par = m_frame.graphPar;
     switch (m_node.state) {
     case lang::State::Delay:
@@ -138,13 +201,7 @@ void ActRunner::restore(CheckpointIn &in) {
             m_machine.emit(Signal::qact(m_path, "start", m_params));
         return;
     case lang::State::Trap: {
-        const SExpr *trap = in.attribute(id(), "trap");
-        m_trapped = Trapped::ByPrecondition;
-        if (trap && trap->items.size() >= 2 && trap->items[1].kind == SExpr::Kind::Symbol)
-            m_trapped =
-                trap->items[1].text == "interrupt" ? Trapped::ByStop : Trapped::ByPrecondition;
-        if (trap && trap->items.size() >= 3 && trap->items[2].kind == SExpr::Kind::String)
-            m_trapReason = trap->items[2].text;
+        restoreTrapCause(in);
         setState(State::Trap);
         if (in.recovery)
             alarm(m_trapped == Trapped::ByStop ? "interrupt" : "pre", m_trapReason);

@@ -34,7 +34,6 @@ void ActRunner::setState(State state) {
         m_machine.setStatus(id(), NodeStatus::Delayed);
         break;
     case State::Reading:
-    case State::Asking:
     case State::Await:
         m_machine.setStatus(id(), NodeStatus::Checking);
         break;
@@ -73,7 +72,7 @@ Params ActRunner::evaluatedParams(std::string &error) const {
 
 void ActRunner::step() {
     switch (m_state) {
-    case State::Nil: {
+    case State::Nil:
         if (!m_decl || !m_class || !m_class->kind
             || (m_class->kind == lang::ClassKind::Composite && !m_class->body)) {
             // Only a program the checker refused gets here (the interpreter trusts it):
@@ -88,33 +87,64 @@ void ActRunner::step() {
             m_frame.graphPar->delayed.push_back(this);
             return;
         }
-        std::vector<std::string> paths;
-        for (const lang::Binding &actual : m_decl->actuals)
-            collectDataPaths(actual.value, *m_frame.scope, paths);
-        if (m_reader.start(std::move(paths))) {
-            // §3.3: the data the parameters read are asked first, once per path.
-            m_askedAt = m_reader.ask(m_machine);
-            setState(State::Reading);
-            return;
-        }
-        [[fallthrough]]; // one rule: nil -> Qact(a, pre, prem ρ), await
+        if (!readFirst(Purpose::Pre))
+            proceed(Purpose::Pre);
+        return;
+    case State::Final:
+        if (!readFirst(Purpose::Effet))
+            proceed(Purpose::Effet);
+        return;
+    case State::Armed:
+        // Freed in phase 1 by a partner leaving the graph: the group starts now.
+        m_machine.startArmedIfComplete(*m_frame.graphPar,
+                                       m_frame.graphPar->runtime.group(vertex()));
+        return;
+    default:
+        return;
     }
-    case State::Asking: {
-        std::string error;
-        m_params = evaluatedParams(error);
-        if (!error.empty()) {
-            trap(Trapped::ByPrecondition, "pre", error);
-            return;
-        }
+}
+
+bool ActRunner::readFirst(Purpose purpose) {
+    std::vector<std::string> paths;
+    for (const lang::Binding &actual : m_decl->actuals)
+        collectDataPaths(actual.value, *m_frame.scope, paths);
+    if (!m_reader.start(std::move(paths)))
+        return false;
+    // §3.3: the data the parameters read are asked first, once per path.
+    m_readingFor = purpose;
+    m_askedAt = m_reader.ask(m_machine);
+    setState(State::Reading);
+    return true;
+}
+
+void ActRunner::proceed(Purpose purpose) {
+    std::string error;
+    Params params = evaluatedParams(error);
+    if (!error.empty()) {
+        trap(Trapped::ByPrecondition, "pre", error);
+        return;
+    }
+    m_params = std::move(params);
+    switch (purpose) {
+    case Purpose::Pre:
         m_machine.emit(Signal::qact(m_path, "pre", m_params));
         m_askedAt = m_machine.nextAskOrder();
         setState(State::Await);
         return;
-    }
-    case State::Final:
+    case Purpose::Start:
+        passed();
+        return;
+    case Purpose::Effet:
         finishAction();
         return;
-    default:
+    case Purpose::Back:
+        m_machine.emit(Signal::qact(m_path, "back", m_params)); // ActAtom 9
+        setState(State::Exec);
+        return;
+    case Purpose::Launch:
+        // ActCont 6: reduces as if launched: effects applied, into γ, no start signal.
+        m_machine.emit(Signal::qact(m_path, "effet", m_params));
+        launch();
         return;
     }
 }
@@ -304,17 +334,19 @@ bool ActRunner::accepts(const Signal &input, std::string &reason) const {
 void ActRunner::take(const Signal &input) {
     if (input.kind == SignalKind::Rval) {
         m_reader.receive(input.subject, input.value);
-        if (m_reader.complete()) {
-            setState(State::Asking); // goes on in this reaction (§3.3)
-            schedule();
-        } else {
+        if (m_reader.complete())
+            proceed(m_readingFor); // the consuming rule's output, in this phase (§3)
+        else
             waitChanged();
-        }
         return;
     }
     const std::string &w = input.word;
     if (w == "ok") {
-        passed();
+        // A composite sends no start: its parameters are read by its body as it asks.
+        if (m_class && m_class->kind == lang::ClassKind::Composite)
+            passed();
+        else if (!readFirst(Purpose::Start))
+            proceed(Purpose::Start);
     } else if (w == "nok") {
         trap(Trapped::ByPrecondition, "pre", input.reason); // ActAtom 4
     } else if (w == "end") {
@@ -327,13 +359,12 @@ void ActRunner::take(const Signal &input) {
         setState(State::Nil); // ActAtom 8
         schedule();
     } else if (w == "back") {
-        m_machine.emit(Signal::qact(m_path, "back", m_params)); // ActAtom 9
-        setState(State::Exec);
+        if (!readFirst(Purpose::Back))
+            proceed(Purpose::Back);
     } else if (w == "terminate") {
         if (m_class && m_class->kind == lang::ClassKind::Continuous) {
-            // ActCont 6: reduces as if launched: effects applied, into γ, no start signal.
-            m_machine.emit(Signal::qact(m_path, "effet", m_params));
-            launch();
+            if (!readFirst(Purpose::Launch))
+                proceed(Purpose::Launch);
         } else {
             setState(State::Final); // ActAtom 10
             schedule();
@@ -348,6 +379,8 @@ Waiting ActRunner::describeWait() const {
         state = "delay";
         break;
     case State::Reading:
+        state = "values"; // cli.md §3: waiting for Rval, whatever it reads them for
+        break;
     case State::Await:
         state = "await";
         break;

@@ -39,8 +39,12 @@ public:
     void recheck();
 
 private:
-    enum class State { Nil, Reading, Asking, Delay, Await, Armed, Exec, Body, Final, Trap, Done };
+    enum class State { Nil, Reading, Delay, Await, Armed, Exec, Body, Final, Trap, Done };
     enum class Trapped { ByPrecondition, ByStop };
+    // The signal a Reading action reads its data for (semantics.md §10: afresh for each):
+    // pre, start (with a continuous action's effet), effet, back, or the effet of a
+    // continuous action terminated.
+    enum class Purpose { Pre, Start, Effet, Back, Launch };
 
     bool ready() const;
     int vertex() const;
@@ -50,10 +54,18 @@ private:
     void launch();
     void setState(State state);
     Params evaluatedParams(std::string &error) const;
+    // Asks the data references of the parameters (Qval) before the signal of `purpose`;
+    // false when there are none, and the signal can go at once.
+    bool readFirst(Purpose purpose);
+    // The signal of `purpose`, its parameters evaluated now; an evaluation error traps.
+    void proceed(Purpose purpose);
     void alarm(const std::string &word, const std::optional<std::string> &reason);
     Frame bodyFrame();
     void restoreBody(CheckpointIn &in);
     void restoreExtras(CheckpointIn &in);
+    void restoreTrapCause(CheckpointIn &in);
+    // A checkpoint's (reading PURPOSE): the action was reading its data for that signal.
+    bool restoreReading(CheckpointIn &in);
 
     std::string m_path; // instance path
     const lang::ActionDecl *m_decl = nullptr;
@@ -62,6 +74,7 @@ private:
     Trapped m_trapped = Trapped::ByPrecondition;
     std::optional<std::string> m_trapReason; // the alarm's, asked again on recovery
     ParamReader m_reader;
+    Purpose m_readingFor = Purpose::Pre;
     Params m_params;
     EvalScope *m_bodyScope = nullptr;
     std::unique_ptr<Runner> m_body;

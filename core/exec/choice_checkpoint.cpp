@@ -12,7 +12,6 @@ namespace yalta::exec::detail {
 lang::Node AskingRunner::residual(CheckpointOut &out) const {
     switch (m_phase) {
     case Phase::Reading:
-    case Phase::Asking:
     case Phase::Await:
         out.attribute(id(), formExpr("asked", {numberExpr(static_cast<double>(m_askedAt))}));
         if (m_phase == Phase::Reading)

@@ -57,8 +57,6 @@ Signal AskingRunner::question() const {
 void AskingRunner::step() {
     if (m_phase == Phase::Next)
         next();
-    else if (m_phase == Phase::Asking)
-        sendQuestion();
 }
 
 bool AskingRunner::accepts(const Signal &input, std::string &reason) const {
@@ -115,12 +113,10 @@ std::vector<std::string> AskingRunner::expectedPaths() const {
 void AskingRunner::take(const Signal &input) {
     if (input.kind == SignalKind::Rval) {
         m_reader.receive(input.subject, input.value);
-        if (m_reader.complete()) {
-            setPhase(Phase::Asking); // goes on in this reaction (§3.3)
-            schedule();
-        } else {
+        if (m_reader.complete())
+            sendQuestion(); // the consuming rule's output, in this phase (§3)
+        else
             waitChanged();
-        }
         return;
     }
     answered(input);
@@ -175,7 +171,7 @@ void CondRunner::answered(const Signal &input) {
 }
 
 Waiting CondRunner::describeWait() const {
-    return {id(), "condition", waitName(), "await"};
+    return {id(), "condition", waitName(), waitState()};
 }
 
 // --- TqRunner
@@ -235,7 +231,7 @@ void TqRunner::answered(const Signal &input) {
 }
 
 Waiting TqRunner::describeWait() const {
-    return {id(), "condition", waitName(), "await"};
+    return {id(), "condition", waitName(), waitState()};
 }
 
 // --- AltRunner
@@ -291,7 +287,7 @@ void ReactRunner::answered(const Signal &) {
 }
 
 Waiting ReactRunner::describeWait() const {
-    return {id(), "event", m_node.name.text, "await"};
+    return {id(), "event", m_node.name.text, waitState()};
 }
 
 } // namespace yalta::exec::detail

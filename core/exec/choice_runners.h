@@ -21,7 +21,7 @@ public:
     void restore(CheckpointIn &in) override;
 
 protected:
-    enum class Phase { Next, Reading, Asking, Await, Branch, Done };
+    enum class Phase { Next, Reading, Await, Branch, Done };
 
     // Starts asking: Qval first if needed, else the question at once.
     void ask();
@@ -37,6 +37,8 @@ protected:
     // Sends the question once its parameters are read.
     void sendQuestion();
     Params scopeParams();
+    // The end line's state (cli.md §3): "values" while it reads, else "await".
+    const char *waitState() const { return m_phase == Phase::Reading ? "values" : "await"; }
     void setPhase(Phase phase);
     // The branch chosen: the node runs it (its status back to running).
     void runBranch(const lang::Node &branch, std::uint32_t slot);

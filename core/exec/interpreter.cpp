@@ -26,6 +26,16 @@ Runner::~Runner() {
 void Runner::finish() {
     m_finished = true;
     waitChanged();
+    if (m_machine.delivering()) {
+        m_reductionPending = true;
+        m_machine.deferReduction(this);
+        return;
+    }
+    reduce();
+}
+
+void Runner::reduce() {
+    m_reductionPending = false;
     if (m_parent)
         m_parent->childFinished(*this);
     else
@@ -146,6 +156,10 @@ void Machine::enqueue(Runner *runner) {
     (ahead ? m_round : m_nextRound).emplace(&runner->key(), runner);
 }
 
+void Machine::deferReduction(Runner *runner) {
+    m_round.emplace(&runner->key(), runner);
+}
+
 void Machine::unregisterWaiting(Runner *runner) {
     Runner::Registration &was = runner->registration();
     auto unlist = [runner](std::vector<Runner *> &list) {
@@ -230,7 +244,9 @@ void Machine::runAgenda() {
             m_cursor = first->first;
             Runner *runner = first->second;
             m_round.erase(first);
-            if (!runner->finished())
+            if (runner->reductionPending())
+                runner->reduce();
+            else if (!runner->finished())
                 runner->step();
         }
         m_inRound = false;
@@ -299,7 +315,11 @@ int Machine::iterations(const std::string &id) const {
 }
 
 void Machine::launched(ParState *gammaPar, const std::string &action) {
-    (gammaPar ? gammaPar->gamma : m_planGamma).push_back(action);
+    // γ is a set (semantics.md §10): launched again by a later iteration, it is one member.
+    std::vector<std::string> &gamma = gammaPar ? gammaPar->gamma : m_planGamma;
+    if (std::find(gamma.begin(), gamma.end(), action) != gamma.end())
+        return;
+    gamma.push_back(action);
     ++m_running[action];
 }
 
@@ -326,6 +346,13 @@ void Machine::startArmedIfComplete(ParState &par, int group) {
     auto armed = par.armedIn.find(group);
     if (armed == par.armedIn.end() || armed->second == 0)
         return;
+    if (m_delivering) {
+        // Freed by a rule of phase 1: they start in phase 2, when the agenda reaches them.
+        for (const auto &[v, runner] : par.armed)
+            if (par.runtime.group(v) == group)
+                enqueue(runner);
+        return;
+    }
     std::vector<int> members;
     for (const auto &[v, runner] : par.armed)
         if (par.runtime.group(v) == group)
@@ -391,6 +418,11 @@ void Machine::route(const std::vector<Signal> &inputs,
         case SignalKind::Ract: {
             if (input.word == "again") {
                 ignore(input, "Ract(a, again) is internal to the plan");
+                break;
+            }
+            if (input.reason && input.word != "nok" && input.word != "stop") {
+                // semantics.md §2: only nok and stop carry a reason.
+                ignore(input, "too many arguments");
                 break;
             }
             Runner *r = first(WaitKind::Action, input.subject);
@@ -508,9 +540,11 @@ Reaction Machine::react(const std::vector<Signal> &inputs) {
                 receivers.push_back(runner);
         std::sort(receivers.begin(), receivers.end(),
                   [](Runner *a, Runner *b) { return a->key() < b->key(); });
+        m_delivering = true;
         for (Runner *r : receivers)
             for (const Signal &s : assigned[r])
                 r->take(s);
+        m_delivering = false;
         // Phase 2: the rules that need no input, until nothing more fires.
         std::vector<Runner *> deferred = std::move(m_deferred);
         m_deferred.clear();

@@ -134,6 +134,10 @@ public:
     virtual void restore(CheckpointIn &in);
     // The order in which this runner asked its question (first asked, first answered).
     long long askedAt() const { return m_askedAt; }
+    // A reduction made while the inputs are delivered reaches the parent in phase 2
+    // (semantics.md §3), when the agenda comes to this runner.
+    bool reductionPending() const { return m_reductionPending; }
+    void reduce();
 
     const std::string &id() const { return m_id; }
     const lang::Node &node() const { return m_node; }
@@ -165,6 +169,7 @@ protected:
     TermKey m_key;
     long long m_askedAt = 0;
     bool m_finished = false;
+    bool m_reductionPending = false;
     Registration m_registration;
 };
 
@@ -246,6 +251,10 @@ public:
     // The agenda (semantics.md §3): a runner ahead of the cursor fires in this round, one
     // behind it (or at it) in the next.
     void enqueue(Runner *runner);
+    // Phase 1 of a reaction: the inputs are being delivered; only the consuming rules
+    // fire, what follows from them waits for phase 2.
+    bool delivering() const { return m_delivering; }
+    void deferReduction(Runner *runner);
     // Waiting registry: where inputs are routed, and what the run reports as waiting.
     void updateWaiting(Runner *runner);
     void forget(Runner *runner);
@@ -307,6 +316,7 @@ private:
     std::map<const TermKey *, Runner *, ByTermOrder> m_nextRound;
     const TermKey *m_cursor = nullptr;
     bool m_inRound = false;
+    bool m_delivering = false;
     std::vector<Runner *> m_deferred;
     std::vector<std::unique_ptr<Runner>> m_graveyard;
 

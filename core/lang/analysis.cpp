@@ -10,8 +10,10 @@ Analysis analyze(std::string_view text) {
     Analysis analysis;
     analysis.syntaxOk = !hasErrors(parsed.diagnostics);
     analysis.diagnostics = std::move(parsed.diagnostics);
-    if (!parsed.refused) {
-        Diagnostics found = check(parsed.program, {analysis.syntaxOk});
+    // language.md §5: a file with a syntax or lexical error gets only those diagnostics;
+    // what would follow from the forms cut short (no plan, unknown names) is not reported.
+    if (!parsed.refused && analysis.syntaxOk) {
+        Diagnostics found = check(parsed.program);
         analysis.diagnostics.insert(analysis.diagnostics.end(), found.begin(), found.end());
     }
     sortByPlace(analysis.diagnostics);

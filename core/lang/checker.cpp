@@ -2,6 +2,7 @@
 
 #include "lang/check_context.h"
 
+#include <set>
 #include <unordered_map>
 
 namespace yalta::lang {
@@ -162,15 +163,19 @@ void checkClass(CheckContext &ctx, const ClassDecl &cls) {
         checkActionDecl(ctx, a, scope);
 }
 
-// A composite class whose body uses itself, directly or through others.
+// A composite class whose body uses itself, directly or through others (language.md §5):
+// the uses are taken in file order, and the one that closes a cycle is reported at its
+// `(`, once; a later use that only closes the same classes' cycle again adds nothing.
 void checkRecursion(CheckContext &ctx) {
-    enum class Mark { White, Grey, Black };
-    std::unordered_map<const ClassDecl *, Mark> mark;
-    std::vector<const ClassDecl *> path;
-    auto usedClasses = [&](const ClassDecl &cls) {
-        std::vector<const ClassDecl *> out;
+    struct Use {
+        SourcePos pos;
+        const ClassDecl *from;
+        const ClassDecl *to;
+    };
+    std::vector<Use> uses;
+    for (const ClassDecl &cls : ctx.program.classes) {
         if (!cls.body)
-            return out;
+            continue;
         const auto &locals = ctx.localActions[&cls];
         std::vector<const Node *> todo{&*cls.body};
         while (!todo.empty()) {
@@ -180,41 +185,49 @@ void checkRecursion(CheckContext &ctx) {
                 auto it = locals.find(n->name.text);
                 if (it != locals.end())
                     if (const ClassDecl *used = ctx.classOf(*it->second.decl))
-                        out.push_back(used);
+                        if (used->kind == ClassKind::Composite)
+                            uses.push_back({n->pos, &cls, used});
             }
             for (const Node &child : n->children)
                 todo.push_back(&child);
         }
-        return out;
-    };
-    // Depth-first over classes; the class graph is small, recursion on it is bounded by
-    // the number of classes.
-    auto visit = [&](auto &&self, const ClassDecl *cls) -> void {
-        mark[cls] = Mark::Grey;
-        path.push_back(cls);
-        for (const ClassDecl *next : usedClasses(*cls)) {
-            Mark m = mark.count(next) ? mark[next] : Mark::White;
-            if (m == Mark::Grey) {
-                std::string cycle;
-                bool on = false;
-                for (const ClassDecl *c : path) {
-                    on = on || c == next;
-                    if (on)
-                        cycle += c->name.text + " -> ";
-                }
-                cycle += next->name.text;
-                ctx.error(next->name.pos,
-                          "composite class '" + next->name.text + "' uses itself: " + cycle);
-            } else if (m == Mark::White) {
-                self(self, next);
+    }
+    std::stable_sort(uses.begin(), uses.end(),
+                     [](const Use &a, const Use &b) { return a.pos < b.pos; });
+    std::unordered_map<const ClassDecl *, std::vector<const ClassDecl *>> edges;
+    // The classes on a path from `from` to `to` along the uses taken so far, or none.
+    auto pathBetween = [&](const ClassDecl *from, const ClassDecl *to) {
+        std::unordered_map<const ClassDecl *, const ClassDecl *> cameFrom{{from, nullptr}};
+        std::vector<const ClassDecl *> todo{from};
+        while (!todo.empty()) {
+            const ClassDecl *c = todo.back();
+            todo.pop_back();
+            if (c == to) {
+                std::vector<const ClassDecl *> path;
+                for (const ClassDecl *at = to; at; at = cameFrom[at])
+                    path.insert(path.begin(), at);
+                return path;
             }
+            for (const ClassDecl *next : edges[c])
+                if (cameFrom.emplace(next, c).second)
+                    todo.push_back(next);
         }
-        path.pop_back();
-        mark[cls] = Mark::Black;
+        return std::vector<const ClassDecl *>{};
     };
-    for (const ClassDecl &cls : ctx.program.classes)
-        if (!mark.count(&cls))
-            visit(visit, &cls);
+    std::set<std::set<const ClassDecl *>> reported;
+    for (const Use &use : uses) {
+        std::vector<const ClassDecl *> back = pathBetween(use.to, use.from);
+        edges[use.from].push_back(use.to);
+        if (back.empty())
+            continue;
+        std::set<const ClassDecl *> members(back.begin(), back.end());
+        if (!reported.insert(members).second)
+            continue;
+        std::string cycle = use.from->name.text;
+        for (const ClassDecl *c : back)
+            cycle += " -> " + c->name.text;
+        ctx.error(use.pos, "composite class '" + use.from->name.text + "' uses itself: " + cycle);
+    }
 }
 
 template<class Decl>

@@ -46,16 +46,21 @@ bool completesWithoutWaiting(const Node &node) {
 }
 
 // Checks one plan term (the main plan's, or a composite class's body) against its scope.
+// In a checkpoint, a composite body inlined in the term keeps its class's scope (its
+// actions named by path, `cm.go`): `prefix` is then "cm.".
 class TermChecker {
 public:
-    TermChecker(CheckContext &ctx, const Scope &scope)
+    TermChecker(CheckContext &ctx, const Scope &scope, std::string prefix = {})
         : m_ctx(ctx)
-        , m_scope(scope) {}
+        , m_scope(scope)
+        , m_prefix(std::move(prefix)) {}
 
     void run(const Node &root) { visit(root); }
 
 private:
     void visit(const Node &node);
+    // A checkpoint's (seq BODY (act ActComp a final)): BODY is checked in a's class.
+    bool runningBody(const Node &node);
     void act(const Node &node);
     void guard(const Guard &guard);
     void par(const Node &node);
@@ -66,11 +71,30 @@ private:
 
     CheckContext &m_ctx;
     const Scope &m_scope;
+    std::string m_prefix;
     std::unordered_map<std::string_view, SourcePos> m_altNumbers;
     std::unordered_map<const SyncDecl *, SourcePos> m_syncUse; // the par that has each graph
 };
 
+bool TermChecker::runningBody(const Node &node) {
+    if (!m_ctx.program.isCheckpoint() || node.kind != NodeKind::Seq || node.children.size() != 2)
+        return false;
+    const Node &owner = node.children[1];
+    if (owner.kind != NodeKind::Act || owner.state != State::Final)
+        return false;
+    act(owner);
+    Entry<ActionDecl> *entry = resolve(owner);
+    const ClassDecl *cls = entry ? m_ctx.classOf(*entry->decl) : nullptr;
+    if (!cls || cls->kind != ClassKind::Composite)
+        return true; // act() has said what is wrong
+    Scope body{cls, nullptr, &m_ctx.localActions[cls], &m_ctx.localSyncs[cls]};
+    TermChecker(m_ctx, body, owner.name.text + ".").run(node.children[0]);
+    return true;
+}
+
 void TermChecker::visit(const Node &node) {
+    if (runningBody(node))
+        return;
     switch (node.kind) {
     case NodeKind::Act:
         act(node);
@@ -85,7 +109,9 @@ void TermChecker::visit(const Node &node) {
     }
     case NodeKind::Alt: {
         auto [it, fresh] = m_altNumbers.emplace(node.name.text, node.name.pos);
-        if (!fresh)
+        // A checkpoint's running loop stands twice, (seq ITERATION (tq c BODY)): an
+        // alternative of its body appears in both (semantics.md §10).
+        if (!fresh && !m_ctx.program.isCheckpoint())
             m_ctx.error(node.name.pos, "duplicate alternative number '" + node.name.text + "' in "
                                            + m_scope.describe() + " (first at "
                                            + lineRef(it->second) + ")");
@@ -120,9 +146,11 @@ void TermChecker::visit(const Node &node) {
 
 // In a checkpoint, `cm.go` names instance go of the class of composite instance cm.
 Entry<ActionDecl> *TermChecker::resolve(const Node &node) {
-    const std::string &path = node.name.text;
+    std::string_view path = node.name.text;
+    if (!m_prefix.empty() && path.substr(0, m_prefix.size()) == m_prefix)
+        path.remove_prefix(m_prefix.size());
     std::size_t dot = path.find('.');
-    auto first = m_scope.actions->find(std::string_view(path).substr(0, dot));
+    auto first = m_scope.actions->find(path.substr(0, dot));
     if (first == m_scope.actions->end())
         return nullptr;
     Entry<ActionDecl> *entry = &first->second;
@@ -134,8 +162,8 @@ Entry<ActionDecl> *TermChecker::resolve(const Node &node) {
         auto locals = m_ctx.localActions.find(cls);
         if (locals == m_ctx.localActions.end())
             return nullptr;
-        auto inner = locals->second.find(std::string_view(path).substr(
-            dot + 1, next == std::string::npos ? std::string::npos : next - dot - 1));
+        auto inner = locals->second.find(
+            path.substr(dot + 1, next == std::string::npos ? std::string::npos : next - dot - 1));
         if (inner == locals->second.end())
             return nullptr;
         entry = &inner->second;
@@ -236,7 +264,7 @@ void TermChecker::par(const Node &node) {
     // rules may name actions that have ended and left the term.
     if (m_ctx.program.isCheckpoint() && node.state == State::Exec)
         return;
-    SyncGraph graph = SyncGraph::build(node, rules);
+    SyncGraph graph = SyncGraph::build(node, rules, m_prefix);
     if (!graph.unresolvedRules().empty()) {
         std::unordered_map<std::string_view, const char *> where;
         collectNestedActs(node, where, false);

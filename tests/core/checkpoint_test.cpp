@@ -146,6 +146,69 @@ on Qact(*, start) after 1 send Ract($1, end)
     resumesExactlyAtEveryStep(plan, script);
 }
 
+// semantics.md §10 "Checkpoints of class bodies": an inlined body keeps its class's
+// scope. Its par names the class's own sync graph and its cond a class parameter.
+TEST(Checkpoint, aCompositeBodysLocalSyncGraphAndParametersResumeAtEveryStep) {
+    const char *plan = R"((class step (kind atomic) (params who))
+(condition ready (> n 0))
+(class double (kind composite) (params n)
+  (action s1 step (who "l"))
+  (action s2 step (who "r"))
+  (sync g (before s1 s2))
+  (body (seq (cond (condition ready) (seq (par g (seq (act ActAtom s1)) (seq (act ActAtom s2))))))))
+(action d double (n 2))
+(plan p (params) (seq (act ActComp d)))
+)";
+    const char *script = R"(on Qact(*, pre) send Ract($1, ok)
+on Qact(*, start) after 1 send Ract($1, end)
+on Qcond(ready) send Rcond(ready, ok)
+)";
+    resumesExactlyAtEveryStep(plan, script);
+}
+
+// The iteration a tq runs stands beside the loop, (seq ITERATION (tq c BODY)): an
+// alternative of the body appears twice without being a duplicate.
+TEST(Checkpoint, aLoopIterationHoldingAnAlternativeResumesAtEveryStep) {
+    const char *plan = R"((class step (kind atomic))
+(condition more (> 1 0))
+(action a step)
+(action b step)
+(plan p (params) (seq (tq (condition more) (seq (alt begin 1 (seq (act ActAtom a)) (seq (act ActAtom b)))))))
+)";
+    const char *script = R"(on Qcond(more) send Rcond(more, ok) times 2
+on Qcond(more) send Rcond(more, nok)
+on Qalt(1) after 1 send Ralt(1, 1) times 1
+on Qalt(1) after 1 send Ralt(1, 2)
+on Qact(*, pre) send Ract($1, ok)
+on Qact(*, start) after 1 send Ract($1, end)
+)";
+    resumesExactlyAtEveryStep(plan, script);
+}
+
+// Data read afresh before every signal (semantics.md §10): a checkpoint can stand while an
+// action reads its data for start, effet, back or a terminated launch.
+TEST(Checkpoint, anActionReadingItsDataForAnySignalResumesAtEveryStep) {
+    const char *plan = R"((class step (kind atomic) (params who))
+(class follow (kind continuous) (params who))
+(class both (kind composite) (params who) (action s step (who who)) (body (seq (act ActAtom s))))
+(action a step (who *x.side))
+(action t follow (who *x.side))
+(action c both (who *x.side))
+(action b step (who "b"))
+(plan p (params) (seq (act ActAtom a) (act ActCont t) (act ActComp c) (act ActAtom b)))
+)";
+    const char *script = R"(on Qval(*) after 0.5 send Rval($1, left)
+on Qact(t, pre) send Ract(t, nok) times 1
+on Qalarm(t, pre) send Ract(t, terminate)
+on Qact(*, pre) send Ract($1, ok)
+on Qact(a, start) send Ract(a, stop) times 1
+on Qalarm(a, interrupt) send Ract(a, back)
+on Qact(*, start) after 1 send Ract($1, end)
+on Qact(*, back) after 1 send Ract($1, end)
+)";
+    resumesExactlyAtEveryStep(plan, script);
+}
+
 // Recovery (semantics.md §8): with another script, every waiting node asks again.
 TEST(Checkpoint, recoveryAsksEveryWaitingNodeAgain) {
     const char *plan = R"((event go)

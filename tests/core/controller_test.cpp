@@ -243,3 +243,40 @@ TEST_F(ControllerDriven, aFailedGraspTrapsAndRedoAfterFixingTheWorldRecoversIt) 
     EXPECT_TRUE(m_file.kb.hasFact({"holds", {std::string("bras1"), std::string("male")}}));
     EXPECT_NE(m_out.str().find(R"("kind":"operator","time")"), std::string::npos);
 }
+
+// semantics.md §10 "Stop, then redo": ActAtom 6 traps a running action on the operator's
+// stop; ActAtom 8 (redo) restarts it from nil, and the robot, which halted the motion,
+// takes the new start instead of refusing it as "already running".
+TEST_F(ControllerDriven, ActAtom8_redoAfterAStopRestartsTheHaltedActionFromNil) {
+    ASSERT_TRUE(runUntil([&] { return m_controller->time() >= 0.5; }));
+    m_controller->queueOperatorInput(exec::Signal::ract("go", "stop"));
+    ASSERT_TRUE(runUntil([&] { return statusOf("0.0") == exec::NodeStatus::Trapped; }));
+    m_controller->queueOperatorInput(exec::Signal::ract("go", "redo"));
+    ASSERT_TRUE(runUntil([&] { return m_controller->interpreter().completed(); }));
+    EXPECT_EQ(m_out.str().find("already running"), std::string::npos) << m_out.str();
+    // The redo asked the preconditions again, and the arm reached its target.
+    std::size_t pres = 0;
+    for (std::size_t at = m_out.str().find(R"(["Qact","go","pre")"); at != std::string::npos;
+         at = m_out.str().find(R"(["Qact","go","pre")", at + 1))
+        ++pres;
+    EXPECT_EQ(pres, 2u);
+    EXPECT_NE(m_out.str().find(R"("action":"go","event":"cancel","detail":"restarted")"),
+              std::string::npos)
+        << m_out.str();
+    EXPECT_EQ(*m_file.kb.read("bras1.position"), exec::Value(exec::Vec3{0.5, 0, 0}));
+}
+
+// control.md §5: lateness counts only while the action runs (from start to end or stop,
+// again from back): an action trapped by a stop raises no `late` while it waits.
+TEST_F(ControllerDriven, aStoppedActionRaisesNoLateAlarmWhileItIsTrapped) {
+    ASSERT_TRUE(runUntil([&] { return m_controller->time() >= 0.5; }));
+    m_controller->queueOperatorInput(exec::Signal::ract("go", "stop"));
+    ASSERT_TRUE(runUntil([&] { return statusOf("0.0") == exec::NodeStatus::Trapped; }));
+    // Nothing waits but the operator: the controller has no moment to move on to.
+    EXPECT_EQ(m_controller->advance(), control::Controller::Advance::Idle);
+    EXPECT_EQ(m_out.str().find(R"("cause":"late")"), std::string::npos) << m_out.str();
+    // Back resumes it; it had run 0.5 s of its 4 s maximum and ends on arrival, on time.
+    m_controller->queueOperatorInput(exec::Signal::ract("go", "back"));
+    ASSERT_TRUE(runUntil([&] { return m_controller->interpreter().completed(); }));
+    EXPECT_EQ(m_out.str().find(R"("cause":"late")"), std::string::npos) << m_out.str();
+}

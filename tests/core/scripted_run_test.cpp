@@ -86,6 +86,23 @@ TEST(ScriptedRun, maxStepsAndMaxTimeEndTheRunAsLimit) {
     EXPECT_NE(lastLine(byTime.trace).find(R"("undelivered":1)"), std::string::npos);
 }
 
+// cli.md §3: after --max-steps N the end line gives step N's time, and the input due
+// later is counted as undelivered, not taken by a reaction that never ran.
+TEST(ScriptedRun, maxStepsEndsAtTheLastReactionsTimeWithTheNextInputUndelivered) {
+    lang::ParseResult parsed = lang::parse(kTwoSteps);
+    std::string script =
+        "on Qact(*, pre) send Ract($1, ok)\non Qact(*, start) after 2 send Ract($1, end)\n";
+    control::RunLimits steps;
+    steps.maxSteps = 2; // step 1 asks a's preconditions, step 2 starts a (at time 0)
+    Outcome run = runText(parsed.program, script, steps);
+    EXPECT_EQ(run.result.outcome, control::Outcome::Limit);
+    EXPECT_NE(lastLine(run.trace).find(R"("outcome":"limit","step":2,"time":0,)"),
+              std::string::npos)
+        << lastLine(run.trace);
+    EXPECT_NE(lastLine(run.trace).find(R"("undelivered":1})"), std::string::npos)
+        << lastLine(run.trace);
+}
+
 TEST(ScriptedRun, aLoopOnTMovesWithoutInputAtTheSameTimeUntilTheLimit) {
     lang::ParseResult parsed =
         lang::parse("(plan p (params) (seq (tq (condition T) (seq nothing))))");
