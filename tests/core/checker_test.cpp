@@ -80,3 +80,26 @@ TEST(Checker, deadlockCheckOfTenThousandRulesIsLinear) {
     Analysis a = analyze(text + sync + ")\n" + par + ")))");
     EXPECT_TRUE(a.diagnostics.empty()) << describe(a.diagnostics).substr(0, 500);
 }
+
+// language.md §5: a recursive composite is reported at the `(` of the first use, in file
+// order, that closes the cycle, once per cycle.
+TEST(Checker, aRecursiveCompositeIsReportedAtTheUseThatClosesTheCycleOnce) {
+    Analysis a = analyze("(class A (kind composite) (action ib B) (body (seq (act ActComp ib))))\n"
+                         "(class B (kind composite) (action ia A) (action ja A)\n"
+                         "  (body (seq (act ActComp ia) (act ActComp ja))))\n"
+                         "(action a A)\n(plan p (params) (seq (act ActComp a)))\n");
+    ASSERT_EQ(a.diagnostics.size(), 1u) << describe(a.diagnostics);
+    EXPECT_EQ(a.diagnostics[0].message, "composite class 'B' uses itself: B -> A -> B");
+    EXPECT_EQ(a.diagnostics[0].pos.line, 3);
+    EXPECT_EQ(a.diagnostics[0].pos.column, 14); // the ( of (act ActComp ia)
+}
+
+TEST(Checker, aFileWithASyntaxErrorGetsOnlySyntaxDiagnostics) {
+    // The unterminated string swallows the plan: no "no plan", no unknown or unused names.
+    Analysis a = analyze("(class step (kind atomic))\n(action a ghost)\n"
+                         "(rule r (when (> *x 1)) (then (alarm \"oops)))\n"
+                         "(plan p (params) (seq (act ActAtom a)))\n");
+    ASSERT_EQ(a.diagnostics.size(), 1u) << describe(a.diagnostics);
+    EXPECT_EQ(a.diagnostics[0].message, "unterminated string");
+    EXPECT_EQ(a.diagnostics[0].pos.line, 3);
+}
