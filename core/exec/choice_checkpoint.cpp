@@ -76,8 +76,20 @@ bool CondRunner::awaitsInTerm() const {
 
 // --- TqRunner
 
+// The loop's own count of iterations: a loop started again (by an outer loop's next
+// iteration) counts from 0, though its id's count, which the monitor shows, is the last
+// run's.
+lang::Node TqRunner::residual(CheckpointOut &out) const {
+    if (m_phase != Phase::Done)
+        out.attribute(id(), formExpr("iterations", {numberExpr(m_iterations)}));
+    return AskingRunner::residual(out);
+}
+
 void TqRunner::restore(CheckpointIn &in) {
-    m_iterations = m_machine.iterations(id());
+    if (std::optional<long long> own = in.integerAttribute(id(), "iterations"))
+        m_iterations = static_cast<int>(*own);
+    else if (awaitsInTerm() || m_runningIteration || in.attribute(id(), "deferred"))
+        m_iterations = m_machine.iterations(id()); // a checkpoint that does not say
     AskingRunner::restore(in);
 }
 

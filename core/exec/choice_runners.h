@@ -102,6 +102,7 @@ private:
     void branchDone() override;
     void startIteration();
     void restore(CheckpointIn &in) override;
+    lang::Node residual(CheckpointOut &out) const override;
     lang::Node askingTerm() const override;
     lang::Node runningTerm(CheckpointOut &out) const override;
     bool awaitsInTerm() const override;

@@ -5,6 +5,7 @@
 #include "exec/sexpr_codec.h"
 
 #include <algorithm>
+#include <unordered_map>
 
 namespace yalta::exec::detail {
 
@@ -224,9 +225,21 @@ private:
             for (auto [a, b] : g.edges())
                 add(a, b);
         });
+        // The groups as they stand: a group is fixed when the par starts (semantics.md §4),
+        // so members still in the graph stay one group even when the member that joined
+        // them has left. Each is written as a chain of its members in term order.
         lang::SExpr with = pairs("with", [&](auto add) {
-            for (const lang::SyncGraph::WithPair &p : g.withPairs())
-                add(p.first, p.second);
+            std::unordered_map<int, int> lastOfGroup;
+            for (std::size_t v = 0; v < g.size(); ++v) {
+                int vertex = static_cast<int>(v);
+                if (!runtime.inGraph(vertex))
+                    continue;
+                auto [last, first] = lastOfGroup.try_emplace(g.group(vertex), vertex);
+                if (!first) {
+                    add(last->second, vertex);
+                    last->second = vertex;
+                }
+            }
         });
         std::vector<lang::SExpr> delayed;
         for (ActRunner *runner : m_state.delayed)
