@@ -45,6 +45,7 @@ Controller::Controller(std::shared_ptr<lang::Program> program,
     m_runs.push_back(std::move(main));
     m_kb.addObserver(this);
     m_time = m_kb.time();
+    m_lastReaction = m_time;
 }
 
 Controller::~Controller() {
@@ -170,6 +171,7 @@ Controller::Advance Controller::advance() {
 void Controller::react(PlanRun &run, std::vector<Signal> inputs) {
     run.started = true;
     ++m_step;
+    m_lastReaction = m_time;
     exec::Reaction reaction = run.interpreter->react(inputs);
     if (run.backup.empty())
         m_observer.reaction(m_step, m_time, inputs, reaction);

@@ -86,6 +86,9 @@ public:
     std::vector<std::string> backups() const;
     long long step() const { return m_step; }
     double time() const { return m_time; }
+    // The time of the last reaction (the end line's, cli.md §3): the clock may have moved
+    // on since, to a tick or a deadline that led to no reaction.
+    double lastReactionTime() const { return m_lastReaction; }
     const std::optional<std::string> &error() const { return m_error; }
     // The actions whose start waits for the operator's confirmation (mode semi).
     const std::set<std::string> &awaitingConfirmation() const { return m_awaitingConfirm; }
@@ -180,6 +183,7 @@ private:
     exec::InterpreterObserver *m_interpreterObserver = nullptr;
 
     double m_time = 0.0;
+    double m_lastReaction = 0.0;
     long long m_step = 0;
     bool m_started = false;
     bool m_interrupted = false;

@@ -131,6 +131,7 @@ Result<std::unique_ptr<Controller>> Controller::resume(std::shared_ptr<lang::Pro
             if (!t || t.value() < 0)
                 return Failure::failure(t ? placeOf(item) + "a time is 0 or more" : t.error());
             controller->m_time = t.value();
+            controller->m_lastReaction = t.value();
         }
     }
     kb.setTime(controller->m_time);

@@ -37,7 +37,7 @@ RunResult runEmbedded(std::shared_ptr<lang::Program> program,
     auto finish = [&](Outcome outcome) {
         result.outcome = outcome;
         result.step = controller.step();
-        result.time = controller.time();
+        result.time = controller.lastReactionTime();
         if (outcome == Outcome::ScriptError) {
             result.error = *controller.error();
             trace.flush(); // the trace so far is kept

@@ -280,3 +280,17 @@ TEST_F(ControllerDriven, aStoppedActionRaisesNoLateAlarmWhileItIsTrapped) {
     ASSERT_TRUE(runUntil([&] { return m_controller->interpreter().completed(); }));
     EXPECT_EQ(m_out.str().find(R"("cause":"late")"), std::string::npos) << m_out.str();
 }
+
+// cli.md §3: the end line's time is the last reaction's, though the clock went on to the
+// `late` deadline of a manual action nobody ends.
+TEST(Controller, theEndLinesTimeIsTheLastReactionsNotTheLastDeadlines) {
+    RunLog run = runIn("(class step (kind atomic) (mode manual) (duration 0 1))\n"
+                       "(action a step)\n(plan p (params) (seq (act ActAtom a)))\n",
+                       R"({"objects": {}})");
+    EXPECT_EQ(run.result.outcome, control::Outcome::Stalled);
+    ASSERT_EQ(run.of("alarm").size(), 1u);
+    EXPECT_EQ(run.of("alarm")[0]["cause"], "late");
+    EXPECT_GT(run.of("alarm")[0]["time"].get<double>(), 1.0);
+    EXPECT_EQ(run.lines.back()["time"], 0);
+    EXPECT_EQ(run.lines.back()["step"], 2);
+}
