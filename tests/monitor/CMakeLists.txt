@@ -5,6 +5,7 @@ add_executable(yalta_monitor_tests
     run_fixture.h
     run_completion_test.cpp
     operator_controls_test.cpp
+    stop_then_redo_test.cpp
     backup_window_test.cpp
     run_checkpoint_test.cpp
     online_edit_test.cpp
