@@ -2,6 +2,7 @@
 # no Qt here, ever (DESIGN.md §1; CI checks it).
 add_library(yalta_core STATIC
     util/files.cpp
+    respond/plan_responder.cpp
     util/located_error.cpp
     util/large_stack.cpp
     lang/analysis.cpp

@@ -38,6 +38,7 @@ Controller::Controller(std::shared_ptr<lang::Program> program,
     , m_observer(observer)
     , m_options(options)
     , m_inference(*program, kb)
+    , m_responder(kb, m_inference)
     , m_classes(*program) {
     auto main = std::make_unique<PlanRun>();
     main->program = program;
@@ -185,6 +186,14 @@ void Controller::react(PlanRun &run, std::vector<Signal> inputs) {
 }
 
 void Controller::route(const Signal &output, PlanRun &run) {
+    if (output.kind == SignalKind::Qalarm) {
+        // The controller's part, whoever answers: the operator sees the alarm, and an
+        // action trapped by a stop halts on the robot (a script's answer to the alarm,
+        // redo or back, then finds it halted).
+        m_observer.alarm(m_time, output.subject, output.word, output.reason.value_or(""));
+        if (output.word == "interrupt")
+            stopped(output.subject);
+    }
     if (m_script) {
         Result<bool> scripted = m_script->respondTo(output, m_time);
         if (!scripted) {
@@ -195,38 +204,18 @@ void Controller::route(const Signal &output, PlanRun &run) {
             return; // the script's lines take precedence (cli.md --script)
     }
     switch (output.kind) {
-    case SignalKind::Qval: {
-        Result<exec::Value> value = m_kb.acquire(output.subject);
-        Signal answer;
-        answer.kind = SignalKind::Rval;
-        answer.subject = output.subject;
-        if (value)
-            answer.value = value.value();
-        else
-            m_observer.alarm(m_time, "", "error", value.error());
-        run.inputs.push_back(std::move(answer));
-        return;
-    }
+    case SignalKind::Qval:
     case SignalKind::Qcond: {
-        Result<bool> holds =
-            m_inference.checkCondition(output.subject, output.params.value_or(exec::Params{}));
-        Signal answer;
-        answer.kind = SignalKind::Rcond;
-        answer.subject = output.subject;
-        answer.word = holds && holds.value() ? "ok" : "nok";
-        if (!holds)
-            m_observer.alarm(m_time, "", "error",
-                             "condition " + output.subject + ": " + holds.error());
+        std::string problem;
+        Signal answer = output.kind == SignalKind::Qval ? m_responder.value(output, problem)
+                                                        : m_responder.condition(output, problem);
+        if (!problem.empty())
+            m_observer.alarm(m_time, "", "error", problem);
         run.inputs.push_back(std::move(answer));
         return;
     }
     case SignalKind::Qact:
         answerAction(output, run);
-        return;
-    case SignalKind::Qalarm:
-        m_observer.alarm(m_time, output.subject, output.word, output.reason.value_or(""));
-        if (output.word == "interrupt")
-            stopped(output.subject);
         return;
     default:
         return; // Qalt, Qevent: the operator's to answer
@@ -237,19 +226,17 @@ void Controller::answerAction(const Signal &output, PlanRun &run) {
     const std::string &path = output.subject;
     const lang::ClassDecl *cls = m_classes.classOf(path);
     exec::Params params = output.params.value_or(exec::Params{});
-    if (!cls) {
+    if (!cls)
         m_observer.alarm(m_time, path, "error", "no class is known for '" + path + "'");
-        if (output.word == "pre")
-            run.inputs.push_back(Signal::ract(path, "nok", "no class is known for '" + path + "'"));
+    if (output.word == "pre") {
+        run.inputs.push_back(m_responder.preconditions(output, cls));
         return;
     }
+    if (!cls)
+        return;
     kb::ActionInstance instance{path, cls->name.text, params};
     const std::string &word = output.word;
-    if (word == "pre") {
-        Status holds = m_inference.checkPreconditions(instance);
-        run.inputs.push_back(holds ? Signal::ract(path, "ok")
-                                   : Signal::ract(path, "nok", holds.error()));
-    } else if (word == "start") {
+    if (word == "start") {
         start(path, *cls, params, run);
     } else if (word == "effet") {
         auto it = m_running.find(path);
@@ -259,11 +246,10 @@ void Controller::answerAction(const Signal &output, PlanRun &run) {
             m_observer.alarm(m_time, path, "early",
                              "ended before its duration's minimum (" + textOf(cls->duration->min)
                                  + " s)");
-        handle(m_inference.applyEffects(instance));
+        handle(m_responder.effects(output, *cls));
         if (cls->kind != lang::ClassKind::Continuous) {
             // Terminated after a stop: the motion halted on the robot is dropped.
             dropHaltedMotion(path, "terminated");
-            m_inference.deactivate(path);
             m_running.erase(path);
         }
     } else if (word == "end") {

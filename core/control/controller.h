@@ -6,6 +6,7 @@
 #include "exec/interpreter.h"
 #include "kb/inference_engine.h"
 #include "kb/knowledge_base.h"
+#include "respond/plan_responder.h"
 #include "world/world.h"
 
 #include <map>
@@ -86,6 +87,8 @@ public:
     std::vector<std::string> backups() const;
     long long step() const { return m_step; }
     double time() const { return m_time; }
+    // The KB's answers to the plans' queries (a ResponderObserver can watch them).
+    respond::PlanResponder &responder() { return m_responder; }
     // The time of the last reaction (the end line's, cli.md §3): the clock may have moved
     // on since, to a tick or a deadline that led to no reaction.
     double lastReactionTime() const { return m_lastReaction; }
@@ -178,6 +181,7 @@ private:
     ControllerObserver &m_observer;
     Options m_options;
     kb::InferenceEngine m_inference;
+    respond::PlanResponder m_responder;
     ActionClasses m_classes;
     std::vector<std::unique_ptr<PlanRun>> m_runs; // the main plan first, then the backups
     exec::InterpreterObserver *m_interpreterObserver = nullptr;

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "respond/responder_observer.h"
 #include "sim/duration_mode.h"
 
 #include <optional>
@@ -13,6 +14,8 @@ struct SimOptions {
     bool chooseDurations = false;
     long long maxSteps = 100'000;
     std::optional<double> maxTime;
+    // Watches the knowledge base's answers to the plan (tests compare them with a run's).
+    respond::ResponderObserver *responderObserver = nullptr;
 };
 
 } // namespace yalta::sim

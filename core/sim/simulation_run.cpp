@@ -57,9 +57,11 @@ SimulationRun::SimulationRun(std::shared_ptr<lang::Program> program,
     , m_options(options)
     , m_decisions(decisions)
     , m_inference(*program, m_world.kb)
+    , m_responder(m_world.kb, m_inference)
     , m_classes(*program)
     , m_timeline(m_world.kb)
     , m_interpreter(program) {
+    m_responder.setObserver(options.responderObserver);
     if (script)
         m_script.emplace(*script);
     m_time = m_world.kb.time();
@@ -121,24 +123,11 @@ void SimulationRun::route(const Signal &output) {
         }
     }
     switch (output.kind) {
-    case SignalKind::Qval: {
-        Result<exec::Value> value = m_world.kb.acquire(output.subject);
-        Signal reply;
-        reply.kind = SignalKind::Rval;
-        reply.subject = output.subject;
-        if (value)
-            reply.value = value.value();
-        answer(m_time, std::move(reply));
-        return;
-    }
+    case SignalKind::Qval:
     case SignalKind::Qcond: {
-        Result<bool> holds =
-            m_inference.checkCondition(output.subject, output.params.value_or(exec::Params{}));
-        Signal reply;
-        reply.kind = SignalKind::Rcond;
-        reply.subject = output.subject;
-        reply.word = holds && holds.value() ? "ok" : "nok";
-        answer(m_time, std::move(reply));
+        std::string problem; // the simulation's outcome says what failed, not an alarm
+        answer(m_time, output.kind == SignalKind::Qval ? m_responder.value(output, problem)
+                                                       : m_responder.condition(output, problem));
         return;
     }
     case SignalKind::Qact:
@@ -158,27 +147,26 @@ void SimulationRun::route(const Signal &output) {
 void SimulationRun::answerAction(const Signal &output) {
     const std::string &path = output.subject;
     const lang::ClassDecl *cls = m_classes.classOf(path);
-    if (!cls) {
-        if (output.word == "pre")
-            answer(m_time, Signal::ract(path, "nok", "no class is known for '" + path + "'"));
+    if (output.word == "pre" && !cls)
+        answer(m_time, m_responder.preconditions(output, cls));
+    if (!cls)
         return;
-    }
     exec::Params params = output.params.value_or(exec::Params{});
     kb::ActionInstance instance{path, cls->name.text, params};
     const std::string &word = output.word;
     bool continuous = cls->kind == lang::ClassKind::Continuous;
     if (word == "pre") {
-        Status holds = m_inference.checkPreconditions(instance);
-        if (holds) {
+        Signal reply = m_responder.preconditions(output, cls);
+        if (reply.word == "ok") {
             if (cls->kind == lang::ClassKind::Composite)
                 m_timeline.actionStarted(path, m_time); // its body expands now
-            answer(m_time, Signal::ract(path, "ok"));
+            answer(m_time, std::move(reply));
             return;
         }
-        auto [pre, why] = failingPre(*cls, params, m_world.kb, holds.error());
+        auto [pre, why] = failingPre(*cls, params, m_world.kb, reply.reason.value_or(""));
         m_timeline.preFailed({path, m_time, pre, why});
         m_failureRecorded[path] = m_decisions.made().size();
-        answer(m_time, Signal::ract(path, "nok", holds.error()));
+        answer(m_time, std::move(reply));
     } else if (word == "start") {
         m_timeline.actionStarted(path, m_time);
         m_inference.activate(instance);
@@ -187,10 +175,9 @@ void SimulationRun::answerAction(const Signal &output) {
             m_startedNow.push_back(path);
         }
     } else if (word == "effet") {
-        handle(m_inference.applyEffects(instance));
+        handle(m_responder.effects(output, *cls));
         if (!continuous) {
             m_timeline.actionEnded(path, m_time);
-            m_inference.deactivate(path);
             m_running.erase(path);
         }
     } else if (word == "end") {

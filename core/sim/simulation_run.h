@@ -5,6 +5,7 @@
 #include "exec/interpreter.h"
 #include "kb/inference_engine.h"
 #include "kb/world_file.h"
+#include "respond/plan_responder.h"
 #include "sim/decision_log.h"
 #include "sim/sim_options.h"
 #include "sim/simulation_result.h"
@@ -68,6 +69,7 @@ private:
     const SimOptions &m_options;
     DecisionLog &m_decisions;
     kb::InferenceEngine m_inference;
+    respond::PlanResponder m_responder;
     control::ActionClasses m_classes;
     Timeline m_timeline;
     exec::Interpreter m_interpreter;

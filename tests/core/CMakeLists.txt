@@ -18,6 +18,7 @@ add_executable(yalta_core_tests
     scripted_run_test.cpp
     plan_diff_test.cpp
     plan_edit_test.cpp
+    plan_responder_test.cpp
     kb_test.cpp
     world_checkpoint_test.cpp
     world_file_test.cpp
