@@ -1,4 +1,6 @@
 add_subdirectory(core)
+add_subdirectory(gen)
+add_subdirectory(soak)
 if(NOT YALTA_CORE_ONLY)
     add_subdirectory(editor)
     add_subdirectory(monitor)

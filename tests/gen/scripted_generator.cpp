@@ -1,0 +1,489 @@
+// Random plans for `run --no-world --script` over the whole language (language.md §2-§4),
+// valid by construction, and a script for each that answers some questions in every way
+// the spec allows (traps redone, resumed or terminated, stops, loops that end, branches
+// chosen) and leaves others unanswered or sends inputs nothing uses.
+
+#include "gen_random.h"
+#include "generated_case.h"
+#include "term.h"
+
+#include <map>
+#include <set>
+
+namespace yalta::gen {
+
+namespace {
+
+struct ClassInfo {
+    std::string name;
+    char kind = 'a';
+    std::vector<std::string> params;
+    Term body;                         // composite
+    std::vector<std::string> locals;   // composite: "(action ...)" declarations
+    std::map<std::string, std::string> localClass; // composite: local instance -> class
+};
+
+// Where instructions are generated: the plan or a composite class body.
+struct Scope {
+    std::vector<std::string> params;
+    std::vector<std::string> conditions;
+    std::vector<std::string> *declarations = nullptr; // "(action ...)" forms
+    std::vector<std::string> *syncs = nullptr;        // "(sync ...)" forms
+    std::map<std::string, std::string> *instanceClass = nullptr;
+    std::string instancePrefix;
+    int maxComposite = 0; // composite classes [0, maxComposite) may be used
+    int instances = 0;
+    int alts = 0;
+    int syncCount = 0;
+};
+
+class ScriptedGenerator {
+public:
+    explicit ScriptedGenerator(std::uint64_t seed)
+        : m_rng(seed) {}
+
+    GeneratedCase generate(std::uint64_t seed) {
+        declareBasics();
+        int composites = m_rng.range(0, 3);
+        for (int k = 0; k < composites; ++k)
+            makeComposite(k);
+        Scope plan;
+        if (m_rng.chance(40))
+            m_planParams = {{"n", std::to_string(m_rng.range(0, 3))}};
+        if (m_rng.chance(25))
+            m_planParams.push_back({"src", "*v" + std::to_string(m_rng.range(0, 3))});
+        for (const auto &[name, _] : m_planParams)
+            plan.params.push_back(name);
+        plan.conditions = m_globalConditions;
+        plan.declarations = &m_planActions;
+        plan.syncs = &m_planSyncs;
+        plan.instanceClass = &m_planInstanceClass;
+        plan.instancePrefix = "a";
+        plan.maxComposite = composites;
+        Term root = genSeq(plan, 0, m_rng.range(1, 4));
+
+        GeneratedCase c;
+        c.seed = seed;
+        c.kind = CaseKind::Scripted;
+        c.plan = planText(root);
+        expand(root, "", m_planInstanceClass);
+        c.script = scriptText();
+        c.kinds = m_kinds;
+        return c;
+    }
+
+private:
+    void declareBasics() {
+        m_classes.push_back({"step", 'a', {}, {}, {}, {}});
+        m_classes.push_back({"move", 'a', {"who", "n"}, {}, {}, {}});
+        m_classes.push_back({"slow", 'a', {"n"}, {}, {}, {}});
+        m_classes.push_back({"watch", 'c', {"what"}, {}, {}, {}});
+        m_classes.push_back({"idle", 'c', {}, {}, {}, {}});
+        int conditions = m_rng.range(1, 3);
+        for (int i = 0; i < conditions; ++i) {
+            std::string name = "c" + std::to_string(i);
+            m_globalConditions.push_back(name);
+            m_conditionDecls.push_back(
+                "(condition " + name + " "
+                + (m_rng.chance(50) ? "(< *v" + std::to_string(i) + " 3)" : "(= 1 1)") + ")");
+        }
+    }
+
+    std::vector<const ClassInfo *> classesOfKind(char kind, int maxComposite) const {
+        std::vector<const ClassInfo *> out;
+        int composite = 0;
+        for (const ClassInfo &c : m_classes) {
+            if (c.kind != kind)
+                continue;
+            if (kind == 'm' && composite++ >= maxComposite)
+                break;
+            out.push_back(&c);
+        }
+        return out;
+    }
+
+    // A composite class: params p (and q), local instances, its own conditions on p, a
+    // body that may use the composites declared before it and a sync graph of its own.
+    void makeComposite(int k) {
+        ClassInfo info;
+        info.name = "cm" + std::to_string(k);
+        info.kind = 'm';
+        info.params = {"p"};
+        if (m_rng.chance(40))
+            info.params.push_back("q");
+        std::string cond = "k" + std::to_string(k);
+        m_conditionDecls.push_back("(condition " + cond + " (> p 0))");
+        Scope scope;
+        scope.params = info.params;
+        scope.conditions = m_globalConditions;
+        scope.conditions.push_back(cond);
+        scope.declarations = &info.locals;
+        std::vector<std::string> syncs;
+        scope.syncs = &syncs;
+        scope.instanceClass = &info.localClass;
+        scope.instancePrefix = "l";
+        scope.maxComposite = k;
+        info.body = genSeq(scope, 1, m_rng.range(1, 3));
+        for (const std::string &s : syncs)
+            info.locals.push_back(s);
+        m_classes.push_back(std::move(info));
+    }
+
+    std::string expr(const Scope &scope) {
+        switch (m_rng.range(0, 6)) {
+        case 0:
+            return std::to_string(m_rng.range(-1, 5));
+        case 1:
+            return m_rng.chance(50) ? "\"bras1\"" : "\"left\"";
+        case 2:
+        case 3:
+            if (!scope.params.empty())
+                return m_rng.pick(scope.params);
+            return "2";
+        case 4:
+            return "*v" + std::to_string(m_rng.range(0, 3));
+        case 5:
+            return "(+ " + (scope.params.empty() ? "1" : m_rng.pick(scope.params)) + " 1)";
+        default:
+            return "(/ 6 *v" + std::to_string(m_rng.range(0, 3)) + ")";
+        }
+    }
+
+    // An action instance of a random class; `waits`: not a continuous one (it reduces at
+    // once, and a loop body must wait for something).
+    Term act(Scope &scope, int depth, bool waits = false) {
+        char kind = 'a';
+        int r = m_rng.range(1, 100);
+        if (r > 80 && scope.maxComposite > 0 && depth < 4)
+            kind = 'm';
+        else if (r > 65 && !waits)
+            kind = 'c';
+        std::vector<const ClassInfo *> classes = classesOfKind(kind, scope.maxComposite);
+        const ClassInfo &cls = *m_rng.pick(classes);
+        std::string name = scope.instancePrefix + std::to_string(scope.instances++);
+        std::string decl = "(action " + name + " " + cls.name;
+        for (const std::string &p : cls.params)
+            decl += " (" + p + " " + expr(scope) + ")";
+        scope.declarations->push_back(decl + ")");
+        (*scope.instanceClass)[name] = cls.name;
+        Term t;
+        t.kind = Term::Kind::Act;
+        t.name = name;
+        t.actType = kind == 'a' ? "ActAtom" : kind == 'c' ? "ActCont" : "ActComp";
+        return t;
+    }
+
+    Term genSeq(Scope &scope, int depth, int length) {
+        std::vector<Term> instructions;
+        for (int i = 0; i < length; ++i)
+            instructions.push_back(genInstruction(scope, depth));
+        return Term::seq(std::move(instructions));
+    }
+
+    // A body that waits for something: its first instruction is an action.
+    Term genLoopBody(Scope &scope, int depth) {
+        Term body = genSeq(scope, depth + 1, m_rng.range(0, 1));
+        body.children.insert(body.children.begin(), act(scope, depth + 1, true));
+        return body;
+    }
+
+    Term genInstruction(Scope &scope, int depth) {
+        int r = depth >= 3 ? 0 : m_rng.range(0, 99);
+        Term t;
+        if (r < 40)
+            return act(scope, depth);
+        if (r < 55)
+            return par(scope, depth);
+        if (r < 66) {
+            t.kind = Term::Kind::Cond;
+            int branches = m_rng.range(1, 3);
+            for (int i = 0; i < branches; ++i) {
+                bool last = i == branches - 1;
+                t.guards.push_back(last && m_rng.chance(50) ? "T" : m_rng.pick(scope.conditions));
+                t.children.push_back(genSeq(scope, depth + 1, m_rng.range(1, 2)));
+            }
+            return t;
+        }
+        if (r < 74) {
+            t.kind = Term::Kind::Tq;
+            t.guards.push_back(m_rng.pick(scope.conditions));
+            t.children.push_back(genLoopBody(scope, depth));
+            return t;
+        }
+        if (r < 84) {
+            t.kind = Term::Kind::Alt;
+            t.name = std::to_string(++scope.alts);
+            int branches = m_rng.range(2, 3);
+            for (int i = 0; i < branches; ++i)
+                t.children.push_back(genSeq(scope, depth + 1, m_rng.range(1, 2)));
+            return t;
+        }
+        if (r < 92) {
+            t.kind = Term::Kind::React;
+            t.name = "e" + std::to_string(m_rng.range(0, 2));
+            m_events.insert(t.name);
+            return t;
+        }
+        if (r < 96)
+            return genSeq(scope, depth + 1, m_rng.range(1, 2)); // nested: fmt flattens it
+        return t; // nothing
+    }
+
+    Term par(Scope &scope, int depth) {
+        Term t;
+        t.kind = Term::Kind::Par;
+        int branches = m_rng.range(2, 3);
+        for (int i = 0; i < branches; ++i)
+            t.children.push_back(genSeq(scope, depth + 1, m_rng.range(1, 3)));
+        t.name = "none";
+        if (m_rng.chance(60)) {
+            std::string rules = syncRules(t);
+            if (!rules.empty()) {
+                std::string name = "G" + std::to_string(scope.syncCount++);
+                scope.syncs->push_back("(sync " + name + rules + ")");
+                t.name = name;
+            }
+        }
+        return t;
+    }
+
+    // Rules that cannot deadlock (language.md §5): `before a b` only from a vertex earlier
+    // in its branch's term order than b in its own; `with` only between vertices of the
+    // same rank that always run, in different branches. Every edge then goes to a higher
+    // rank, so the graph of groups has no cycle.
+    std::string syncRules(const Term &par) {
+        std::vector<std::vector<Vertex>> vertices;
+        for (const Term &b : par.children)
+            vertices.push_back(verticesOf(b));
+        std::string rules;
+        int count = m_rng.range(1, 3);
+        std::set<std::string> seen;
+        for (int n = 0; n < count * 3 && static_cast<int>(seen.size()) < count; ++n) {
+            int b1 = m_rng.range(0, static_cast<int>(vertices.size()) - 1);
+            int b2 = m_rng.range(0, static_cast<int>(vertices.size()) - 1);
+            if (b1 == b2 || vertices[b1].empty() || vertices[b2].empty())
+                continue;
+            int i = m_rng.range(0, static_cast<int>(vertices[b1].size()) - 1);
+            int j = m_rng.range(0, static_cast<int>(vertices[b2].size()) - 1);
+            const Vertex &a = vertices[b1][i];
+            const Vertex &b = vertices[b2][j];
+            std::string rule;
+            if (i == j && a.direct && b.direct && m_rng.chance(50))
+                rule = "(with " + a.instance + " " + b.instance + ")";
+            else if (i < j)
+                rule = "(before " + a.instance + " " + b.instance + ")";
+            else
+                continue;
+            if (seen.insert(rule).second)
+                rules += " " + rule;
+        }
+        return rules;
+    }
+
+    std::string planText(const Term &root) {
+        std::string text = "(yalta 1)\n";
+        for (const std::string &e : m_events)
+            text += "(event " + e + " \"event " + e + "\")\n";
+        text += "(event unused \"nobody waits for it\")\n";
+        for (const std::string &c : m_conditionDecls)
+            text += c + "\n";
+        for (const ClassInfo &c : m_classes) {
+            text += "(class " + c.name + " (kind "
+                    + (c.kind == 'a' ? "atomic" : c.kind == 'c' ? "continuous" : "composite")
+                    + ")";
+            if (!c.params.empty()) {
+                text += " (params";
+                for (const std::string &p : c.params)
+                    text += " " + p;
+                text += ")";
+            }
+            if (c.name == "slow")
+                text += " (duration 1 3)";
+            for (const std::string &l : c.locals)
+                text += "\n  " + l;
+            if (c.kind == 'm')
+                text += "\n  (body " + termText(c.body) + ")";
+            text += ")\n";
+        }
+        for (const std::string &a : m_planActions)
+            text += a + "\n";
+        for (const std::string &s : m_planSyncs)
+            text += s + "\n";
+        text += "(plan generated (params";
+        for (const auto &[name, value] : m_planParams)
+            text += " (" + name + " " + value + ")";
+        text += ")\n  " + termText(root) + ")\n";
+        return text;
+    }
+
+    const ClassInfo &classNamed(const std::string &name) const {
+        for (const ClassInfo &c : m_classes)
+            if (c.name == name)
+                return c;
+        return m_classes.front();
+    }
+
+    // Every run-time name under a term: instance paths and alternatives, composite
+    // bodies expanded under their instance's path.
+    void expand(const Term &t,
+                const std::string &prefix,
+                const std::map<std::string, std::string> &instanceClass) {
+        if (t.kind == Term::Kind::Act) {
+            const ClassInfo &cls = classNamed(instanceClass.at(t.name));
+            std::string path = prefix + t.name;
+            m_kinds[path] = cls.kind;
+            m_order.push_back(path);
+            if (cls.kind == 'm')
+                expand(cls.body, path + ".", cls.localClass);
+            return;
+        }
+        if (t.kind == Term::Kind::Alt)
+            m_alts.push_back({prefix + t.name, static_cast<int>(t.children.size())});
+        for (const std::string &g : t.guards)
+            if (g != "T")
+                m_conditionsUsed.insert(g);
+        for (const Term &c : t.children)
+            expand(c, prefix, instanceClass);
+    }
+
+    std::string delay() { return std::to_string(m_rng.range(0, 3)); }
+
+    void actionLines(const std::string &a, char kind, std::vector<std::string> &lines) {
+        int pre = m_rng.range(0, 99);
+        if (pre < 12) {
+            lines.push_back("on Qact(" + a + ", pre) send Ract(" + a + ", nok, \"not ready\") times 1");
+            static const std::vector<std::string> answers = {"redo", "terminate", "back"};
+            std::string answer = m_rng.pick(answers);
+            if (answer == "back") // refused after a precondition failure, then terminate
+                lines.push_back("on Qalarm(" + a + ", pre) after " + delay() + " send Ract(" + a
+                                + ", back), Ract(" + a + ", terminate)");
+            else if (m_rng.chance(90))
+                lines.push_back("on Qalarm(" + a + ", pre) after " + delay() + " send Ract(" + a
+                                + ", " + answer + ")");
+        } else if (pre < 15) {
+            // The question goes to a rule that sends something nobody uses.
+            lines.push_back("on Qact(" + a + ", pre) send Revent(unused)");
+        }
+        if (kind != 'a')
+            return;
+        int start = m_rng.range(0, 99);
+        if (start < 15) {
+            lines.push_back("on Qact(" + a + ", start) after " + delay() + " send Ract(" + a
+                            + ", stop, \"obstacle\") times 1");
+            static const std::vector<std::string> answers = {"back", "redo", "terminate"};
+            lines.push_back("on Qalarm(" + a + ", interrupt) after " + delay() + " send Ract(" + a
+                            + ", " + m_rng.pick(answers) + ")");
+        } else if (start < 25) {
+            lines.push_back("on Qact(" + a + ", start) after " + delay() + " send Ract(" + a
+                            + ", end)");
+        } else if (start < 28) {
+            // Two answers in one reaction: stop wins over end (semantics.md §3).
+            lines.push_back("on Qact(" + a + ", start) after 1 send Ract(" + a + ", end), Ract("
+                            + a + ", stop) times 1");
+            lines.push_back("on Qalarm(" + a + ", interrupt) send Ract(" + a + ", back)");
+        }
+    }
+
+    std::string scriptText() {
+        std::vector<std::string> lines;
+        for (const std::string &a : m_order)
+            actionLines(a, m_kinds[a], lines);
+        for (const auto &[alt, branches] : m_alts) {
+            int r = m_rng.range(0, 99);
+            if (r < 10)
+                continue; // unanswered
+            std::string i = std::to_string(m_rng.range(1, branches));
+            if (r < 20) // out of range first: ignored with the reason
+                lines.push_back("on Qalt(" + alt + ") send Ralt(" + alt + ", "
+                                + std::to_string(branches + 1) + "), Ralt(" + alt + ", " + i + ")");
+            else
+                lines.push_back("on Qalt(" + alt + ") after " + delay() + " send Ralt(" + alt + ", "
+                                + i + ")");
+        }
+        for (const std::string &c : m_conditionsUsed) {
+            if (m_rng.chance(5))
+                continue;
+            lines.push_back("on Qcond(" + c + ") send Rcond(" + c + ", ok) times "
+                            + std::to_string(m_rng.range(1, 2)));
+            lines.push_back("on Qcond(" + c + ") after " + delay() + " send Rcond(" + c + ", "
+                            + (m_rng.chance(70) ? "nok" : "ok") + ") times 3");
+            lines.push_back("on Qcond(" + c + ") send Rcond(" + c + ", nok)");
+        }
+        for (const std::string &e : m_events) {
+            int r = m_rng.range(0, 99);
+            if (r < 50)
+                lines.push_back("on Qevent(" + e + ") after " + delay() + " send Revent(" + e + ")");
+            else if (r < 85)
+                lines.push_back("at " + std::to_string(m_rng.range(0, 8)) + " send Revent(" + e + ")");
+        }
+        for (int v = 0; v < 4; ++v)
+            if (m_rng.chance(95))
+                lines.push_back("on Qval(v" + std::to_string(v) + ") send Rval($1, "
+                                + std::to_string(m_rng.range(0, 4)) + ")");
+        noise(lines);
+        lines.push_back("on Qact(*, pre) send Ract($1, ok)");
+        lines.push_back("on Qact(*, start) after 1 send Ract($1, end)");
+        lines.push_back("on Qact(*, back) after 1 send Ract($1, end)");
+        if (m_rng.chance(70))
+            lines.push_back("on Qalarm(*, pre) after 1 send Ract($1, terminate) times 4");
+        std::string text;
+        for (const std::string &l : lines)
+            text += l + "\n";
+        return text;
+    }
+
+    // Operator inputs at fixed times: stops of running (or not running) actions, answers
+    // nobody asked for, an event nobody waits for, an input with too many arguments.
+    void noise(std::vector<std::string> &lines) {
+        int count = m_rng.range(0, 3);
+        for (int i = 0; i < count; ++i) {
+            std::string at = "at " + std::to_string(m_rng.range(0, 10)) + " send ";
+            std::string a = m_order.empty() ? "ghost" : m_rng.pick(m_order);
+            switch (m_rng.range(0, 6)) {
+            case 0:
+                lines.push_back(at + "Ract(" + a + ", stop)");
+                break;
+            case 1:
+                lines.push_back(at + "Ract(" + a + ", redo)");
+                break;
+            case 2:
+                lines.push_back(at + "Revent(unused)");
+                break;
+            case 3:
+                lines.push_back(at + "Rcond(c0, ok)");
+                break;
+            case 4:
+                lines.push_back(at + "Ract(" + a + ", end, \"why\")");
+                break;
+            case 5:
+                lines.push_back(at + "Ralt(99, 1)");
+                break;
+            default:
+                lines.push_back(at + "Ract(" + a + ", terminate)");
+                break;
+            }
+        }
+    }
+
+    Random m_rng;
+    std::vector<ClassInfo> m_classes;
+    std::vector<std::string> m_globalConditions;
+    std::vector<std::string> m_conditionDecls;
+    std::set<std::string> m_events;
+    std::vector<std::string> m_planActions;
+    std::vector<std::string> m_planSyncs;
+    std::map<std::string, std::string> m_planInstanceClass;
+    std::vector<std::pair<std::string, std::string>> m_planParams;
+    std::map<std::string, char> m_kinds;
+    std::vector<std::string> m_order;
+    std::vector<std::pair<std::string, int>> m_alts;
+    std::set<std::string> m_conditionsUsed;
+};
+
+} // namespace
+
+GeneratedCase generateScripted(std::uint64_t seed) {
+    return ScriptedGenerator(seed).generate(seed);
+}
+
+} // namespace yalta::gen

@@ -1,0 +1,278 @@
+#include "trace_oracles.h"
+
+#include "control/environment_script.h"
+#include "control/json_signal.h"
+
+#include <map>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+
+namespace yalta::gen {
+
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+std::vector<Json> linesOf(const std::string &trace, std::string &error) {
+    std::vector<Json> lines;
+    std::istringstream in(trace);
+    std::string line;
+    int n = 0;
+    while (std::getline(in, line)) {
+        ++n;
+        Json j = Json::parse(line, nullptr, false);
+        if (j.is_discarded() || !j.is_object()) {
+            error = "line " + std::to_string(n) + " is no JSON object: " + line;
+            return {};
+        }
+        lines.push_back(std::move(j));
+    }
+    return lines;
+}
+
+bool isReaction(const Json &j) {
+    return j.value("kind", "") == "reaction" && !j.contains("plan");
+}
+
+std::string where(std::size_t index, const Json &j) {
+    return "line " + std::to_string(index + 1) + ": " + j.dump();
+}
+
+// The inputs of a reaction that were consumed: `in` less each ignored one (once each).
+std::vector<Json> consumed(const Json &reaction) {
+    std::vector<Json> in = reaction["in"].get<std::vector<Json>>();
+    for (const Json &ignored : reaction["ignored"]) {
+        for (auto it = in.begin(); it != in.end(); ++it)
+            if (*it == ignored["signal"]) {
+                in.erase(it);
+                break;
+            }
+    }
+    return in;
+}
+
+std::string text(const Json &signal, std::size_t i) {
+    return signal.size() > i && signal[i].is_string() ? signal[i].get<std::string>() : "";
+}
+
+// Whether an input carries more arguments than its signal takes (semantics.md §2).
+bool tooManyArguments(const Json &signal) {
+    std::string name = text(signal, 0);
+    if (name == "Ract") {
+        std::string word = text(signal, 2);
+        return signal.size() > (word == "nok" || word == "stop" ? 4u : 3u);
+    }
+    if (name == "Revent")
+        return signal.size() > 2;
+    return signal.size() > 3;
+}
+
+} // namespace
+
+std::optional<std::string> checkTraceShape(const GeneratedCase &c, const std::string &trace) {
+    std::string error;
+    std::vector<Json> lines = linesOf(trace, error);
+    if (!error.empty())
+        return error;
+    if (lines.empty() || lines.back().value("kind", "") != "end")
+        return std::string("the trace does not end with an end line");
+    static const std::set<std::string> kinds = {"reaction", "alarm", "rule", "kb",
+                                                "robot",    "operator", "end"};
+    static const std::set<std::string> outputs = {"Qact", "Qalarm", "Qcond", "Qevent",
+                                                  "Qalt", "Qval",   "Qconfirm"};
+    static const std::set<std::string> inputs = {"Ract", "Rcond", "Revent", "Ralt", "Rval",
+                                                 "Rconfirm"};
+    long long lastStep = 0;
+    double lastTime = 0.0;
+    bool any = false;
+    for (std::size_t i = 0; i < lines.size(); ++i) {
+        const Json &j = lines[i];
+        std::string kind = j.value("kind", "");
+        if (!kinds.count(kind))
+            return "unknown kind: " + where(i, j);
+        if (kind == "end" && i + 1 != lines.size())
+            return "an end line before the last: " + where(i, j);
+        if (!j.contains("time") || !j["time"].is_number())
+            return "no time: " + where(i, j);
+        if (kind != "reaction")
+            continue;
+        for (const char *key : {"step", "in", "out", "internal", "ignored"})
+            if (!j.contains(key))
+                return std::string("reaction without ") + key + ": " + where(i, j);
+        if (j.contains("plan"))
+            continue; // a backup plan's reaction: its own steps
+        long long step = j["step"].get<long long>();
+        double time = j["time"].get<double>();
+        if (any && step != lastStep + 1)
+            return "steps do not follow: " + where(i, j);
+        if (any && time < lastTime)
+            return "time goes back: " + where(i, j);
+        if (!any && step < 1)
+            return "steps count from 1: " + where(i, j);
+        any = true;
+        lastStep = step;
+        lastTime = time;
+        for (const char *key : {"in", "out", "internal"})
+            for (const Json &s : j[key]) {
+                const std::set<std::string> &names = std::string(key) == "out" ? outputs : inputs;
+                if (!s.is_array() || s.empty() || !names.count(text(s, 0)))
+                    return std::string("a signal in '") + key + "' that is none: " + where(i, j);
+                if (!control::signalFromJson(s))
+                    return "unreadable signal " + s.dump() + ": " + where(i, j);
+            }
+        for (const Json &ig : j["ignored"])
+            if (!ig.contains("signal") || !ig.contains("reason") || !ig["reason"].is_string()
+                || ig["reason"].get<std::string>().empty())
+                return "an ignored input without its reason: " + where(i, j);
+        if (consumed(j).size() + j["ignored"].size() != j["in"].size())
+            return "an ignored input that did not come in: " + where(i, j);
+    }
+    const Json &end = lines.back();
+    static const std::set<std::string> outcomes = {"completed", "stalled", "deadlock", "limit"};
+    if (!outcomes.count(end.value("outcome", "")))
+        return "unknown outcome: " + end.dump();
+    for (const char *key : {"step", "waiting", "undelivered"})
+        if (!end.contains(key))
+            return std::string("end line without ") + key + ": " + end.dump();
+    if (any && (end["step"].get<long long>() != lastStep || end["time"].get<double>() != lastTime))
+        return "the end line's step or time is not the last reaction's: " + end.dump();
+    static const std::set<std::string> whats = {"action", "condition", "event", "alt"};
+    static const std::set<std::string> states = {"nil",   "delay", "await", "armed",
+                                                 "exec",  "trap",  "values", "begin"};
+    for (const Json &w : end["waiting"]) {
+        if (!whats.count(w.value("what", "")) || !states.count(w.value("state", ""))
+            || !w.contains("node") || !w.contains("name"))
+            return "a waiting entry out of cli.md §3: " + w.dump();
+    }
+    if (c.kind != CaseKind::Scripted)
+        return std::nullopt;
+    // What the script scheduled: every `at` line's signals, and for each output the
+    // signals of the first `on` line that matches it and is not used up.
+    Result<control::EnvironmentScript> script = control::parseEnvironmentScript(c.script);
+    if (!script)
+        return "script: " + script.error();
+    std::vector<int> uses(script.value().rules.size(), 0);
+    long long scheduled = 0;
+    long long delivered = 0;
+    for (std::size_t r = 0; r < script.value().rules.size(); ++r)
+        if (script.value().rules[r].isAt)
+            scheduled += static_cast<long long>(script.value().rules[r].send.size());
+    for (const Json &j : lines) {
+        if (!isReaction(j))
+            continue;
+        delivered += static_cast<long long>(j["in"].size());
+        for (const Json &s : j["out"]) {
+            Result<exec::Signal> output = control::signalFromJson(s);
+            for (std::size_t r = 0; output && r < script.value().rules.size(); ++r) {
+                const control::ScriptRule &rule = script.value().rules[r];
+                if (rule.isAt || (rule.times && uses[r] >= *rule.times)
+                    || !control::matches(rule.pattern, output.value()))
+                    continue;
+                ++uses[r];
+                scheduled += static_cast<long long>(rule.send.size());
+                break;
+            }
+        }
+    }
+    long long undelivered = end["undelivered"].get<long long>();
+    if (delivered + undelivered != scheduled)
+        return "the script scheduled " + std::to_string(scheduled) + " inputs, the reactions took "
+               + std::to_string(delivered) + " and the end line says " + std::to_string(undelivered)
+               + " undelivered: " + end.dump();
+    return std::nullopt;
+}
+
+std::optional<std::string> checkProtocol(const GeneratedCase &c, const std::string &trace) {
+    std::string error;
+    std::vector<Json> lines = linesOf(trace, error);
+    if (!error.empty())
+        return error;
+    auto kindOf = [&c](const std::string &a) {
+        auto it = c.kinds.find(a);
+        return it == c.kinds.end() ? '?' : it->second;
+    };
+    std::set<std::string> started;  // atomic actions running
+    std::set<std::string> launched; // continuous actions launched and not yet ended
+    for (std::size_t i = 0; i < lines.size(); ++i) {
+        const Json &j = lines[i];
+        if (!isReaction(j))
+            continue;
+        for (const Json &s : j["in"]) {
+            if (!tooManyArguments(s))
+                continue;
+            bool ignored = false;
+            for (const Json &ig : j["ignored"])
+                ignored = ignored || ig["signal"] == s;
+            if (!ignored)
+                return "an input with too many arguments was consumed (semantics.md §2): "
+                       + where(i, j);
+        }
+        for (const Json &s : consumed(j)) {
+            std::string word = text(s, 2);
+            if (text(s, 0) == "Ract" && (word == "end" || word == "stop"))
+                started.erase(text(s, 1));
+            if (text(s, 0) == "Ract" && word == "stop")
+                launched.erase(text(s, 1));
+        }
+        for (const Json &s : j["out"]) {
+            std::string name = text(s, 0);
+            std::string a = text(s, 1);
+            std::string word = text(s, 2);
+            if (name == "Qalarm" && (word == "interrupt" || word == "pre"))
+                started.erase(a);
+            if (name != "Qact")
+                continue;
+            if (word == "effet")
+                started.erase(a);
+            if ((word == "start" || word == "back") && kindOf(a) == 'a') {
+                if (started.count(a))
+                    return "Qact(" + a + ", " + word
+                           + ") while it is already started and not ended, stopped or trapped: "
+                           + where(i, j);
+                started.insert(a);
+            }
+            if (word == "start" && kindOf(a) == 'c')
+                launched.insert(a);
+            if (word == "end") {
+                if (!launched.count(a))
+                    return "Qact(" + a + ", end) for an action not launched, or a second one (γ is a "
+                           "set, semantics.md §10): " + where(i, j);
+                launched.erase(a);
+            }
+        }
+    }
+    const Json &end = lines.back();
+    if (end.value("outcome", "") == "completed" && !launched.empty())
+        return "the plan completed and continuous action " + *launched.begin()
+               + " never got its Qact(a, end)";
+    return std::nullopt;
+}
+
+std::vector<std::string> atomicStarts(const GeneratedCase &c, const std::string &trace) {
+    std::string error;
+    std::vector<std::string> out;
+    for (const Json &j : linesOf(trace, error)) {
+        if (!isReaction(j))
+            continue;
+        for (const Json &s : j["out"])
+            if (text(s, 0) == "Qact" && text(s, 2) == "start" && c.kinds.count(text(s, 1))
+                && c.kinds.at(text(s, 1)) == 'a')
+                out.push_back(text(s, 1));
+    }
+    return out;
+}
+
+std::vector<long long> silentReactions(const std::string &trace) {
+    std::string error;
+    std::vector<long long> out;
+    for (const Json &j : linesOf(trace, error)) {
+        if (!isReaction(j))
+            continue;
+        if (!consumed(j).empty() && j["out"].empty() && j["internal"].empty())
+            out.push_back(j["step"].get<long long>());
+    }
+    return out;
+}
+
+} // namespace yalta::gen

@@ -1,0 +1,79 @@
+// The generated-plan soak (issue 13): runs every oracle of tests/gen on seeds FROM..FROM+N-1
+// and prints the counts: plans, steps, checkpoints resumed, faults by oracle, and each
+// failing seed's reproducer (to stderr, or to --out FILE).
+//
+//   yalta_gen_soak [--seeds N] [--from S] [--quick] [--out FILE]
+//
+// --quick resumes at three steps of each run instead of every one. Exit 1 if a seed failed.
+
+#include "oracles.h"
+
+#include <chrono>
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <string>
+
+using namespace yalta;
+
+int main(int argc, char **argv) {
+    long long seeds = 20000;
+    long long from = 1;
+    std::string outPath;
+    gen::CaseOptions options;
+    for (int i = 1; i < argc; ++i) {
+        std::string arg = argv[i];
+        if (arg == "--seeds" && i + 1 < argc)
+            seeds = std::atoll(argv[++i]);
+        else if (arg == "--from" && i + 1 < argc)
+            from = std::atoll(argv[++i]);
+        else if (arg == "--out" && i + 1 < argc)
+            outPath = argv[++i];
+        else if (arg == "--quick")
+            options.resumeEveryStep = false;
+        else {
+            std::cerr << "usage: yalta_gen_soak [--seeds N] [--from S] [--quick] [--out FILE]\n";
+            return 2;
+        }
+    }
+    std::ofstream file;
+    if (!outPath.empty())
+        file.open(outPath);
+    std::ostream &out = outPath.empty() ? std::cerr : file;
+    auto begin = std::chrono::steady_clock::now();
+    long long plans = 0, steps = 0, resumed = 0, failedSeeds = 0;
+    std::map<std::string, long long> faults, byKind, outcomes;
+    std::map<std::string, long long> firstSeed;
+    for (long long seed = from; seed < from + seeds; ++seed) {
+        gen::CaseReport r = gen::checkCase(gen::generateCase(static_cast<std::uint64_t>(seed)), options);
+        ++plans;
+        steps += r.steps;
+        resumed += r.resumed;
+        ++byKind[gen::caseKindName(r.generated.kind)];
+        ++outcomes[r.outcome];
+        if (r.faults.empty())
+            continue;
+        ++failedSeeds;
+        for (const gen::Fault &f : r.faults) {
+            ++faults[f.oracle];
+            firstSeed.try_emplace(f.oracle, seed);
+        }
+        out << "==== FAIL " << gen::reproducer(r) << "\n";
+    }
+    double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+    std::cout << "seeds " << from << ".." << from + seeds - 1 << ": " << plans << " plans (";
+    for (const auto &[kind, n] : byKind)
+        std::cout << kind << " " << n << " ";
+    std::cout << "), " << steps << " steps, " << resumed << " checkpoints resumed, " << seconds
+              << " s\noutcomes:";
+    for (const auto &[o, n] : outcomes)
+        std::cout << " " << o << " " << n;
+    std::cout << "\nfailing seeds: " << failedSeeds << "\nfaults by oracle:\n";
+    for (const std::string &oracle : gen::oracleNames())
+        std::cout << "  " << oracle << ": " << faults[oracle]
+                  << (faults[oracle] ? " (first seed " + std::to_string(firstSeed[oracle]) + ")" : "")
+                  << "\n";
+    return failedSeeds ? 1 : 0;
+}
