@@ -25,7 +25,7 @@ CaseRun runCase(const RunRequest &request) {
     control::TraceWriter trace(out);
     control::RunLimits limits;
     limits.stopAtStep = request.stopAtStep;
-    limits.maxSteps = 5000;
+    limits.maxSteps = 2000;
     auto program = std::make_shared<lang::Program>(std::move(analysis.program));
     if (request.world) {
         Result<kb::WorldFile> world = kb::readWorldFile(

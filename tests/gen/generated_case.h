@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <map>
+#include <set>
 #include <string>
 
 namespace yalta::gen {
@@ -25,6 +26,10 @@ struct GeneratedCase {
     // Every instance path the run can name (composite bodies expanded), by class kind:
     // 'a' atomic, 'c' continuous, 'm' composite.
     std::map<std::string, char> kinds;
+    // Scripted cases: each instance path's number of actual parameters, and the data
+    // paths (`v1` for `*v1`) its actual parameters read.
+    std::map<std::string, int> arity;
+    std::map<std::string, std::set<std::string>> dataRefs;
 };
 
 // The case of a seed: mostly scripted plans, one seed in five against the embedded world,

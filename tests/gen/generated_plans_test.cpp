@@ -18,6 +18,10 @@ namespace {
 
 class GeneratedPlan : public testing::TestWithParam<int> {};
 
+std::string seedName(const testing::TestParamInfo<int> &param) {
+    return "seed_" + std::to_string(param.param);
+}
+
 } // namespace
 
 TEST_P(GeneratedPlan, everyOracleHolds) {
@@ -28,9 +32,7 @@ TEST_P(GeneratedPlan, everyOracleHolds) {
 INSTANTIATE_TEST_SUITE_P(Seeds,
                          GeneratedPlan,
                          testing::Range(1, YALTA_GEN_CI_SEEDS + 1),
-                         [](const testing::TestParamInfo<int> &info) {
-                             return "seed_" + std::to_string(info.param);
-                         });
+                         seedName);
 
 // The generator itself: the same seed gives the same case, and the seeds reach every
 // construct of the language and every kind of case.

@@ -11,6 +11,7 @@
 #include "sim/simulator.h"
 #include "trace_oracles.h"
 
+#include <algorithm>
 #include <map>
 #include <sstream>
 
@@ -59,8 +60,15 @@ std::string planState(const std::string &checkpoint) {
         out += line + "\n";
     }
     std::size_t script = out.find("(script");
-    if (script != std::string::npos)
-        out.erase(script); // the script's progress comes last
+    if (script == std::string::npos)
+        return out;
+    std::size_t end = script;
+    for (int depth = 0; end < out.size(); ++end) {
+        depth += out[end] == '(' ? 1 : out[end] == ')' ? -1 : 0;
+        if (depth == 0)
+            break;
+    }
+    out.erase(script, end + 1 - script);
     return out;
 }
 
@@ -183,8 +191,11 @@ private:
     void checkResume(const CaseRun &full) {
         std::vector<long long> stops;
         long long steps = full.result.step;
+        // Every step; on a very long run (a loop the script keeps going) every n-th, so
+        // that one seed stays within a few hundred resumes.
+        long long stride = std::max(1LL, steps / 300);
         if (m_options.resumeEveryStep)
-            for (long long k = 0; k <= steps; ++k)
+            for (long long k = 0; k <= steps; k += stride)
                 stops.push_back(k);
         else
             stops = {0, steps / 2, steps};

@@ -21,6 +21,7 @@ struct ClassInfo {
     Term body;                         // composite
     std::vector<std::string> locals;   // composite: "(action ...)" declarations
     std::map<std::string, std::string> localClass; // composite: local instance -> class
+    std::map<std::string, std::set<std::string>> localRefs; // local instance -> data paths
 };
 
 // Where instructions are generated: the plan or a composite class body.
@@ -30,8 +31,11 @@ struct Scope {
     std::vector<std::string> *declarations = nullptr; // "(action ...)" forms
     std::vector<std::string> *syncs = nullptr;        // "(sync ...)" forms
     std::map<std::string, std::string> *instanceClass = nullptr;
+    std::map<std::string, std::set<std::string>> *instanceRefs = nullptr;
     std::string instancePrefix;
     int maxComposite = 0; // composite classes [0, maxComposite) may be used
+    int compositeUses = 0; // how many more composite actions it may have
+    int budget = 0;        // how many more actions it may have
     int instances = 0;
     int alts = 0;
     int syncCount = 0;
@@ -44,7 +48,7 @@ public:
 
     GeneratedCase generate(std::uint64_t seed) {
         declareBasics();
-        int composites = m_rng.range(0, 3);
+        int composites = m_rng.range(0, 2);
         for (int k = 0; k < composites; ++k)
             makeComposite(k);
         Scope plan;
@@ -58,27 +62,39 @@ public:
         plan.declarations = &m_planActions;
         plan.syncs = &m_planSyncs;
         plan.instanceClass = &m_planInstanceClass;
+        plan.instanceRefs = &m_planRefs;
         plan.instancePrefix = "a";
         plan.maxComposite = composites;
-        Term root = genSeq(plan, 0, m_rng.range(1, 4));
+        plan.compositeUses = m_rng.range(0, 2);
+        plan.budget = m_rng.range(2, 10);
+        Term root = genSeq(plan, 0, m_rng.range(1, 3));
 
         GeneratedCase c;
         c.seed = seed;
         c.kind = CaseKind::Scripted;
         c.plan = planText(root);
-        expand(root, "", m_planInstanceClass);
+        expand(root, "", m_planInstanceClass, m_planRefs);
         c.script = scriptText();
         c.kinds = m_kinds;
+        c.arity = m_arity;
+        c.dataRefs = m_refs;
         return c;
     }
 
 private:
     void declareBasics() {
-        m_classes.push_back({"step", 'a', {}, {}, {}, {}});
-        m_classes.push_back({"move", 'a', {"who", "n"}, {}, {}, {}});
-        m_classes.push_back({"slow", 'a', {"n"}, {}, {}, {}});
-        m_classes.push_back({"watch", 'c', {"what"}, {}, {}, {}});
-        m_classes.push_back({"idle", 'c', {}, {}, {}, {}});
+        auto basic = [this](std::string name, char kind, std::vector<std::string> params) {
+            ClassInfo info;
+            info.name = std::move(name);
+            info.kind = kind;
+            info.params = std::move(params);
+            m_classes.push_back(std::move(info));
+        };
+        basic("step", 'a', {});
+        basic("move", 'a', {"who", "n"});
+        basic("slow", 'a', {"n"});
+        basic("watch", 'c', {"what"});
+        basic("idle", 'c', {});
         int conditions = m_rng.range(1, 3);
         for (int i = 0; i < conditions; ++i) {
             std::string name = "c" + std::to_string(i);
@@ -121,9 +137,12 @@ private:
         std::vector<std::string> syncs;
         scope.syncs = &syncs;
         scope.instanceClass = &info.localClass;
+        scope.instanceRefs = &info.localRefs;
         scope.instancePrefix = "l";
         scope.maxComposite = k;
-        info.body = genSeq(scope, 1, m_rng.range(1, 3));
+        scope.compositeUses = 1;
+        scope.budget = m_rng.range(1, 4);
+        info.body = genSeq(scope, 1, m_rng.range(1, 2));
         for (const std::string &s : syncs)
             info.locals.push_back(s);
         m_classes.push_back(std::move(info));
@@ -151,19 +170,26 @@ private:
 
     // An action instance of a random class; `waits`: not a continuous one (it reduces at
     // once, and a loop body must wait for something).
-    Term act(Scope &scope, int depth, bool waits = false) {
+    Term act(Scope &scope, bool waits = false) {
         char kind = 'a';
         int r = m_rng.range(1, 100);
-        if (r > 80 && scope.maxComposite > 0 && depth < 4)
+        if (r > 80 && scope.maxComposite > 0 && scope.compositeUses > 0) {
             kind = 'm';
+            --scope.compositeUses;
+        }
         else if (r > 65 && !waits)
             kind = 'c';
         std::vector<const ClassInfo *> classes = classesOfKind(kind, scope.maxComposite);
         const ClassInfo &cls = *m_rng.pick(classes);
         std::string name = scope.instancePrefix + std::to_string(scope.instances++);
         std::string decl = "(action " + name + " " + cls.name;
-        for (const std::string &p : cls.params)
-            decl += " (" + p + " " + expr(scope) + ")";
+        std::set<std::string> &refs = (*scope.instanceRefs)[name];
+        for (const std::string &p : cls.params) {
+            std::string e = expr(scope);
+            for (std::size_t at = e.find("*v"); at != std::string::npos; at = e.find("*v", at + 1))
+                refs.insert(e.substr(at + 1, 2));
+            decl += " (" + p + " " + e + ")";
+        }
         scope.declarations->push_back(decl + ")");
         (*scope.instanceClass)[name] = cls.name;
         Term t;
@@ -183,15 +209,20 @@ private:
     // A body that waits for something: its first instruction is an action.
     Term genLoopBody(Scope &scope, int depth) {
         Term body = genSeq(scope, depth + 1, m_rng.range(0, 1));
-        body.children.insert(body.children.begin(), act(scope, depth + 1, true));
+        --scope.budget;
+        body.children.insert(body.children.begin(), act(scope, true));
         return body;
     }
 
     Term genInstruction(Scope &scope, int depth) {
-        int r = depth >= 3 ? 0 : m_rng.range(0, 99);
         Term t;
-        if (r < 40)
-            return act(scope, depth);
+        if (scope.budget <= 0)
+            return t; // nothing
+        int r = depth >= 2 ? 0 : m_rng.range(0, 99);
+        if (r < 40) {
+            --scope.budget;
+            return act(scope);
+        }
         if (r < 55)
             return par(scope, depth);
         if (r < 66) {
@@ -327,14 +358,17 @@ private:
     // bodies expanded under their instance's path.
     void expand(const Term &t,
                 const std::string &prefix,
-                const std::map<std::string, std::string> &instanceClass) {
+                const std::map<std::string, std::string> &instanceClass,
+                const std::map<std::string, std::set<std::string>> &instanceRefs) {
         if (t.kind == Term::Kind::Act) {
             const ClassInfo &cls = classNamed(instanceClass.at(t.name));
             std::string path = prefix + t.name;
             m_kinds[path] = cls.kind;
+            m_arity[path] = static_cast<int>(cls.params.size());
+            m_refs[path] = instanceRefs.at(t.name);
             m_order.push_back(path);
             if (cls.kind == 'm')
-                expand(cls.body, path + ".", cls.localClass);
+                expand(cls.body, path + ".", cls.localClass, cls.localRefs);
             return;
         }
         if (t.kind == Term::Kind::Alt)
@@ -343,7 +377,7 @@ private:
             if (g != "T")
                 m_conditionsUsed.insert(g);
         for (const Term &c : t.children)
-            expand(c, prefix, instanceClass);
+            expand(c, prefix, instanceClass, instanceRefs);
     }
 
     std::string delay() { return std::to_string(m_rng.range(0, 3)); }
@@ -356,10 +390,10 @@ private:
             std::string answer = m_rng.pick(answers);
             if (answer == "back") // refused after a precondition failure, then terminate
                 lines.push_back("on Qalarm(" + a + ", pre) after " + delay() + " send Ract(" + a
-                                + ", back), Ract(" + a + ", terminate)");
+                                + ", back), Ract(" + a + ", terminate) times 2");
             else if (m_rng.chance(90))
                 lines.push_back("on Qalarm(" + a + ", pre) after " + delay() + " send Ract(" + a
-                                + ", " + answer + ")");
+                                + ", " + answer + ") times 2");
         } else if (pre < 15) {
             // The question goes to a rule that sends something nobody uses.
             lines.push_back("on Qact(" + a + ", pre) send Revent(unused)");
@@ -372,7 +406,7 @@ private:
                             + ", stop, \"obstacle\") times 1");
             static const std::vector<std::string> answers = {"back", "redo", "terminate"};
             lines.push_back("on Qalarm(" + a + ", interrupt) after " + delay() + " send Ract(" + a
-                            + ", " + m_rng.pick(answers) + ")");
+                            + ", " + m_rng.pick(answers) + ") times 2");
         } else if (start < 25) {
             lines.push_back("on Qact(" + a + ", start) after " + delay() + " send Ract(" + a
                             + ", end)");
@@ -380,7 +414,7 @@ private:
             // Two answers in one reaction: stop wins over end (semantics.md §3).
             lines.push_back("on Qact(" + a + ", start) after 1 send Ract(" + a + ", end), Ract("
                             + a + ", stop) times 1");
-            lines.push_back("on Qalarm(" + a + ", interrupt) send Ract(" + a + ", back)");
+            lines.push_back("on Qalarm(" + a + ", interrupt) send Ract(" + a + ", back) times 2");
         }
     }
 
@@ -474,7 +508,10 @@ private:
     std::vector<std::string> m_planSyncs;
     std::map<std::string, std::string> m_planInstanceClass;
     std::vector<std::pair<std::string, std::string>> m_planParams;
+    std::map<std::string, std::set<std::string>> m_planRefs;
     std::map<std::string, char> m_kinds;
+    std::map<std::string, int> m_arity;
+    std::map<std::string, std::set<std::string>> m_refs;
     std::vector<std::string> m_order;
     std::vector<std::pair<std::string, int>> m_alts;
     std::set<std::string> m_conditionsUsed;

@@ -194,8 +194,19 @@ std::optional<std::string> checkProtocol(const GeneratedCase &c, const std::stri
     };
     std::set<std::string> started;  // atomic actions running
     std::set<std::string> launched; // continuous actions launched and not yet ended
+    // For data references read afresh (semantics.md §10): the index of each path's last
+    // Qval among the outputs, and of each action's last signal carrying its parameters.
+    std::map<std::string, long long> lastRead;
+    std::map<std::string, long long> lastSignal;
+    std::map<std::string, std::pair<long long, std::string>> lastWord; // step, word
+    long long index = 0;
     for (std::size_t i = 0; i < lines.size(); ++i) {
         const Json &j = lines[i];
+        // Lateness counts only while the action runs (control.md §5).
+        if (j.value("kind", "") == "alarm" && j.value("cause", "") == "late"
+            && !started.count(j.value("action", "")))
+            return "a late alarm for " + j.value("action", "")
+                   + ", which is not running: " + where(i, j);
         if (!isReaction(j))
             continue;
         for (const Json &s : j["in"]) {
@@ -214,15 +225,45 @@ std::optional<std::string> checkProtocol(const GeneratedCase &c, const std::stri
                 started.erase(text(s, 1));
             if (text(s, 0) == "Ract" && word == "stop")
                 launched.erase(text(s, 1));
+            // A continuous action terminated from its trap reduces as if launched: it enters
+            // γ without a start signal (semantics.md §5, ActCont).
+            if (text(s, 0) == "Ract" && word == "terminate" && kindOf(text(s, 1)) == 'c')
+                launched.insert(text(s, 1));
         }
+        long long step = j["step"].get<long long>();
         for (const Json &s : j["out"]) {
+            ++index;
             std::string name = text(s, 0);
             std::string a = text(s, 1);
             std::string word = text(s, 2);
+            if (name == "Qalarm" && text(s, 3).find("already running") != std::string::npos)
+                return "a trap 'already running' (semantics.md §10, stop then redo): "
+                       + where(i, j);
             if (name == "Qalarm" && (word == "interrupt" || word == "pre"))
                 started.erase(a);
+            if (name == "Qval")
+                lastRead[a] = index;
             if (name != "Qact")
                 continue;
+            if (s.size() > 3 && s[3].is_object() && c.arity.count(a)
+                && static_cast<int>(s[3].size()) != c.arity.at(a))
+                return "Qact(" + a + ", " + word + ") carries " + std::to_string(s[3].size())
+                       + " parameters, its class takes " + std::to_string(c.arity.at(a))
+                       + " (semantics.md §10): " + where(i, j);
+            if (s.size() > 3 && c.dataRefs.count(a)) {
+                bool shared = word == "effet" && lastWord[a] == std::make_pair(step, std::string("start"));
+                for (const std::string &path : c.dataRefs.at(a)) {
+                    auto read = lastRead.find(path);
+                    auto last = lastSignal.find(a);
+                    if (!shared && (read == lastRead.end()
+                                    || (last != lastSignal.end() && read->second < last->second)))
+                        return "Qact(" + a + ", " + word + ") without reading *" + path
+                               + " afresh since its last signal (semantics.md §10): "
+                               + where(i, j);
+                }
+                lastSignal[a] = index;
+                lastWord[a] = {step, word};
+            }
             if (word == "effet")
                 started.erase(a);
             if ((word == "start" || word == "back") && kindOf(a) == 'a') {

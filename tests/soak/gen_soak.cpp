@@ -2,10 +2,12 @@
 // and prints the counts: plans, steps, checkpoints resumed, faults by oracle, and each
 // failing seed's reproducer (to stderr, or to --out FILE).
 //
-//   yalta_gen_soak [--seeds N] [--from S] [--quick] [--out FILE]
+//   yalta_gen_soak [--seeds N] [--from S] [--quick] [--out FILE] [--trace]
 //
-// --quick resumes at three steps of each run instead of every one. Exit 1 if a seed failed.
+// --quick resumes at three steps of each run instead of every one; --trace prints each
+// seed's uninterrupted trace after its reproducer. Exit 1 if a seed failed.
 
+#include "case_runner.h"
 #include "oracles.h"
 
 #include <chrono>
@@ -22,6 +24,7 @@ int main(int argc, char **argv) {
     long long from = 1;
     std::string outPath;
     gen::CaseOptions options;
+    bool showTrace = false;
     for (int i = 1; i < argc; ++i) {
         std::string arg = argv[i];
         if (arg == "--seeds" && i + 1 < argc)
@@ -32,8 +35,10 @@ int main(int argc, char **argv) {
             outPath = argv[++i];
         else if (arg == "--quick")
             options.resumeEveryStep = false;
+        else if (arg == "--trace")
+            showTrace = true;
         else {
-            std::cerr << "usage: yalta_gen_soak [--seeds N] [--from S] [--quick] [--out FILE]\n";
+            std::cerr << "usage: yalta_gen_soak [--seeds N] [--from S] [--quick] [--out FILE] [--trace]\n";
             return 2;
         }
     }
@@ -52,6 +57,9 @@ int main(int argc, char **argv) {
         resumed += r.resumed;
         ++byKind[gen::caseKindName(r.generated.kind)];
         ++outcomes[r.outcome];
+        if (showTrace)
+            out << "==== TRACE seed " << seed << "\n" << gen::reproducer(r)
+                << gen::runCase(gen::requestFor(r.generated)).trace;
         if (r.faults.empty())
             continue;
         ++failedSeeds;
