@@ -48,7 +48,7 @@ public:
 
     GeneratedCase generate(std::uint64_t seed) {
         declareBasics();
-        int composites = m_rng.range(0, 2);
+        int composites = m_rng.range(0, 3);
         for (int k = 0; k < composites; ++k)
             makeComposite(k);
         Scope plan;
@@ -66,8 +66,8 @@ public:
         plan.instancePrefix = "a";
         plan.maxComposite = composites;
         plan.compositeUses = m_rng.range(0, 2);
-        plan.budget = m_rng.range(2, 10);
-        Term root = genSeq(plan, 0, m_rng.range(1, 3));
+        plan.budget = m_rng.range(2, 14);
+        Term root = genSeq(plan, 0, m_rng.range(1, 4));
 
         GeneratedCase c;
         c.seed = seed;
@@ -208,7 +208,7 @@ private:
 
     // A body that waits for something: its first instruction is an action.
     Term genLoopBody(Scope &scope, int depth) {
-        Term body = genSeq(scope, depth + 1, m_rng.range(0, 1));
+        Term body = genSeq(scope, depth, m_rng.range(0, 2));
         --scope.budget;
         body.children.insert(body.children.begin(), act(scope, true));
         return body;
