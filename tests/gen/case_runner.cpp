@@ -38,7 +38,8 @@ CaseRun runCase(const RunRequest &request) {
                                         trace, request.wantCheckpoint);
         r.world = r.result.worldCheckpoint.value_or("");
     } else {
-        r.result = control::runScripted(program, environment, limits, trace, request.wantCheckpoint);
+        r.result =
+            control::runScripted(program, environment, limits, trace, request.wantCheckpoint);
     }
     r.trace = out.str();
     if (r.result.checkpoint)

@@ -25,14 +25,12 @@ std::string seedName(const testing::TestParamInfo<int> &param) {
 } // namespace
 
 TEST_P(GeneratedPlan, everyOracleHolds) {
-    gen::CaseReport report = gen::checkCase(gen::generateCase(static_cast<std::uint64_t>(GetParam())));
+    gen::CaseReport report =
+        gen::checkCase(gen::generateCase(static_cast<std::uint64_t>(GetParam())));
     EXPECT_TRUE(report.faults.empty()) << gen::reproducer(report);
 }
 
-INSTANTIATE_TEST_SUITE_P(Seeds,
-                         GeneratedPlan,
-                         testing::Range(1, YALTA_GEN_CI_SEEDS + 1),
-                         seedName);
+INSTANTIATE_TEST_SUITE_P(Seeds, GeneratedPlan, testing::Range(1, YALTA_GEN_CI_SEEDS + 1), seedName);
 
 // The generator itself: the same seed gives the same case, and the seeds reach every
 // construct of the language and every kind of case.
@@ -46,11 +44,30 @@ TEST(PlanGenerator, isDeterministicAndCoversTheLanguage) {
         all += c.plan;
         scripts += c.script;
     }
-    for (const char *construct :
-         {"(par G", "(par none", "(before ", "(with ", "(cond ", "(condition T)", "(tq ",
-          "(alt ", "(react ", "ActAtom", "ActCont", "ActComp", "(kind composite)", "(sync G0",
-          " *v", "(body (seq", "(params p", "(primitive move", "(primitive grasp",
-          "(primitive track", "(interrupt)", "(mode semi)", "(rule ", "(seq (seq"})
+    for (const char *construct : {"(par G",
+                                  "(par none",
+                                  "(before ",
+                                  "(with ",
+                                  "(cond ",
+                                  "(condition T)",
+                                  "(tq ",
+                                  "(alt ",
+                                  "(react ",
+                                  "ActAtom",
+                                  "ActCont",
+                                  "ActComp",
+                                  "(kind composite)",
+                                  "(sync G0",
+                                  " *v",
+                                  "(body (seq",
+                                  "(params p",
+                                  "(primitive move",
+                                  "(primitive grasp",
+                                  "(primitive track",
+                                  "(interrupt)",
+                                  "(mode semi)",
+                                  "(rule ",
+                                  "(seq (seq"})
         EXPECT_NE(all.find(construct), std::string::npos) << construct;
     for (const char *answer : {", redo)", ", back)", ", terminate)", ", stop", ", nok",
                                "Revent(unused)", "Ralt(", "at ", "times ", ", end, \"why\")"})

@@ -97,8 +97,8 @@ public:
             fault("determinism", firstDifference(full.trace, again.trace));
         if (auto bad = checkTraceShape(m_case, full.trace))
             fault("trace", *bad);
-        if (auto bad = checkProtocol(m_case, full.trace))
-            fault("protocol", *bad);
+        for (const auto &[oracle, what] : checkProtocol(m_case, full.trace))
+            fault(oracle, what);
         checkResume(full);
         checkSilentInputs(full);
         if (m_case.kind == CaseKind::Symbolic)
@@ -142,10 +142,11 @@ private:
         const std::string &plan = m_case.plan;
         for (int i = 0; i < m_options.mutations; ++i) {
             std::string text = plan;
-            std::size_t at = static_cast<std::size_t>(rng.range(0, static_cast<int>(plan.size()) - 1));
-            static const std::vector<std::string> bits = {"(", ")", "\"", "*", ";", " x ", "1e",
-                                                          "\xff", std::string(1, '\0'), "(seq",
-                                                          "(par none"};
+            std::size_t at =
+                static_cast<std::size_t>(rng.range(0, static_cast<int>(plan.size()) - 1));
+            static const std::vector<std::string> bits = {
+                "(",    ")",        "\"", "*", ";", " x ", "1e", "\xff", std::string(1, '\0'),
+                "(seq", "(par none"};
             switch (rng.range(0, 3)) {
             case 0:
                 text = plan.substr(0, at);
@@ -157,7 +158,8 @@ private:
                 text.insert(at, rng.pick(bits));
                 break;
             default: {
-                std::size_t from = static_cast<std::size_t>(rng.range(0, static_cast<int>(plan.size()) - 1));
+                std::size_t from =
+                    static_cast<std::size_t>(rng.range(0, static_cast<int>(plan.size()) - 1));
                 text.insert(at, plan.substr(from, static_cast<std::size_t>(rng.range(1, 40))));
                 break;
             }
@@ -312,9 +314,23 @@ std::string reproducer(const CaseReport &report) {
 }
 
 const std::vector<std::string> &oracleNames() {
-    static const std::vector<std::string> names = {
-        "check",  "fmt",    "check-mutation",   "run",           "determinism", "trace",
-        "protocol", "resume", "checkpoint-check", "ignored-input", "sim-vs-run"};
+    static const std::vector<std::string> names = {"check",
+                                                   "fmt",
+                                                   "check-mutation",
+                                                   "run",
+                                                   "determinism",
+                                                   "trace",
+                                                   "protocol:start",
+                                                   "protocol:gamma",
+                                                   "protocol:arguments",
+                                                   "protocol:fresh-read",
+                                                   "protocol:params",
+                                                   "protocol:late",
+                                                   "protocol:already-running",
+                                                   "resume",
+                                                   "checkpoint-check",
+                                                   "ignored-input",
+                                                   "sim-vs-run"};
     return names;
 }
 

@@ -18,8 +18,8 @@ struct ClassInfo {
     std::string name;
     char kind = 'a';
     std::vector<std::string> params;
-    Term body;                         // composite
-    std::vector<std::string> locals;   // composite: "(action ...)" declarations
+    Term body;                                     // composite
+    std::vector<std::string> locals;               // composite: "(action ...)" declarations
     std::map<std::string, std::string> localClass; // composite: local instance -> class
     std::map<std::string, std::set<std::string>> localRefs; // local instance -> data paths
 };
@@ -33,7 +33,7 @@ struct Scope {
     std::map<std::string, std::string> *instanceClass = nullptr;
     std::map<std::string, std::set<std::string>> *instanceRefs = nullptr;
     std::string instancePrefix;
-    int maxComposite = 0; // composite classes [0, maxComposite) may be used
+    int maxComposite = 0;  // composite classes [0, maxComposite) may be used
     int compositeUses = 0; // how many more composite actions it may have
     int budget = 0;        // how many more actions it may have
     int instances = 0;
@@ -176,8 +176,7 @@ private:
         if (r > 80 && scope.maxComposite > 0 && scope.compositeUses > 0) {
             kind = 'm';
             --scope.compositeUses;
-        }
-        else if (r > 65 && !waits)
+        } else if (r > 65 && !waits)
             kind = 'c';
         std::vector<const ClassInfo *> classes = classesOfKind(kind, scope.maxComposite);
         const ClassInfo &cls = *m_rng.pick(classes);
@@ -257,7 +256,7 @@ private:
         }
         if (r < 96)
             return genSeq(scope, depth + 1, m_rng.range(1, 2)); // nested: fmt flattens it
-        return t; // nothing
+        return t;                                               // nothing
     }
 
     Term par(Scope &scope, int depth) {
@@ -320,7 +319,9 @@ private:
             text += c + "\n";
         for (const ClassInfo &c : m_classes) {
             text += "(class " + c.name + " (kind "
-                    + (c.kind == 'a' ? "atomic" : c.kind == 'c' ? "continuous" : "composite")
+                    + (c.kind == 'a'   ? "atomic"
+                       : c.kind == 'c' ? "continuous"
+                                       : "composite")
                     + ")";
             if (!c.params.empty()) {
                 text += " (params";
@@ -385,7 +386,8 @@ private:
     void actionLines(const std::string &a, char kind, std::vector<std::string> &lines) {
         int pre = m_rng.range(0, 99);
         if (pre < 12) {
-            lines.push_back("on Qact(" + a + ", pre) send Ract(" + a + ", nok, \"not ready\") times 1");
+            lines.push_back("on Qact(" + a + ", pre) send Ract(" + a
+                            + ", nok, \"not ready\") times 1");
             static const std::vector<std::string> answers = {"redo", "terminate", "back"};
             std::string answer = m_rng.pick(answers);
             if (answer == "back") // refused after a precondition failure, then terminate
@@ -412,8 +414,8 @@ private:
                             + ", end)");
         } else if (start < 28) {
             // Two answers in one reaction: stop wins over end (semantics.md §3).
-            lines.push_back("on Qact(" + a + ", start) after 1 send Ract(" + a + ", end), Ract("
-                            + a + ", stop) times 1");
+            lines.push_back("on Qact(" + a + ", start) after 1 send Ract(" + a + ", end), Ract(" + a
+                            + ", stop) times 1");
             lines.push_back("on Qalarm(" + a + ", interrupt) send Ract(" + a + ", back) times 2");
         }
     }
@@ -446,9 +448,11 @@ private:
         for (const std::string &e : m_events) {
             int r = m_rng.range(0, 99);
             if (r < 50)
-                lines.push_back("on Qevent(" + e + ") after " + delay() + " send Revent(" + e + ")");
+                lines.push_back("on Qevent(" + e + ") after " + delay() + " send Revent(" + e
+                                + ")");
             else if (r < 85)
-                lines.push_back("at " + std::to_string(m_rng.range(0, 8)) + " send Revent(" + e + ")");
+                lines.push_back("at " + std::to_string(m_rng.range(0, 8)) + " send Revent(" + e
+                                + ")");
         }
         for (int v = 0; v < 4; ++v)
             if (m_rng.chance(95))

@@ -77,12 +77,12 @@ std::optional<std::string> checkTraceShape(const GeneratedCase &c, const std::st
         return error;
     if (lines.empty() || lines.back().value("kind", "") != "end")
         return std::string("the trace does not end with an end line");
-    static const std::set<std::string> kinds = {"reaction", "alarm", "rule", "kb",
+    static const std::set<std::string> kinds = {"reaction", "alarm",    "rule", "kb",
                                                 "robot",    "operator", "end"};
-    static const std::set<std::string> outputs = {"Qact", "Qalarm", "Qcond", "Qevent",
+    static const std::set<std::string> outputs = {"Qact", "Qalarm", "Qcond",   "Qevent",
                                                   "Qalt", "Qval",   "Qconfirm"};
-    static const std::set<std::string> inputs = {"Ract", "Rcond", "Revent", "Ralt", "Rval",
-                                                 "Rconfirm"};
+    static const std::set<std::string> inputs = {"Ract", "Rcond", "Revent",
+                                                 "Ralt", "Rval",  "Rconfirm"};
     long long lastStep = 0;
     double lastTime = 0.0;
     bool any = false;
@@ -138,8 +138,8 @@ std::optional<std::string> checkTraceShape(const GeneratedCase &c, const std::st
     if (any && (end["step"].get<long long>() != lastStep || end["time"].get<double>() != lastTime))
         return "the end line's step or time is not the last reaction's: " + end.dump();
     static const std::set<std::string> whats = {"action", "condition", "event", "alt"};
-    static const std::set<std::string> states = {"nil",   "delay", "await", "armed",
-                                                 "exec",  "trap",  "values", "begin"};
+    static const std::set<std::string> states = {"nil",  "delay", "await",  "armed",
+                                                 "exec", "trap",  "values", "begin"};
     for (const Json &w : end["waiting"]) {
         if (!whats.count(w.value("what", "")) || !states.count(w.value("state", ""))
             || !w.contains("node") || !w.contains("name"))
@@ -183,11 +183,17 @@ std::optional<std::string> checkTraceShape(const GeneratedCase &c, const std::st
     return std::nullopt;
 }
 
-std::optional<std::string> checkProtocol(const GeneratedCase &c, const std::string &trace) {
+std::map<std::string, std::string> checkProtocol(const GeneratedCase &c, const std::string &trace) {
+    std::map<std::string, std::string> faults;
+    auto report = [&faults](const std::string &oracle, const std::string &what) {
+        faults.try_emplace("protocol:" + oracle, what);
+    };
     std::string error;
     std::vector<Json> lines = linesOf(trace, error);
-    if (!error.empty())
-        return error;
+    if (!error.empty()) {
+        report("trace", error);
+        return faults;
+    }
     auto kindOf = [&c](const std::string &a) {
         auto it = c.kinds.find(a);
         return it == c.kinds.end() ? '?' : it->second;
@@ -205,8 +211,8 @@ std::optional<std::string> checkProtocol(const GeneratedCase &c, const std::stri
         // Lateness counts only while the action runs (control.md §5).
         if (j.value("kind", "") == "alarm" && j.value("cause", "") == "late"
             && !started.count(j.value("action", "")))
-            return "a late alarm for " + j.value("action", "")
-                   + ", which is not running: " + where(i, j);
+            report("late", "a late alarm for " + j.value("action", "")
+                               + ", which is not running: " + where(i, j));
         if (!isReaction(j))
             continue;
         for (const Json &s : j["in"]) {
@@ -216,8 +222,9 @@ std::optional<std::string> checkProtocol(const GeneratedCase &c, const std::stri
             for (const Json &ig : j["ignored"])
                 ignored = ignored || ig["signal"] == s;
             if (!ignored)
-                return "an input with too many arguments was consumed (semantics.md §2): "
-                       + where(i, j);
+                report("arguments",
+                       "an input with too many arguments was consumed (semantics.md §2): "
+                           + where(i, j));
         }
         for (const Json &s : consumed(j)) {
             std::string word = text(s, 2);
@@ -237,8 +244,9 @@ std::optional<std::string> checkProtocol(const GeneratedCase &c, const std::stri
             std::string a = text(s, 1);
             std::string word = text(s, 2);
             if (name == "Qalarm" && text(s, 3).find("already running") != std::string::npos)
-                return "a trap 'already running' (semantics.md §10, stop then redo): "
-                       + where(i, j);
+                report("already-running",
+                       "a trap 'already running' (semantics.md §10, stop then redo): "
+                           + where(i, j));
             if (name == "Qalarm" && (word == "interrupt" || word == "pre"))
                 started.erase(a);
             if (name == "Qval")
@@ -247,19 +255,23 @@ std::optional<std::string> checkProtocol(const GeneratedCase &c, const std::stri
                 continue;
             if (s.size() > 3 && s[3].is_object() && c.arity.count(a)
                 && static_cast<int>(s[3].size()) != c.arity.at(a))
-                return "Qact(" + a + ", " + word + ") carries " + std::to_string(s[3].size())
-                       + " parameters, its class takes " + std::to_string(c.arity.at(a))
-                       + " (semantics.md §10): " + where(i, j);
+                report("params", "Qact(" + a + ", " + word + ") carries "
+                                     + std::to_string(s[3].size()) + " parameters, its class takes "
+                                     + std::to_string(c.arity.at(a))
+                                     + " (semantics.md §10): " + where(i, j));
             if (s.size() > 3 && c.dataRefs.count(a)) {
-                bool shared = word == "effet" && lastWord[a] == std::make_pair(step, std::string("start"));
+                bool shared =
+                    word == "effet" && lastWord[a] == std::make_pair(step, std::string("start"));
                 for (const std::string &path : c.dataRefs.at(a)) {
                     auto read = lastRead.find(path);
                     auto last = lastSignal.find(a);
-                    if (!shared && (read == lastRead.end()
-                                    || (last != lastSignal.end() && read->second < last->second)))
-                        return "Qact(" + a + ", " + word + ") without reading *" + path
-                               + " afresh since its last signal (semantics.md §10): "
-                               + where(i, j);
+                    if (!shared
+                        && (read == lastRead.end()
+                            || (last != lastSignal.end() && read->second < last->second)))
+                        report("fresh-read",
+                               "Qact(" + a + ", " + word + ") without reading *" + path
+                                   + " afresh since its last signal (semantics.md §10): "
+                                   + where(i, j));
                 }
                 lastSignal[a] = index;
                 lastWord[a] = {step, word};
@@ -268,26 +280,30 @@ std::optional<std::string> checkProtocol(const GeneratedCase &c, const std::stri
                 started.erase(a);
             if ((word == "start" || word == "back") && kindOf(a) == 'a') {
                 if (started.count(a))
-                    return "Qact(" + a + ", " + word
-                           + ") while it is already started and not ended, stopped or trapped: "
-                           + where(i, j);
+                    report("start",
+                           "Qact(" + a + ", " + word
+                               + ") while it is already started and not ended, stopped or trapped: "
+                               + where(i, j));
                 started.insert(a);
             }
             if (word == "start" && kindOf(a) == 'c')
                 launched.insert(a);
             if (word == "end") {
                 if (!launched.count(a))
-                    return "Qact(" + a + ", end) for an action not launched, or a second one (γ is a "
-                           "set, semantics.md §10): " + where(i, j);
+                    report("gamma",
+                           "Qact(" + a
+                               + ", end) for an action not launched, or a second one (γ is a "
+                                 "set, semantics.md §10): "
+                               + where(i, j));
                 launched.erase(a);
             }
         }
     }
     const Json &end = lines.back();
     if (end.value("outcome", "") == "completed" && !launched.empty())
-        return "the plan completed and continuous action " + *launched.begin()
-               + " never got its Qact(a, end)";
-    return std::nullopt;
+        report("gamma", "the plan completed and continuous action " + *launched.begin()
+                            + " never got its Qact(a, end)");
+    return faults;
 }
 
 std::vector<std::string> atomicStarts(const GeneratedCase &c, const std::string &trace) {

@@ -2,6 +2,7 @@
 
 #include "generated_case.h"
 
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -18,8 +19,11 @@ std::optional<std::string> checkTraceShape(const GeneratedCase &c, const std::st
 // The protocol (semantics.md §3, §5, §10): no Qact(a, start) for an atomic action already
 // started and not yet ended, stopped or trapped; each launched continuous action gets one
 // Qact(a, end) while launched (γ is a set), and all of them by the time a run completes;
-// an input with more arguments than its signal takes is ignored.
-std::optional<std::string> checkProtocol(const GeneratedCase &c, const std::string &trace);
+// an input with more arguments than its signal takes is ignored; data references are read
+// afresh before every signal that carries the parameters, which are the class's; no
+// `late` alarm for an action not running; no trap as "already running" (semantics.md
+// §10). The first fault of each, by name ("protocol:start", "protocol:gamma", ...).
+std::map<std::string, std::string> checkProtocol(const GeneratedCase &c, const std::string &trace);
 
 // The atomic actions' starts, in order: for comparing with `simulate`.
 std::vector<std::string> atomicStarts(const GeneratedCase &c, const std::string &trace);

@@ -76,8 +76,8 @@ public:
             par.name = "none";
             par.children = branches;
             if (m_rng.chance(50) && !m_waits[0].empty() && !m_waits[1].empty()) {
-                m_decls.push_back("(sync G (with " + m_waits[0].front() + " "
-                                  + m_waits[1].front() + "))");
+                m_decls.push_back("(sync G (with " + m_waits[0].front() + " " + m_waits[1].front()
+                                  + "))");
                 par.name = "G";
             }
             root = Term::seq({par});
@@ -120,8 +120,8 @@ private:
     }
 
     std::string target() {
-        static const std::vector<std::string> targets = {
-            "(vec 0.4 0 0.3)", "(vec 0.3 -0.2 0.3)", "(vec 0.3 0.2 0.35)", "(vec 0.2 0 0.4)"};
+        static const std::vector<std::string> targets = {"(vec 0.4 0 0.3)", "(vec 0.3 -0.2 0.3)",
+                                                         "(vec 0.3 0.2 0.35)", "(vec 0.2 0 0.4)"};
         return m_rng.pick(targets);
     }
 
@@ -137,7 +137,8 @@ private:
             switch (m_rng.range(0, 9)) {
             case 0:
             case 1:
-                steps.push_back(instance("aller", effector + " (ou *" + arm.object + ".position)", 'a'));
+                steps.push_back(
+                    instance("aller", effector + " (ou *" + arm.object + ".position)", 'a'));
                 steps.push_back(instance("prendre", effector + " (quoi " + object + ")", 'a'));
                 break;
             case 2:
@@ -163,8 +164,9 @@ private:
                 Term cond;
                 cond.kind = Term::Kind::Cond;
                 cond.guards = {index == 0 ? "tient1" : "tient2", "T"};
-                cond.children = {Term::seq({instance("lacher", effector + " (quoi " + object + ")", 'a')}),
-                                 Term::seq({wait()})};
+                cond.children = {
+                    Term::seq({instance("lacher", effector + " (quoi " + object + ")", 'a')}),
+                    Term::seq({wait()})};
                 steps.push_back(cond);
                 break;
             }
@@ -172,8 +174,9 @@ private:
                 Term alt;
                 alt.kind = Term::Kind::Alt;
                 alt.name = std::to_string(++m_alts);
-                alt.children = {Term::seq({instance("aller", effector + " (ou " + target() + ")", 'a')}),
-                                Term::seq({instance("confirmer", " (n 1)", 'a')})};
+                alt.children = {
+                    Term::seq({instance("aller", effector + " (ou " + target() + ")", 'a')}),
+                    Term::seq({instance("confirmer", " (n 1)", 'a')})};
                 m_altNames.push_back(alt.name);
                 steps.push_back(alt);
                 break;
@@ -189,10 +192,10 @@ private:
             }
         }
         if (m_rng.chance(20))
-            m_rules.push_back("(rule r" + std::to_string(m_rules.size()) + " (when (holds \""
-                              + arm.name + "\" \"" + arm.object + "\")) (then "
-                              + (m_rng.chance(40) ? "(interrupt)" : "(add (done \"" + arm.name + "\"))")
-                              + "))");
+            m_rules.push_back(
+                "(rule r" + std::to_string(m_rules.size()) + " (when (holds \"" + arm.name + "\" \""
+                + arm.object + "\")) (then "
+                + (m_rng.chance(40) ? "(interrupt)" : "(add (done \"" + arm.name + "\"))") + "))");
         return Term::seq(std::move(steps));
     }
 
@@ -265,9 +268,9 @@ private:
         static const std::vector<std::string> classes = {"marque", "efface", "pas"};
         const std::string &cls = m_rng.pick(classes);
         std::string name = "s" + std::to_string(m_count++);
-        m_decls.push_back("(action " + name + " " + cls
-                          + (cls == "pas" ? "" : " (f \"f" + std::to_string(m_rng.range(0, 1)) + "\")")
-                          + ")");
+        m_decls.push_back(
+            "(action " + name + " " + cls
+            + (cls == "pas" ? "" : " (f \"f" + std::to_string(m_rng.range(0, 1)) + "\")") + ")");
         m_kinds[name] = 'a';
         Term t;
         t.kind = Term::Kind::Act;
@@ -278,7 +281,7 @@ private:
 
     Term seq(int depth) {
         std::vector<Term> out;
-        int n = m_rng.range(1, 3);
+        int n = depth == 0 ? m_rng.range(2, 5) : m_rng.range(1, 3);
         for (int i = 0; i < n; ++i) {
             int r = depth >= 2 ? 0 : m_rng.range(0, 9);
             Term t;

@@ -38,7 +38,8 @@ int main(int argc, char **argv) {
         else if (arg == "--trace")
             showTrace = true;
         else {
-            std::cerr << "usage: yalta_gen_soak [--seeds N] [--from S] [--quick] [--out FILE] [--trace]\n";
+            std::cerr << "usage: yalta_gen_soak [--seeds N] [--from S] [--quick] [--out FILE] "
+                         "[--trace]\n";
             return 2;
         }
     }
@@ -51,15 +52,16 @@ int main(int argc, char **argv) {
     std::map<std::string, long long> faults, byKind, outcomes;
     std::map<std::string, long long> firstSeed;
     for (long long seed = from; seed < from + seeds; ++seed) {
-        gen::CaseReport r = gen::checkCase(gen::generateCase(static_cast<std::uint64_t>(seed)), options);
+        gen::CaseReport r =
+            gen::checkCase(gen::generateCase(static_cast<std::uint64_t>(seed)), options);
         ++plans;
         steps += r.steps;
         resumed += r.resumed;
         ++byKind[gen::caseKindName(r.generated.kind)];
         ++outcomes[r.outcome];
         if (showTrace)
-            out << "==== TRACE seed " << seed << "\n" << gen::reproducer(r)
-                << gen::runCase(gen::requestFor(r.generated)).trace;
+            out << "==== TRACE seed " << seed << "\n"
+                << gen::reproducer(r) << gen::runCase(gen::requestFor(r.generated)).trace;
         if (r.faults.empty())
             continue;
         ++failedSeeds;
@@ -81,7 +83,8 @@ int main(int argc, char **argv) {
     std::cout << "\nfailing seeds: " << failedSeeds << "\nfaults by oracle:\n";
     for (const std::string &oracle : gen::oracleNames())
         std::cout << "  " << oracle << ": " << faults[oracle]
-                  << (faults[oracle] ? " (first seed " + std::to_string(firstSeed[oracle]) + ")" : "")
+                  << (faults[oracle] ? " (first seed " + std::to_string(firstSeed[oracle]) + ")"
+                                     : "")
                   << "\n";
     return failedSeeds ? 1 : 0;
 }
