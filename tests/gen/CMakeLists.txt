@@ -18,7 +18,7 @@ add_library(yalta_gen STATIC
 target_include_directories(yalta_gen PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(yalta_gen PUBLIC yalta::core PRIVATE yalta::warnings)
 
-add_executable(yalta_generated_plan_tests generated_plans_test.cpp)
+add_executable(yalta_generated_plan_tests generated_plans_test.cpp generated_faults_test.cpp)
 target_link_libraries(yalta_generated_plan_tests PRIVATE yalta_gen yalta::warnings
                       GTest::gtest GTest::gtest_main)
 gtest_discover_tests(yalta_generated_plan_tests PROPERTIES LABELS core DISCOVERY_TIMEOUT 60)

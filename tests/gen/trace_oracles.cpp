@@ -145,6 +145,25 @@ std::optional<std::string> checkTraceShape(const GeneratedCase &c, const std::st
             || !w.contains("node") || !w.contains("name"))
             return "a waiting entry out of cli.md §3: " + w.dump();
     }
+    // A node waiting for Rval answers is listed with "state": "values" (cli.md §3).
+    std::map<std::string, long long> pendingReads;
+    for (const Json &j : lines) {
+        if (!isReaction(j))
+            continue;
+        for (const Json &s : j["out"])
+            if (text(s, 0) == "Qval")
+                ++pendingReads[text(s, 1)];
+        for (const Json &s : consumed(j))
+            if (text(s, 0) == "Rval")
+                --pendingReads[text(s, 1)];
+    }
+    bool values = false;
+    for (const Json &w : end["waiting"])
+        values = values || w.value("state", "") == "values";
+    for (const auto &[path, pending] : pendingReads)
+        if (pending > 0 && !values && end.value("outcome", "") != "completed")
+            return "Qval(" + path
+                   + ") is unanswered and no waiting node is in state 'values': " + end.dump();
     if (c.kind != CaseKind::Scripted)
         return std::nullopt;
     // What the script scheduled: every `at` line's signals, and for each output the

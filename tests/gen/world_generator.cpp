@@ -213,7 +213,7 @@ private:
         if (m_rng.chance(60))
             s += "on Qalarm(*, interrupt) after 0.5 send Ract($1, "
                  + std::string(m_rng.chance(50) ? "back" : "redo") + ") times 3\n";
-        if (m_rng.chance(30) && m_count > 0)
+        if (m_rng.chance(50) && m_count > 0)
             s += "at " + std::to_string(m_rng.range(1, 4)) + " send Ract(x"
                  + std::to_string(m_rng.range(0, m_count - 1)) + ", stop)\n";
         if (m_rng.chance(15))

@@ -1,0 +1,46 @@
+// Faults the generated plans found that no other test names (see issue 13): each is its
+// seed's case cut down by hand, checked by the same oracles as the seeds.
+
+#include "oracles.h"
+
+#include <gtest/gtest.h>
+
+using namespace yalta;
+
+namespace {
+
+gen::CaseReport check(const char *plan, const char *script, std::map<std::string, char> kinds) {
+    gen::GeneratedCase c;
+    c.plan = plan;
+    c.script = script;
+    c.kinds = std::move(kinds);
+    gen::CaseOptions options;
+    options.mutations = 0;
+    return gen::checkCase(c, options);
+}
+
+} // namespace
+
+// Seed 220: the group {a, w, b} is fixed when the par starts (semantics.md §4); after a
+// has left, b (armed) must still start with w, also in a run resumed from a checkpoint
+// written then (§8).
+TEST(GeneratedFaults, aWithGroupJoinedThroughAMemberThatLeftSurvivesACheckpoint) {
+    gen::CaseReport r = check(R"((class step (kind atomic))
+(class watch (kind continuous))
+(action a step)
+(action w watch)
+(action b step)
+(sync G (with a w) (with b a))
+(plan p (params) (seq (par G (seq (act ActAtom a)) (seq (act ActCont w)) (seq (act ActAtom b)))))
+)",
+                              R"(on Qact(a, pre) send Ract(a, nok) times 1
+on Qalarm(a, pre) after 1 send Ract(a, terminate)
+on Qact(w, pre) send Ract(w, nok) times 1
+on Qalarm(w, pre) after 2 send Ract(w, redo)
+on Qact(*, pre) send Ract($1, ok)
+on Qact(*, start) after 1 send Ract($1, end)
+)",
+                              {{"a", 'a'}, {"w", 'c'}, {"b", 'a'}});
+    EXPECT_EQ(r.outcome, "completed");
+    EXPECT_TRUE(r.faults.empty()) << gen::reproducer(r);
+}
