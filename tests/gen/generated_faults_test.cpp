@@ -44,3 +44,26 @@ on Qact(*, start) after 1 send Ract($1, end)
     EXPECT_EQ(r.outcome, "completed");
     EXPECT_TRUE(r.faults.empty()) << gen::reproducer(r);
 }
+
+// Seed 15: after an exact resume, the inner loop's body not run in the outer loop's
+// second iteration is `skipped`, as in the uninterrupted run (semantics.md §7, §8): the
+// resumed run's checkpoint one step on is the whole run's.
+TEST(GeneratedFaults, aNestedLoopsBodyStatusIsTheSameAfterAResume) {
+    gen::CaseReport r = check(R"((condition c (= 1 1))
+(condition d (= 1 1))
+(class step (kind atomic))
+(action a step)
+(action b step)
+(plan p (params) (seq (tq (condition c) (seq (act ActAtom a) (tq (condition d) (seq (act ActAtom b)))))))
+)",
+                              R"(on Qcond(c) send Rcond(c, ok) times 2
+on Qcond(c) send Rcond(c, nok)
+on Qcond(d) send Rcond(d, ok) times 1
+on Qcond(d) send Rcond(d, nok)
+on Qact(*, pre) send Ract($1, ok)
+on Qact(*, start) after 1 send Ract($1, end)
+)",
+                              {{"a", 'a'}, {"b", 'a'}});
+    EXPECT_EQ(r.outcome, "completed");
+    EXPECT_TRUE(r.faults.empty()) << gen::reproducer(r);
+}

@@ -201,6 +201,7 @@ private:
                 stops.push_back(k);
         else
             stops = {0, steps / 2, steps};
+        std::map<long long, CaseRun> heads;
         for (long long k : stops) {
             RunRequest first = requestFor(m_case);
             first.stopAtStep = k;
@@ -235,6 +236,28 @@ private:
             if (!why.empty()) {
                 fault("resume", "stopped after step " + std::to_string(k) + " and resumed: " + why
                                     + "\n--- checkpoint\n" + head.checkpoint);
+                return;
+            }
+            heads[k] = head;
+        }
+        // A checkpoint written by the resumed run, one step on, is the one the whole run
+        // writes there (and its world file too).
+        for (const auto &[k, head] : heads) {
+            auto next = heads.find(k + 1);
+            if (next == heads.end())
+                continue;
+            RunRequest again = requestFor(m_case);
+            again.plan = head.checkpoint;
+            again.worldText = head.world;
+            again.stopAtStep = k + 1;
+            again.wantCheckpoint = true;
+            CaseRun twice = runCase(again);
+            if (twice.checkpoint != next->second.checkpoint || twice.world != next->second.world) {
+                fault("resume", "resumed after step " + std::to_string(k)
+                                    + " and stopped after step " + std::to_string(k + 1)
+                                    + ", the checkpoint is not the whole run's: "
+                                    + firstDifference(next->second.checkpoint + next->second.world,
+                                                      twice.checkpoint + twice.world));
                 return;
             }
         }

@@ -244,13 +244,17 @@ public:
         c.seed = seed;
         c.kind = CaseKind::Symbolic;
         Term root = seq(0);
-        c.plan = "(yalta 1)\n(relation done 1)\n(event go \"go\")\n"
-                 "(condition fait0 (done \"f0\"))\n(condition fait1 (done \"f1\"))\n"
-                 "(condition pas0 (not (done \"f0\")))\n"
-                 "(class marque (kind atomic) (params f) (effects (add (done f))))\n"
-                 "(class efface (kind atomic) (params f) (effects (del (done f))))\n"
-                 "(class pas (kind atomic) (pre (free \"bras1\")))\n"
-                 "(relation free 1)\n";
+        c.plan =
+            "(yalta 1)\n(relation done 1)\n(event go \"go\")\n"
+            "(condition fait0 (done \"f0\"))\n(condition fait1 (done \"f1\"))\n"
+            "(condition pas0 (not (done \"f0\")))\n"
+            "(class marque (kind atomic) (params f) (effects (add (done f))))\n"
+            "(class efface (kind atomic) (params f) (effects (del (done f))))\n"
+            "(class pas (kind atomic) (pre (free \"bras1\")))\n"
+            "(class groupe (kind composite) (params f)\n"
+            "  (action g1 marque (f f)) (action g2 pas)\n"
+            "  (body (seq (act ActAtom g1) (par none (seq (act ActAtom g2)) (seq nothing)))))\n"
+            "(relation free 1)\n";
         for (const std::string &d : m_decls)
             c.plan += d + "\n";
         c.plan += "(plan symbolique (params) " + termText(root) + ")\n";
@@ -265,9 +269,20 @@ public:
 
 private:
     Term action() {
-        static const std::vector<std::string> classes = {"marque", "efface", "pas"};
+        static const std::vector<std::string> classes = {"marque", "efface", "pas", "groupe"};
         const std::string &cls = m_rng.pick(classes);
         std::string name = "s" + std::to_string(m_count++);
+        if (cls == "groupe") {
+            m_decls.push_back("(action " + name + " groupe (f \"f1\"))");
+            m_kinds[name] = 'm';
+            m_kinds[name + ".g1"] = 'a';
+            m_kinds[name + ".g2"] = 'a';
+            Term t;
+            t.kind = Term::Kind::Act;
+            t.name = name;
+            t.actType = "ActComp";
+            return t;
+        }
         m_decls.push_back(
             "(action " + name + " " + cls
             + (cls == "pas" ? "" : " (f \"f" + std::to_string(m_rng.range(0, 1)) + "\")") + ")");
@@ -304,8 +319,12 @@ private:
             } else {
                 t.kind = Term::Kind::Tq; // runs while f0 is not done: its body marks it
                 t.guards = {"pas0"};
-                Term mark = action();
-                m_decls.back() = "(action " + mark.name + " marque (f \"f0\"))";
+                Term mark;
+                mark.kind = Term::Kind::Act;
+                mark.name = "s" + std::to_string(m_count++);
+                mark.actType = "ActAtom";
+                m_kinds[mark.name] = 'a';
+                m_decls.push_back("(action " + mark.name + " marque (f \"f0\"))");
                 t.children = {Term::seq({mark})};
             }
             out.push_back(t);
