@@ -262,7 +262,7 @@ public:
             c.script += "on Qalt(" + std::to_string(a) + ") send Ralt(" + std::to_string(a) + ", "
                         + std::to_string(m_rng.range(1, 2)) + ")\n";
         if (m_event)
-            c.script += "at 0 send Revent(go)\n";
+            c.script += "at 1 send Revent(go)\n";
         c.kinds = m_kinds;
         return c;
     }

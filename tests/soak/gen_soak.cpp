@@ -2,10 +2,11 @@
 // and prints the counts: plans, steps, checkpoints resumed, faults by oracle, and each
 // failing seed's reproducer (to stderr, or to --out FILE).
 //
-//   yalta_gen_soak [--seeds N] [--from S] [--quick] [--out FILE] [--trace]
+//   yalta_gen_soak [--seeds N] [--from S] [--quick] [--out FILE] [--trace] [--write DIR]
 //
 // --quick resumes at three steps of each run instead of every one; --trace prints each
-// seed's uninterrupted trace after its reproducer. Exit 1 if a seed failed.
+// seed's uninterrupted trace after its reproducer; --write DIR writes each seed's plan and
+// script as DIR/SEED.yalta and DIR/SEED.env, for `yalta`. Exit 1 if a seed failed.
 
 #include "case_runner.h"
 #include "oracles.h"
@@ -25,6 +26,7 @@ int main(int argc, char **argv) {
     std::string outPath;
     gen::CaseOptions options;
     bool showTrace = false;
+    std::string writeDir;
     for (int i = 1; i < argc; ++i) {
         std::string arg = argv[i];
         if (arg == "--seeds" && i + 1 < argc)
@@ -37,6 +39,8 @@ int main(int argc, char **argv) {
             options.resumeEveryStep = false;
         else if (arg == "--trace")
             showTrace = true;
+        else if (arg == "--write" && i + 1 < argc)
+            writeDir = argv[++i];
         else {
             std::cerr << "usage: yalta_gen_soak [--seeds N] [--from S] [--quick] [--out FILE] "
                          "[--trace]\n";
@@ -59,6 +63,11 @@ int main(int argc, char **argv) {
         resumed += r.resumed;
         ++byKind[gen::caseKindName(r.generated.kind)];
         ++outcomes[r.outcome];
+        if (!writeDir.empty()) {
+            std::string base = writeDir + "/" + std::to_string(seed);
+            std::ofstream(base + ".yalta") << r.generated.plan;
+            std::ofstream(base + ".env") << r.generated.script;
+        }
         if (showTrace)
             out << "==== TRACE seed " << seed << "\n"
                 << gen::reproducer(r) << gen::runCase(gen::requestFor(r.generated)).trace;
