@@ -5,6 +5,7 @@
 
 #include "case_runner.h"
 #include "control/embedded_run.h"
+#include "control/trace_replay.h"
 #include "gen_random.h"
 #include "lang/analysis.h"
 #include "lang/printer.h"
@@ -99,6 +100,7 @@ public:
             fault("trace", *bad);
         for (const auto &[oracle, what] : checkProtocol(m_case, full.trace))
             fault(oracle, what);
+        checkReplay(full);
         checkResume(full);
         checkSilentInputs(full);
         if (m_case.kind == CaseKind::Symbolic)
@@ -186,6 +188,19 @@ private:
                         return;
                     }
         }
+    }
+
+    // The studio's replay (gui.md §3) re-runs the trace's inputs through a fresh
+    // interpreter: it must accept the trace the run wrote, and end the same way.
+    void checkReplay(const CaseRun &full) {
+        lang::Analysis a = lang::analyze(m_case.plan);
+        Result<control::TraceReplay> replay =
+            control::TraceReplay::load(std::make_shared<lang::Program>(a.program), full.trace);
+        if (!replay)
+            fault("replay", "the replay refuses the run's trace: " + replay.error());
+        else if (replay.value().outcome() != control::outcomeName(full.result.outcome))
+            fault("replay", "the replay ends '" + replay.value().outcome() + "', the run '"
+                                + control::outcomeName(full.result.outcome) + "'");
     }
 
     // Stopped after step k and resumed from its checkpoint with the same script (and the
@@ -342,6 +357,7 @@ const std::vector<std::string> &oracleNames() {
                                                    "check-mutation",
                                                    "run",
                                                    "determinism",
+                                                   "replay",
                                                    "trace",
                                                    "protocol:start",
                                                    "protocol:gamma",
