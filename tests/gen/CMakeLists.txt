@@ -18,7 +18,16 @@ add_library(yalta_gen STATIC
 target_include_directories(yalta_gen PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(yalta_gen PUBLIC yalta::core PRIVATE yalta::warnings)
 
+# A few hundred seeds, each resumed at every step: some 10 s here; under ASan+UBSan (about
+# thirty times slower) fewer, to stay within a minute.
+if(YALTA_SANITIZE)
+    set(YALTA_GEN_CI_SEEDS 50)
+else()
+    set(YALTA_GEN_CI_SEEDS 300)
+endif()
 add_executable(yalta_generated_plan_tests generated_plans_test.cpp generated_faults_test.cpp)
+target_compile_definitions(yalta_generated_plan_tests PRIVATE
+    YALTA_GEN_CI_SEEDS=${YALTA_GEN_CI_SEEDS})
 target_link_libraries(yalta_generated_plan_tests PRIVATE yalta_gen yalta::warnings
                       GTest::gtest GTest::gtest_main)
 gtest_discover_tests(yalta_generated_plan_tests PROPERTIES LABELS core DISCOVERY_TIMEOUT 60)

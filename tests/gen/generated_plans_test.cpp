@@ -32,14 +32,14 @@ TEST_P(GeneratedPlan, everyOracleHolds) {
 
 INSTANTIATE_TEST_SUITE_P(Seeds, GeneratedPlan, testing::Range(1, YALTA_GEN_CI_SEEDS + 1), seedName);
 
-// The generator itself: the same seed gives the same case, and the seeds reach every
-// construct of the language and every kind of case.
+// The generator itself: the same seed gives the same case, and the first 300 seeds reach
+// every construct of the language and every kind of answer.
 TEST(PlanGenerator, isDeterministicAndCoversTheLanguage) {
     EXPECT_EQ(gen::generateCase(42).plan, gen::generateCase(42).plan);
     EXPECT_EQ(gen::generateCase(42).script, gen::generateCase(42).script);
     std::string all;
     std::string scripts;
-    for (int seed = 1; seed <= YALTA_GEN_CI_SEEDS; ++seed) {
+    for (int seed = 1; seed <= 300; ++seed) {
         gen::GeneratedCase c = gen::generateCase(static_cast<std::uint64_t>(seed));
         all += c.plan;
         scripts += c.script;

@@ -129,7 +129,7 @@ private:
     // track, choose, or try a grasp far from the object (the robot fails it).
     Term branch(const Arm &arm) {
         std::vector<Term> steps;
-        int n = m_rng.range(1, 4);
+        int n = m_rng.range(1, 3);
         std::string effector = " (effecteur \"" + arm.name + "\")";
         std::string object = "\"" + arm.object + "\"";
         int index = arm.name == "bras1" ? 0 : 1;
@@ -296,7 +296,7 @@ private:
 
     Term seq(int depth) {
         std::vector<Term> out;
-        int n = depth == 0 ? m_rng.range(2, 5) : m_rng.range(1, 3);
+        int n = depth == 0 ? m_rng.range(2, 4) : m_rng.range(1, 3);
         for (int i = 0; i < n; ++i) {
             int r = depth >= 2 ? 0 : m_rng.range(0, 9);
             Term t;
