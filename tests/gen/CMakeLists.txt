@@ -4,10 +4,14 @@
 add_library(yalta_gen STATIC
     gen_random.h
     generated_case.h
+    generated_case.cpp
     term.h
     term.cpp
     scripted_generator.cpp
+    generated_script.h
+    generated_script.cpp
     world_generator.cpp
+    symbolic_generator.cpp
     case_runner.h
     case_runner.cpp
     trace_oracles.h
