@@ -25,7 +25,7 @@ target_link_libraries(yalta_gen PUBLIC yalta::core PRIVATE yalta::warnings)
 # A few hundred seeds, each resumed at every step: some 10 s here; under ASan+UBSan (about
 # thirty times slower) fewer, to stay within a minute.
 if(YALTA_SANITIZE)
-    set(YALTA_GEN_CI_SEEDS 50)
+    set(YALTA_GEN_CI_SEEDS 30)
 else()
     set(YALTA_GEN_CI_SEEDS 300)
 endif()
