@@ -22,8 +22,8 @@ add_library(yalta_gen STATIC
 target_include_directories(yalta_gen PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(yalta_gen PUBLIC yalta::core PRIVATE yalta::warnings)
 
-# A few hundred seeds, each resumed at every step: some 10 s here; under ASan+UBSan (about
-# thirty times slower) fewer, to stay within a minute.
+# A few hundred seeds, each resumed at every step: some 10 s of CPU; under ASan+UBSan a
+# seed costs about a second of CPU, so fewer there, to stay well within a minute.
 if(YALTA_SANITIZE)
     set(YALTA_GEN_CI_SEEDS 30)
 else()

@@ -9,8 +9,12 @@ using namespace yalta;
 
 namespace {
 
-gen::CaseReport check(const char *plan, const char *script, std::map<std::string, char> kinds) {
+gen::CaseReport check(const char *plan,
+                      const char *script,
+                      std::map<std::string, char> kinds,
+                      gen::CaseKind kind = gen::CaseKind::Scripted) {
     gen::GeneratedCase c;
+    c.kind = kind;
     c.plan = plan;
     c.script = script;
     c.kinds = std::move(kinds);
@@ -64,6 +68,23 @@ on Qact(*, pre) send Ract($1, ok)
 on Qact(*, start) after 1 send Ract($1, end)
 )",
                               {{"a", 'a'}, {"b", 'a'}});
+    EXPECT_EQ(r.outcome, "completed");
+    EXPECT_TRUE(r.faults.empty()) << gen::reproducer(r);
+}
+
+// Seeds 1032, 1342 (and eight more of 20,000): an operator's stop from the script, in the
+// embedded world, halts the motion on the robot (semantics.md §10 "Stop, then redo"):
+// redo restarts it, never refused as "already running", and no `late` while trapped.
+TEST(GeneratedFaults, aScriptedStopHaltsTheActionOnTheRobotSoRedoRestartsIt) {
+    gen::CaseReport r = check(R"((class aller (kind atomic) (params effecteur ou) (duration 0.5 20)
+  (primitive move (effector effecteur) (target ou)))
+(action x aller (effecteur "bras2") (ou (vec 0.5 0.3 0.05)))
+(plan p (params) (seq (act ActAtom x)))
+)",
+                              R"(at 1 send Ract(x, stop)
+on Qalarm(x, interrupt) after 0.5 send Ract(x, redo)
+)",
+                              {{"x", 'a'}}, gen::CaseKind::World);
     EXPECT_EQ(r.outcome, "completed");
     EXPECT_TRUE(r.faults.empty()) << gen::reproducer(r);
 }
