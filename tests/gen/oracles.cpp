@@ -103,6 +103,7 @@ public:
         checkReplay(full);
         checkResume(full);
         checkSilentInputs(full);
+        checkRecovery(full);
         if (m_case.kind == CaseKind::Symbolic)
             checkSimulation(full);
         return m_report;
@@ -278,6 +279,28 @@ private:
         }
     }
 
+    // Recovery (semantics.md §8): the checkpoint of the run's middle step, continued
+    // without its script, recovers (every waiting node asks again) into a valid trace.
+    void checkRecovery(const CaseRun &full) {
+        auto middle = m_checkpoints.find(full.result.step / 2);
+        if (middle == m_checkpoints.end() || m_case.kind != CaseKind::Scripted)
+            return; // a world run recovers only with another world file: not generated
+        GeneratedCase alone = m_case;
+        alone.script = "";
+        RunRequest r = requestFor(alone);
+        r.plan = middle->second;
+        CaseRun rest = runCase(r);
+        if (rest.result.outcome == control::Outcome::BadCheckpoint || !rest.error.empty())
+            fault("recovery", "the checkpoint after step " + std::to_string(middle->first)
+                                  + " is refused without its script: " + rest.result.error
+                                  + rest.error);
+        else if (!rest.result.recovered)
+            fault("recovery", "continued without its script, the checkpoint after step "
+                                  + std::to_string(middle->first) + " did not recover");
+        else if (auto bad = checkTraceShape(alone, rest.trace))
+            fault("recovery", "the recovered run's trace: " + *bad);
+    }
+
     // Every input either changes something or is ignored with a reason: a reaction that
     // consumed inputs and emitted nothing must have changed the plan's state.
     void checkSilentInputs(const CaseRun &full) {
@@ -369,6 +392,7 @@ const std::vector<std::string> &oracleNames() {
                                                    "resume",
                                                    "checkpoint-check",
                                                    "ignored-input",
+                                                   "recovery",
                                                    "sim-vs-run"};
     return names;
 }
