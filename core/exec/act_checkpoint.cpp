@@ -68,8 +68,9 @@ lang::Node ActRunner::residual(CheckpointOut &out) const {
     } else if (m_state != State::Nil && m_state != State::Delay) {
         out.attribute(id(), formExpr("params", {paramsExpr(m_params)}));
     }
-    bool trapped = m_state == State::Trap
-                   || (reading && (m_readingFor == Purpose::Back || m_readingFor == Purpose::Launch));
+    bool trapped =
+        m_state == State::Trap
+        || (reading && (m_readingFor == Purpose::Back || m_readingFor == Purpose::Launch));
     if (trapped) {
         std::vector<SExpr> trap{symbolExpr(m_trapped == Trapped::ByStop ? "interrupt" : "pre")};
         if (m_trapReason)
@@ -122,8 +123,10 @@ bool ActRunner::restoreReading(CheckpointIn &in) {
             if (reading->items[1].text == kPurposeNames[p])
                 purpose = p;
     if (purpose < 0 || readingTermState(purpose) != m_node.state) {
-        in.fail(nodePlace(m_node) + "expected (reading start|effet|back|launch) that fits the "
-                                    "action's state " + lang::stateName(m_node.state));
+        in.fail(nodePlace(m_node)
+                + "expected (reading start|effet|back|launch) that fits the "
+                  "action's state "
+                + lang::stateName(m_node.state));
         return true;
     }
     if (purpose >= 3)

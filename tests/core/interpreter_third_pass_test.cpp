@@ -52,9 +52,9 @@ TEST(ThirdPass, ActCont3_theStartAndItsEffetShareOneRead) {
     run.react();
     run.react("Rval(x.side, left)");
     EXPECT_EQ(run.react("Ract(t, ok)"), Texts{"Qval(x.side)"});
-    EXPECT_EQ(run.react("Rval(x.side, right)"),
-              (Texts{"Qact(t, start, {who: right})", "Qact(t, effet, {who: right})",
-                     "Qact(t, end)"}));
+    EXPECT_EQ(
+        run.react("Rval(x.side, right)"),
+        (Texts{"Qact(t, start, {who: right})", "Qact(t, effet, {who: right})", "Qact(t, end)"}));
 }
 
 TEST(ThirdPass, ActAtom10_terminateEvaluatesTheParametersAndTrapsAgainIfTheyFail) {
@@ -88,8 +88,8 @@ TEST(ThirdPass, Par6_aContinuousActionLaunchedByTwoIterationsIsStoppedOnce) {
 // the next instruction of its sequence fires in phase 2, after what phase 1 emitted for
 // the nodes behind it in term order.
 TEST(ThirdPass, Seq2_theNextInstructionFiresInPhase2AfterTheLastRvalsSignal) {
-    PlanRun run(planOf(kReader,
-                       "(seq (par none (seq (act ActAtom a) (act ActAtom c)) (seq (act ActAtom b))))"));
+    PlanRun run(planOf(
+        kReader, "(seq (par none (seq (act ActAtom a) (act ActAtom c)) (seq (act ActAtom b))))"));
     EXPECT_EQ(run.react(), (Texts{"Qval(x.side)", "Qact(b, pre, {who: b})"}));
     run.react("Rval(x.side, left)");
     run.react("Ract(a, ok)");
