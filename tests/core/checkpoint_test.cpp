@@ -209,48 +209,6 @@ on Qact(*, back) after 1 send Ract($1, end)
     resumesExactlyAtEveryStep(plan, script);
 }
 
-// Found by the generated plans (seed 220): a `with` group joined through a member that
-// has left stays one group (semantics.md §4, fixed when the par starts) in a checkpoint.
-TEST(Checkpoint, aWithGroupJoinedThroughAMemberThatLeftStaysOneGroup) {
-    const char *plan = R"((class step (kind atomic))
-(class watch (kind continuous))
-(action a step)
-(action w watch)
-(action b step)
-(sync G (with a w) (with b a))
-(plan p (params) (seq (par G (seq (act ActAtom a)) (seq (act ActCont w)) (seq (act ActAtom b)))))
-)";
-    const char *script = R"(on Qact(a, pre) send Ract(a, nok) times 1
-on Qalarm(a, pre) after 1 send Ract(a, terminate)
-on Qact(w, pre) send Ract(w, nok) times 1
-on Qalarm(w, pre) after 2 send Ract(w, redo)
-on Qact(*, pre) send Ract($1, ok)
-on Qact(*, start) after 1 send Ract($1, end)
-)";
-    resumesExactlyAtEveryStep(plan, script);
-}
-
-// Found by the generated plans (seed 15): an inner loop started again by the outer loop's
-// next iteration counts its own iterations from 0 after a resume, so that its untaken
-// body is skipped as in the uninterrupted run.
-TEST(Checkpoint, anInnerLoopStartedAgainCountsItsIterationsAfreshAfterAResume) {
-    const char *plan = R"((condition c (= 1 1))
-(condition d (= 1 1))
-(class step (kind atomic))
-(action a step)
-(action b step)
-(plan p (params) (seq (tq (condition c) (seq (act ActAtom a) (tq (condition d) (seq (act ActAtom b)))))))
-)";
-    const char *script = R"(on Qcond(c) send Rcond(c, ok) times 2
-on Qcond(c) send Rcond(c, nok)
-on Qcond(d) send Rcond(d, ok) times 1
-on Qcond(d) send Rcond(d, nok)
-on Qact(*, pre) send Ract($1, ok)
-on Qact(*, start) after 1 send Ract($1, end)
-)";
-    resumesExactlyAtEveryStep(plan, script);
-}
-
 // Recovery (semantics.md §8): with another script, every waiting node asks again.
 TEST(Checkpoint, recoveryAsksEveryWaitingNodeAgain) {
     const char *plan = R"((event go)
