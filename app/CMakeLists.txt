@@ -1,3 +1,17 @@
+# yalta_help: what yalta and yalta-studio say about themselves, the one source of their
+# --help, man pages and bash completions; yalta_help_tool writes the latter two at build time.
+add_library(yalta_help STATIC
+    help/program_help.cpp
+    help/help_text.cpp
+    help/man_page.cpp
+    help/bash_completion.cpp
+)
+add_library(yalta::help ALIAS yalta_help)
+target_include_directories(yalta_help PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(yalta_help PRIVATE yalta::warnings)
+add_executable(yalta_help_tool help/help_tool.cpp)
+target_link_libraries(yalta_help_tool PRIVATE yalta::help yalta::warnings)
+
 # yalta: the headless tool; it links the core alone. Its commands live in a library so
 # that the tests can run them in-process.
 add_library(yalta_cli STATIC
@@ -10,7 +24,7 @@ add_library(yalta_cli STATIC
 )
 add_library(yalta::cli ALIAS yalta_cli)
 target_include_directories(yalta_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(yalta_cli PUBLIC yalta::core PRIVATE yalta::warnings)
+target_link_libraries(yalta_cli PUBLIC yalta::core yalta::help PRIVATE yalta::warnings)
 
 add_executable(yalta cli/main.cpp)
 target_link_libraries(yalta PRIVATE yalta::cli yalta::warnings)

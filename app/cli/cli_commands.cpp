@@ -3,6 +3,7 @@
 #include "cli/dot_writer.h"
 #include "cli/run_command.h"
 #include "cli/simulate_command.h"
+#include "help/help_text.h"
 #include "lang/analysis.h"
 #include "lang/parser.h"
 #include "lang/printer.h"
@@ -14,34 +15,16 @@ namespace yalta::cli {
 
 namespace {
 
-const char *const kUsage = "usage: yalta check FILE... | fmt [--check|-i] FILE | graph FILE"
-                           " | run FILE --no-world [--script S] ... | simulate FILE [--explore] ..."
-                           " | --help | --version";
+// The one-line reminder after a usage error; `yalta --help` has the rest.
+const char *const kUsage = "usage: yalta check|fmt|graph|run|simulate ... (yalta --help, yalta "
+                           "COMMAND --help)";
 
-const char *const kHelp =
-    R"(yalta - the headless YALTA tool (plans for computer-assisted teleoperation)
-
-usage:
-  yalta check FILE...          parse and check plans; diagnostics on stderr
-  yalta fmt FILE               print the canonical text on stdout
-  yalta fmt --check FILE       exit 1 if FILE is not in canonical form
-  yalta fmt -i FILE            rewrite FILE in canonical form (atomically)
-  yalta graph FILE             every par's synchronisation graph, in Graphviz DOT
-  yalta run FILE --no-world [--script S] [--trace T.jsonl] [--max-steps N] [--max-time SECONDS]
-                               run the plan against an environment script; the JSONL
-                               trace on stdout (or T); exit 3 if it does not complete
-  yalta simulate FILE [--world W.json] [--script S] [--durations min|mid|max]
-                      [--json OUT] [--csv OUT] [--svg OUT] [--explore [--budget N]]
-                      [--max-steps N] [--max-time SECONDS]
-                               temporal simulation against the symbolic world: the JSON
-                               on stdout (or OUT); --explore searches the alternatives and
-                               duration bounds for a good execution; exit 3 if none
-  yalta --help | --version
-
-exit status: 0 success, 1 errors in a file, 2 usage error, 3 (run) not completed,
-(simulate) no good execution.
-(The embedded world and checkpoints arrive with their issues.)
-)";
+bool asksForHelp(const std::vector<std::string> &args) {
+    for (const std::string &arg : args)
+        if (arg == "--help" || arg == "-h")
+            return true;
+    return false;
+}
 
 int usageError(std::ostream &err, const std::string &message) {
     err << "yalta: " << message << "\n" << kUsage << "\n";
@@ -154,8 +137,17 @@ int runYalta(const std::vector<std::string> &args, std::ostream &out, std::ostre
         return usageError(err, "no command given");
     const std::string &command = args.front();
     std::vector<std::string> rest(args.begin() + 1, args.end());
+    const help::ProgramHelp &yalta = help::yaltaHelp();
     if (command == "--help" || command == "-h" || command == "help") {
-        out << kHelp;
+        const help::CommandHelp *topic = rest.empty() ? nullptr : help::findCommand(yalta, rest[0]);
+        if (!rest.empty() && !topic)
+            return usageError(err, "no help on '" + rest[0] + "': not a command");
+        out << (topic ? help::commandHelpText(yalta, *topic) : help::programHelpText(yalta));
+        return kExitOk;
+    }
+    if (const help::CommandHelp *known = help::findCommand(yalta, command);
+        known && asksForHelp(rest)) {
+        out << help::commandHelpText(yalta, *known);
         return kExitOk;
     }
     if (command == "--version") {

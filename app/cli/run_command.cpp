@@ -7,6 +7,7 @@
 #include "control/environment_script.h"
 #include "control/scripted_run.h"
 #include "control/world_checkpoint.h"
+#include "help/help_text.h"
 #include "lang/analysis.h"
 #include "lang/printer.h"
 #include "util/files.h"
@@ -30,10 +31,8 @@ struct RunOptions {
 };
 
 int usage(std::ostream &err, const std::string &message) {
-    err << "yalta: " << message << "\n"
-        << "usage: yalta run FILE [--world W.json | --no-world] [--script S] [--trace T.jsonl]\n"
-           "                [--max-steps N] [--max-time SECONDS]\n"
-           "                [--checkpoint C.yalta [--stop-at-step N]]\n";
+    const help::ProgramHelp &yalta = help::yaltaHelp();
+    err << "yalta: " << message << "\n" << help::usageText(yalta, *help::findCommand(yalta, "run"));
     return kExitUsage;
 }
 

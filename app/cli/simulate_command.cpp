@@ -3,6 +3,7 @@
 #include "cli/cli_arguments.h"
 #include "cli/cli_commands.h"
 #include "cli/cli_inputs.h"
+#include "help/help_text.h"
 #include "lang/analysis.h"
 #include "sim/explorer.h"
 #include "sim/simulation_csv.h"
@@ -30,10 +31,9 @@ struct SimulateOptions {
 };
 
 int usage(std::ostream &err, const std::string &message) {
+    const help::ProgramHelp &yalta = help::yaltaHelp();
     err << "yalta: " << message << "\n"
-        << "usage: yalta simulate FILE [--world W.json] [--script S] [--durations min|mid|max]\n"
-           "                     [--json OUT] [--csv OUT] [--svg OUT] [--explore [--budget N]]\n"
-           "                     [--max-steps N] [--max-time SECONDS]\n";
+        << help::usageText(yalta, *help::findCommand(yalta, "simulate"));
     return kExitUsage;
 }
 

@@ -1,5 +1,7 @@
 #include "app/studio/studio_options.h"
 
+#include "help/help_text.h"
+
 #include <optional>
 
 namespace yalta::studio {
@@ -78,30 +80,14 @@ Result<StudioOptions> parseStudioOptions(const std::vector<std::string> &args) {
 }
 
 std::string studioUsage() {
-    return "Usage: yalta-studio [--run] [--world W.json] [--script S] [--screenshot OUT.png] "
-           "[--replay T.jsonl] [FILE]";
+    const help::ProgramHelp &studio = help::studioHelpTable();
+    std::string usage = help::usageText(studio, studio.commands.front());
+    usage.pop_back(); // one line, without its newline
+    return usage;
 }
 
 std::string studioHelp() {
-    return studioUsage()
-           + "\n"
-             "\n"
-             "The YALTA plan editor and monitor: opens FILE (or an empty plan) in the editor.\n"
-             "\n"
-             "Options:\n"
-             "  --run               open FILE straight in Run mode (the monitor)\n"
-             "  --world W.json      initial knowledge base and world of Run mode\n"
-             "  --script S          environment script of Run mode, as for `yalta run`\n"
-             "  --replay T.jsonl    replay a trace of FILE written by `yalta run` on its diagram\n"
-             "                      (with --screenshot: as it is after the last reaction)\n"
-             "  --screenshot OUT.png\n"
-             "                      render the main window to OUT.png once laid out, and exit;\n"
-             "                      works without a display (QT_QPA_PLATFORM=offscreen)\n"
-             "  -h, --help          print this help and exit\n"
-             "  --version           print the version and exit\n"
-             "\n"
-             "Exit status: 0 success, 1 a file that cannot be read or written, 2 a usage "
-             "error.\n";
+    return help::programHelpText(help::studioHelpTable());
 }
 
 } // namespace yalta::studio

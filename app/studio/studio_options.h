@@ -26,7 +26,8 @@ struct StudioOptions {
 // printed before the usage line.
 Result<StudioOptions> parseStudioOptions(const std::vector<std::string> &args);
 
-std::string studioUsage(); // "Usage: yalta-studio ..." on one line
+// Both from the table that also makes the man page (app/help/program_help.cpp).
+std::string studioUsage(); // "usage: yalta-studio ..." on one line
 std::string studioHelp();  // the --help text
 
 } // namespace yalta::studio

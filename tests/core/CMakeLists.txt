@@ -7,6 +7,7 @@ add_executable(yalta_core_tests
     sync_graph_test.cpp
     golden_diagnostics_test.cpp
     cli_test.cpp
+    help_test.cpp
     run_input_files_test.cpp
     fuzz_corpus_test.cpp
     interpreter_rules_test.cpp
