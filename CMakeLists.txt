@@ -58,4 +58,5 @@ if(NOT YALTA_CORE_ONLY)
     add_subdirectory(simulation)
 endif()
 add_subdirectory(app)
+add_subdirectory(packaging) # install rules and the Debian packages
 add_subdirectory(tests)

@@ -10,6 +10,7 @@ packages=(
     libgtest-dev libgmock-dev libbenchmark-dev
     clang libclang-rt-14-dev
     xvfb xauth imagemagick
+    dpkg-dev file desktop-file-utils appstream lintian man-db
 )
 
 sudo=""
