@@ -78,8 +78,8 @@ std::string programHelpText(const ProgramHelp &program) {
     }
     text += "\n" + optionsText(program.options);
     text += "\nexit status:\n" + wrapText(program.exitStatus, 2);
-    text += "\n'" + program.name + " COMMAND --help' describes a command and its options; man "
-            + program.name + " has it all.\n";
+    text += "\n'" + program.name + " COMMAND --help' describes a command; man " + program.name
+            + " describes them all.\n";
     return text;
 }
 

@@ -49,8 +49,8 @@ CommandHelp graphCommand() {
 CommandHelp runCommand() {
     return {
         "run",
-        {"FILE [--world W.json | --no-world] [--script S] [--trace T.jsonl]",
-         "FILE ... [--max-steps N] [--max-time SECONDS]",
+        {"FILE [--world W.json | --no-world] [--script S]",
+         "FILE ... [--trace T.jsonl] [--max-steps N] [--max-time SECONDS]",
          "FILE ... [--checkpoint C.yalta [--stop-at-step N]]"},
         "execute a plan; the JSONL trace on stdout",
         "Executes the plan on a simulated clock, as fast as possible, and writes its JSON Lines "
@@ -84,8 +84,8 @@ CommandHelp runCommand() {
 
 CommandHelp simulateCommand() {
     return {"simulate",
-            {"FILE [--world W.json] [--script S] [--durations min|mid|max]",
-             "FILE ... [--json OUT] [--csv OUT] [--svg OUT] [--explore [--budget N]]",
+            {"FILE [--world W.json] [--script S]", "FILE ... [--durations min|mid|max]",
+             "FILE ... [--explore [--budget N]]", "FILE ... [--json OUT] [--csv OUT] [--svg OUT]",
              "FILE ... [--max-steps N] [--max-time SECONDS]"},
             "temporal simulation against the symbolic world",
             "Runs the plan's interpreter against a symbolic world (facts and effects only, no "

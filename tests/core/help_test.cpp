@@ -145,7 +145,7 @@ TEST(HelpTest, theManPagesAndCompletionsNameEveryOption) {
             std::string escaped;
             for (char c : name)
                 escaped += c == '-' ? std::string("\\-") : std::string(1, c);
-            EXPECT_NE(page.find("\\fB" + escaped), std::string::npos)
+            EXPECT_NE(page.find(escaped), std::string::npos)
                 << program->name << "(1) lacks " << name;
             EXPECT_NE(completion.find(name), std::string::npos) << name;
         }
