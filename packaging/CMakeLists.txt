@@ -51,6 +51,13 @@ endforeach()
 add_custom_target(yalta_package_docs ALL DEPENDS ${gen}/yalta/changelog.gz
                                                  ${gen}/yalta-studio/changelog.gz)
 
+# No RPATH: every library the programs link is a system one, and lintian refuses the
+# $ORIGIN one that qt_standard_project_setup() puts in CMAKE_INSTALL_RPATH.
+set_target_properties(yalta PROPERTIES INSTALL_RPATH "")
+if(TARGET yalta-studio)
+    set_target_properties(yalta-studio PROPERTIES INSTALL_RPATH "")
+endif()
+
 # yalta
 install(TARGETS yalta RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT cli)
 install(FILES ${gen}/yalta.1.gz DESTINATION ${CMAKE_INSTALL_MANDIR}/man1 COMPONENT cli)
@@ -105,21 +112,22 @@ set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 set(CPACK_DEBIAN_ENABLE_COMPONENT_DEPENDS ON)
 set(CPACK_DEBIAN_CLI_PACKAGE_NAME yalta)
 set(CPACK_DEBIAN_STUDIO_PACKAGE_NAME yalta-studio)
+# CPack indents the lines after the summary and turns an empty line into " .".
 set(CPACK_DEBIAN_CLI_DESCRIPTION
     "plans for computer-assisted teleoperation (command-line tool)
- YALTA is a graphical plan language for computer-assisted teleoperation
- (INRIA report RR-1258): sequences, parallel branches with synchronisation
- rules, conditionals, loops, operator alternatives, events and actions.
- .
- yalta checks, formats, draws, runs and simulates YALTA plans without a
- display, against a simulated robot and world or an environment script.
- Example plans are in /usr/share/yalta/plans.")
+YALTA is a graphical plan language for computer-assisted teleoperation
+(INRIA report RR-1258): sequences, parallel branches with synchronisation
+rules, conditionals, loops, operator alternatives, events and actions.
+
+yalta checks, formats, draws, runs and simulates YALTA plans without a
+display, against a simulated robot and world or an environment script.
+Example plans are in /usr/share/yalta/plans.")
 set(CPACK_DEBIAN_STUDIO_DESCRIPTION
     "plans for computer-assisted teleoperation (editor and monitor)
- YALTA is a graphical plan language for computer-assisted teleoperation
- (INRIA report RR-1258): sequences, parallel branches with synchronisation
- rules, conditionals, loops, operator alternatives, events and actions.
- .
- YALTA Studio draws and edits plans as diagrams, simulates them, and
- supervises their execution against a simulated robot and world.")
+YALTA is a graphical plan language for computer-assisted teleoperation
+(INRIA report RR-1258): sequences, parallel branches with synchronisation
+rules, conditionals, loops, operator alternatives, events and actions.
+
+YALTA Studio draws and edits plans as diagrams, simulates them, and
+supervises their execution against a simulated robot and world.")
 include(CPack)
