@@ -4,6 +4,7 @@
 
 #include <QListWidget>
 #include <QStyle>
+#include <algorithm>
 
 namespace yalta::editor {
 
@@ -35,7 +36,11 @@ void DiagnosticsDock::reload() {
     const QIcon errorIcon = style()->standardIcon(QStyle::SP_MessageBoxCritical);
     const QIcon warningIcon = style()->standardIcon(QStyle::SP_MessageBoxWarning);
     const std::string fileName = m_document->displayName().toStdString();
-    for (const lang::Diagnostic &diagnostic : m_document->diagnostics()) {
+    const lang::Diagnostics &all = m_document->diagnostics();
+    // Garbage can give tens of thousands: the first ones say what is wrong (issue 18).
+    const std::size_t shown = std::min(all.size(), kShownDiagnostics);
+    for (std::size_t i = 0; i < shown; ++i) {
+        const lang::Diagnostic &diagnostic = all[i];
         const bool error = diagnostic.severity == lang::Severity::Error;
         auto *item = new QListWidgetItem(
             error ? errorIcon : warningIcon,
@@ -48,6 +53,14 @@ void DiagnosticsDock::reload() {
         item->setToolTip(QString::fromStdString(lang::formatDiagnostic(fileName, diagnostic)));
         item->setData(LineRole, diagnostic.pos.line);
         item->setData(ColumnRole, diagnostic.pos.column);
+    }
+    if (all.size() > shown) {
+        auto *more = new QListWidgetItem(
+            tr("… and %1 more diagnostics (fix the first ones, or run yalta check)")
+                .arg(all.size() - shown),
+            m_list);
+        more->setData(LineRole, 0);
+        more->setFlags(Qt::ItemIsEnabled);
     }
 }
 

@@ -36,7 +36,8 @@ DiagramPane::DiagramPane(PlanDocument *document, QWidget *parent)
     layout->addWidget(m_view);
     connect(m_document, &PlanDocument::changed, this, &DiagramPane::reload);
     // The minimap sits in the view's bottom right corner, shown when the plan overflows.
-    m_view->installEventFilter(this);
+    // The viewport's own resize: the view's comes before the viewport has its new size.
+    m_view->viewport()->installEventFilter(this);
     connect(m_view, &diagram::DiagramView::zoomChanged, this, &DiagramPane::placeMinimap);
     connect(m_scene, &QGraphicsScene::sceneRectChanged, this, &DiagramPane::placeMinimap);
     reload();
@@ -54,7 +55,7 @@ void DiagramPane::reload() {
 }
 
 bool DiagramPane::eventFilter(QObject *watched, QEvent *event) {
-    if (watched == m_view && event->type() == QEvent::Resize)
+    if (watched == m_view->viewport() && event->type() == QEvent::Resize)
         placeMinimap();
     return QWidget::eventFilter(watched, event);
 }

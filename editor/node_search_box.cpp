@@ -8,8 +8,16 @@
 #include "editor/plan_document.h"
 
 #include <QAction>
+#include <algorithm>
 
 namespace yalta::editor {
+
+namespace {
+
+// Pixels a found box needs on screen for its name to be read.
+constexpr double kReadableWidth = 60.0;
+
+} // namespace
 
 NodeSearchBox::NodeSearchBox(PlanDocument *document,
                              diagram::DiagramScene *scene,
@@ -41,8 +49,12 @@ int NodeSearchBox::search(const QString &query) {
         m_document->program(), query.trimmed().toStdString(), commands::scopeOf(m_scene->rootId()));
     m_scene->selectIds(found);
     if (!found.empty())
-        if (const diagram::NodeItem *first = m_scene->nodeItem(found.front()))
-            m_view->ensureVisible(first->box().rect);
+        if (const diagram::NodeItem *first = m_scene->nodeItem(found.front())) {
+            // On a large plan at fit-all the node is a dot: come close enough to read it.
+            if (first->box().rect.width() * m_view->zoom() < kReadableWidth)
+                m_view->setZoom(std::max(m_view->zoom(), 1.0));
+            m_view->centerOn(first->box().rect.center());
+        }
     return static_cast<int>(found.size());
 }
 

@@ -1,6 +1,8 @@
 #include "editor/palette_dock.h"
 
+#include "editor/commands/add_declaration_command.h"
 #include "editor/commands/add_instance_command.h"
+#include "editor/commands/delete_node_command.h"
 #include "editor/commands/insert_at_command.h"
 #include "editor/commands/node_path.h"
 #include "editor/commands/term_insertion.h"
@@ -9,6 +11,7 @@
 #include "editor/drop_controller.h"
 #include "editor/palette_list.h"
 #include "editor/plan_document.h"
+#include "editor/plan_snippet.h"
 
 #include <QAction>
 #include <QGraphicsView>
@@ -261,9 +264,37 @@ bool PaletteDock::insert(const QString &entry) {
 
 bool PaletteDock::insertInto(const QString &entry, diagram::DiagramScene &scene) {
     const std::vector<std::string> selected = scene.selectedIds();
-    const std::optional<commands::InsertionTarget> target = commands::insertionAfter(
-        m_document->program(), scene.rootId(), selected.empty() ? std::string() : selected.back());
+    const std::string last = selected.empty() ? std::string() : selected.back();
+    // A selected `nothing` is a placeholder: the entry takes its place (issue 18).
+    const lang::Node *node = last.empty() ? nullptr : m_document->findNode(last);
+    const std::optional<commands::ChildPlace> place = commands::placeOf(last);
+    const lang::Node *parent = place ? m_document->findNode(place->parentId) : nullptr;
+    if (node && node->kind == lang::NodeKind::Nothing && parent
+        && parent->kind == lang::NodeKind::Seq) {
+        using Kind = commands::InsertionTarget::Kind;
+        if (parent->children.size() == 1)
+            return insertAt(entry, {Kind::Body, place->parentId, 0}, scene);
+        return insertAt(entry, {Kind::Instruction, place->parentId, place->index + 1}, scene, last);
+    }
+    const std::optional<commands::InsertionTarget> target =
+        commands::insertionAfter(m_document->program(), scene.rootId(), last);
     return target && insertAt(entry, *target, scene);
+}
+
+// A plan without conditions gives a new cond's first branch one of its own, true until
+// edited, so that the cond does not start with two `(condition T)` (a warning).
+void PaletteDock::declareFirstCondition(lang::Node &cond) {
+    std::optional<lang::Expr> truth = parseExpression("true");
+    if (!truth || cond.guards.empty())
+        return;
+    lang::Program fragment;
+    lang::ConditionDecl condition;
+    condition.name.text = "condition_1";
+    condition.expr = std::move(*truth);
+    fragment.conditions.push_back(std::move(condition));
+    m_document->undoStack()->push(new commands::AddDeclarationCommand(
+        m_document, commands::DeclarationKind::Condition, {}, std::move(fragment)));
+    cond.guards.front().condition.text = "condition_1";
 }
 
 bool PaletteDock::insertAt(const QString &entry, const commands::InsertionTarget &target) {
@@ -272,7 +303,8 @@ bool PaletteDock::insertAt(const QString &entry, const commands::InsertionTarget
 
 bool PaletteDock::insertAt(const QString &entry,
                            const commands::InsertionTarget &target,
-                           diagram::DiagramScene &scene) {
+                           diagram::DiagramScene &scene,
+                           const std::string &replacedId) {
     const lang::Program &program = m_document->program();
     const std::string targetScope = commands::scopeOf(target.containerId);
     const commands::AddressedTerm term(program, targetScope);
@@ -305,10 +337,19 @@ bool PaletteDock::insertAt(const QString &entry,
         node.name.text = name;
     } else {
         node = construct(name, program, *term.root());
+        if (node.kind == lang::NodeKind::Cond && program.conditions.empty())
+            declareFirstCondition(node);
     }
     std::vector<lang::Node> nodes;
     nodes.push_back(std::move(node));
     stack->push(new commands::InsertAtCommand(m_document, target, std::move(nodes)));
+    if (!replacedId.empty()) {
+        // The placeholder stands just before: the new instruction takes its id.
+        stack->push(new commands::DeleteNodeCommand(m_document, replacedId));
+        stack->endMacro();
+        scene.selectIds({replacedId});
+        return true;
+    }
     stack->endMacro();
     scene.selectIds({insertedId(target)});
     return true;

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "editor/commands/insertion_target.h"
+#include "lang/plan_node.h"
 
 #include <QDockWidget>
 #include <QPointer>
@@ -47,16 +48,19 @@ public:
     std::string scope() const;
 
     // Inserts the entry with this text ("par", "cond", ..., or a class name) in the active
-    // diagram, or in that scene; false when it shows no term or there is no such entry.
+    // diagram, or in that scene, after the selection, or in place of a selected `nothing`;
+    // false when it shows no term or there is no such entry.
     bool insert(const QString &entry);
     bool insertInto(const QString &entry, diagram::DiagramScene &scene);
     // Inserts the entry at a drop target (of the plan or of a class body: its id says) and
     // selects it in the active diagram, or in that scene; false when there is no such entry
     // or place.
     bool insertAt(const QString &entry, const commands::InsertionTarget &target);
+    // With a replaced id, the `nothing` just before the target goes in the same undo step.
     bool insertAt(const QString &entry,
                   const commands::InsertionTarget &target,
-                  diagram::DiagramScene &scene);
+                  diagram::DiagramScene &scene,
+                  const std::string &replacedId = {});
     // Accepts entries, and moves of nodes, dropped on this view of a diagram's scene (the
     // active one when none is given), until the view goes.
     DropController *acceptDropsOn(QGraphicsView *view, diagram::DiagramScene *scene = nullptr);
@@ -70,6 +74,7 @@ signals:
     void refused(const QString &reason);
 
 private:
+    void declareFirstCondition(lang::Node &cond);
     void reload();
     void reloadMenu();
     void activate(QListWidgetItem *item);

@@ -1,6 +1,7 @@
 #include "editor/diagram/diagram_view.h"
 
 #include <QMouseEvent>
+#include <QScrollBar>
 #include <QWheelEvent>
 #include <algorithm>
 #include <cmath>
@@ -76,27 +77,40 @@ void DiagramView::wheelEvent(QWheelEvent *event) {
     event->accept();
 }
 
-// The middle button pans whatever is under it; the left button selects.
+// The middle button pans whatever is under it, boxes included (issue 18): the view
+// scrolls itself and the scene never sees the button; the left button selects.
 void DiagramView::mousePressEvent(QMouseEvent *event) {
     if (event->button() != Qt::MiddleButton) {
         QGraphicsView::mousePressEvent(event);
         return;
     }
-    setDragMode(ScrollHandDrag);
-    QMouseEvent press(event->type(), event->position(), event->scenePosition(),
-                      event->globalPosition(), Qt::LeftButton, Qt::LeftButton, event->modifiers());
-    QGraphicsView::mousePressEvent(&press);
+    m_panning = true;
+    m_panFrom = event->position().toPoint();
+    viewport()->setCursor(Qt::ClosedHandCursor);
+    event->accept();
+}
+
+void DiagramView::mouseMoveEvent(QMouseEvent *event) {
+    if (!m_panning) {
+        QGraphicsView::mouseMoveEvent(event);
+        return;
+    }
+    const QPoint at = event->position().toPoint();
+    const QPoint delta = at - m_panFrom;
+    m_panFrom = at;
+    horizontalScrollBar()->setValue(horizontalScrollBar()->value() - delta.x());
+    verticalScrollBar()->setValue(verticalScrollBar()->value() - delta.y());
+    event->accept();
 }
 
 void DiagramView::mouseReleaseEvent(QMouseEvent *event) {
-    if (event->button() != Qt::MiddleButton) {
+    if (event->button() != Qt::MiddleButton || !m_panning) {
         QGraphicsView::mouseReleaseEvent(event);
         return;
     }
-    QMouseEvent release(event->type(), event->position(), event->scenePosition(),
-                        event->globalPosition(), Qt::LeftButton, Qt::NoButton, event->modifiers());
-    QGraphicsView::mouseReleaseEvent(&release);
-    setDragMode(RubberBandDrag);
+    m_panning = false;
+    viewport()->unsetCursor();
+    event->accept();
 }
 
 } // namespace yalta::editor::diagram

@@ -5,9 +5,9 @@
 namespace yalta::editor::diagram {
 
 // A view on a diagram scene: Ctrl+wheel zooms about the cursor, a plain wheel scrolls,
-// dragging the background pans, and fitToWindow() shows the whole plan. Zoom is kept
-// between kMinZoom and kMaxZoom so that a huge plan can still be seen whole. After
-// fitToWindow() the view keeps fitting as it is resized, until the user zooms.
+// dragging with the middle button pans (over boxes too: the scene never sees it), and fitToWindow()
+// shows the whole plan. Zoom is kept between kMinZoom and kMaxZoom so that a huge plan can still be
+// seen whole. After fitToWindow() the view keeps fitting as it is resized, until the user zooms.
 class DiagramView : public QGraphicsView {
     Q_OBJECT
 
@@ -29,6 +29,7 @@ signals:
 protected:
     void wheelEvent(QWheelEvent *event) override;
     void mousePressEvent(QMouseEvent *event) override;
+    void mouseMoveEvent(QMouseEvent *event) override;
     void mouseReleaseEvent(QMouseEvent *event) override;
     void resizeEvent(QResizeEvent *event) override;
 
@@ -37,6 +38,8 @@ private:
     void fit();
 
     bool m_keepFitting = false;
+    bool m_panning = false; // the middle button is down
+    QPoint m_panFrom;
 };
 
 } // namespace yalta::editor::diagram

@@ -27,6 +27,28 @@ int errorRow(const PlanDocument &document, const std::string &needle) {
     return -1;
 }
 
+// issue 18: 200 KB of garbage gave 86,971 rows; the first hundred say what is wrong.
+TEST(DiagnosticsDockTest, ShowsTheFirstHundredAndHowManyMore) {
+    test::PlanFiles files;
+    PlanDocument document;
+    DiagnosticsDock dock(&document);
+    auto *list = dock.findChild<QListWidget *>();
+    ASSERT_NE(list, nullptr);
+    std::string garbage;
+    for (int i = 0; i < 300; ++i)
+        garbage += "(relation r" + std::to_string(i) + " x)\n"; // each arity is no number
+    ASSERT_TRUE(document.load(files.write(QStringLiteral("junk.yalta"), garbage)).ok());
+    const std::size_t all = document.diagnostics().size();
+    ASSERT_GT(all, DiagnosticsDock::kShownDiagnostics);
+
+    ASSERT_EQ(list->count(), static_cast<int>(DiagnosticsDock::kShownDiagnostics) + 1);
+    EXPECT_EQ(list->item(0)->text(), expectedRow(document.diagnostics().front()));
+    const QString last = list->item(list->count() - 1)->text();
+    EXPECT_TRUE(last.contains(QString::number(all - DiagnosticsDock::kShownDiagnostics)))
+        << last.toStdString();
+    EXPECT_TRUE(last.contains(QStringLiteral("more")));
+}
+
 TEST(DiagnosticsDockTest, ListsEveryDiagnosticInOrder) {
     test::PlanFiles files;
     PlanDocument document;

@@ -13,6 +13,7 @@
 #include <QApplication>
 #include <QImage>
 #include <QLineEdit>
+#include <QMouseEvent>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QWheelEvent>
@@ -262,6 +263,77 @@ TEST(DiagramSceneTest, SearchFindsNodesByNameClassAndParameter) {
     EXPECT_EQ(pane.scene()->selectedIds(), std::vector<std::string>{"0.1.0.0.1.1.1.0"});
     EXPECT_EQ(pane.search(QStringLiteral("no such thing")), 0);
     EXPECT_TRUE(pane.scene()->selectedIds().empty());
+}
+
+// issue 18: on a large plan at fit-all, the node Find selects was a dot.
+TEST(DiagramSceneTest, FindComesCloseEnoughToReadTheNode) {
+    PlanDocument document;
+    ASSERT_TRUE(
+        document.load(QStringLiteral(YALTA_SOURCE_DIR "/plans/every_construct.yalta")).ok());
+    DiagramPane pane(&document);
+    pane.resize(800, 600);
+    pane.show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(&pane));
+    pane.view()->setZoom(0.05);
+
+    ASSERT_EQ(pane.search(QStringLiteral("mesure")), 1);
+
+    EXPECT_GE(pane.view()->zoom(), 1.0);
+    const NodeItem *found = pane.scene()->nodeItem("0.1.0.0.1.1.1.0");
+    ASSERT_NE(found, nullptr);
+    const QRect shown = pane.view()->mapFromScene(found->box().rect).boundingRect();
+    EXPECT_TRUE(pane.view()->viewport()->rect().contains(shown.center()));
+}
+
+// issue 18: the middle button pans over a box as over the background.
+TEST(DiagramSceneTest, MiddleButtonPansOverABox) {
+    PlanDocument document;
+    ASSERT_TRUE(
+        document.load(QStringLiteral(YALTA_SOURCE_DIR "/plans/every_construct.yalta")).ok());
+    DiagramPane pane(&document);
+    pane.resize(800, 600);
+    pane.show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(&pane));
+    DiagramView &view = *pane.view();
+    view.setZoom(1.5);
+    const NodeItem *box = pane.scene()->nodeItem("0.1.0.0.0.0");
+    ASSERT_NE(box, nullptr);
+    view.centerOn(box->box().rect.center());
+    const QPoint on = view.mapFromScene(box->box().rect.center());
+    const QPointF before = view.mapToScene(view.viewport()->rect().center());
+
+    QTest::mousePress(view.viewport(), Qt::MiddleButton, {}, on);
+    QMouseEvent move(QEvent::MouseMove, on + QPoint(-80, -60),
+                     view.viewport()->mapToGlobal(on + QPoint(-80, -60)), Qt::NoButton,
+                     Qt::MiddleButton, Qt::NoModifier);
+    QApplication::sendEvent(view.viewport(), &move);
+    QTest::mouseRelease(view.viewport(), Qt::MiddleButton, {}, on + QPoint(-80, -60));
+
+    const QPointF after = view.mapToScene(view.viewport()->rect().center());
+    EXPECT_GT(after.x() - before.x(), 20.0);
+    EXPECT_GT(after.y() - before.y(), 20.0);
+    EXPECT_TRUE(pane.scene()->selectedIds().empty()); // the box was not selected
+}
+
+// issue 18: a small plan, its window grown from small to large, showed a minimap.
+TEST(DiagramSceneTest, MinimapStaysHiddenForAPlanThatFitsAfterTheWindowGrows) {
+    PlanDocument document;
+    test::PlanFiles files;
+    ASSERT_TRUE(document.load(files.write(QStringLiteral("p.yalta"), test::kValidPlan)).ok());
+    DiagramPane pane(&document);
+    pane.resize(120, 90);
+    pane.show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(&pane));
+    pane.view()->setZoom(1.0);
+    pane.resize(800, 600);
+    QApplication::processEvents();
+
+    EXPECT_FALSE(pane.minimap()->isVisible());
+    pane.resize(160, 120); // and when it overflows again, in the viewport's corner
+    QApplication::processEvents();
+    ASSERT_TRUE(pane.minimap()->isVisible());
+    EXPECT_TRUE(pane.view()->rect().contains(pane.minimap()->geometry()));
+    EXPECT_GT(pane.minimap()->geometry().top(), pane.view()->viewport()->height() / 2);
 }
 
 TEST(DiagramSceneTest, MinimapShowsWhenThePlanOverflowsAndMovesTheView) {

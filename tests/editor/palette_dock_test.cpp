@@ -66,6 +66,39 @@ TEST_F(PaletteDockTest, AClassBecomesANewInstanceAndItsActInOneStep) {
     EXPECT_EQ(m_document.text(), original);
 }
 
+// issue 18: a selected `nothing` is a placeholder; the inserted entry takes its place.
+TEST_F(PaletteDockTest, InsertingWithANothingSelectedReplacesIt) {
+    m_scene.selectIds({"0.0.0.0"}); // act1
+    ASSERT_TRUE(m_dock.insert(QStringLiteral("nothing")));
+    ASSERT_EQ(m_scene.selectedIds(), std::vector<std::string>{"0.0.0.1"});
+    const std::string withNothing = m_document.text();
+    const std::size_t count = m_document.findNode("0.0.0")->children.size();
+
+    ASSERT_TRUE(m_dock.insert(QStringLiteral("par")));
+
+    EXPECT_EQ(m_document.findNode("0.0.0")->children.size(), count);
+    EXPECT_EQ(m_document.findNode("0.0.0.1")->kind, lang::NodeKind::Par);
+    EXPECT_EQ(m_scene.selectedIds(), std::vector<std::string>{"0.0.0.1"});
+    m_document.undoStack()->undo(); // one step
+    EXPECT_EQ(m_document.text(), withNothing);
+}
+
+// issue 18: a new cond has a condition branch and `otherwise`, and no warning of its own.
+TEST_F(PaletteDockTest, ANewCondStartsWithAConditionAndOtherwise) {
+    ASSERT_TRUE(m_document.program().conditions.empty());
+    const int warnings = m_document.warningCount();
+    m_scene.selectIds({"0.0.0.0"});
+    ASSERT_TRUE(m_dock.insert(QStringLiteral("cond")));
+    const lang::Node *cond = m_document.findNode("0.0.0.1");
+    ASSERT_NE(cond, nullptr);
+    ASSERT_EQ(cond->guards.size(), 2u);
+    EXPECT_FALSE(cond->guards[0].isOtherwise());
+    EXPECT_TRUE(cond->guards[1].isOtherwise());
+    EXPECT_EQ(m_document.warningCount(), warnings);
+    EXPECT_EQ(m_document.errorCount(), 0);
+    EXPECT_EQ(m_document.undoStack()->count(), 1);
+}
+
 TEST_F(PaletteDockTest, AltNumbersAreFresh) {
     ASSERT_TRUE(m_dock.insert(QStringLiteral("alt")));
     ASSERT_TRUE(m_dock.insert(QStringLiteral("alt")));
