@@ -39,6 +39,7 @@ add_library(yalta_editor STATIC
     properties_dock.cpp
     properties_dock.h
     plan_snippet.h
+    large_stack_call.h
     recent_files.cpp
     recent_files.h
     sync_rule_tool.cpp
@@ -90,6 +91,8 @@ add_library(yalta_editor STATIC
     commands/insert_at_command.cpp
     commands/insert_at_command.h
     commands/insert_nodes_command.cpp
+    commands/fresh_paste.cpp
+    commands/fresh_paste.h
     commands/insertion_target.h
     commands/insert_nodes_command.h
     commands/move_node_command.cpp

@@ -1,6 +1,7 @@
 #include "editor/class_field_text.h"
 
 #include "editor/commands/declaration_comments.h"
+#include "editor/large_stack_call.h"
 #include "lang/parser.h"
 #include "lang/printer.h"
 #include "lang/program.h"
@@ -174,7 +175,7 @@ withClassField(const lang::ClassDecl &cls, ClassField field, const std::string &
         source += "atomic)\n" + content + "\n)";
     else
         source += std::string("atomic) (") + keyword(field) + "\n" + content + "\n))";
-    lang::ParseResult parsed = lang::parse(source);
+    lang::ParseResult parsed = onLargeStack([&source] { return lang::parse(source); });
     if (parsed.refused || !parsed.diagnostics.empty()) {
         const lang::Diagnostic &first = parsed.diagnostics.front();
         return Result<lang::ClassDecl>::failure("line " + std::to_string(first.pos.line - 1)

@@ -2,6 +2,7 @@
 
 #include "editor/commands/declaration_comments.h"
 #include "editor/commands/declaration_table.h"
+#include "editor/large_stack_call.h"
 #include "lang/parser.h"
 #include "lang/printer.h"
 
@@ -19,7 +20,7 @@ std::size_t formCount(const lang::Program &program) {
 } // namespace
 
 Result<lang::Program> parseDeclaration(commands::DeclarationKind kind, const std::string &text) {
-    lang::ParseResult parsed = lang::parse(text);
+    lang::ParseResult parsed = onLargeStack([&text] { return lang::parse(text); });
     if (parsed.refused || !parsed.diagnostics.empty()) {
         const lang::Diagnostic &first = parsed.diagnostics.front();
         return Result<lang::Program>::failure(std::to_string(first.pos.line) + ":"

@@ -1,10 +1,13 @@
 #include "editor/edit_actions.h"
 
+#include "editor/commands/add_declaration_command.h"
 #include "editor/commands/delete_node_command.h"
+#include "editor/commands/fresh_paste.h"
 #include "editor/commands/insert_nodes_command.h"
 #include "editor/commands/node_path.h"
 #include "editor/commands/remove_branch_command.h"
 #include "editor/commands/term_insertion.h"
+#include "editor/commands/term_scope.h"
 #include "editor/diagram/diagram_scene.h"
 #include "editor/plan_document.h"
 #include "editor/plan_snippet.h"
@@ -96,19 +99,35 @@ void EditActions::cut() {
 }
 
 bool EditActions::paste() {
-    std::optional<std::vector<lang::Node>> nodes =
-        parseInstructions(QGuiApplication::clipboard()->text().toStdString());
+    Result<std::vector<lang::Node>> nodes =
+        readInstructions(QGuiApplication::clipboard()->text().toStdString());
+    if (!nodes) {
+        emit refused(tr("Nothing pasted: %1").arg(QString::fromStdString(nodes.error())));
+        return false;
+    }
     const std::vector<std::string> selected = selectedSubtrees();
     const std::optional<commands::InsertionTarget> target =
         commands::insertionAfter(m_document->program(), m_scene->rootId(),
                                  selected.empty() ? std::string() : selected.back());
-    if (!nodes || !target)
+    if (!target)
         return false;
     const std::string &seqId = target->containerId;
     const std::size_t index = target->index;
-    const std::size_t count = nodes->size();
-    m_document->undoStack()->push(
-        new commands::InsertNodesCommand(m_document, seqId, index, std::move(*nodes)));
+    const std::string scope = commands::scopeOf(seqId);
+    // Fresh instances and sync graphs for the pasted copy, so that the plan still checks.
+    commands::FreshPaste fresh =
+        commands::freshenPaste(m_document->program(), scope, std::move(nodes).value());
+    const std::size_t count = fresh.nodes.size();
+    QUndoStack *stack = m_document->undoStack();
+    stack->beginMacro(tr("Paste"));
+    for (lang::Program &instance : fresh.instances)
+        stack->push(new commands::AddDeclarationCommand(
+            m_document, commands::DeclarationKind::Instance, scope, std::move(instance)));
+    for (lang::Program &sync : fresh.syncs)
+        stack->push(new commands::AddDeclarationCommand(m_document, commands::DeclarationKind::Sync,
+                                                        scope, std::move(sync)));
+    stack->push(new commands::InsertNodesCommand(m_document, seqId, index, std::move(fresh.nodes)));
+    stack->endMacro();
     std::vector<std::string> pasted;
     for (std::size_t i = 0; i < count; ++i)
         pasted.push_back(seqId + '.' + std::to_string(index + i));

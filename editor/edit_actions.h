@@ -46,6 +46,10 @@ public:
     bool paste();
     void deleteSelection();
 
+signals:
+    // Why the clipboard's text was not pasted (the first diagnostic), for the status bar.
+    void refused(const QString &reason);
+
 private:
     void updateEnabled();
 

@@ -1,6 +1,7 @@
 #include "editor/plan_document.h"
 
 #include "editor/commands/node_path.h"
+#include "editor/large_stack_call.h"
 #include "lang/analysis.h"
 #include "lang/printer.h"
 #include "util/files.h"
@@ -48,17 +49,20 @@ void PlanDocument::replaceText(std::string text) {
 // node places point into what is shown; should the canonical text not parse (a printer
 // bug), the text itself and its places are the honest fallback.
 void PlanDocument::show(std::string text) {
-    lang::Analysis analysis = lang::analyze(text);
-    if (analysis.syntaxOk) {
-        std::string canonical = lang::print(analysis.program);
-        if (canonical != text) {
-            lang::Analysis shown = lang::analyze(canonical);
-            if (shown.syntaxOk) {
-                analysis = std::move(shown);
-                text = std::move(canonical);
+    lang::Analysis analysis = onLargeStack([&text] {
+        lang::Analysis read = lang::analyze(text);
+        if (read.syntaxOk) {
+            std::string canonical = lang::print(read.program);
+            if (canonical != text) {
+                lang::Analysis shown = lang::analyze(canonical);
+                if (shown.syntaxOk) {
+                    read = std::move(shown);
+                    text = std::move(canonical);
+                }
             }
         }
-    }
+        return read;
+    });
     m_text = std::move(text);
     m_program = std::move(analysis.program);
     m_diagnostics = std::move(analysis.diagnostics);
@@ -98,7 +102,7 @@ void PlanDocument::applyEdit(const std::function<void(lang::Program &)> &edit,
     edit(m_program);
     if (m_program.plan)
         lang::assignIds(m_program.plan->body);
-    refresh(lang::print(m_program));
+    refresh(onLargeStack([this] { return lang::print(m_program); }));
     emit edited(change);
     emit changed();
 }
@@ -107,7 +111,7 @@ void PlanDocument::applyEdit(const std::function<void(lang::Program &)> &edit,
 // program, its places and its diagnostics all describe the text shown. Should it not
 // parse (a printer bug), the edited program is kept with the reader's diagnostics.
 void PlanDocument::refresh(std::string text) {
-    lang::Analysis analysis = lang::analyze(text);
+    lang::Analysis analysis = onLargeStack([&text] { return lang::analyze(text); });
     if (analysis.syntaxOk)
         m_program = std::move(analysis.program);
     m_diagnostics = std::move(analysis.diagnostics);
@@ -124,6 +128,15 @@ int PlanDocument::errorCount() const {
         std::count_if(m_diagnostics.begin(), m_diagnostics.end(), [](const lang::Diagnostic &d) {
             return d.severity == lang::Severity::Error;
         }));
+}
+
+std::string PlanDocument::firstError() const {
+    auto first =
+        std::find_if(m_diagnostics.begin(), m_diagnostics.end(),
+                     [](const lang::Diagnostic &d) { return d.severity == lang::Severity::Error; });
+    return first == m_diagnostics.end()
+               ? std::string()
+               : lang::formatDiagnostic(displayName().toStdString(), *first);
 }
 
 int PlanDocument::warningCount() const {

@@ -58,6 +58,8 @@ public:
     const lang::Diagnostics &diagnostics() const { return m_diagnostics; } // places in text()
     bool syntaxOk() const { return m_syntaxOk; }
     int errorCount() const;
+    // The first error as `yalta check` writes it (`NAME:LINE:COL: error: ...`), or "".
+    std::string firstError() const;
     int warningCount() const;
 
     QUndoStack *undoStack() const { return m_undoStack; }

@@ -2,6 +2,7 @@
 
 #include "lang/expr.h"
 #include "lang/plan_node.h"
+#include "util/result.h"
 
 #include <optional>
 #include <string>
@@ -14,7 +15,9 @@ namespace yalta::editor {
 // exactly what a file would say.
 
 // Instructions, as the clipboard carries them: `(act ActAtom a)`, or several, or a
-// `(seq ...)` whose instructions are taken. None unless the text parses cleanly.
+// `(seq ...)` whose instructions are taken; else why not (the first diagnostic, placed in
+// the text's own lines). parseInstructions: none unless the text parses cleanly.
+Result<std::vector<lang::Node>> readInstructions(const std::string &text);
 std::optional<std::vector<lang::Node>> parseInstructions(const std::string &text);
 
 // One expression (language.md §4), as for an actual parameter. None unless it parses.

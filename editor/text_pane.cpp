@@ -1,6 +1,7 @@
 #include "editor/text_pane.h"
 
 #include "editor/commands/replace_text_command.h"
+#include "editor/large_stack_call.h"
 #include "editor/plan_document.h"
 #include "editor/text_view.h"
 #include "lang/analysis.h"
@@ -66,7 +67,7 @@ QString TextPane::notice() const {
 
 bool TextPane::apply() {
     std::string text = m_view->toPlainText().toStdString();
-    const lang::Analysis analysis = lang::analyze(text);
+    const lang::Analysis analysis = onLargeStack([&text] { return lang::analyze(text); });
     if (lang::hasErrors(analysis.diagnostics)) {
         m_view->showDiagnostics(analysis.diagnostics);
         const auto errors = std::count_if(
@@ -78,7 +79,7 @@ bool TextPane::apply() {
         return false;
     }
     // A text that says what the document says (in other spacing, say) is no edit.
-    if (lang::print(analysis.program) == m_document->text()) {
+    if (onLargeStack([&analysis] { return lang::print(analysis.program); }) == m_document->text()) {
         m_view->revert();
         return true;
     }

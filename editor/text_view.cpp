@@ -5,6 +5,7 @@
 
 #include <QFontDatabase>
 #include <QHelpEvent>
+#include <QKeyEvent>
 #include <QPainter>
 #include <QTextBlock>
 #include <QToolTip>
@@ -128,6 +129,19 @@ QString TextView::diagnosticsAt(int position) const {
         if (marker.range.selectionStart() <= position && position < marker.range.selectionEnd())
             messages.append(marker.message);
     return messages.join(QLatin1Char('\n'));
+}
+
+bool TextView::event(QEvent *event) {
+    // Undo and Redo are the document's (Edit ▸ Undo/Redo) whatever has the focus; the
+    // view's own undo is for text typed and not yet applied (issue 18).
+    if (event->type() == QEvent::ShortcutOverride && !m_edited) {
+        const auto *key = static_cast<QKeyEvent *>(event);
+        if (key->matches(QKeySequence::Undo) || key->matches(QKeySequence::Redo)) {
+            event->ignore();
+            return true;
+        }
+    }
+    return QPlainTextEdit::event(event);
 }
 
 bool TextView::viewportEvent(QEvent *event) {

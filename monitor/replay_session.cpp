@@ -1,5 +1,6 @@
 #include "monitor/replay_session.h"
 
+#include "editor/large_stack_call.h"
 #include "util/files.h"
 
 #include <algorithm>
@@ -12,7 +13,8 @@ Result<std::unique_ptr<ReplaySession>> ReplaySession::load(std::shared_ptr<lang:
     Result<std::string> text = readFile(tracePath);
     if (!text)
         return Made::failure(text.error());
-    Result<control::TraceReplay> replay = control::TraceReplay::load(program, text.value());
+    Result<control::TraceReplay> replay =
+        editor::onLargeStack([&] { return control::TraceReplay::load(program, text.value()); });
     if (!replay)
         return Made::failure(tracePath + ":" + replay.error());
     return Made::success(std::unique_ptr<ReplaySession>(

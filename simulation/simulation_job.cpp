@@ -51,6 +51,9 @@ bool SimulationJob::start(SimulationRequest request) {
     });
     // QThread::finished comes from the worker thread: queued to this object's thread.
     connect(m_thread, &QThread::finished, this, &SimulationJob::threadEnded, Qt::QueuedConnection);
+    // The simulator walks the plan term recursively, as deep as it nests (up to 10,000
+    // levels): the stack the CLI gives it (util/large_stack.h), reserved, not used.
+    m_thread->setStackSize(std::size_t{1} << 29);
     m_thread->start();
     return true;
 }

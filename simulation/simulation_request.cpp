@@ -1,6 +1,7 @@
 #include "simulation/simulation_request.h"
 
 #include "control/run_input_files.h"
+#include "editor/large_stack_call.h"
 #include "editor/plan_document.h"
 #include "kb/world_file.h"
 
@@ -18,15 +19,10 @@ Result<SimulationRequest> refuse(std::string why) {
 
 Result<SimulationRequest> prepareSimulation(const editor::PlanDocument &document,
                                             const SimulationSettings &settings) {
-    const std::string name = document.displayName().toStdString();
     if (!document.syntaxOk() || document.errorCount() > 0) {
-        const lang::Diagnostics &all = document.diagnostics();
-        auto first = std::find_if(all.begin(), all.end(), [](const lang::Diagnostic &d) {
-            return d.severity == lang::Severity::Error;
-        });
         std::string why = "the plan has errors: fix them before simulating it";
-        if (first != all.end())
-            why += " (" + lang::formatDiagnostic(name, *first) + ")";
+        if (const std::string first = document.firstError(); !first.empty())
+            why += " (" + first + ")";
         return refuse(why);
     }
     if (!document.program().plan)
@@ -38,14 +34,16 @@ Result<SimulationRequest> prepareSimulation(const editor::PlanDocument &document
 
     SimulationRequest request;
     if (!settings.scriptPath.empty()) {
-        Result<control::EnvironmentScript> parsed = control::readScriptFile(settings.scriptPath);
+        Result<control::EnvironmentScript> parsed =
+            editor::onLargeStack([&] { return control::readScriptFile(settings.scriptPath); });
         if (!parsed)
             return refuse(parsed.error());
         request.script = std::move(parsed).value();
     }
     // Read once here to refuse a bad world with its reason; each execution reads its own
     // copy of the JSON.
-    Result<kb::WorldFile> world = control::readWorldFileOrEmbedded(settings.worldPath);
+    Result<kb::WorldFile> world =
+        editor::onLargeStack([&] { return control::readWorldFileOrEmbedded(settings.worldPath); });
     if (!world)
         return refuse(world.error());
     request.world = kb::worldJson(world.value().kb, world.value().faults);

@@ -3,6 +3,7 @@
 #include "editor/diagram/layout_engine.h"
 #include "editor/diagram/node_item.h"
 #include "editor/diagram/sync_item.h"
+#include "editor/large_stack_call.h"
 
 #include <QGraphicsSceneHelpEvent>
 #include <QGraphicsView>
@@ -22,9 +23,11 @@ DiagramScene::DiagramScene(QObject *parent)
     setBackgroundBrush(QColor(0xfc, 0xfc, 0xfd));
 }
 
+// The layout recurses once per level of the term, as deep as a file may nest (10,000
+// lists): on the readers' large stack (large_stack_call.h). Plain data, no item made.
 void DiagramScene::showPlan(const lang::Program &program) {
     LayoutEngine engine(m_style);
-    showLayout(engine.layoutPlan(program));
+    showLayout(onLargeStack([&] { return engine.layoutPlan(program); }));
 }
 
 std::string DiagramScene::rootId() const {
@@ -35,7 +38,7 @@ void DiagramScene::showTerm(const lang::Node &root,
                             const lang::Program &program,
                             const lang::ClassDecl *owner) {
     LayoutEngine engine(m_style);
-    showLayout(engine.layoutTerm(root, program, owner));
+    showLayout(onLargeStack([&] { return engine.layoutTerm(root, program, owner); }));
 }
 
 // The items are kept and given their new boxes, rather than made anew: deleting

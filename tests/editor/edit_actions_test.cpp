@@ -6,6 +6,7 @@
 #include "editor/edit_actions.h"
 #include "editor/plan_document.h"
 #include "editor/plan_snippet.h"
+#include "editor/text_view.h"
 #include "lang/printer.h"
 
 #include <QAction>
@@ -60,16 +61,49 @@ TEST_F(EditActionsTest, PasteACopiedSubtreeIntoAnotherBranch) {
     scene().selectIds({"0.1.0.0.0.0"}); // b1_approche, in the first branch
     ASSERT_TRUE(actions().paste());
 
+    // issue 18: the copy acts through fresh instances declared like the originals, so the
+    // plan still checks (it used to have the same instances twice, and errors).
     const lang::Node *pasted = document().findNode("0.1.0.0.0.1");
     ASSERT_NE(pasted, nullptr);
-    EXPECT_EQ(lang::printNode(*pasted), copied);
+    EXPECT_EQ(lang::printNode(*pasted),
+              "; bras2 keeps the next part in view while the vision system measures it\n"
+              "(par none (seq (act ActCont b2_suivi_2)) (seq (act ActAtom mesure_2)))");
+    EXPECT_EQ(document().errorCount(), 0) << document().firstError();
+    EXPECT_NE(
+        document().text().find("(action b2_suivi_2 suivre (effecteur bras2) (objet suivante))"),
+        std::string::npos);
+    EXPECT_EQ(clipboard(), copied); // the clipboard keeps the plain plan text
     EXPECT_EQ(scene().selectedIds(), std::vector<std::string>{"0.1.0.0.0.1"});
     ASSERT_NE(scene().nodeItem("0.1.0.0.0.1"), nullptr); // the diagram followed
-    // The same instances now stand twice in the plan: the checker says so.
-    EXPECT_GE(document().errorCount(), 1);
 
+    // One undo step takes the paste and its declarations away.
     document().undoStack()->undo();
     EXPECT_EQ(document().text(), original);
+}
+
+TEST_F(EditActionsTest, APastedParGetsItsOwnSyncGraphAndAlternativesTheirOwnNumbers) {
+    open(QStringLiteral("every_construct.yalta"));
+    scene().selectIds({"0.1.0.0"}); // the par of G_cycle
+    actions().copy();
+    ASSERT_TRUE(actions().paste()); // after itself
+
+    const lang::Node *pasted = document().findNode("0.1.0.1");
+    ASSERT_NE(pasted, nullptr);
+    ASSERT_EQ(pasted->kind, lang::NodeKind::Par);
+    EXPECT_EQ(pasted->name.text, "G_cycle_2");
+    EXPECT_NE(document().text().find("(sync G_cycle_2 (with b1_approche_2 b2_attente_2) "
+                                     "(before b1_transport_2 b2_recul_2))"),
+              std::string::npos)
+        << document().text();
+    EXPECT_EQ(document().errorCount(), 0) << document().firstError();
+
+    // An alternative pasted beside itself takes the next number.
+    QGuiApplication::clipboard()->setText(QStringLiteral("(alt 1 (seq nothing) (seq nothing))"));
+    scene().selectIds({"0.0"});
+    ASSERT_TRUE(actions().paste());
+    EXPECT_EQ(document().findNode("0.1")->kind, lang::NodeKind::Alt);
+    EXPECT_NE(document().findNode("0.1")->name.text, "1");
+    EXPECT_EQ(document().errorCount(), 0) << document().firstError();
 }
 
 TEST_F(EditActionsTest, TextFromATextEditorPastes) {
@@ -79,10 +113,11 @@ TEST_F(EditActionsTest, TextFromATextEditorPastes) {
         QStringLiteral("; two more\n(act ActAtom act1)\n   nothing"));
     scene().selectIds({"0.0.2"}); // a branch seq: paste goes at its end
     ASSERT_TRUE(actions().paste());
-    // The comment is kept, above the instruction it stood before.
+    // The comment is kept, above the instruction it stood before; act1 being in the plan
+    // already, the pasted one is a fresh instance declared like it (issue 18).
     EXPECT_EQ(lang::printNode(*document().findNode("0.0.2")),
               "(seq\n  (act ActAtom act5)\n  (act ActAtom act6)\n  ; two more\n"
-              "  (act ActAtom act1)\n  nothing)");
+              "  (act ActAtom act1_2)\n  nothing)");
 }
 
 TEST_F(EditActionsTest, PastingWhatIsNoPlanTextDoesNothing) {
@@ -123,6 +158,27 @@ TEST_F(EditActionsTest, CutCopiesThenDeletes) {
     actions().cut();
     EXPECT_EQ(clipboard(), "(seq (act ActAtom act3) (act ActAtom act4))");
     EXPECT_EQ(document().findNode("0.0")->children.size(), 2u);
+}
+
+// issue 18: after a click on a diagnostic the text view has the focus; Ctrl+Z still undoes
+// the document's last edit (the view's own undo is for text typed and not applied).
+TEST_F(EditActionsTest, UndoActsOnTheDocumentWhenTheTextViewHasTheFocus) {
+    open(QStringLiteral("synchronisation.yalta"));
+    m_window.show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(&m_window));
+    const std::string original = document().text();
+    scene().selectIds({"0.0.0.0"});
+    actions().deleteSelection();
+    ASSERT_NE(document().text(), original);
+    m_window.textView()->setFocus();
+    ASSERT_TRUE(m_window.textView()->hasFocus());
+
+    QTest::keySequence(m_window.textView(), QKeySequence(QKeySequence::Undo));
+
+    EXPECT_EQ(document().text(), original);
+    EXPECT_FALSE(m_window.isWindowModified());
+    QTest::keySequence(m_window.textView(), QKeySequence(QKeySequence::Redo));
+    EXPECT_NE(document().text(), original); // redone
 }
 
 TEST_F(EditActionsTest, EditsMarkTheWindowModified) {
