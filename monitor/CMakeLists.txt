@@ -62,6 +62,8 @@ add_library(yalta_monitor STATIC
     world_canvas.h
     world_view.cpp
     world_view.h
+    exact_value_delegate.cpp
+    exact_value_delegate.h
 )
 add_library(yalta::monitor ALIAS yalta_monitor)
 target_include_directories(yalta_monitor PUBLIC ${PROJECT_SOURCE_DIR})

@@ -18,6 +18,10 @@ AlarmDock::AlarmDock(RunSession *session, QWidget *parent)
     m_table->setEditTriggers(QAbstractItemView::NoEditTriggers);
     m_table->setSelectionBehavior(QAbstractItemView::SelectRows);
     m_table->setToolTip(tr("Click an alarm to show its node"));
+    // Instance paths are long and differ at their ends: the middle goes (issue 18).
+    m_table->setTextElideMode(Qt::ElideMiddle);
+    m_table->setWordWrap(false);
+    m_table->horizontalHeader()->resizeSection(1, 220);
     setWidget(m_table);
     connect(session, &RunSession::alarmRaised, this, &AlarmDock::add);
     connect(m_table, &QTableWidget::cellClicked, this, [this](int row, int) {
@@ -37,7 +41,9 @@ void AlarmDock::add(double time,
     auto *when = new QTableWidgetItem(QString::number(time, 'g', 6));
     when->setData(Qt::UserRole, nodeId);
     m_table->setItem(row, 0, when);
-    m_table->setItem(row, 1, new QTableWidgetItem(action));
+    auto *who = new QTableWidgetItem(action);
+    who->setToolTip(action);
+    m_table->setItem(row, 1, who);
     m_table->setItem(row, 2, new QTableWidgetItem(cause));
     auto *why = new QTableWidgetItem(reason);
     why->setToolTip(reason);

@@ -1,6 +1,6 @@
 #pragma once
 
-#include <QWidget>
+#include <QDockWidget>
 
 class QLabel;
 
@@ -23,8 +23,10 @@ class StatusOverlay;
 
 // The window of one running composite action (gui.md §3): its class body's diagram, with
 // the statuses of the body's nodes (run-time ids "ACTID:..."), live. A header says whether
-// the action still runs or has ended. Closing only hides it: CompositeWindows reopens it.
-class CompositeWindow : public QWidget {
+// the action still runs or has ended. A dock of the main window (issue 18), tabbed with
+// the other composites' beside the plan's diagram and floated on demand; closing only
+// hides it: CompositeWindows reopens it.
+class CompositeWindow : public QDockWidget {
     Q_OBJECT
 
 public:

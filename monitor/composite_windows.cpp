@@ -5,14 +5,14 @@
 #include "monitor/run_node.h"
 #include "monitor/status_feed.h"
 
-#include <QWidget>
+#include <QMainWindow>
 
 namespace yalta::monitor {
 
-CompositeWindows::CompositeWindows(StatusFeed *session, QWidget *windowParent, QObject *parent)
+CompositeWindows::CompositeWindows(StatusFeed *session, QMainWindow *window, QObject *parent)
     : QObject(parent)
     , m_session(session)
-    , m_windowParent(windowParent) {
+    , m_window(window) {
     connect(session, &StatusFeed::nodeStatusChanged, this, &CompositeWindows::statusChanged);
 }
 
@@ -36,14 +36,23 @@ CompositeWindow *CompositeWindows::open(const QString &actId) {
         return nullptr;
     const QString instance =
         cls ? QString::fromStdString(node.node->name.text) : actId.section(QLatin1Char('/'), 0, 0);
-    auto *created =
-        new CompositeWindow(m_session, actId, instance, cls ? *cls : *backup, m_windowParent);
+    auto *created = new CompositeWindow(m_session, actId, instance, cls ? *cls : *backup, m_window);
+    // A tab beside the other composites' (the last one still docked), else the left dock
+    // area's first: the plan's diagram keeps the middle.
+    CompositeWindow *beside = nullptr;
+    for (const auto &[id, w] : m_windows)
+        if (!w->isFloating() && m_window->dockWidgetArea(w) == Qt::LeftDockWidgetArea)
+            beside = w;
     m_windows[actId] = created;
-    // Cascade the windows by depth and order of opening, so that none hides another whole.
-    const int n = static_cast<int>(m_windows.size()) - 1;
-    if (m_windowParent)
-        created->move(m_windowParent->pos() + QPoint(60 + 40 * n, 80 + 30 * n));
+    if (m_window) {
+        m_window->addDockWidget(Qt::LeftDockWidgetArea, created);
+        if (beside)
+            m_window->tabifyDockWidget(beside, created);
+        else
+            m_window->resizeDocks({created}, {m_window->width() * 2 / 5}, Qt::Horizontal);
+    }
     created->show();
+    created->raise();
     emit windowOpened(actId);
     return created;
 }

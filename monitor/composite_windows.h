@@ -6,7 +6,7 @@
 #include <QString>
 #include <map>
 
-class QWidget;
+class QMainWindow;
 
 namespace yalta::monitor {
 
@@ -15,13 +15,14 @@ class StatusFeed;
 
 // Opens a CompositeWindow when a composite action of the run starts (its act node turns
 // running), nested as deep as the plan goes, and marks it ended when the action is done
-// or skipped. Windows are children of `windowParent` and kept (hidden when closed) so
-// that reveal() can bring one back.
+// or skipped. The windows are docks of `window`, in its left dock area beside the plan's
+// diagram (never over it), one tab each, the newest in front; they are kept (hidden when
+// closed) so that reveal() can bring one back.
 class CompositeWindows : public QObject {
     Q_OBJECT
 
 public:
-    CompositeWindows(StatusFeed *session, QWidget *windowParent, QObject *parent = nullptr);
+    CompositeWindows(StatusFeed *session, QMainWindow *window, QObject *parent = nullptr);
 
     // The window of a composite act node's run-time id, or null if it never started.
     CompositeWindow *window(const QString &actId) const;
@@ -39,7 +40,7 @@ private:
     CompositeWindow *open(const QString &actId);
 
     StatusFeed *m_session;
-    QWidget *m_windowParent;
+    QMainWindow *m_window;
     std::map<QString, CompositeWindow *> m_windows;
 };
 

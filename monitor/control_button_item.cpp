@@ -1,7 +1,7 @@
 #include "monitor/control_button_item.h"
 
-#include <QFontMetricsF>
 #include <QCursor>
+#include <QFontMetricsF>
 #include <QGraphicsSceneMouseEvent>
 #include <QPainter>
 
@@ -59,6 +59,7 @@ void ControlButtonItem::mousePressEvent(QGraphicsSceneMouseEvent *event) {
     event->accept();
     m_pressed = true;
     update();
+    emit pressed();
 }
 
 void ControlButtonItem::mouseReleaseEvent(QGraphicsSceneMouseEvent *event) {

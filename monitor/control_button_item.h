@@ -28,6 +28,7 @@ public:
     void paint(QPainter *painter, const QStyleOptionGraphicsItem *option, QWidget *widget) override;
 
 signals:
+    void pressed();
     void clicked();
 
 protected:

@@ -59,16 +59,15 @@ editor::diagram::NodeItem *DiagramControls::localItem(const std::string &runId) 
 }
 
 void DiagramControls::refresh() {
-    // What the run waits for, as the operator dock keys it: rebuilt only when it changes.
+    // What the run waits for, and in which state: rebuilt only when it changes. An item's
+    // buttons are the same in every state (operator_choices.h), so they keep their places.
     QString key;
-    const control::Controller &controller = m_session->controller();
-    for (const exec::Waiting &w : controller.interpreter().waiting())
-        key += QString::fromStdString(w.node + ' ' + w.what + ' ' + w.name + ' ' + w.state)
-               + QStringLiteral(" %1%2|")
-                     .arg(m_session->halted(w.name))
-                     .arg(m_session->manual(w.name));
-    for (const std::string &action : controller.awaitingConfirmation())
-        key += QStringLiteral("confirm ") + QString::fromStdString(action) + QLatin1Char('|');
+    for (const OperatorRow &row : operatorRows(m_session)) {
+        key += row.key + QLatin1Char(' ') + row.state + QLatin1Char(' ');
+        for (const OperatorChoice &choice : row.choices)
+            key += choice.enabled ? QLatin1Char('1') : QLatin1Char('0');
+        key += QLatin1Char('|');
+    }
     if (key == m_shownKey)
         return;
     m_shownKey = key;
@@ -107,20 +106,31 @@ ControlButtonItem *DiagramControls::add(editor::diagram::NodeItem *node,
 
 void DiagramControls::rebuild() {
     clear();
-    RunSession *session = m_session;
-    const control::Controller &controller = session->controller();
-    auto place = [this, session](editor::diagram::NodeItem *node, const OperatorChoice &choice) {
-        ControlButtonItem *b = add(node, choice.name, choice.text, choice.tip);
-        b->setEnabledLook(choice.enabled);
-        connect(b, &ControlButtonItem::clicked, session, choice.press);
-    };
-    for (const exec::Waiting &w : controller.interpreter().waiting())
-        if (editor::diagram::NodeItem *node = localItem(w.node))
-            for (const OperatorChoice &choice : choicesFor(session, w, w.node))
-                place(node, choice);
-    for (const std::string &action : controller.awaitingConfirmation())
-        if (editor::diagram::NodeItem *node = localItem(session->nodeOfAction(action)))
-            place(node, confirmChoice(session, action));
+    for (const OperatorRow &row : operatorRows(m_session)) {
+        editor::diagram::NodeItem *node = localItem(row.node);
+        if (!node)
+            continue;
+        for (const OperatorChoice &choice : row.choices) {
+            ControlButtonItem *b = add(node, choice.name, choice.text, choice.tip);
+            b->setEnabledLook(choice.enabled);
+            const QString key = row.key;
+            const QString state = row.state;
+            const QString name = choice.name;
+            // The state shown when the button went down is the one the click applies to.
+            connect(b, &ControlButtonItem::pressed, this,
+                    [this, key, state] { m_pressedState[key] = state; });
+            connect(b, &ControlButtonItem::clicked, this, [this, key, name] {
+                auto pressed = m_pressedState.find(key);
+                if (pressed == m_pressedState.end())
+                    return;
+                const QString shown = pressed->second;
+                m_pressedState.erase(pressed);
+                const Status sent = pressChoice(m_session, key, shown, name);
+                if (!sent.ok())
+                    emit refused(QString::fromStdString(sent.error()));
+            });
+        }
+    }
 }
 
 } // namespace yalta::monitor

@@ -3,6 +3,7 @@
 #include <QObject>
 #include <QPointer>
 #include <QString>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -18,10 +19,12 @@ class RunSession;
 
 // The operator's controls drawn on one diagram (gui.md §3), the main plan's (prefix "")
 // or a composite body's ("ACTID:"): the branches of a pending alternative as buttons on
-// its node, Send on a react box that awaits its event, Redo / Back / Terminate on a
-// trapped action, Stop on a running one (End / Terminate when manual), Confirm on a
-// `semi` start. They make the same RunSession calls as the operator dock, and are rebuilt
-// only when what the run waits for changes.
+// its node, Send on a react box that awaits its event, Stop / End / Redo / Back /
+// Terminate on a running or trapped action (those that do not apply disabled, so that
+// each keeps its place: operator_choices.h), Confirm on a `semi` start. They make the same
+// RunSession calls as the operator dock, and are rebuilt only when what the run waits for
+// changes. A click applies to the state shown when the button went down, or is refused
+// with refused().
 class DiagramControls : public QObject {
     Q_OBJECT
 
@@ -36,6 +39,10 @@ public:
     // null when the diagram shows none.
     ControlButtonItem *button(const QString &name) const;
     std::vector<ControlButtonItem *> buttons() const;
+
+signals:
+    // A click that was not applied, and why, for the status bar.
+    void refused(const QString &why);
 
 private:
     void refresh();
@@ -53,6 +60,7 @@ private:
     QString m_prefix;
     QString m_shownKey;
     std::vector<QPointer<ControlButtonItem>> m_buttons;
+    std::map<QString, QString> m_pressedState; // row key: its state when a button went down
 };
 
 } // namespace yalta::monitor

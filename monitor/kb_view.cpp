@@ -1,6 +1,7 @@
 #include "monitor/kb_view.h"
 
 #include "kb/knowledge_base.h"
+#include "monitor/exact_value_delegate.h"
 #include "monitor/run_session.h"
 
 #include <QDialog>
@@ -43,6 +44,18 @@ QString literal(const exec::Value &value) {
         }
     };
     return std::visit(Text{}, value);
+}
+
+// The same for reading: numbers with a few significant digits (issue 18).
+QString readable(const exec::Value &value) {
+    auto number = [](double d) {
+        return QString::number(d, 'g', 6);
+    };
+    if (const double *d = std::get_if<double>(&value))
+        return number(*d);
+    if (const exec::Vec3 *v = std::get_if<exec::Vec3>(&value))
+        return QStringLiteral("(vec %1 %2 %3)").arg(number(v->x), number(v->y), number(v->z));
+    return literal(value);
 }
 
 QTreeWidgetItem *section(QTreeWidget *tree, const QString &title, const QString &key) {
@@ -93,6 +106,7 @@ KbView::KbView(RunSession *session, QWidget *parent)
     m_tree->setHeaderLabels({tr("Name"), tr("Value")});
     m_tree->header()->setSectionResizeMode(0, QHeaderView::ResizeToContents);
     m_tree->setEditTriggers(QAbstractItemView::DoubleClicked | QAbstractItemView::EditKeyPressed);
+    m_tree->setItemDelegateForColumn(1, new ExactValueDelegate(m_tree));
     m_tree->setToolTip(tr("Double-click a value to change it; type it as the language writes it: "
                           "0.3, true, \"male\", (vec 0.5 0 0)"));
     m_feedback->setObjectName(QStringLiteral("kbFeedback"));
@@ -202,7 +216,7 @@ void KbView::rebuild() {
             {qs(name), def.parent.empty() ? QString() : tr("is a %1").arg(qs(def.parent))});
         item->setData(0, kKeyRole, QStringLiteral("class:") + qs(name));
         for (const auto &[attr, value] : def.defaults)
-            new QTreeWidgetItem(item, {qs(attr), literal(value)});
+            new QTreeWidgetItem(item, {qs(attr), readable(value)});
     }
 
     m_factsRoot = section(m_tree, tr("Facts"), QStringLiteral("section:facts"));
@@ -267,7 +281,10 @@ QTreeWidgetItem *KbView::addValueRow(QTreeWidgetItem *parent,
 
 void KbView::showValue(QTreeWidgetItem *item, const std::string &path) {
     std::optional<exec::Value> value = m_session->kb().read(path);
-    item->setText(1, value ? literal(*value) : QString());
+    const QString exact = value ? literal(*value) : QString();
+    item->setText(1, value ? readable(*value) : QString());
+    item->setData(1, ExactValueDelegate::kExactRole, exact);
+    item->setToolTip(1, exact);
 }
 
 void KbView::cellEdited(QTreeWidgetItem *item, int column) {
@@ -277,11 +294,13 @@ void KbView::cellEdited(QTreeWidgetItem *item, int column) {
     if (path.empty())
         return;
     const QString text = item->text(1);
+    const bool unchanged = text == item->data(1, ExactValueDelegate::kExactRole).toString();
     // The row shows the KB's value again, changed or not; the refresh would do it later.
     m_filling = true;
     showValue(item, path);
     m_filling = false;
-    setValue(path, text);
+    if (!unchanged) // an editor closed on the exact text it opened with is no edit
+        setValue(path, text);
 }
 
 Status KbView::report(const Status &status, const QString &done) {

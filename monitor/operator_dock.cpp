@@ -5,24 +5,31 @@
 #include "monitor/teleop_pad.h"
 
 #include <QComboBox>
+#include <QEvent>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QPushButton>
 #include <QScrollArea>
 #include <QVBoxLayout>
+#include <set>
 
 namespace yalta::monitor {
 
 OperatorDock::OperatorDock(RunSession *session, QWidget *parent)
     : QDockWidget(tr("Operator"), parent)
     , m_session(session)
+    , m_title(new QLabel(this))
     , m_waiting(new QWidget(this))
     , m_waitingLayout(new QVBoxLayout(m_waiting))
+    , m_nothing(new QLabel(tr("nothing"), m_waiting))
     , m_events(new QComboBox(this))
     , m_pad(new TeleopPad(session, this)) {
     setObjectName(QStringLiteral("operatorDock"));
     auto *content = new QWidget(this);
     auto *layout = new QVBoxLayout(content);
+    // Never squeezed below what it needs (the scroll area scrolls instead): rows that
+    // come and go must not press the pad's buttons together.
+    layout->setSizeConstraint(QLayout::SetMinimumSize);
 
     auto *commands = new QWidget(content);
     auto *interrupt = addButton(commands, QStringLiteral("interruptAllButton"), tr("Interrupt all"),
@@ -32,11 +39,6 @@ OperatorDock::OperatorDock(RunSession *session, QWidget *parent)
     connect(interrupt, &QPushButton::clicked, session, &RunSession::interruptAll);
     connect(resume, &QPushButton::clicked, session, &RunSession::resumeAll);
     layout->addWidget(commands);
-
-    layout->addWidget(new QLabel(tr("<b>Waiting for the operator</b>"), content));
-    m_waiting->setObjectName(QStringLiteral("waitingPanel"));
-    m_waitingLayout->setContentsMargins(0, 0, 0, 0);
-    layout->addWidget(m_waiting);
 
     auto *events = new QWidget(content);
     auto *eventsLayout = new QHBoxLayout(events);
@@ -52,7 +54,16 @@ OperatorDock::OperatorDock(RunSession *session, QWidget *parent)
     connect(send, &QPushButton::clicked, this,
             [this] { m_session->sendEvent(m_events->currentText().toStdString()); });
     layout->addWidget(events);
+    // The pad and the commands above the rows: rows that come and go never move them.
     layout->addWidget(m_pad);
+
+    m_title->setObjectName(QStringLiteral("waitingTitle"));
+    layout->addWidget(m_title);
+    m_waiting->setObjectName(QStringLiteral("waitingPanel"));
+    m_waiting->installEventFilter(this);
+    m_waitingLayout->setContentsMargins(0, 0, 0, 0);
+    m_waitingLayout->addWidget(m_nothing);
+    layout->addWidget(m_waiting);
     layout->addStretch(1);
 
     auto *scroll = new QScrollArea(this);
@@ -81,73 +92,102 @@ QPushButton *OperatorDock::addButton(QWidget *row,
     return button;
 }
 
-QString OperatorDock::waitingKey() const {
-    QString key;
-    const control::Controller &controller = m_session->controller();
-    for (const exec::Waiting &w : controller.waiting()) {
-        key += QString::fromStdString(w.node + ' ' + w.what + ' ' + w.name + ' ' + w.state);
-        if (w.what == "action")
-            key += QStringLiteral(" %1%2")
-                       .arg(m_session->halted(w.name))
-                       .arg(m_session->manual(w.name));
-        key += QLatin1Char('|');
-    }
-    for (const std::string &action : controller.awaitingConfirmation())
-        key += QStringLiteral("confirm ") + QString::fromStdString(action) + QLatin1Char('|');
-    return key;
+OperatorDock::Row &OperatorDock::addRow(const QString &key) {
+    Row &row = m_rows[key];
+    // What waits, on its own line (instance paths are long), then its buttons.
+    row.widget = new QWidget(m_waiting);
+    auto *rowLayout = new QVBoxLayout(row.widget);
+    rowLayout->setContentsMargins(0, 0, 0, 0);
+    row.label = new QLabel(row.widget);
+    row.label->setWordWrap(true);
+    rowLayout->addWidget(row.label);
+    auto *buttons = new QWidget(row.widget);
+    auto *buttonsLayout = new QHBoxLayout(buttons);
+    buttonsLayout->setContentsMargins(0, 0, 0, 0);
+    rowLayout->addWidget(buttons);
+    m_waitingLayout->addWidget(row.widget);
+    return row;
 }
 
 void OperatorDock::refresh() {
-    const QString key = waitingKey();
-    if (key == m_shownKey)
-        return;
-    m_shownKey = key;
-    rebuild();
+    const std::vector<OperatorRow> rows = operatorRows(m_session);
+    std::set<QString> waiting;
+    bool forOperator = false;
+    for (const OperatorRow &r : rows) {
+        waiting.insert(r.key);
+        forOperator = forOperator || r.waitsForOperator;
+        auto found = m_rows.find(r.key);
+        Row &row = found != m_rows.end() ? found->second : addRow(r.key);
+        row.stale = false;
+        row.state = r.state;
+        row.label->setText(r.label);
+        row.label->setEnabled(true);
+        QWidget *buttons = row.widget->layout()->itemAt(1)->widget();
+        for (const OperatorChoice &choice : r.choices) {
+            QPushButton *&b = row.buttons[choice.name];
+            if (!b) {
+                b = addButton(buttons, choice.name, choice.text, choice.tip);
+                // A click does not take the focus: a focused button that gets disabled
+                // passes it on, and the scroll area would jump to show the next one.
+                b->setFocusPolicy(Qt::TabFocus);
+                const QString key = r.key;
+                const QString name = choice.name;
+                connect(b, &QPushButton::pressed, this,
+                        [this, key] { m_pressedState[key] = m_rows[key].state; });
+                connect(b, &QPushButton::clicked, this, [this, key, name] { press(key, name); });
+            }
+            b->setText(choice.text);
+            b->setToolTip(choice.tip);
+            b->setEnabled(choice.enabled);
+        }
+    }
+    for (auto &[key, row] : m_rows) {
+        if (waiting.count(key) || row.stale)
+            continue;
+        row.stale = true;
+        row.label->setText(row.label->text() + tr(" — no longer waits"));
+        row.label->setEnabled(false);
+        for (auto &[name, b] : row.buttons)
+            b->setEnabled(false);
+    }
+    m_title->setText(forOperator ? tr("<b>Waiting for the operator</b>")
+                                 : tr("<b>Nothing waits for the operator</b>"));
+    sweep();
 }
 
-void OperatorDock::rebuild() {
-    // Later: a button may be rebuilt away from inside its own clicked().
-    while (QLayoutItem *item = m_waitingLayout->takeAt(0)) {
-        item->widget()->hide();
-        item->widget()->deleteLater();
-        delete item;
-    }
-    const control::Controller &controller = m_session->controller();
-    // What waits, on its own line (instance paths are long), then its buttons.
-    auto addRow = [this](const QString &label) {
-        auto *title = new QLabel(label, m_waiting);
-        title->setWordWrap(true);
-        m_waitingLayout->addWidget(title);
-        auto *row = new QWidget(m_waiting);
-        auto *rowLayout = new QHBoxLayout(row);
-        rowLayout->setContentsMargins(0, 0, 0, 0);
-        m_waitingLayout->addWidget(row);
-        return row;
-    };
-    RunSession *session = m_session;
-    auto addChoices = [&](const QString &label, const std::vector<OperatorChoice> &choices) {
-        if (choices.empty())
-            return;
-        QWidget *row = addRow(label);
-        for (const OperatorChoice &choice : choices) {
-            QPushButton *b = addButton(row, choice.name, choice.text, choice.tip);
-            b->setEnabled(choice.enabled);
-            connect(b, &QPushButton::clicked, session, choice.press);
+void OperatorDock::sweep(bool force) {
+    if (!force && m_waiting->underMouse())
+        return;
+    for (auto it = m_rows.begin(); it != m_rows.end();) {
+        if (!it->second.stale) {
+            ++it;
+            continue;
         }
-    };
-    for (const exec::Waiting &w : controller.waiting()) {
-        const QString name = QString::fromStdString(w.name);
-        const QString label = w.what == "alt" ? tr("Alternative %1").arg(name)
-                              : w.what == "event"
-                                  ? tr("Event %1").arg(name)
-                                  : tr("%1 (%2)").arg(name, QString::fromStdString(w.state));
-        addChoices(label, choicesFor(session, w, session->shownId(w.node)));
+        // Later: the row may be swept from inside its own button's clicked().
+        it->second.widget->hide();
+        it->second.widget->deleteLater();
+        m_pressedState.erase(it->first);
+        it = m_rows.erase(it);
     }
-    for (const std::string &action : controller.awaitingConfirmation())
-        addChoices(tr("%1 waits for confirmation").arg(QString::fromStdString(action)),
-                   {confirmChoice(session, action)});
-    if (m_waitingLayout->count() == 0)
-        m_waitingLayout->addWidget(new QLabel(tr("nothing"), m_waiting));
+    m_nothing->setVisible(m_rows.empty());
+}
+
+void OperatorDock::press(const QString &key, const QString &name) {
+    auto pressed = m_pressedState.find(key);
+    auto row = m_rows.find(key);
+    if (row == m_rows.end())
+        return;
+    const QString shown = pressed != m_pressedState.end() ? pressed->second : row->second.state;
+    m_pressedState.erase(key);
+    const Status sent = pressChoice(m_session, key, shown, name);
+    if (!sent.ok())
+        emit refused(QString::fromStdString(sent.error()));
+}
+
+bool OperatorDock::eventFilter(QObject *watched, QEvent *event) {
+    if (watched == m_waiting && event->type() == QEvent::Leave)
+        sweep(true);
+    return QDockWidget::eventFilter(watched, event);
 }
 
 } // namespace yalta::monitor

@@ -2,8 +2,10 @@
 
 #include <QDockWidget>
 #include <QString>
+#include <map>
 
 class QComboBox;
+class QLabel;
 class QPushButton;
 class QVBoxLayout;
 
@@ -12,13 +14,18 @@ namespace yalta::monitor {
 class RunSession;
 class TeleopPad;
 
-// The operator panel (gui.md §3, control.md §4): what the run waits for, as buttons — the
-// branches of each pending alternative, each awaited event, Redo / Back / Terminate for a
-// trapped action (Back only when it was halted on the robot), Stop for a running one and
-// End for a manual one, Confirm for a `semi` start — beside Interrupt all / Resume, a
-// list of every declared event to send, and the teleoperation pad. The waiting buttons
-// are rebuilt only when what the run waits for changes. Buttons are named after what
-// they send ("branch_1_2", "event_ev", "redo_a.b", ...), for tests and scripting.
+// The operator panel (gui.md §3, control.md §4): Interrupt all / Resume, a list of every
+// declared event to send, the teleoperation pad, and below them what the run waits for,
+// a row per waiting item (operator_choices.h): the branches of a pending alternative, an
+// awaited event, Stop / End / Redo / Back / Terminate for an action, Confirm for a `semi`
+// start.
+//
+// Buttons keep their places (issue 18): a row keeps its buttons while its item waits,
+// disabled when they do not apply; a new row goes below the others; a row whose item no
+// longer waits stays, greyed, while the pointer is over the panel, and goes when it leaves.
+// A click applies to the state its row showed when the button went down, or is refused
+// with refused(). Buttons are named after what they send ("branch_1_2", "event_ev",
+// "redo_a.b", ...), for tests and scripting.
 class OperatorDock : public QDockWidget {
     Q_OBJECT
 
@@ -27,21 +34,43 @@ public:
 
     TeleopPad *teleopPad() const { return m_pad; }
     QComboBox *eventCombo() const { return m_events; }
-    // Rebuilds the waiting buttons if what the run waits for changed.
+    QLabel *waitingTitle() const { return m_title; }
+    QWidget *waitingPanel() const { return m_waiting; }
+    // Brings the rows up to what the run waits for.
     void refresh();
 
+signals:
+    // A click that was not applied, and why, for the status bar.
+    void refused(const QString &why);
+
+protected:
+    bool eventFilter(QObject *watched, QEvent *event) override;
+
 private:
-    QString waitingKey() const;
-    void rebuild();
+    struct Row {
+        QWidget *widget = nullptr;
+        QLabel *label = nullptr;
+        std::map<QString, QPushButton *> buttons;
+        QString state;
+        bool stale = false;
+    };
+    Row &addRow(const QString &key);
+    void press(const QString &key, const QString &name);
+    // Removes the rows of items that no longer wait, unless the pointer is over them.
+    void sweep(bool force = false);
     QPushButton *
     addButton(QWidget *row, const QString &name, const QString &text, const QString &tip);
 
     RunSession *m_session;
+    QLabel *m_title;
     QWidget *m_waiting;
     QVBoxLayout *m_waitingLayout;
+    QLabel *m_nothing;
     QComboBox *m_events;
     TeleopPad *m_pad;
-    QString m_shownKey;
+    std::map<QString, Row> m_rows;
+    // The state each row showed when one of its buttons went down.
+    std::map<QString, QString> m_pressedState;
 };
 
 } // namespace yalta::monitor

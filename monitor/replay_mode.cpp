@@ -8,6 +8,7 @@
 #include "monitor/status_feed.h"
 #include "monitor/status_overlay.h"
 
+#include <QAction>
 #include <QMainWindow>
 
 namespace yalta::monitor {
@@ -33,7 +34,8 @@ ReplayMode::ReplayMode(std::unique_ptr<ReplaySession> session,
                 const bool started = status == NodeStatus::Running || status == NodeStatus::Done
                                      || status == NodeStatus::Skipped
                                      || status == NodeStatus::Trapped;
-                if (m_session->rewinding() && !started && w->isVisible()) {
+                // Open, even as a tab behind another (its toggle action says so).
+                if (m_session->rewinding() && !started && w->toggleViewAction()->isChecked()) {
                     w->hide();
                     m_rewound.insert(runId);
                 } else if (!m_session->rewinding() && status == NodeStatus::Running

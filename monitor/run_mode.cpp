@@ -8,8 +8,8 @@
 #include "monitor/breakpoint_tool.h"
 #include "monitor/composite_window.h"
 #include "monitor/composite_windows.h"
-#include "monitor/kb_view.h"
 #include "monitor/diagram_controls.h"
+#include "monitor/kb_view.h"
 #include "monitor/operator_dock.h"
 #include "monitor/rule_badges.h"
 #include "monitor/run_session.h"
@@ -20,6 +20,7 @@
 
 #include <QAction>
 #include <QMainWindow>
+#include <QStatusBar>
 
 namespace yalta::monitor {
 
@@ -73,10 +74,19 @@ RunMode::RunMode(std::unique_ptr<RunSession> session,
     m_overlay->showAll();
     connect(m_alarmDock, &AlarmDock::nodeActivated, this, &RunMode::showNode);
     connect(m_breakpointTool->dock(), &BreakpointDock::nodeActivated, this, &RunMode::showNode);
-    connect(m_composites, &CompositeWindows::windowOpened, this, [this](const QString &actId) {
-        new DiagramControls(m_session.get(), m_composites->window(actId)->scene(),
-                            actId + QLatin1Char(':'), m_composites->window(actId));
-    });
+    // A click refused because what it was aimed at changed: a word in the status bar.
+    const auto tell = [this](const QString &why) {
+        m_window->statusBar()->showMessage(why, 5000);
+    };
+    connect(m_operatorDock, &OperatorDock::refused, this, tell);
+    connect(m_diagramControls, &DiagramControls::refused, this, tell);
+    connect(m_composites, &CompositeWindows::windowOpened, this,
+            [this, tell](const QString &actId) {
+                auto *controls =
+                    new DiagramControls(m_session.get(), m_composites->window(actId)->scene(),
+                                        actId + QLatin1Char(':'), m_composites->window(actId));
+                connect(controls, &DiagramControls::refused, this, tell);
+            });
 }
 
 RunMode::~RunMode() {

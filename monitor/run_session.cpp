@@ -3,6 +3,7 @@
 #include "control/environment_script.h"
 #include "control/run_input_files.h"
 #include "control/world_checkpoint.h"
+#include "editor/large_stack_call.h"
 #include "kb/value_text.h"
 #include "lang/printer.h"
 #include "util/files.h"
@@ -39,12 +40,16 @@ Result<std::unique_ptr<RunSession>> RunSession::create(std::shared_ptr<lang::Pro
                                                        const std::string &worldFile,
                                                        const std::string &scriptFile) {
     using Made = Result<std::unique_ptr<RunSession>>;
-    Result<kb::WorldFile> world = control::readWorldFileOrEmbedded(worldFile);
+    // Deeply nested JSON or script text is refused as the CLI refuses it (editor's
+    // large_stack_call.h).
+    Result<kb::WorldFile> world =
+        editor::onLargeStack([&] { return control::readWorldFileOrEmbedded(worldFile); });
     if (!world)
         return Made::failure(world.error());
     std::unique_ptr<control::ScriptedEnvironment> script;
     if (!scriptFile.empty()) {
-        Result<control::EnvironmentScript> parsed = control::readScriptFile(scriptFile);
+        Result<control::EnvironmentScript> parsed =
+            editor::onLargeStack([&] { return control::readScriptFile(scriptFile); });
         if (!parsed)
             return Made::failure(parsed.error());
         script = std::make_unique<control::ScriptedEnvironment>(parsed.value());
@@ -154,7 +159,7 @@ void RunSession::step() {
 
 void RunSession::setSpeed(double speed) {
     m_speed = speed;
-    m_target = m_controller->time(); // no banked time from the old speed
+    m_target = clock(); // no banked time from the old speed
     m_wall.start();
 }
 
@@ -173,6 +178,26 @@ bool RunSession::stalled() const {
     return !completed() && !m_controller->error() && !m_controller->nextTime();
 }
 
+bool RunSession::waitsForOperator() const {
+    if (!m_controller->awaitingConfirmation().empty())
+        return true;
+    for (const exec::Waiting &w : m_controller->waiting()) {
+        if (w.what == "alt" || w.what == "event" || (w.what == "action" && w.state == "trap"))
+            return true;
+        if (w.what == "action" && w.state == "exec" && manual(w.name))
+            return true;
+    }
+    return false;
+}
+
+std::vector<std::string> RunSession::trappedActions() const {
+    std::vector<std::string> trapped;
+    for (const exec::Waiting &w : m_controller->waiting())
+        if (w.what == "action" && w.state == "trap")
+            trapped.push_back(w.name);
+    return trapped;
+}
+
 QString RunSession::stateText() const {
     if (completed())
         return tr("completed");
@@ -180,9 +205,20 @@ QString RunSession::stateText() const {
         return tr("error: %1").arg(qs(*m_controller->error()));
     if (m_controller->interrupted())
         return tr("interrupted");
+    QString state;
     if (stalled())
-        return tr("waiting for the operator");
-    return playing() ? tr("running") : tr("paused");
+        state = waitsForOperator() ? tr("waiting for the operator")
+                                   : tr("stalled: nothing more can happen");
+    else
+        state = playing() ? tr("running") : tr("paused");
+    const std::vector<std::string> trapped = trappedActions();
+    if (!trapped.empty()) {
+        QStringList names;
+        for (const std::string &name : trapped)
+            names << qs(name);
+        state += tr(", trapped: %1").arg(names.join(QStringLiteral(", ")));
+    }
+    return state;
 }
 
 bool RunSession::advanceOnce() {
@@ -219,17 +255,23 @@ void RunSession::slot() {
         m_speed == kFastest ? std::numeric_limits<double>::infinity() : m_target + wall * m_speed;
     const long long stepBefore = m_controller->step();
     const double timeBefore = m_controller->time();
+    const double clockBefore = clock();
     const bool canMove = advanceUntil(m_target, kMaxAdvancesPerSlot, kSlotBudgetMs);
     // Waiting for the operator, or as fast as possible: wall time spent now must not be
     // banked for later.
     if (!canMove || m_speed == kFastest)
         m_target = m_controller->time();
+    // Waiting for something scheduled: the clock runs on towards it at the chosen speed.
+    const std::optional<double> next = m_controller->nextTime();
+    m_clock = canMove && next ? std::min(m_target, *next) : m_controller->time();
     if (completed() || m_controller->error())
         m_timer.stop();
     // Once per turn, not per reaction: what waits is known only after the controller has
     // answered the reaction's outputs (a motion started, a confirmation asked).
     if (!playing() || m_controller->step() != stepBefore || m_controller->time() != timeBefore)
         emit stateChanged();
+    else if (clock() != clockBefore)
+        emit clockMoved(clock());
 }
 
 void RunSession::queue(exec::Signal signal) {
@@ -491,7 +533,19 @@ void RunSession::alarm(double time,
                        const std::string &action,
                        const std::string &cause,
                        const std::string &reason) {
-    emit alarmRaised(time, qs(action), qs(cause), qs(reason), qs(nodeOfAction(action)));
+    std::string node = nodeOfAction(action);
+    // A condition the KB could not evaluate ("condition NAME: why") belongs to the cond or
+    // tq node that asked for it.
+    const std::string prefix = "condition ";
+    if (node.empty() && action.empty() && reason.compare(0, prefix.size(), prefix) == 0) {
+        const std::string name = reason.substr(prefix.size(), reason.find(':') - prefix.size());
+        for (const exec::Waiting &w : m_controller->waiting())
+            if (w.what == "condition" && w.name == name) {
+                node = m_ids.shown(w.node);
+                break;
+            }
+    }
+    emit alarmRaised(time, qs(action), qs(cause), qs(reason), qs(node));
 }
 
 void RunSession::operatorInput(double time, const exec::Signal &input) {

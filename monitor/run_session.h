@@ -11,6 +11,7 @@
 #include <QElapsedTimer>
 #include <QString>
 #include <QTimer>
+#include <algorithm>
 #include <memory>
 #include <optional>
 #include <set>
@@ -82,8 +83,19 @@ public:
     // Completed, or stalled: nothing can happen without the operator.
     bool completed() const;
     bool stalled() const;
-    // "completed", "stalled", "error", "paused", "running".
+    // Something waits for the operator: an alternative, an event, a trapped or manual
+    // action, a confirmation (a running action does not).
+    bool waitsForOperator() const;
+    // The trapped actions, by instance path.
+    std::vector<std::string> trappedActions() const;
+    // The run's state in words: "completed", "error: ...", "interrupted", "waiting for the
+    // operator" (only when something does), "stalled", "paused", "running", the last three
+    // followed by the trapped actions ("running, trapped: a.b").
     QString stateText() const;
+    // The simulated clock as shown (issue 18): while the run waits for a scheduled input
+    // it runs on at speed() from the last reaction's time towards the input's, as far as
+    // the wall clock has taken it (at *fastest* it jumps); otherwise the controller's time.
+    double clock() const { return std::max(m_clock, m_controller->time()); }
 
     // Operator inputs (control.md §4), delivered at the next reaction.
     void chooseBranch(const std::string &alternative, long long branch);
@@ -140,6 +152,8 @@ signals:
     // Playing, paused, completed, stalled: the clock's state or the run's changed; also
     // once per timer turn in which the run moved.
     void stateChanged();
+    // clock() moved on while the run waits for something scheduled (nothing else changed).
+    void clockMoved(double time);
 
 private:
     RunSession(std::shared_ptr<lang::Program> program,
@@ -189,6 +203,7 @@ private:
     QElapsedTimer m_wall; // since the last slot
     double m_speed = 1.0;
     double m_target = 0.0; // the simulated time the wall clock has reached
+    double m_clock = 0.0;  // clock(): m_target, held short of the next thing due
     // pause() from inside a reaction (a breakpoint): the slot's loop stops after it.
     bool m_pauseRequested = false;
     std::set<std::string> m_halted;

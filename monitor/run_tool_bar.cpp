@@ -3,8 +3,11 @@
 #include "monitor/run_session.h"
 
 #include <QAction>
+#include <QActionGroup>
 #include <QComboBox>
 #include <QLabel>
+#include <QMenu>
+#include <algorithm>
 
 namespace yalta::monitor {
 
@@ -12,7 +15,9 @@ RunToolBar::RunToolBar(RunSession *session, QWidget *parent)
     : QToolBar(tr("Run"), parent)
     , m_session(session)
     , m_speed(new QComboBox(this))
-    , m_state(new QLabel(this)) {
+    , m_state(new QLabel(this))
+    , m_speedMenu(new QMenu(tr("Spee&d"), this))
+    , m_speedGroup(new QActionGroup(this)) {
     setObjectName(QStringLiteral("runToolBar"));
     m_play = addAction(tr("Play"), session, &RunSession::play);
     m_play->setObjectName(QStringLiteral("runPlayAction"));
@@ -36,6 +41,7 @@ RunToolBar::RunToolBar(RunSession *session, QWidget *parent)
     addWidget(m_speed);
     connect(m_speed, &QComboBox::currentIndexChanged, this,
             [this] { m_session->setSpeed(m_speed->currentData().toDouble()); });
+    buildSpeedMenu();
 
     addSeparator();
     QAction *interrupt = addAction(tr("Interrupt all"), session, &RunSession::interruptAll);
@@ -50,7 +56,34 @@ RunToolBar::RunToolBar(RunSession *session, QWidget *parent)
 
     connect(session, &RunSession::stateChanged, this, &RunToolBar::showState);
     connect(session, &RunSession::reacted, this, &RunToolBar::showState);
+    connect(session, &RunSession::clockMoved, this, &RunToolBar::showState);
     showState();
+}
+
+void RunToolBar::buildSpeedMenu() {
+    m_speedMenu->setObjectName(QStringLiteral("speedMenu"));
+    m_faster = m_speedMenu->addAction(tr("&Faster"), this, [this] {
+        m_speed->setCurrentIndex(std::min(m_speed->currentIndex() + 1, m_speed->count() - 1));
+    });
+    m_faster->setObjectName(QStringLiteral("fasterAction"));
+    m_faster->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Up));
+    m_faster->setStatusTip(tr("The next speed up (Ctrl+Shift+Up)"));
+    m_slower = m_speedMenu->addAction(tr("&Slower"), this, [this] {
+        m_speed->setCurrentIndex(std::max(m_speed->currentIndex() - 1, 0));
+    });
+    m_slower->setObjectName(QStringLiteral("slowerAction"));
+    m_slower->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Down));
+    m_slower->setStatusTip(tr("The next speed down (Ctrl+Shift+Down)"));
+    m_speedMenu->addSeparator();
+    for (int i = 0; i < m_speed->count(); ++i) {
+        QAction *speed = m_speedMenu->addAction(m_speed->itemText(i));
+        speed->setCheckable(true);
+        speed->setChecked(i == m_speed->currentIndex());
+        m_speedGroup->addAction(speed);
+        connect(speed, &QAction::triggered, this, [this, i] { m_speed->setCurrentIndex(i); });
+    }
+    connect(m_speed, &QComboBox::currentIndexChanged, this,
+            [this](int index) { m_speedGroup->actions().at(index)->setChecked(true); });
 }
 
 void RunToolBar::showState() {
@@ -58,7 +91,7 @@ void RunToolBar::showState() {
     m_pause->setEnabled(m_session->playing());
     m_step->setEnabled(!m_session->completed());
     m_state->setText(tr("  t = %1 s, step %2: %3")
-                         .arg(m_session->controller().time(), 0, 'f', 2)
+                         .arg(m_session->clock(), 0, 'f', 2)
                          .arg(m_session->controller().step())
                          .arg(m_session->stateText()));
 }

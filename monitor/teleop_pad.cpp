@@ -57,6 +57,10 @@ TeleopPad::TeleopPad(RunSession *session, QWidget *parent)
     m_step->setSuffix(tr(" m"));
     m_feedback->setObjectName(QStringLiteral("teleopFeedback"));
     m_feedback->setWordWrap(true);
+    // Two lines, always: a message of another length must not move the pad's buttons.
+    m_feedback->setFixedHeight(2 * m_feedback->fontMetrics().lineSpacing());
+    m_feedback->setAlignment(Qt::AlignLeft | Qt::AlignTop);
+    setSizePolicy(QSizePolicy::Preferred, QSizePolicy::Fixed);
 
     auto *grid = new QGridLayout(this);
     grid->addWidget(new QLabel(tr("Effector"), this), 0, 0);

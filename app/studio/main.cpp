@@ -102,14 +102,16 @@ int main(int argc, char **argv) {
             replay->session()->seek(replay->session()->count());
         // Queued, so that the layout requests posted by show() are handled first.
         QTimer::singleShot(0, &window, [&window, &options] {
+            // The composite windows are docks of the main window: only a floated one is a
+            // window of its own, drawn below it.
             QList<QWidget *> composites;
             if (yalta::monitor::RunMode *run = window.runMode())
                 for (const auto &[id, composite] : run->compositeWindows()->windows())
-                    if (composite->isVisible())
+                    if (composite->isVisible() && composite->isFloating())
                         composites.append(composite);
             if (yalta::monitor::ReplayMode *replay = window.replayMode())
                 for (const auto &[id, composite] : replay->compositeWindows()->windows())
-                    if (composite->isVisible())
+                    if (composite->isVisible() && composite->isFloating())
                         composites.append(composite);
             const yalta::Status saved =
                 saveScreenshot(window, composites, QFile::decodeName(options.screenshot.c_str()));

@@ -28,6 +28,7 @@
 #include "monitor/replay_session.h"
 #include "monitor/run_mode.h"
 #include "monitor/run_session.h"
+#include "monitor/run_tool_bar.h"
 #include "simulation/simulation_dock.h"
 
 #include <QAction>
@@ -39,6 +40,7 @@
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QPushButton>
 #include <QSettings>
 #include <QSplitter>
 #include <QStatusBar>
@@ -55,6 +57,14 @@ const QString kApplication = QStringLiteral("YALTA Studio");
 
 QSettings studioSettings() {
     return QSettings(kOrganization, kApplication);
+}
+
+// Why a plan with errors does not run: with its first error, as `yalta check` gives it.
+std::string planErrors(const editor::PlanDocument &document, const std::string &doing) {
+    std::string why = "the plan has errors: fix them before " + doing;
+    if (const std::string first = document.firstError(); !first.empty())
+        why += " (" + first + ")";
+    return why;
 }
 
 } // namespace
@@ -131,6 +141,24 @@ MainWindow::MainWindow(QWidget *parent)
                    QMessageBox::Yes | QMessageBox::No, QMessageBox::Yes)
                == QMessageBox::Yes;
     };
+    m_runExitPrompt = [this] {
+        QMessageBox box(QMessageBox::Warning, tr("Quit during a run"),
+                        tr("The run is not finished. Save a checkpoint of it to continue it "
+                           "later?"),
+                        QMessageBox::NoButton, this);
+        QPushButton *save = box.addButton(tr("&Save Checkpoint and Quit"), QMessageBox::AcceptRole);
+        QPushButton *quit = box.addButton(tr("&Quit"), QMessageBox::DestructiveRole);
+        box.addButton(QMessageBox::Cancel);
+        box.setDefaultButton(save);
+        box.exec();
+        return box.clickedButton() == save   ? RunExitChoice::SaveCheckpointAndQuit
+               : box.clickedButton() == quit ? RunExitChoice::Quit
+                                             : RunExitChoice::Cancel;
+    };
+    m_checkpointPathPrompt = [this] {
+        return QFileDialog::getSaveFileName(this, tr("Save run checkpoint"), planFolder(),
+                                            tr("YALTA plans (*.yalta);;All files (*)"));
+    };
     m_document->clear();
     documentChanged();
 }
@@ -202,7 +230,7 @@ void MainWindow::readSettings() {
 }
 
 void MainWindow::closeEvent(QCloseEvent *event) {
-    if (!maybeKeepEdits()) {
+    if (!maybeLeaveRun() || !maybeKeepEdits()) {
         event->ignore();
         return;
     }
@@ -272,8 +300,11 @@ void MainWindow::createActions() {
     editMenu->addActions({m_keyboard->moveUpAction(), m_keyboard->moveDownAction(),
                           m_keyboard->moveBranchLeftAction(), m_keyboard->moveBranchRightAction()});
     menuBar()->addMenu(m_paletteDock->insertMenu());
-    connect(m_paletteDock, &editor::PaletteDock::refused, this,
-            [this](const QString &reason) { statusBar()->showMessage(reason, 5000); });
+    const auto tell = [this](const QString &reason) {
+        statusBar()->showMessage(reason, 5000);
+    };
+    connect(m_paletteDock, &editor::PaletteDock::refused, this, tell);
+    connect(m_editActions, &editor::EditActions::refused, this, tell);
 
     QMenu *viewMenu = menuBar()->addMenu(tr("&View"));
     QAction *diagnosticsAction = m_diagnosticsDock->toggleViewAction();
@@ -313,6 +344,8 @@ void MainWindow::createActions() {
     m_stopRunAction->setObjectName(QStringLiteral("stopRunAction"));
     m_stopRunAction->setStatusTip(tr("End the run and go back to editing"));
     m_stopRunAction->setEnabled(false);
+    m_clockAnchor = runMenu->addSeparator(); // Play, Pause, Step, Speed in Run mode
+    m_runMenu = runMenu;
     m_saveCheckpointAction =
         runMenu->addAction(tr("Save Run &Checkpoint…"), this, &MainWindow::saveRunCheckpoint);
     m_saveCheckpointAction->setObjectName(QStringLiteral("saveCheckpointAction"));
@@ -339,10 +372,10 @@ void MainWindow::createActions() {
         runMenu->addAction(tr("&Replay Trace..."), this, &MainWindow::startReplayInteractively);
     m_replayAction->setObjectName(QStringLiteral("replayAction"));
     m_replayAction->setStatusTip(tr("Replay a trace written by yalta run on the diagram"));
-    QAction *stopReplayAction =
-        runMenu->addAction(tr("Leave Re&play"), this, &MainWindow::stopReplay);
-    stopReplayAction->setObjectName(QStringLiteral("stopReplayAction"));
-    stopReplayAction->setStatusTip(tr("Close the replay and go back to editing"));
+    m_stopReplayAction = runMenu->addAction(tr("Leave Re&play"), this, &MainWindow::stopReplay);
+    m_stopReplayAction->setObjectName(QStringLiteral("stopReplayAction"));
+    m_stopReplayAction->setStatusTip(tr("Close the replay and go back to editing"));
+    m_stopReplayAction->setEnabled(false);
     QMenu *simulateMenu = menuBar()->addMenu(tr("&Simulate"));
     QAction *simulationViewAction = m_simulationDock->toggleViewAction();
     simulationViewAction->setText(tr("Simulation &View"));
@@ -388,10 +421,8 @@ void MainWindow::openRecent(const QString &path) {
 }
 
 void MainWindow::open() {
-    const QString dir = QFileInfo(m_document->filePath()).absolutePath();
-    const QString path = QFileDialog::getOpenFileName(
-        this, tr("Open plan"), m_document->filePath().isEmpty() ? QString() : dir,
-        tr("YALTA plans (*.yalta);;All files (*)"));
+    const QString path = QFileDialog::getOpenFileName(this, tr("Open plan"), planFolder(),
+                                                      tr("YALTA plans (*.yalta);;All files (*)"));
     if (path.isEmpty() || !maybeKeepEdits())
         return;
     m_autosave->discard();
@@ -410,16 +441,24 @@ bool MainWindow::save() {
 }
 
 bool MainWindow::saveAs() {
-    const QString path = QFileDialog::getSaveFileName(this, tr("Save plan"), m_document->filePath(),
-                                                      tr("YALTA plans (*.yalta);;All files (*)"));
+    // In the plan's folder, its name proposed (an untitled plan: the current folder).
+    QString path = QFileDialog::getSaveFileName(this, tr("Save plan"), m_document->filePath(),
+                                                tr("YALTA plans (*.yalta);;All files (*)"));
     if (path.isEmpty())
         return false;
+    if (QFileInfo(path).suffix().isEmpty())
+        path += QStringLiteral(".yalta"); // a name without extension is a plan's
     const Status saved = m_document->save(path);
     if (!saved.ok())
         QMessageBox::warning(this, tr("Save plan"), QString::fromStdString(saved.error()));
     else
         m_recentFiles->add(path);
     return saved.ok();
+}
+
+QString MainWindow::planFolder() const {
+    return m_document->filePath().isEmpty() ? QString()
+                                            : QFileInfo(m_document->filePath()).absolutePath();
 }
 
 bool MainWindow::maybeKeepEdits() {
@@ -445,7 +484,7 @@ Status MainWindow::startRun(const std::string &world, const std::string &script)
     if (m_runMode)
         return Status::failure("a run is already going on");
     if (!m_document->syntaxOk() || m_document->errorCount() > 0)
-        return Status::failure("the plan has errors: fix them before running it");
+        return Status::failure(planErrors(*m_document, "running it"));
     Result<std::unique_ptr<monitor::RunSession>> session = monitor::RunSession::create(
         std::make_shared<lang::Program>(m_document->program()), world, script);
     if (!session.ok())
@@ -462,6 +501,11 @@ Status MainWindow::startRun(const std::string &world, const std::string &script)
     m_diagramTabs->setCurrentIndex(0);
     showEditingPanels(false);
     m_startRunAction->setEnabled(false);
+    // The clock's actions, with their shortcuts, in the Run menu while Run mode lasts.
+    monitor::RunToolBar *clock = m_runMode->toolBar();
+    m_runMenu->insertActions(m_clockAnchor,
+                             {clock->playAction(), clock->pauseAction(), clock->stepAction()});
+    m_runMenu->insertMenu(m_clockAnchor, clock->speedMenu());
     for (QAction *action : {m_stopRunAction, m_saveCheckpointAction, m_editRunAction})
         action->setEnabled(true);
     return succeeded();
@@ -500,20 +544,35 @@ void MainWindow::applyRunEdit() {
                              QString::fromStdString(applied.error()));
 }
 
-void MainWindow::saveRunCheckpoint() {
+bool MainWindow::saveRunCheckpoint() {
     if (!m_runMode)
-        return;
+        return false;
     m_runMode->session()->pause(); // a checkpoint is taken between reactions
-    const QString path = QFileDialog::getSaveFileName(this, tr("Save run checkpoint"), QString(),
-                                                      tr("YALTA plans (*.yalta);;All files (*)"));
+    const QString path = m_checkpointPathPrompt();
     if (path.isEmpty())
-        return;
+        return false;
     const Status saved = m_runMode->session()->saveCheckpoint(path.toStdString());
     if (!saved.ok())
         QMessageBox::warning(this, tr("Save run checkpoint"),
                              QString::fromStdString(saved.error()));
     else
         statusBar()->showMessage(tr("Run saved to %1 and its world beside it").arg(path), 5000);
+    return saved.ok();
+}
+
+bool MainWindow::maybeLeaveRun() {
+    if (!m_runMode || m_runMode->session()->completed())
+        return true;
+    monitor::RunSession *session = m_runMode->session();
+    const bool playing = session->playing();
+    session->pause();
+    const RunExitChoice choice = m_runExitPrompt();
+    if (choice == RunExitChoice::Quit
+        || (choice == RunExitChoice::SaveCheckpointAndQuit && saveRunCheckpoint()))
+        return true;
+    if (playing)
+        session->play(); // cancelled: the run goes on as it was
+    return false;
 }
 
 void MainWindow::startRunInteractively() {
@@ -526,7 +585,7 @@ Status MainWindow::startReplay(const QString &tracePath) {
     if (m_runMode || m_replayMode)
         return Status::failure("a run or a replay is already going on");
     if (!m_document->syntaxOk() || m_document->errorCount() > 0)
-        return Status::failure("the plan has errors: fix them before replaying its trace");
+        return Status::failure(planErrors(*m_document, "replaying its trace"));
     Result<std::unique_ptr<monitor::ReplaySession>> session = monitor::ReplaySession::load(
         std::make_shared<lang::Program>(m_document->program()), tracePath.toStdString());
     if (!session.ok())
@@ -535,6 +594,7 @@ Status MainWindow::startReplay(const QString &tracePath) {
         new monitor::ReplayMode(std::move(session).value(), this, m_diagramPane->scene());
     showEditingPanels(false);
     m_startRunAction->setEnabled(false);
+    m_stopReplayAction->setEnabled(true);
     return succeeded();
 }
 
@@ -545,10 +605,11 @@ void MainWindow::stopReplay() {
     m_replayMode = nullptr;
     showEditingPanels(true);
     m_startRunAction->setEnabled(true);
+    m_stopReplayAction->setEnabled(false);
 }
 
 void MainWindow::startReplayInteractively() {
-    const QString path = QFileDialog::getOpenFileName(this, tr("Replay trace"), QString(),
+    const QString path = QFileDialog::getOpenFileName(this, tr("Replay trace"), planFolder(),
                                                       tr("Traces (*.jsonl);;All files (*)"));
     if (path.isEmpty())
         return;

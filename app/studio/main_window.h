@@ -5,6 +5,7 @@
 
 #include <QMainWindow>
 #include <QPointer>
+#include <functional>
 
 class QAction;
 class QMenu;
@@ -74,6 +75,18 @@ public:
         m_recoveryPrompt = std::move(prompt);
     }
 
+    // Closing the window (or Quit) during a live run asks first (issue 18): save a run
+    // checkpoint and quit, quit, or cancel. By default a dialog; tests answer without one.
+    enum class RunExitChoice { SaveCheckpointAndQuit, Quit, Cancel };
+    void setRunExitPrompt(std::function<RunExitChoice()> prompt) {
+        m_runExitPrompt = std::move(prompt);
+    }
+    // Where Run ▸ Save Run Checkpoint writes (an empty path: cancelled); by default a file
+    // dialog.
+    void setCheckpointPathPrompt(std::function<QString()> prompt) {
+        m_checkpointPathPrompt = std::move(prompt);
+    }
+
     // Run mode (gui.md §3): runs the document's plan, which must be free of errors, in a
     // world file (empty: the embedded world) with a script (empty: none). The editing
     // panels step aside until stopRun(). The error says why the run cannot start.
@@ -120,6 +133,8 @@ private:
     void openRecent(const QString &path);
     bool save();
     bool saveAs();
+    // Where the file dialogs open: the current plan's folder (empty for an untitled plan).
+    QString planFolder() const;
     // Asks what to do with unsaved edits; false when the user cancels.
     bool maybeKeepEdits();
     void about();
@@ -127,7 +142,11 @@ private:
     void documentChanged();
     void writeSettings() const;
     void startRunInteractively();
-    void saveRunCheckpoint();
+    // Pauses the run and writes its checkpoint where the path prompt says; false when
+    // cancelled or refused (a dialog says why).
+    bool saveRunCheckpoint();
+    // Whether the window may close now: a live run asks (setRunExitPrompt()).
+    bool maybeLeaveRun();
     void editRunningPlan(bool on);
     void applyRunEdit();
     void startReplayInteractively();
@@ -169,6 +188,11 @@ private:
     editor::ClassLibraryDock *m_classLibraryDock = nullptr;
     editor::DeclarationsDock *m_declarationsDock = nullptr;
     QAction *m_replayAction = nullptr;
+    QAction *m_stopReplayAction = nullptr;
+    QMenu *m_runMenu = nullptr;
+    QAction *m_clockAnchor = nullptr; // Run mode's clock actions go before it
+    std::function<RunExitChoice()> m_runExitPrompt;
+    std::function<QString()> m_checkpointPathPrompt;
     monitor::ReplayMode *m_replayMode = nullptr;
 };
 

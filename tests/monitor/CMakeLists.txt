@@ -15,6 +15,7 @@ add_executable(yalta_monitor_tests
     replay_test.cpp
     breakpoint_test.cpp
     diagram_controls_test.cpp
+    operator_desk_test.cpp
 )
 target_link_libraries(yalta_monitor_tests PRIVATE
     yalta::studio_app yalta::monitor Qt6::Test GTest::gtest yalta::warnings)

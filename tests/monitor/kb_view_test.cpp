@@ -8,6 +8,7 @@
 #include "tests/monitor/run_fixture.h"
 
 #include <QLabel>
+#include <QLineEdit>
 #include <QSignalSpy>
 #include <QTableWidget>
 #include <QTreeWidget>
@@ -113,6 +114,24 @@ TEST_F(KbViewTest, valuesAreTypedAndABadOneIsRefusedWithTheReason) {
     view()->valueItem("male.position")->setText(1, QStringLiteral("\"left\""));
     EXPECT_EQ(view()->valueItem("male.position")->text(1), QStringLiteral("(vec 0.4 0 0)"));
     EXPECT_TRUE(view()->feedback()->text().startsWith(QStringLiteral("Refused")));
+}
+
+// issue 18: numbers for reading, the exact value in the tooltip and in the editor.
+TEST_F(KbViewTest, numbersAreShownForReadingAndEditedExactly) {
+    start(kFetch, armWorld());
+    ASSERT_TRUE(view()->setValue("battery", QStringLiteral("-0.25000000000000006")).ok());
+    QTreeWidgetItem *battery = view()->valueItem("battery");
+    ASSERT_NE(battery, nullptr);
+    EXPECT_EQ(battery->text(1), QStringLiteral("-0.25"));
+    EXPECT_EQ(battery->toolTip(1), QStringLiteral("-0.25000000000000006"));
+    // The editor opens on the exact value; closing it unchanged is no edit.
+    QTreeWidget *tree = view()->tree();
+    tree->setCurrentItem(battery, 1);
+    tree->editItem(battery, 1);
+    auto *editor = tree->findChild<QLineEdit *>();
+    ASSERT_NE(editor, nullptr);
+    EXPECT_EQ(editor->text(), QStringLiteral("-0.25000000000000006"));
+    EXPECT_EQ(session()->kb().read("battery"), std::optional<exec::Value>(-0.25000000000000006));
 }
 
 TEST_F(KbViewTest, classesInstancesAndStockAreCreatedAndLogged) {

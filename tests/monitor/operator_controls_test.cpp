@@ -169,7 +169,9 @@ TEST_F(OperatorControls, aManualActionIsDrivenWithThePadAndEnded) {
     EXPECT_FALSE(session()->runToEnd());
     EXPECT_EQ(statusOf("0.0"), NodeStatus::Running);
     ASSERT_NE(button(QStringLiteral("end_m")), nullptr);
-    EXPECT_EQ(button(QStringLiteral("stop_m")), nullptr);
+    // Stop keeps its place, disabled: a manual action is ended or terminated (issue 18).
+    ASSERT_NE(button(QStringLiteral("stop_m")), nullptr);
+    EXPECT_FALSE(button(QStringLiteral("stop_m"))->isEnabled());
     TeleopPad *pad = run()->operatorDock()->teleopPad();
     pad->effectorCombo()->setCurrentText(QStringLiteral("bras1"));
     pad->stepSpin()->setValue(0.1);

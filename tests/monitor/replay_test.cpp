@@ -17,6 +17,7 @@
 #include "monitor/replay_session.h"
 #include "tests/monitor/run_fixture.h"
 
+#include <QAction>
 #include <QLabel>
 #include <QSlider>
 #include <QToolButton>
@@ -122,7 +123,8 @@ TEST_F(Replay, reachesTheLiveRunsStatusesAtEveryStepForwardAndBack) {
     ASSERT_EQ(windows.size(), 3u);
     for (const auto &[id, window] : windows) {
         EXPECT_TRUE(window->ended()) << id.toStdString();
-        EXPECT_TRUE(window->isVisible()) << id.toStdString();
+        // Open (docked tabs: only the front one is on screen, issue 18).
+        EXPECT_TRUE(window->toggleViewAction()->isChecked()) << id.toStdString();
     }
     for (int k = replay()->count() - 1; k >= 0; --k) {
         replay()->seek(k);
@@ -131,7 +133,7 @@ TEST_F(Replay, reachesTheLiveRunsStatusesAtEveryStepForwardAndBack) {
     }
     // Back at the start, no composite has started: their windows are gone again.
     for (const auto &[id, window] : windows)
-        EXPECT_FALSE(window->isVisible()) << id.toStdString();
+        EXPECT_FALSE(window->toggleViewAction()->isChecked()) << id.toStdString();
 }
 
 TEST_F(Replay, theTimelineDockStepsAndSeeksTheReplay) {
