@@ -130,6 +130,8 @@ void OperatorDock::refresh() {
                 // A click does not take the focus: a focused button that gets disabled
                 // passes it on, and the scroll area would jump to show the next one.
                 b->setFocusPolicy(Qt::TabFocus);
+                // As narrow as its word: an action's five slots fit the dock's width.
+                b->setMinimumWidth(b->fontMetrics().horizontalAdvance(choice.text) + 16);
                 const QString key = r.key;
                 const QString name = choice.name;
                 connect(b, &QPushButton::pressed, this,
