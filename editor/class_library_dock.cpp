@@ -16,6 +16,7 @@
 #include <QLineEdit>
 #include <QListWidget>
 #include <QPushButton>
+#include <QScrollArea>
 #include <QUndoStack>
 #include <QVBoxLayout>
 
@@ -100,7 +101,13 @@ ClassLibraryDock::ClassLibraryDock(PlanDocument *document, QWidget *parent)
     layout->addWidget(m_message);
     m_message->hide();
     layout->addStretch();
-    setWidget(content);
+    // Scrolled when the window is short: its fields must not make the window taller than
+    // a 1280x720 screen (issue 18).
+    auto *scroll = new QScrollArea(this);
+    scroll->setWidgetResizable(true);
+    scroll->setFrameShape(QFrame::NoFrame);
+    scroll->setWidget(content);
+    setWidget(scroll);
 
     connect(create, &QPushButton::clicked, this, &ClassLibraryDock::createInteractively);
     connect(rename, &QPushButton::clicked, this, &ClassLibraryDock::renameInteractively);

@@ -116,9 +116,13 @@ SimulationDock::SimulationDock(editor::PlanDocument *document,
 SimulationDock::~SimulationDock() = default;
 
 QWidget *SimulationDock::createControls() {
+    // Two rows, the inputs and the commands: in one the dock was 1,290 px wide at least,
+    // and so was the window (issue 18: it must fit a 1280x720 screen).
     auto *controls = new QWidget;
-    auto *row = new QHBoxLayout(controls);
-    row->setContentsMargins(0, 0, 0, 0);
+    auto *rows = new QVBoxLayout(controls);
+    rows->setContentsMargins(0, 0, 0, 0);
+    auto *row = new QHBoxLayout;
+    rows->addLayout(row);
 
     m_durations = new QComboBox;
     m_durations->setObjectName(QStringLiteral("simulationDurations"));
@@ -163,14 +167,17 @@ QWidget *SimulationDock::createControls() {
     row->addWidget(new QLabel(tr("Budget:")));
     row->addWidget(m_budget);
 
-    row->addWidget(buttonFor(m_runAction, controls));
-    row->addWidget(buttonFor(m_exploreAction, controls));
-    row->addWidget(buttonFor(m_cancelAction, controls));
-    row->addSpacing(12);
-    row->addWidget(buttonFor(m_zoomInAction, controls));
-    row->addWidget(buttonFor(m_zoomOutAction, controls));
-    row->addWidget(buttonFor(m_fitAction, controls));
-    row->addWidget(buttonFor(m_exportAction, controls));
+    auto *commands = new QHBoxLayout;
+    rows->addLayout(commands);
+    commands->addWidget(buttonFor(m_runAction, controls));
+    commands->addWidget(buttonFor(m_exploreAction, controls));
+    commands->addWidget(buttonFor(m_cancelAction, controls));
+    commands->addSpacing(12);
+    commands->addWidget(buttonFor(m_zoomInAction, controls));
+    commands->addWidget(buttonFor(m_zoomOutAction, controls));
+    commands->addWidget(buttonFor(m_fitAction, controls));
+    commands->addWidget(buttonFor(m_exportAction, controls));
+    commands->addStretch(1);
     return controls;
 }
 

@@ -121,7 +121,8 @@ MainWindow::MainWindow(QWidget *parent)
     createActions();
     resize(1280, 800);
     resizeDocks({m_diagnosticsDock}, {150}, Qt::Vertical); // the text keeps most of the room
-    resizeDocks({m_paletteDock, m_propertiesDock}, {120, 240}, Qt::Horizontal);
+    // The left column wide enough for the class library's fields and their text.
+    resizeDocks({m_paletteDock, m_propertiesDock}, {210, 240}, Qt::Horizontal);
 
     connect(m_document, &editor::PlanDocument::changed, this, &MainWindow::documentChanged);
     // Undoing back to the loaded state changes the document and its modified state.

@@ -89,6 +89,20 @@ TEST(MainWindowTest, ClickingADiagnosticMovesTheTextCursorThere) {
     EXPECT_TRUE(cursor.block().text().contains(QStringLiteral("nosuch")));
 }
 
+// issue 18: the window's minimum was 1290x720; with a frame and a panel it must fit a
+// 1280x720 screen. (The Simulation dock's one row of controls set the width, the class
+// library's fields the height.)
+TEST(MainWindowTest, FitsA1280By720Screen) {
+    MainWindow window;
+    ASSERT_TRUE(
+        window.openFile(QStringLiteral(YALTA_SOURCE_DIR "/plans/every_construct.yalta")).ok());
+    window.show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(&window));
+    const QSize least = window.minimumSizeHint();
+    EXPECT_LE(least.width(), 1280);
+    EXPECT_LE(least.height(), 660) << "room for the title bar and a panel";
+}
+
 TEST(MainWindowTest, ActionsHaveTheStandardShortcuts) {
     MainWindow window;
     auto *open = window.findChild<QAction *>(QStringLiteral("openAction"));
