@@ -12,13 +12,6 @@
 
 namespace yalta::editor {
 
-namespace {
-
-// Pixels a found box needs on screen for its name to be read.
-constexpr double kReadableWidth = 60.0;
-
-} // namespace
-
 NodeSearchBox::NodeSearchBox(PlanDocument *document,
                              diagram::DiagramScene *scene,
                              diagram::DiagramView *view,
@@ -50,9 +43,9 @@ int NodeSearchBox::search(const QString &query) {
     m_scene->selectIds(found);
     if (!found.empty())
         if (const diagram::NodeItem *first = m_scene->nodeItem(found.front())) {
-            // On a large plan at fit-all the node is a dot: come close enough to read it.
-            if (first->box().rect.width() * m_view->zoom() < kReadableWidth)
-                m_view->setZoom(std::max(m_view->zoom(), 1.0));
+            // At fit-all the node is a dot, or a box without its name (the names are
+            // drawn from a zoom of about 1): come close enough to read it.
+            m_view->setZoom(std::max(m_view->zoom(), 1.0));
             m_view->centerOn(first->box().rect.center());
         }
     return static_cast<int>(found.size());
