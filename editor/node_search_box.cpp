@@ -8,6 +8,7 @@
 #include "editor/plan_document.h"
 
 #include <QAction>
+#include <algorithm>
 
 namespace yalta::editor {
 
@@ -41,8 +42,12 @@ int NodeSearchBox::search(const QString &query) {
         m_document->program(), query.trimmed().toStdString(), commands::scopeOf(m_scene->rootId()));
     m_scene->selectIds(found);
     if (!found.empty())
-        if (const diagram::NodeItem *first = m_scene->nodeItem(found.front()))
-            m_view->ensureVisible(first->box().rect);
+        if (const diagram::NodeItem *first = m_scene->nodeItem(found.front())) {
+            // At fit-all the node is a dot, or a box without its name (the names are
+            // drawn from a zoom of about 1): come close enough to read it.
+            m_view->setZoom(std::max(m_view->zoom(), 1.0));
+            m_view->centerOn(first->box().rect.center());
+        }
     return static_cast<int>(found.size());
 }
 
