@@ -1,4 +1,4 @@
-#include "cli/cli_commands.h"
+#include "cli_run.h"
 #include "test_support.h"
 #include "util/files.h"
 
@@ -10,18 +10,6 @@ using namespace yalta;
 using namespace yalta::test;
 
 namespace {
-
-struct CliRun {
-    int status;
-    std::string out;
-    std::string err;
-};
-
-CliRun yaltaCli(const std::vector<std::string> &args) {
-    std::ostringstream out, err;
-    int status = cli::runYalta(args, out, err);
-    return {status, out.str(), err.str()};
-}
 
 class CliTest : public testing::Test {
 protected:

@@ -1,7 +1,7 @@
 // The help table of app/help is the one source of --help, the man pages and the bash
 // completions: these tests hold it to the argument parsers and to what it generates.
 
-#include "cli/cli_commands.h"
+#include "cli_run.h"
 #include "help/bash_completion.h"
 #include "help/help_text.h"
 #include "help/man_page.h"
@@ -15,20 +15,9 @@
 
 using namespace yalta;
 using namespace yalta::help;
+using namespace yalta::test;
 
 namespace {
-
-struct CliRun {
-    int status;
-    std::string out;
-    std::string err;
-};
-
-CliRun yaltaCli(const std::vector<std::string> &args) {
-    std::ostringstream out, err;
-    int status = cli::runYalta(args, out, err);
-    return {status, out.str(), err.str()};
-}
 
 // Every option name a table lists, for one command or for the program.
 std::set<std::string> namesOf(const std::vector<OptionHelp> &options) {
