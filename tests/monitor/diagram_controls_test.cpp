@@ -60,12 +60,6 @@ TEST_F(DiagramButtons, anEventAndABranchAreSentFromTheirNodes) {
     EXPECT_TRUE(controls()->buttons().empty());
 }
 
-const std::string kFetch =
-    kClasses + R"((action go aller (effecteur "bras1") (ou (vec 0.5 0 0)) (mode "auto"))
-(action take prendre (effecteur "bras1") (quoi "male") (mode "auto"))
-(plan fetch (params) (seq (act ActAtom go) (act ActAtom take)))
-)";
-
 TEST_F(DiagramButtons, aTrappedActionOffersRedoBackAndTerminateOnItsBox) {
     start(kFetch, armWorld("[0.5, 0, 0]", "[]")); // bras1 is not free: take traps
     EXPECT_FALSE(session()->runToEnd());

@@ -18,12 +18,6 @@ namespace {
 
 using exec::NodeStatus;
 
-const std::string kFetch =
-    kClasses + R"((action go aller (effecteur "bras1") (ou (vec 0.5 0 0)) (mode "auto"))
-(action take prendre (effecteur "bras1") (quoi "male") (mode "auto"))
-(plan fetch (params) (seq (act ActAtom go) (act ActAtom take)))
-)";
-
 class KbViewTest : public RunFixture {
 protected:
     KbView *view() const { return run()->kbView(); }

@@ -73,12 +73,6 @@ TEST_F(OperatorControls, anAwaitedEventAndAnAlternativesBranchAreSentFromThePane
     EXPECT_LT(shown, trace->rowCount());
 }
 
-const std::string kFetch =
-    kClasses + R"((action go aller (effecteur "bras1") (ou (vec 0.5 0 0)) (mode "auto"))
-(action take prendre (effecteur "bras1") (quoi "male") (mode "auto"))
-(plan fetch (params) (seq (act ActAtom go) (act ActAtom take)))
-)";
-
 TEST_F(OperatorControls, aFailedGraspIsLoggedTrappedAndRedoneAfterTheKbIsFixed) {
     start(kFetch, armWorld("[0.7, 0, 0]")); // out of the gripper's reach at (0.5, 0, 0)
     EXPECT_FALSE(session()->runToEnd());

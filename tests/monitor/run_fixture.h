@@ -95,4 +95,11 @@ inline const std::string kClasses = R"((relation free 1)
   (pre (free effecteur)) (effects (add (holds effecteur quoi)) (del (free effecteur))))
 )";
 
+// bras1 goes to (0.5, 0, 0), then takes the male connector there.
+inline const std::string kFetch =
+    kClasses + R"((action go aller (effecteur "bras1") (ou (vec 0.5 0 0)) (mode "auto"))
+(action take prendre (effecteur "bras1") (quoi "male") (mode "auto"))
+(plan fetch (params) (seq (act ActAtom go) (act ActAtom take)))
+)";
+
 } // namespace yalta::monitor::test

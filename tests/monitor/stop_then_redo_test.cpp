@@ -15,14 +15,8 @@ using exec::NodeStatus;
 
 class StopThenRedo : public RunFixture {};
 
-const std::string kGoThenTake =
-    kClasses + R"((action go aller (effecteur "bras1") (ou (vec 0.5 0 0)) (mode "auto"))
-(action take prendre (effecteur "bras1") (quoi "male") (mode "auto"))
-(plan fetch (params) (seq (act ActAtom go) (act ActAtom take)))
-)";
-
 TEST_F(StopThenRedo, redoAfterAStopRunsTheActionAgainWithoutANewAlarm) {
-    start(kGoThenTake, armWorld());
+    start(kFetch, armWorld());
     session()->runUntil(0.4);
     ASSERT_EQ(statusOf("0.0"), NodeStatus::Running);
     ASSERT_TRUE(click(QStringLiteral("stop_go")));
