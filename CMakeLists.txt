@@ -51,6 +51,7 @@ endif()
 enable_testing()
 include(GoogleTest)
 
+include(cmake/yalta_part.cmake)
 add_subdirectory(core)
 if(NOT YALTA_CORE_ONLY)
     add_subdirectory(editor)

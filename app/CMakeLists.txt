@@ -7,7 +7,7 @@ add_library(yalta_help STATIC
     help/bash_completion.cpp
 )
 add_library(yalta::help ALIAS yalta_help)
-target_include_directories(yalta_help PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+yalta_part_headers(yalta_help ${CMAKE_CURRENT_SOURCE_DIR}/help help)
 target_link_libraries(yalta_help PRIVATE yalta::warnings)
 add_executable(yalta_help_tool help/help_tool.cpp)
 target_link_libraries(yalta_help_tool PRIVATE yalta::help yalta::warnings)
@@ -23,7 +23,7 @@ add_library(yalta_cli STATIC
     cli/simulate_command.cpp
 )
 add_library(yalta::cli ALIAS yalta_cli)
-target_include_directories(yalta_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+yalta_part_headers(yalta_cli ${CMAKE_CURRENT_SOURCE_DIR}/cli cli)
 target_link_libraries(yalta_cli PUBLIC yalta::core yalta::help PRIVATE yalta::warnings)
 
 add_executable(yalta cli/main.cpp)

@@ -155,9 +155,9 @@ add_library(yalta_editor STATIC
     diagram/text_measure.h
 )
 add_library(yalta::editor ALIAS yalta_editor)
-target_include_directories(yalta_editor PUBLIC ${PROJECT_SOURCE_DIR})
+yalta_part_headers(yalta_editor ${CMAKE_CURRENT_SOURCE_DIR} editor)
 target_link_libraries(yalta_editor
-    PUBLIC yalta::core Qt6::Widgets Qt6::Svg
+    PUBLIC yalta::exec yalta::lang yalta::util Qt6::Widgets Qt6::Svg
     PRIVATE yalta::warnings)
 
 # The diagram's class icons belong to the library, not to yalta-studio's resources, so

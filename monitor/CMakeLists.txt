@@ -66,7 +66,7 @@ add_library(yalta_monitor STATIC
     exact_value_delegate.h
 )
 add_library(yalta::monitor ALIAS yalta_monitor)
-target_include_directories(yalta_monitor PUBLIC ${PROJECT_SOURCE_DIR})
+yalta_part_headers(yalta_monitor ${CMAKE_CURRENT_SOURCE_DIR} monitor)
 target_link_libraries(yalta_monitor
-    PUBLIC yalta::core yalta::editor Qt6::Widgets
+    PUBLIC yalta::control yalta::editor Qt6::Widgets
     PRIVATE yalta::warnings)

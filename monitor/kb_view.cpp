@@ -27,33 +27,33 @@ QString qs(const std::string &text) {
 }
 
 // A value as the operator types it back (kb/value_text.h): strings quoted, vectors as vec.
-QString literal(const exec::Value &value) {
+QString literal(const expr::Value &value) {
     struct Text {
         QString operator()(std::monostate) const { return QStringLiteral("null"); }
         QString operator()(bool b) const {
             return b ? QStringLiteral("true") : QStringLiteral("false");
         }
-        QString operator()(double d) const { return qs(exec::numberText(d)); }
+        QString operator()(double d) const { return qs(expr::numberText(d)); }
         QString operator()(const std::string &s) const {
             return QLatin1Char('"') + qs(s) + QLatin1Char('"');
         }
-        QString operator()(const exec::Vec3 &v) const {
+        QString operator()(const expr::Vec3 &v) const {
             return QStringLiteral("(vec %1 %2 %3)")
-                .arg(qs(exec::numberText(v.x)), qs(exec::numberText(v.y)),
-                     qs(exec::numberText(v.z)));
+                .arg(qs(expr::numberText(v.x)), qs(expr::numberText(v.y)),
+                     qs(expr::numberText(v.z)));
         }
     };
     return std::visit(Text{}, value);
 }
 
 // The same for reading: numbers with a few significant digits (issue 18).
-QString readable(const exec::Value &value) {
+QString readable(const expr::Value &value) {
     auto number = [](double d) {
         return QString::number(d, 'g', 6);
     };
     if (const double *d = std::get_if<double>(&value))
         return number(*d);
-    if (const exec::Vec3 *v = std::get_if<exec::Vec3>(&value))
+    if (const expr::Vec3 *v = std::get_if<expr::Vec3>(&value))
         return QStringLiteral("(vec %1 %2 %3)").arg(number(v->x), number(v->y), number(v->z));
     return literal(value);
 }
@@ -280,7 +280,7 @@ QTreeWidgetItem *KbView::addValueRow(QTreeWidgetItem *parent,
 }
 
 void KbView::showValue(QTreeWidgetItem *item, const std::string &path) {
-    std::optional<exec::Value> value = m_session->kb().read(path);
+    std::optional<expr::Value> value = m_session->kb().read(path);
     const QString exact = value ? literal(*value) : QString();
     item->setText(1, value ? readable(*value) : QString());
     item->setData(1, ExactValueDelegate::kExactRole, exact);

@@ -1,7 +1,7 @@
 #pragma once
 
-#include "control/action_classes.h"
 #include "exec/node_status.h"
+#include "lang/action_classes.h"
 
 #include <QObject>
 #include <QString>
@@ -50,7 +50,7 @@ private:
     RunSession *m_session;
     editor::diagram::DiagramScene *m_scene;
     QString m_prefix;
-    control::ActionClasses m_classes;
+    lang::ActionClasses m_classes;
     std::set<std::string> m_starting;            // local ids, until the reaction is over
     std::map<std::string, std::string> m_byPath; // action instance path -> local id
 };

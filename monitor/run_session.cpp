@@ -1,11 +1,11 @@
 #include "monitor/run_session.h"
 
-#include "control/environment_script.h"
 #include "control/run_input_files.h"
 #include "control/world_checkpoint.h"
 #include "editor/large_stack_call.h"
 #include "kb/value_text.h"
 #include "lang/printer.h"
+#include "script/environment_script.h"
 #include "util/files.h"
 #include "world/primitive_call.h"
 
@@ -19,7 +19,7 @@ QString qs(const std::string &text) {
     return QString::fromStdString(text);
 }
 
-const char *typeOf(const exec::Value &value) {
+const char *typeOf(const expr::Value &value) {
     switch (value.index()) {
     case 1:
         return "a truth value";
@@ -46,13 +46,13 @@ Result<std::unique_ptr<RunSession>> RunSession::create(std::shared_ptr<lang::Pro
         editor::onLargeStack([&] { return control::readWorldFileOrEmbedded(worldFile); });
     if (!world)
         return Made::failure(world.error());
-    std::unique_ptr<control::ScriptedEnvironment> script;
+    std::unique_ptr<script::ScriptedEnvironment> script;
     if (!scriptFile.empty()) {
-        Result<control::EnvironmentScript> parsed =
+        Result<script::EnvironmentScript> parsed =
             editor::onLargeStack([&] { return control::readScriptFile(scriptFile); });
         if (!parsed)
             return Made::failure(parsed.error());
-        script = std::make_unique<control::ScriptedEnvironment>(parsed.value());
+        script = std::make_unique<script::ScriptedEnvironment>(parsed.value());
     }
     std::unique_ptr<RunSession> session(
         new RunSession(std::move(program), std::move(world).value(), std::move(script)));
@@ -76,7 +76,8 @@ Status RunSession::resume() {
     if (!resumed)
         return Status::failure(resumed.error());
     m_controller = std::move(resumed).value();
-    m_controller->setInterpreterObserver(this);
+    m_statusSubscription = m_controller->observeInterpreters(*this);
+    m_traceSubscription = m_controller->observe(m_traceWriter);
     m_resumed = mode.value();
     m_target = m_controller->time();
     return succeeded();
@@ -102,6 +103,18 @@ Status RunSession::saveCheckpoint(const std::string &path) const {
                                control::checkpointWorldText(m_file.kb, m_file.faults, *m_world));
 }
 
+Status RunSession::saveTrace(const std::string &path) {
+    m_traceWriter.flush();
+    std::string text = m_traceText.str();
+    if (m_controller->completed()) {
+        std::ostringstream endLine;
+        control::TraceWriter(endLine).end("completed", m_controller->step(),
+                                          m_controller->lastReactionTime(), {}, 0);
+        text += endLine.str();
+    }
+    return writeFileAtomically(path, text);
+}
+
 exec::NodeStatus RunSession::nodeStatus(const std::string &shownId) const {
     return m_controller->status(m_ids.original(shownId));
 }
@@ -112,7 +125,7 @@ int RunSession::nodeIterations(const std::string &shownId) const {
 
 RunSession::RunSession(std::shared_ptr<lang::Program> program,
                        kb::WorldFile file,
-                       std::unique_ptr<control::ScriptedEnvironment> script)
+                       std::unique_ptr<script::ScriptedEnvironment> script)
     : m_program(std::move(program))
     , m_file(std::move(file))
     , m_world(std::make_unique<world::World>(m_file.kb, m_file.faults))
@@ -122,7 +135,8 @@ RunSession::RunSession(std::shared_ptr<lang::Program> program,
     control::ControllerObserver &observer = *this;
     m_controller = std::make_unique<control::Controller>(
         m_program, m_file.kb, *m_world, m_script.get(), observer, control::Controller::Options{});
-    m_controller->setInterpreterObserver(this);
+    m_statusSubscription = m_controller->observeInterpreters(*this);
+    m_traceSubscription = m_controller->observe(m_traceWriter);
     m_timer.setInterval(kSlotIntervalMs);
     connect(&m_timer, &QTimer::timeout, this, &RunSession::slot);
 }
@@ -323,7 +337,7 @@ Status RunSession::jog(const std::string &effector, double dx, double dy, double
     Status moved = m_world->jog(effector, Eigen::Vector3d(dx, dy, dz));
     if (!moved)
         return moved;
-    return edited("jog " + effector + " by " + exec::valueText(exec::Vec3{dx, dy, dz}));
+    return edited("jog " + effector + " by " + expr::valueText(expr::Vec3{dx, dy, dz}));
 }
 
 Status RunSession::grasp(const std::string &effector, const std::string &object) {
@@ -388,11 +402,11 @@ Status RunSession::setValueText(const std::string &path, const std::string &text
     kb.setTime(m_controller->time());
     if (kb.isSensor(path))
         return Status::failure("*" + path + " is a sensor: the world computes it");
-    Result<exec::Value> value = kb::parseValueText(text, kb);
+    Result<expr::Value> value = kb::parseValueText(text, kb);
     if (!value)
         return Status::failure(value.error());
     // Typed: the world and the rules read a path as the type it has (a position a vector).
-    std::optional<exec::Value> before = kb.read(path);
+    std::optional<expr::Value> before = kb.read(path);
     if (before && !std::holds_alternative<std::monostate>(*before)
         && before->index() != value.value().index())
         return Status::failure("*" + path + " holds " + typeOf(*before) + ", not "
@@ -400,7 +414,7 @@ Status RunSession::setValueText(const std::string &path, const std::string &text
     Status set = kb.setValue(path, value.value());
     if (!set)
         return set;
-    return edited("set " + path + " = " + exec::valueText(value.value()));
+    return edited("set " + path + " = " + expr::valueText(value.value()));
 }
 
 Result<kb::Fact> RunSession::declaredFact(const std::string &text) const {
@@ -457,9 +471,9 @@ RunSession::addStock(const std::string &stock, const std::string &className, int
         return Made::failure("unknown class '" + className + "'");
     if (count < 1)
         return Made::failure("add at least one item to the stock");
-    std::optional<exec::Value> at = kb.read(stock + ".position");
+    std::optional<expr::Value> at = kb.read(stock + ".position");
     kb::Attributes values;
-    if (at && std::holds_alternative<exec::Vec3>(*at))
+    if (at && std::holds_alternative<expr::Vec3>(*at))
         values["position"] = *at;
     std::vector<std::string> names;
     for (int k = 1; static_cast<int>(names.size()) < count; ++k) {
@@ -507,7 +521,7 @@ void RunSession::reaction(long long step,
 void RunSession::kbChanged(const kb::Change &change) {
     std::string text = std::string(kb::changeKindName(change.kind)) + " " + change.subject;
     if (change.kind == kb::ChangeKind::SetValue)
-        text += " = " + exec::valueText(change.after);
+        text += " = " + expr::valueText(change.after);
     emit kbEdited(change.time, qs(text));
 }
 

@@ -1,11 +1,12 @@
 #pragma once
 
 #include "control/controller.h"
-#include "control/scripted_environment.h"
+#include "control/trace_writer.h"
 #include "exec/node_status.h"
 #include "kb/world_file.h"
 #include "monitor/resumed_ids.h"
 #include "monitor/status_feed.h"
+#include "script/scripted_environment.h"
 #include "util/result.h"
 
 #include <QElapsedTimer>
@@ -15,6 +16,7 @@
 #include <memory>
 #include <optional>
 #include <set>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -53,6 +55,11 @@ public:
     // Between reactions: writes the run as a checkpoint, `path` (C.yalta) and the KB and
     // world beside it (C.world.json), each atomically; the error says why not.
     Status saveCheckpoint(const std::string &path) const;
+    // Writes the trace of the run so far to `path`, atomically: the JSON Lines of cli.md
+    // §3 that `yalta run --trace` writes against a world, the operator's inputs and edits
+    // included; a run that has completed gets its end line, one still going none. The
+    // session keeps it for every run it drives; replay opens it.
+    Status saveTrace(const std::string &path);
     // A node's status and loop count by the id it has in program(): a resumed run's nodes
     // are reported by their original ids (the session translates), a backup plan's with
     // its name as a prefix.
@@ -158,7 +165,7 @@ signals:
 private:
     RunSession(std::shared_ptr<lang::Program> program,
                kb::WorldFile file,
-               std::unique_ptr<control::ScriptedEnvironment> script);
+               std::unique_ptr<script::ScriptedEnvironment> script);
     Status resume(); // program() is a checkpoint: the controller continues its run
     void slot();
     // One advance of the controller; false when nothing can happen.
@@ -195,8 +202,12 @@ private:
     std::shared_ptr<lang::Program> m_program;
     kb::WorldFile m_file;
     std::unique_ptr<world::World> m_world;
-    std::unique_ptr<control::ScriptedEnvironment> m_script;
+    std::unique_ptr<script::ScriptedEnvironment> m_script;
     std::unique_ptr<control::Controller> m_controller;
+    Subscription m_statusSubscription; // the controller's statuses, for the diagram
+    std::ostringstream m_traceText;
+    control::TraceWriter m_traceWriter{m_traceText};
+    Subscription m_traceSubscription; // the controller's events, into m_traceWriter
     ResumedIds m_ids;
     std::optional<exec::ResumeMode> m_resumed;
     QTimer m_timer;

@@ -16,8 +16,8 @@ namespace {
 QStringList effectorsOf(const kb::KnowledgeBase &kb) {
     QStringList names;
     for (const std::string &name : kb.objectNames()) {
-        std::optional<exec::Value> flag = kb.read(name + ".effector");
-        if (flag && *flag == exec::Value(true))
+        std::optional<expr::Value> flag = kb.read(name + ".effector");
+        if (flag && *flag == expr::Value(true))
             names << QString::fromStdString(name);
     }
     return names;
@@ -27,9 +27,9 @@ QStringList effectorsOf(const kb::KnowledgeBase &kb) {
 QStringList graspablesOf(const kb::KnowledgeBase &kb) {
     QStringList names;
     for (const std::string &name : kb.objectNames()) {
-        std::optional<exec::Value> at = kb.read(name + ".position");
-        if (at && std::holds_alternative<exec::Vec3>(*at)
-            && kb.read(name + ".effector") != std::optional<exec::Value>(true))
+        std::optional<expr::Value> at = kb.read(name + ".position");
+        if (at && std::holds_alternative<expr::Vec3>(*at)
+            && kb.read(name + ".effector") != std::optional<expr::Value>(true))
             names << QString::fromStdString(name);
     }
     return names;
@@ -134,11 +134,11 @@ void TeleopPad::release() {
 
 void TeleopPad::showPosition() {
     const std::string effector = m_effector->currentText().toStdString();
-    std::optional<exec::Value> position =
+    std::optional<expr::Value> position =
         effector.empty() ? std::nullopt : m_session->kb().read(effector + ".position");
     m_feedback->setText(position ? tr("%1 at %2")
                                        .arg(QString::fromStdString(effector),
-                                            QString::fromStdString(exec::valueText(*position)))
+                                            QString::fromStdString(expr::valueText(*position)))
                                  : QString());
 }
 

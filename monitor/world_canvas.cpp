@@ -20,7 +20,7 @@ constexpr double kTitle = 16.0;  // px for a view's title
 constexpr double kMinSpan = 0.4; // m: a lone body still gets some room around it
 
 std::optional<double> numberAt(const kb::KnowledgeBase &kb, const std::string &path) {
-    std::optional<exec::Value> v = kb.read(path);
+    std::optional<expr::Value> v = kb.read(path);
     if (v && std::holds_alternative<double>(*v))
         return std::get<double>(*v);
     return std::nullopt;
@@ -50,19 +50,19 @@ std::vector<WorldCanvas::Body> WorldCanvas::bodies() const {
     world::World &world = m_session->world();
     std::vector<Body> out;
     for (const std::string &name : kb.objectNames()) {
-        std::optional<exec::Value> at = kb.read(name + ".position");
-        if (!at || !std::holds_alternative<exec::Vec3>(*at))
+        std::optional<expr::Value> at = kb.read(name + ".position");
+        if (!at || !std::holds_alternative<expr::Vec3>(*at))
             continue; // a container without a place (the cell) is the tree's, not the map's
         Body b;
         b.name = name;
-        b.position = std::get<exec::Vec3>(*at);
-        b.effector = kb.read(name + ".effector") == std::optional<exec::Value>(true);
+        b.position = std::get<expr::Vec3>(*at);
+        b.effector = kb.read(name + ".effector") == std::optional<expr::Value>(true);
         b.safety = numberAt(kb, name + ".safety").value_or(0.0);
         if (b.effector) {
             b.holding = world.holding(name);
             b.reach = numberAt(kb, name + ".reach").value_or(0.0);
             if (std::optional<Eigen::Vector3d> base = world.base(name))
-                b.base = exec::Vec3{base->x(), base->y(), base->z()};
+                b.base = expr::Vec3{base->x(), base->y(), base->z()};
             else
                 b.base = b.position;
         }
@@ -76,7 +76,7 @@ void WorldCanvas::layoutViews() {
     if (!all.empty()) {
         m_minX = m_minY = m_minZ = std::numeric_limits<double>::infinity();
         m_maxX = m_maxY = m_maxZ = -std::numeric_limits<double>::infinity();
-        auto include = [this](const exec::Vec3 &p) {
+        auto include = [this](const expr::Vec3 &p) {
             m_minX = std::min(m_minX, p.x), m_maxX = std::max(m_maxX, p.x);
             m_minY = std::min(m_minY, p.y), m_maxY = std::max(m_maxY, p.y);
             m_minZ = std::min(m_minZ, p.z), m_maxZ = std::max(m_maxZ, p.z);
@@ -115,7 +115,7 @@ void WorldCanvas::layoutViews() {
                                 m_side.width() / spanX, m_side.height() / (m_maxZ - m_minZ)}));
 }
 
-QPointF WorldCanvas::project(const exec::Vec3 &p, bool top) const {
+QPointF WorldCanvas::project(const expr::Vec3 &p, bool top) const {
     const QRectF &r = top ? m_top : m_side;
     // Centred in its view; up on the screen is +y from above and +z from the side.
     const double midX = (m_minX + m_maxX) / 2;
@@ -124,11 +124,11 @@ QPointF WorldCanvas::project(const exec::Vec3 &p, bool top) const {
     return {r.center().x() + (p.x - midX) * m_scale, r.center().y() - (v - midV) * m_scale};
 }
 
-QPointF WorldCanvas::topPoint(const exec::Vec3 &p) const {
+QPointF WorldCanvas::topPoint(const expr::Vec3 &p) const {
     return project(p, true);
 }
 
-QPointF WorldCanvas::sidePoint(const exec::Vec3 &p) const {
+QPointF WorldCanvas::sidePoint(const expr::Vec3 &p) const {
     return project(p, false);
 }
 

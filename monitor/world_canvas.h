@@ -1,6 +1,6 @@
 #pragma once
 
-#include "exec/value.h"
+#include "expr/value.h"
 
 #include <QRectF>
 #include <QTimer>
@@ -29,10 +29,10 @@ public:
 
     struct Body {
         std::string name;
-        exec::Vec3 position;
+        expr::Vec3 position;
         bool effector = false;
         std::string holding;            // effectors: the object held, "" if none
-        std::optional<exec::Vec3> base; // effectors: where the reach is measured from
+        std::optional<expr::Vec3> base; // effectors: where the reach is measured from
         double reach = 0.0;             // effectors, m
         double safety = 0.0;            // the KB's `safety` attribute, m; 0 for none
     };
@@ -43,8 +43,8 @@ public:
     std::vector<Body> bodies() const;
     // Where a point of the workcell is drawn in each view, in widget coordinates, and the
     // rectangles of the two views.
-    QPointF topPoint(const exec::Vec3 &p) const;
-    QPointF sidePoint(const exec::Vec3 &p) const;
+    QPointF topPoint(const expr::Vec3 &p) const;
+    QPointF sidePoint(const expr::Vec3 &p) const;
     QRectF topRect() const { return m_top; }
     QRectF sideRect() const { return m_side; }
     // Lays the views out for the bodies as they are now (paintEvent does it too).
@@ -61,7 +61,7 @@ private:
                    const std::vector<Body> &bodies,
                    bool top,
                    const QRectF &rect) const;
-    QPointF project(const exec::Vec3 &p, bool top) const;
+    QPointF project(const expr::Vec3 &p, bool top) const;
 
     RunSession *m_session;
     QTimer m_repaint;

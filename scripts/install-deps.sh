@@ -4,7 +4,7 @@
 set -euo pipefail
 
 packages=(
-    build-essential cmake ninja-build git
+    build-essential cmake ninja-build git python3
     qt6-base-dev qt6-svg-dev libgl1-mesa-dev
     libeigen3-dev nlohmann-json3-dev
     libgtest-dev libgmock-dev libbenchmark-dev

@@ -23,7 +23,7 @@ add_library(yalta_simulation STATIC
     witness_lines.h
 )
 add_library(yalta::simulation ALIAS yalta_simulation)
-target_include_directories(yalta_simulation PUBLIC ${PROJECT_SOURCE_DIR})
+yalta_part_headers(yalta_simulation ${CMAKE_CURRENT_SOURCE_DIR} simulation)
 target_link_libraries(yalta_simulation
-    PUBLIC yalta::core yalta::editor Qt6::Widgets Qt6::Svg
+    PUBLIC yalta::control yalta::sim yalta::editor Qt6::Widgets Qt6::Svg
     PRIVATE yalta::warnings)

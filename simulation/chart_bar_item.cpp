@@ -1,6 +1,6 @@
 #include "simulation/chart_bar_item.h"
 
-#include "exec/value.h"
+#include "expr/value.h"
 
 #include <QBrush>
 #include <QCursor>
@@ -11,7 +11,7 @@ namespace yalta::simulation {
 namespace {
 
 QString seconds(double t) {
-    return QString::fromStdString(exec::numberText(t)) + QStringLiteral(" s");
+    return QString::fromStdString(expr::numberText(t)) + QStringLiteral(" s");
 }
 
 } // namespace

@@ -1,6 +1,6 @@
 #include "simulation/chart_failure_item.h"
 
-#include "exec/value.h"
+#include "expr/value.h"
 
 #include <QPainter>
 
@@ -12,7 +12,7 @@ ChartFailureItem::ChartFailureItem(const sim::PreFailure &failure)
     setZValue(1); // over the bars
     setToolTip(QObject::tr("%1: precondition failed at %2 s\n%3\n%4")
                    .arg(QString::fromStdString(failure.action),
-                        QString::fromStdString(exec::numberText(failure.time)),
+                        QString::fromStdString(expr::numberText(failure.time)),
                         QString::fromStdString(failure.pre), QString::fromStdString(failure.why)));
 }
 

@@ -34,7 +34,7 @@ Result<SimulationRequest> prepareSimulation(const editor::PlanDocument &document
 
     SimulationRequest request;
     if (!settings.scriptPath.empty()) {
-        Result<control::EnvironmentScript> parsed =
+        Result<script::EnvironmentScript> parsed =
             editor::onLargeStack([&] { return control::readScriptFile(settings.scriptPath); });
         if (!parsed)
             return refuse(parsed.error());

@@ -1,7 +1,7 @@
 #pragma once
 
-#include "control/environment_script.h"
 #include "lang/program.h"
+#include "script/environment_script.h"
 #include "sim/sim_options.h"
 #include "util/result.h"
 
@@ -30,7 +30,7 @@ struct SimulationSettings {
 struct SimulationRequest {
     std::shared_ptr<lang::Program> program;
     nlohmann::json world;
-    std::optional<control::EnvironmentScript> script;
+    std::optional<script::EnvironmentScript> script;
     sim::SimOptions options;
     bool explore = false;
     long long budget = 10'000;

@@ -1,6 +1,6 @@
 #include "simulation/witness_lines.h"
 
-#include "exec/value.h"
+#include "expr/value.h"
 
 #include <QObject>
 
@@ -24,7 +24,7 @@ QString choicesText(const std::vector<sim::Decision> &choices) {
 QString runText(const sim::SimulationResult &result) {
     QString line =
         QObject::tr("%1 at %2 s after %3 reactions")
-            .arg(text(sim::simOutcomeName(result.outcome)), text(exec::numberText(result.endTime)))
+            .arg(text(sim::simOutcomeName(result.outcome)), text(expr::numberText(result.endTime)))
             .arg(result.steps);
     if (!result.detail.empty())
         line += QStringLiteral(": ") + text(result.detail);
@@ -71,7 +71,7 @@ QStringList witnessLines(const SimulationOutcome &outcome) {
     }
     for (const sim::PreFailure &f : outcome.result.failures)
         lines << QObject::tr("failure: %1 at %2 s: %3 %4")
-                     .arg(text(f.action), text(exec::numberText(f.time)), text(f.pre), text(f.why));
+                     .arg(text(f.action), text(expr::numberText(f.time)), text(f.pre), text(f.why));
     if (!outcome.result.completed())
         lines << runText(outcome.result);
     else if (outcome.result.failures.empty())

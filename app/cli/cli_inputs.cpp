@@ -6,14 +6,14 @@
 
 namespace yalta::cli {
 
-std::optional<control::EnvironmentScript> readScriptOption(const std::string &path,
-                                                           std::ostream &err) {
+std::optional<script::EnvironmentScript> readScriptOption(const std::string &path,
+                                                          std::ostream &err) {
     Result<std::string> text = readFile(path);
     if (!text) {
         err << "yalta: " << text.error() << "\n";
         return std::nullopt;
     }
-    Result<control::EnvironmentScript> parsed = control::parseEnvironmentScript(text.value());
+    Result<script::EnvironmentScript> parsed = script::parseEnvironmentScript(text.value());
     if (!parsed) {
         printLocated(err, path, parsed.error());
         return std::nullopt;

@@ -1,7 +1,7 @@
 #pragma once
 
-#include "control/environment_script.h"
 #include "kb/world_file.h"
+#include "script/environment_script.h"
 
 #include <optional>
 #include <ostream>
@@ -13,8 +13,8 @@ namespace yalta::cli {
 // read (positioned where the error has a place) and gives nothing; the caller exits 1.
 
 // An environment script (cli.md §2).
-std::optional<control::EnvironmentScript> readScriptOption(const std::string &path,
-                                                           std::ostream &err);
+std::optional<script::EnvironmentScript> readScriptOption(const std::string &path,
+                                                          std::ostream &err);
 // A world file (control.md §1); without a path, the embedded world.
 std::optional<kb::WorldFile> readWorldOption(const std::optional<std::string> &path,
                                              std::ostream &err);

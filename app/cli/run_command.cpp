@@ -4,12 +4,12 @@
 #include "cli/cli_commands.h"
 #include "cli/cli_inputs.h"
 #include "control/embedded_run.h"
-#include "control/environment_script.h"
 #include "control/scripted_run.h"
 #include "control/world_checkpoint.h"
 #include "help/help_text.h"
 #include "lang/analysis.h"
 #include "lang/printer.h"
+#include "script/environment_script.h"
 #include "util/files.h"
 
 #include <fstream>
@@ -99,9 +99,9 @@ int runCommand(const std::vector<std::string> &args, std::ostream &out, std::ost
     if (lang::hasErrors(analysis.diagnostics))
         return kExitErrors;
 
-    control::EnvironmentScript script;
+    script::EnvironmentScript script;
     if (options.script) {
-        std::optional<control::EnvironmentScript> read = readScriptOption(*options.script, err);
+        std::optional<script::EnvironmentScript> read = readScriptOption(*options.script, err);
         if (!read)
             return kExitErrors;
         script = std::move(*read);
@@ -123,7 +123,7 @@ int runCommand(const std::vector<std::string> &args, std::ostream &out, std::ost
         }
     }
     control::TraceWriter trace(options.trace ? static_cast<std::ostream &>(traceFile) : out);
-    control::ScriptedEnvironment environment(std::move(script));
+    script::ScriptedEnvironment environment(std::move(script));
     auto program = std::make_shared<lang::Program>(std::move(analysis.program));
     control::RunResult result =
         world ? control::runEmbedded(program, std::move(*world),

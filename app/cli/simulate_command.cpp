@@ -141,13 +141,13 @@ void summary(std::ostream &os,
                 os << "no good execution: every choice fails\n";
         }
     }
-    os << sim::simOutcomeName(result.outcome) << " at time " << exec::numberText(result.endTime)
+    os << sim::simOutcomeName(result.outcome) << " at time " << expr::numberText(result.endTime)
        << " after " << result.steps << " reactions";
     if (!result.detail.empty())
         os << ": " << result.detail;
     os << "\n";
     for (const sim::PreFailure &f : result.failures)
-        os << "  failure: " << f.action << " at " << exec::numberText(f.time) << ": " << f.why
+        os << "  failure: " << f.action << " at " << expr::numberText(f.time) << ": " << f.why
            << "\n";
 }
 
@@ -172,7 +172,7 @@ int simulateCommand(const std::vector<std::string> &args, std::ostream &out, std
     if (analysis.program.isCheckpoint())
         return usage(err, "simulate runs a plan from its start: a checkpoint is not simulated");
 
-    std::optional<control::EnvironmentScript> script;
+    std::optional<script::EnvironmentScript> script;
     if (options.script) {
         script = readScriptOption(*options.script, err);
         if (!script)

@@ -9,9 +9,9 @@ add_library(yalta_studio_app STATIC
     studio_options.h
 )
 add_library(yalta::studio_app ALIAS yalta_studio_app)
-target_include_directories(yalta_studio_app PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(yalta_studio_app PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(yalta_studio_app
-    PUBLIC yalta::editor yalta::monitor yalta::simulation Qt6::Widgets
+    PUBLIC yalta::core yalta::editor yalta::monitor yalta::simulation Qt6::Widgets
     PRIVATE yalta::help yalta::warnings)
 
 # yalta-studio: the editor and monitor. It lands in build/app/, next to yalta.

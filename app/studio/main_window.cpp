@@ -160,6 +160,10 @@ MainWindow::MainWindow(QWidget *parent)
         return QFileDialog::getSaveFileName(this, tr("Save run checkpoint"), planFolder(),
                                             tr("YALTA plans (*.yalta);;All files (*)"));
     };
+    m_tracePathPrompt = [this] {
+        return QFileDialog::getSaveFileName(this, tr("Save trace"), planFolder(),
+                                            tr("Traces (*.jsonl);;All files (*)"));
+    };
     m_document->clear();
     documentChanged();
 }
@@ -354,6 +358,12 @@ void MainWindow::createActions() {
         tr("Save the run, its knowledge base and world, to continue it later: open the "
            "checkpoint and start Run mode with the world file saved beside it"));
     m_saveCheckpointAction->setEnabled(false);
+    m_saveTraceAction = runMenu->addAction(tr("Save &Trace…"), this, &MainWindow::saveRunTrace);
+    m_saveTraceAction->setObjectName(QStringLiteral("saveTraceAction"));
+    m_saveTraceAction->setStatusTip(
+        tr("Save the trace of this run so far (JSON Lines, as yalta run --trace writes it); "
+           "Replay Trace opens it"));
+    m_saveTraceAction->setEnabled(false);
     m_editRunAction = runMenu->addAction(tr("&Edit Running Plan"));
     m_editRunAction->setObjectName(QStringLiteral("editRunAction"));
     m_editRunAction->setCheckable(true);
@@ -507,7 +517,8 @@ Status MainWindow::startRun(const std::string &world, const std::string &script)
     m_runMenu->insertActions(m_clockAnchor,
                              {clock->playAction(), clock->pauseAction(), clock->stepAction()});
     m_runMenu->insertMenu(m_clockAnchor, clock->speedMenu());
-    for (QAction *action : {m_stopRunAction, m_saveCheckpointAction, m_editRunAction})
+    for (QAction *action :
+         {m_stopRunAction, m_saveCheckpointAction, m_saveTraceAction, m_editRunAction})
         action->setEnabled(true);
     return succeeded();
 }
@@ -518,8 +529,8 @@ void MainWindow::stopRun() {
     m_onlineEdit = nullptr;
     showEditingPanels(true);
     m_startRunAction->setEnabled(true);
-    for (QAction *action :
-         {m_stopRunAction, m_saveCheckpointAction, m_editRunAction, m_applyRunEditAction})
+    for (QAction *action : {m_stopRunAction, m_saveCheckpointAction, m_saveTraceAction,
+                            m_editRunAction, m_applyRunEditAction})
         action->setEnabled(false);
     m_editRunAction->setChecked(false);
 }
@@ -558,6 +569,22 @@ bool MainWindow::saveRunCheckpoint() {
                              QString::fromStdString(saved.error()));
     else
         statusBar()->showMessage(tr("Run saved to %1 and its world beside it").arg(path), 5000);
+    return saved.ok();
+}
+
+bool MainWindow::saveRunTrace() {
+    if (!m_runMode)
+        return false;
+    QString path = m_tracePathPrompt();
+    if (path.isEmpty())
+        return false;
+    if (QFileInfo(path).suffix().isEmpty())
+        path += QStringLiteral(".jsonl");
+    const Status saved = m_runMode->session()->saveTrace(path.toStdString());
+    if (!saved.ok())
+        QMessageBox::warning(this, tr("Save trace"), QString::fromStdString(saved.error()));
+    else
+        statusBar()->showMessage(tr("Trace saved to %1").arg(path), 5000);
     return saved.ok();
 }
 

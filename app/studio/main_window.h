@@ -86,6 +86,10 @@ public:
     void setCheckpointPathPrompt(std::function<QString()> prompt) {
         m_checkpointPathPrompt = std::move(prompt);
     }
+    // Where Run ▸ Save Trace writes (an empty path: cancelled); by default a file dialog.
+    void setTracePathPrompt(std::function<QString()> prompt) {
+        m_tracePathPrompt = std::move(prompt);
+    }
 
     // Run mode (gui.md §3): runs the document's plan, which must be free of errors, in a
     // world file (empty: the embedded world) with a script (empty: none). The editing
@@ -145,6 +149,7 @@ private:
     // Pauses the run and writes its checkpoint where the path prompt says; false when
     // cancelled or refused (a dialog says why).
     bool saveRunCheckpoint();
+    bool saveRunTrace();
     // Whether the window may close now: a live run asks (setRunExitPrompt()).
     bool maybeLeaveRun();
     void editRunningPlan(bool on);
@@ -180,6 +185,7 @@ private:
     QAction *m_startRunAction = nullptr;
     QAction *m_stopRunAction = nullptr;
     QAction *m_saveCheckpointAction = nullptr;
+    QAction *m_saveTraceAction = nullptr;
     QAction *m_editRunAction = nullptr;
     QAction *m_applyRunEditAction = nullptr;
     monitor::OnlineEdit *m_onlineEdit = nullptr; // Run mode's, while it lasts
@@ -193,6 +199,7 @@ private:
     QAction *m_clockAnchor = nullptr; // Run mode's clock actions go before it
     std::function<RunExitChoice()> m_runExitPrompt;
     std::function<QString()> m_checkpointPathPrompt;
+    std::function<QString()> m_tracePathPrompt;
     monitor::ReplayMode *m_replayMode = nullptr;
 };
 

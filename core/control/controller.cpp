@@ -13,8 +13,8 @@ using exec::SignalKind;
 
 namespace {
 
-std::string textOf(const exec::Value &value) {
-    return exec::valueText(value);
+std::string textOf(const expr::Value &value) {
+    return expr::valueText(value);
 }
 
 // The clock counts in nanoseconds' worth of doubles: 0.05 s ticks summed give 1.65, not
@@ -28,14 +28,14 @@ double onClock(double time) {
 Controller::Controller(std::shared_ptr<lang::Program> program,
                        kb::KnowledgeBase &kb,
                        world::World &world,
-                       ScriptedEnvironment *script,
+                       script::ScriptedEnvironment *script,
                        ControllerObserver &observer,
                        Options options)
     : m_program(program)
     , m_kb(kb)
     , m_world(world)
     , m_script(script)
-    , m_observer(observer)
+    , m_constructorObserver(m_observers.subscribe(observer))
     , m_options(options)
     , m_inference(*program, kb)
     , m_responder(kb, m_inference)
@@ -43,6 +43,7 @@ Controller::Controller(std::shared_ptr<lang::Program> program,
     auto main = std::make_unique<PlanRun>();
     main->program = program;
     main->interpreter = std::make_unique<exec::Interpreter>(program);
+    connectObservers(*main);
     m_runs.push_back(std::move(main));
     m_kb.addObserver(this);
     m_time = m_kb.time();
@@ -54,11 +55,11 @@ Controller::~Controller() {
 }
 
 void Controller::changed(const kb::Change &change) {
-    m_observer.kbChanged(change);
+    m_observers.kbChanged(change);
 }
 
 void Controller::operatorEdited(const std::string &what) {
-    m_observer.operatorEdit(m_time, what);
+    m_observers.operatorEdit(m_time, what);
     handle(m_inference.evaluate());
     reportFirings();
 }
@@ -126,7 +127,7 @@ Controller::Advance Controller::advance() {
         inputs = m_script->takeDue(m_time);
     for (Signal &s : m_operator) {
         if (s.kind != SignalKind::Rconfirm)
-            m_observer.operatorInput(m_time, s);
+            m_observers.operatorInput(m_time, s);
         inputs.push_back(std::move(s));
     }
     m_operator.clear();
@@ -142,12 +143,12 @@ Controller::Advance Controller::advance() {
             batches[runFor(s)].push_back(std::move(s));
             continue;
         }
-        m_observer.operatorInput(m_time, s);
+        m_observers.operatorInput(m_time, s);
         if (m_awaitingConfirm.erase(s.subject))
             startOnRobot(s.subject);
         else
-            m_observer.alarm(m_time, s.subject, "error",
-                             "Rconfirm(" + s.subject + "): no start waits for a confirmation");
+            m_observers.alarm(m_time, s.subject, "error",
+                              "Rconfirm(" + s.subject + "): no start waits for a confirmation");
     }
     m_started = true;
     m_kb.setTime(m_time);
@@ -175,9 +176,9 @@ void Controller::react(PlanRun &run, std::vector<Signal> inputs) {
     m_lastReaction = m_time;
     exec::Reaction reaction = run.interpreter->react(inputs);
     if (run.backup.empty())
-        m_observer.reaction(m_step, m_time, inputs, reaction);
+        m_observers.reaction(m_step, m_time, inputs, reaction);
     else
-        m_observer.backupReaction(run.backup, m_step, m_time, inputs, reaction);
+        m_observers.backupReaction(run.backup, m_step, m_time, inputs, reaction);
     for (const Signal &output : reaction.outputs) {
         route(output, run);
         if (m_error)
@@ -190,7 +191,7 @@ void Controller::route(const Signal &output, PlanRun &run) {
         // The controller's part, whoever answers: the operator sees the alarm, and an
         // action trapped by a stop halts on the robot (a script's answer to the alarm,
         // redo or back, then finds it halted).
-        m_observer.alarm(m_time, output.subject, output.word, output.reason.value_or(""));
+        m_observers.alarm(m_time, output.subject, output.word, output.reason.value_or(""));
         if (output.word == "interrupt")
             stopped(output.subject);
     }
@@ -210,7 +211,7 @@ void Controller::route(const Signal &output, PlanRun &run) {
         Signal answer = output.kind == SignalKind::Qval ? m_responder.value(output, problem)
                                                         : m_responder.condition(output, problem);
         if (!problem.empty())
-            m_observer.alarm(m_time, "", "error", problem);
+            m_observers.alarm(m_time, "", "error", problem);
         run.inputs.push_back(std::move(answer));
         return;
     }
@@ -225,9 +226,9 @@ void Controller::route(const Signal &output, PlanRun &run) {
 void Controller::answerAction(const Signal &output, PlanRun &run) {
     const std::string &path = output.subject;
     const lang::ClassDecl *cls = m_classes.classOf(path);
-    exec::Params params = output.params.value_or(exec::Params{});
+    expr::Params params = output.params.value_or(expr::Params{});
     if (!cls)
-        m_observer.alarm(m_time, path, "error", "no class is known for '" + path + "'");
+        m_observers.alarm(m_time, path, "error", "no class is known for '" + path + "'");
     if (output.word == "pre") {
         run.inputs.push_back(m_responder.preconditions(output, cls));
         return;
@@ -243,9 +244,9 @@ void Controller::answerAction(const Signal &output, PlanRun &run) {
         if (it != m_running.end() && cls->duration
             && it->second.runTime(m_time) < cls->duration->min
             && cls->kind != lang::ClassKind::Continuous)
-            m_observer.alarm(m_time, path, "early",
-                             "ended before its duration's minimum (" + textOf(cls->duration->min)
-                                 + " s)");
+            m_observers.alarm(m_time, path, "early",
+                              "ended before its duration's minimum (" + textOf(cls->duration->min)
+                                  + " s)");
         handle(m_responder.effects(output, *cls));
         if (cls->kind != lang::ClassKind::Continuous) {
             // Terminated after a stop: the motion halted on the robot is dropped.
@@ -255,7 +256,7 @@ void Controller::answerAction(const Signal &output, PlanRun &run) {
     } else if (word == "end") {
         // A continuous action stopped by the end of its par (Par 6) or of the plan.
         m_world.cancel(path);
-        m_observer.robot(m_time, path, "cancel", "");
+        m_observers.robot(m_time, path, "cancel", "");
         m_inference.deactivate(path);
         m_running.erase(path);
     } else if (word == "back") {
@@ -274,15 +275,15 @@ void Controller::answerAction(const Signal &output, PlanRun &run) {
         running.halted = false;
         if (m_world.isRunning(path)) {
             m_world.back(path);
-            m_observer.robot(m_time, path, "back", "");
+            m_observers.robot(m_time, path, "back", "");
         } else {
             startOnRobot(path); // its primitive failed and was dropped: it starts again
         }
     }
 }
 
-lang::Mode Controller::modeOf(const lang::ClassDecl &cls, const exec::Params &params) const {
-    for (const exec::Param &p : params) {
+lang::Mode Controller::modeOf(const lang::ClassDecl &cls, const expr::Params &params) const {
+    for (const expr::Param &p : params) {
         const std::string *text = std::get_if<std::string>(&p.value);
         if (p.name != "mode" || !text)
             continue;
@@ -298,7 +299,7 @@ lang::Mode Controller::modeOf(const lang::ClassDecl &cls, const exec::Params &pa
 
 void Controller::start(const std::string &action,
                        const lang::ClassDecl &cls,
-                       const exec::Params &params,
+                       const expr::Params &params,
                        PlanRun &run) {
     auto already = m_running.find(action);
     if (cls.kind == lang::ClassKind::Continuous && already != m_running.end()
@@ -319,7 +320,7 @@ void Controller::start(const std::string &action,
         Signal ask;
         ask.kind = SignalKind::Qconfirm;
         ask.subject = action;
-        m_observer.robot(m_time, action, "confirm", "waits for the operator's Rconfirm");
+        m_observers.robot(m_time, action, "confirm", "waits for the operator's Rconfirm");
         if (m_script) {
             Result<bool> scripted = m_script->respondTo(ask, m_time);
             if (!scripted)
@@ -329,7 +330,7 @@ void Controller::start(const std::string &action,
     }
     case lang::Mode::Manual:
         // The operator drives the robot and declares the action ended or terminated.
-        m_observer.robot(m_time, action, "manual", "waits for the operator's Ract(a, end)");
+        m_observers.robot(m_time, action, "manual", "waits for the operator's Ract(a, end)");
         return;
     }
 }
@@ -342,12 +343,12 @@ void Controller::startOnRobot(const std::string &action) {
     kb::ActionInstance instance{action, running.cls->name.text, running.params};
     Result<world::PrimitiveCall> call = world::primitiveCall(*running.cls, instance, m_kb);
     if (!call) {
-        m_observer.robot(m_time, action, "fail", call.error());
+        m_observers.robot(m_time, action, "fail", call.error());
         input(Signal::ract(action, "stop", call.error()));
         return;
     }
     running.onRobot = true;
-    m_observer.robot(m_time, action, "start", call.value().primitive);
+    m_observers.robot(m_time, action, "start", call.value().primitive);
     handle(m_world.start(call.value()));
 }
 
@@ -357,7 +358,7 @@ void Controller::halt(const std::string &action, const std::string &why) {
         return;
     it->second.halted = true;
     m_world.stop(action); // at once: the motion must not go on
-    m_observer.robot(m_time, action, "stop", why);
+    m_observers.robot(m_time, action, "stop", why);
 }
 
 void Controller::stopped(const std::string &action) {
@@ -375,22 +376,22 @@ void Controller::dropHaltedMotion(const std::string &action, const std::string &
     if (it == m_running.end() || !it->second.halted || !m_world.isRunning(action))
         return;
     m_world.cancel(action);
-    m_observer.robot(m_time, action, "cancel", why);
+    m_observers.robot(m_time, action, "cancel", why);
 }
 
 void Controller::handle(const std::vector<world::WorldEvent> &events) {
     for (const world::WorldEvent &e : events) {
         switch (e.kind) {
         case world::WorldEventKind::Ended:
-            m_observer.robot(m_time, e.action, "end", "");
+            m_observers.robot(m_time, e.action, "end", "");
             input(Signal::ract(e.action, "end"));
             break;
         case world::WorldEventKind::Failed:
-            m_observer.robot(m_time, e.action, "fail", e.reason);
+            m_observers.robot(m_time, e.action, "fail", e.reason);
             input(Signal::ract(e.action, "stop", e.reason));
             break;
         case world::WorldEventKind::Fault:
-            m_observer.robot(m_time, e.action, "fault", e.reason);
+            m_observers.robot(m_time, e.action, "fault", e.reason);
             break;
         }
     }
@@ -401,7 +402,7 @@ void Controller::handle(const std::vector<kb::ControlRequest> &requests) {
         std::string by = r.rule.empty() ? "effects of " + r.action : "rule " + r.rule;
         switch (r.kind) {
         case kb::RequestKind::Alarm:
-            m_observer.alarm(m_time, r.action, "rule", r.text);
+            m_observers.alarm(m_time, r.action, "rule", r.text);
             break;
         case kb::RequestKind::Stop:
             if (m_running.count(r.action)) {
@@ -417,7 +418,7 @@ void Controller::handle(const std::vector<kb::ControlRequest> &requests) {
             launchBackup(r.text, by);
             break;
         case kb::RequestKind::Interrupt:
-            m_observer.alarm(m_time, r.action, "interrupt", by + " interrupts the plan");
+            m_observers.alarm(m_time, r.action, "interrupt", by + " interrupts the plan");
             interruptAll();
             break;
         }
@@ -427,7 +428,7 @@ void Controller::handle(const std::vector<kb::ControlRequest> &requests) {
 void Controller::reportFirings() {
     const std::vector<kb::RuleFiring> &firings = m_inference.firings();
     for (; m_firingsReported < firings.size(); ++m_firingsReported)
-        m_observer.ruleFired(firings[m_firingsReported]);
+        m_observers.ruleFired(firings[m_firingsReported]);
 }
 
 void Controller::checkTiming() {
@@ -438,7 +439,7 @@ void Controller::checkTiming() {
         running.lateRaised = true;
         std::string reason = "running longer than its duration's maximum ("
                              + textOf(running.cls->duration->max) + " s)";
-        m_observer.alarm(m_time, action, "late", reason);
+        m_observers.alarm(m_time, action, "late", reason);
         if (m_script) {
             Signal late;
             late.kind = SignalKind::Qalarm;

@@ -1,12 +1,14 @@
 #pragma once
 
-#include "control/action_classes.h"
 #include "control/controller_observer.h"
-#include "control/scripted_environment.h"
+#include "control/controller_observers.h"
 #include "exec/interpreter.h"
+#include "exec/interpreter_observers.h"
 #include "kb/inference_engine.h"
 #include "kb/knowledge_base.h"
+#include "lang/action_classes.h"
 #include "respond/plan_responder.h"
+#include "script/scripted_environment.h"
 #include "world/world.h"
 
 #include <map>
@@ -35,7 +37,7 @@ public:
     Controller(std::shared_ptr<lang::Program> program,
                kb::KnowledgeBase &kb,
                world::World &world,
-               ScriptedEnvironment *script,
+               script::ScriptedEnvironment *script,
                ControllerObserver &observer,
                Options options);
     ~Controller() override;
@@ -72,9 +74,13 @@ public:
     exec::EditVerdict applyEdit(const exec::PlanEdit &edit);
     // The main plan's interpreter.
     const exec::Interpreter &interpreter() const { return *m_runs.front()->interpreter; }
-    // The interpreters' per-node status and loop reports (the monitor's diagram listens);
-    // a backup plan's node ids are prefixed with its name and a slash ("repli/0.0").
-    void setInterpreterObserver(exec::InterpreterObserver *observer);
+    // One more observer of everything the controller does (the one given to the
+    // constructor hears it all the run long), until the returned handle goes.
+    [[nodiscard]] Subscription observe(ControllerObserver &observer);
+    // The interpreters' per-node status and loop reports (the monitor's diagram listens),
+    // until the returned handle goes; a backup plan's node ids are prefixed with its name
+    // and a slash ("repli/0.0").
+    [[nodiscard]] Subscription observeInterpreters(exec::InterpreterObserver &observer);
     // The main plan and every backup plan have completed.
     bool completed() const;
     // What the main plan and the backup plans wait for, backup nodes prefixed as above.
@@ -109,7 +115,7 @@ public:
     static Result<std::unique_ptr<Controller>> resume(std::shared_ptr<lang::Program> checkpoint,
                                                       kb::KnowledgeBase &kb,
                                                       world::World &world,
-                                                      ScriptedEnvironment *script,
+                                                      script::ScriptedEnvironment *script,
                                                       ControllerObserver &observer,
                                                       Options options,
                                                       exec::ResumeMode mode);
@@ -123,13 +129,14 @@ private:
         std::shared_ptr<lang::Program> program;
         std::unique_ptr<exec::Interpreter> interpreter;
         std::unique_ptr<exec::InterpreterObserver> prefixer; // backups: ids get "name/"
+        Subscription observed;            // the interpreter's reports, into m_interpreterObservers
         std::vector<exec::Signal> inputs; // for its next reaction, in arrival order
         bool started = false;
     };
 
     struct Running {
         const lang::ClassDecl *cls = nullptr;
-        exec::Params params;
+        expr::Params params;
         // While it runs, now - startedAt is how long it has run: a span spent trapped
         // after a stop does not count (back moves startedAt on by that span).
         double startedAt = 0.0;
@@ -148,7 +155,7 @@ private:
     void answerAction(const exec::Signal &output, PlanRun &run);
     void start(const std::string &action,
                const lang::ClassDecl &cls,
-               const exec::Params &params,
+               const expr::Params &params,
                PlanRun &run);
     void startOnRobot(const std::string &action);
     void stopped(const std::string &action);
@@ -167,24 +174,25 @@ private:
     std::size_t runFor(const exec::Signal &signal) const;
     void launchBackup(const std::string &action, const std::string &by);
     Status restoreState(const lang::SExpr &state); // controller_checkpoint.cpp
-    void observe(PlanRun &run);
+    // Gives the run's interpreter reports to m_interpreterObservers, prefixed for a backup.
+    void connectObservers(PlanRun &run);
     // The run a run-time id belongs to, and the id within it.
-    std::pair<const PlanRun *, std::string> runOfId(const std::string &runId)
-        const; // gives the run the interpreter observer, prefixed for a backup
-    lang::Mode modeOf(const lang::ClassDecl &cls, const exec::Params &params) const;
+    std::pair<const PlanRun *, std::string> runOfId(const std::string &runId) const;
+    lang::Mode modeOf(const lang::ClassDecl &cls, const expr::Params &params) const;
     bool robotBusy() const;
 
     std::shared_ptr<lang::Program> m_program;
     kb::KnowledgeBase &m_kb;
     world::World &m_world;
-    ScriptedEnvironment *m_script;
-    ControllerObserver &m_observer;
+    script::ScriptedEnvironment *m_script;
+    ControllerObservers m_observers;
+    Subscription m_constructorObserver; // the observer given to the constructor
     Options m_options;
     kb::InferenceEngine m_inference;
     respond::PlanResponder m_responder;
-    ActionClasses m_classes;
+    lang::ActionClasses m_classes;
     std::vector<std::unique_ptr<PlanRun>> m_runs; // the main plan first, then the backups
-    exec::InterpreterObserver *m_interpreterObserver = nullptr;
+    exec::InterpreterObservers m_interpreterObservers;
 
     double m_time = 0.0;
     double m_lastReaction = 0.0;

@@ -54,22 +54,22 @@ const char *waitedAs(exec::SignalKind kind) {
 
 } // namespace
 
-void Controller::setInterpreterObserver(exec::InterpreterObserver *observer) {
-    m_interpreterObserver = observer;
-    for (const auto &run : m_runs)
-        observe(*run);
+Subscription Controller::observe(ControllerObserver &observer) {
+    return m_observers.subscribe(observer);
 }
 
-void Controller::observe(PlanRun &run) {
+Subscription Controller::observeInterpreters(exec::InterpreterObserver &observer) {
+    return m_interpreterObservers.subscribe(observer);
+}
+
+void Controller::connectObservers(PlanRun &run) {
     if (run.backup.empty()) {
-        run.interpreter->setObserver(m_interpreterObserver);
+        run.observed = run.interpreter->observe(m_interpreterObservers);
         return;
     }
     run.prefixer =
-        m_interpreterObserver
-            ? std::make_unique<PrefixedObserver>(backupPrefix(run.backup), *m_interpreterObserver)
-            : nullptr;
-    run.interpreter->setObserver(run.prefixer.get());
+        std::make_unique<PrefixedObserver>(backupPrefix(run.backup), m_interpreterObservers);
+    run.observed = run.interpreter->observe(*run.prefixer);
 }
 
 bool Controller::completed() const {
@@ -150,20 +150,20 @@ std::size_t Controller::runFor(const exec::Signal &signal) const {
 void Controller::launchBackup(const std::string &action, const std::string &by) {
     for (std::size_t i = 1; i < m_runs.size(); ++i)
         if (m_runs[i]->backup == action && !m_runs[i]->interpreter->completed()) {
-            m_observer.alarm(m_time, action, "backup",
-                             by + " asks for the backup plan " + action
-                                 + ", which is already running");
+            m_observers.alarm(m_time, action, "backup",
+                              by + " asks for the backup plan " + action
+                                  + ", which is already running");
             return;
         }
     if (m_running.count(action)) {
-        m_observer.alarm(m_time, action, "backup",
-                         by + " asks for the backup plan " + action
-                             + ", which the main plan is running");
+        m_observers.alarm(m_time, action, "backup",
+                          by + " asks for the backup plan " + action
+                              + ", which the main plan is running");
         return;
     }
     Result<std::shared_ptr<lang::Program>> program = backupProgram(*m_program, action);
     if (!program) {
-        m_observer.alarm(m_time, action, "error", by + ": " + program.error());
+        m_observers.alarm(m_time, action, "error", by + ": " + program.error());
         return;
     }
     // Runs that ended stay (the loops over m_runs hold indices), completed and idle.
@@ -171,9 +171,9 @@ void Controller::launchBackup(const std::string &action, const std::string &by) 
     run->backup = action;
     run->program = std::move(program).value();
     run->interpreter = std::make_unique<exec::Interpreter>(run->program);
-    observe(*run);
+    connectObservers(*run);
     m_runs.push_back(std::move(run));
-    m_observer.alarm(m_time, action, "backup", by + " launches the backup plan " + action);
+    m_observers.alarm(m_time, action, "backup", by + " launches the backup plan " + action);
 }
 
 } // namespace yalta::control

@@ -109,7 +109,7 @@ Result<lang::Program> Controller::checkpoint(std::vector<SExpr> extra) const {
 Result<std::unique_ptr<Controller>> Controller::resume(std::shared_ptr<lang::Program> checkpoint,
                                                        kb::KnowledgeBase &kb,
                                                        world::World &world,
-                                                       ScriptedEnvironment *script,
+                                                       script::ScriptedEnvironment *script,
                                                        ControllerObserver &observer,
                                                        Options options,
                                                        exec::ResumeMode mode) {
@@ -121,6 +121,7 @@ Result<std::unique_ptr<Controller>> Controller::resume(std::shared_ptr<lang::Pro
     std::unique_ptr<Controller> controller(
         new Controller(checkpoint, kb, world, script, observer, options));
     controller->m_runs.front()->interpreter = std::move(interpreter).value();
+    controller->connectObservers(*controller->m_runs.front());
     controller->m_step = controller->interpreter().step();
     const SExpr *state = nullptr;
     for (const SExpr &item : checkpoint->checkpoint->items) {
@@ -169,7 +170,7 @@ Status Controller::restoreState(const SExpr &state) {
             Result<std::string> action = exec::atomText(item.items[1], "an action path");
             Result<std::string> cls = exec::atomText(item.items[2], "a class name");
             Result<double> started = exec::numberOf(item.items[3], "a start time");
-            Result<exec::Params> params = exec::paramsFromExpr(item.items[4]);
+            Result<expr::Params> params = exec::paramsFromExpr(item.items[4]);
             if (!action || !cls || !started || !params)
                 return Status::failure(!action    ? action.error()
                                        : !cls     ? cls.error()
@@ -207,8 +208,8 @@ Status Controller::restoreState(const SExpr &state) {
         } else if (isForm(item, "rule") && item.items.size() == 5) {
             Result<std::string> rule = exec::atomText(item.items[1], "a rule name");
             Result<std::string> action = exec::atomText(item.items[2], "an action path");
-            Result<exec::Value> wasTrue = exec::valueFromExpr(item.items[3]);
-            Result<exec::Value> wasError = exec::valueFromExpr(item.items[4]);
+            Result<expr::Value> wasTrue = exec::valueFromExpr(item.items[3]);
+            Result<expr::Value> wasError = exec::valueFromExpr(item.items[4]);
             const bool *t = wasTrue ? std::get_if<bool>(&wasTrue.value()) : nullptr;
             const bool *e = wasError ? std::get_if<bool>(&wasError.value()) : nullptr;
             if (!rule || !action || !t || !e)

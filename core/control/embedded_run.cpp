@@ -8,7 +8,7 @@ namespace yalta::control {
 
 RunResult runEmbedded(std::shared_ptr<lang::Program> program,
                       kb::WorldFile file,
-                      ScriptedEnvironment *script,
+                      script::ScriptedEnvironment *script,
                       const RunLimits &limits,
                       TraceWriter &trace,
                       bool wantCheckpoint) {

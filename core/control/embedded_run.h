@@ -21,7 +21,7 @@ const char *defaultWorldText();
 // the result holds the run as a checkpoint and the KB and world as a world file.
 RunResult runEmbedded(std::shared_ptr<lang::Program> program,
                       kb::WorldFile world,
-                      ScriptedEnvironment *script,
+                      script::ScriptedEnvironment *script,
                       const RunLimits &limits,
                       TraceWriter &trace,
                       bool wantCheckpoint = false);

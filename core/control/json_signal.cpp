@@ -4,20 +4,20 @@ namespace yalta::control {
 
 namespace {
 
-Result<exec::Value> valueFromJson(const nlohmann::ordered_json &json) {
-    using Made = Result<exec::Value>;
+Result<expr::Value> valueFromJson(const nlohmann::ordered_json &json) {
+    using Made = Result<expr::Value>;
     if (json.is_null())
-        return Made::success(exec::Value{});
+        return Made::success(expr::Value{});
     if (json.is_boolean())
-        return Made::success(exec::Value{json.get<bool>()});
+        return Made::success(expr::Value{json.get<bool>()});
     if (json.is_number())
-        return Made::success(exec::Value{json.get<double>()});
+        return Made::success(expr::Value{json.get<double>()});
     if (json.is_string())
-        return Made::success(exec::Value{json.get<std::string>()});
+        return Made::success(expr::Value{json.get<std::string>()});
     if (json.is_array() && json.size() == 3 && json[0].is_number() && json[1].is_number()
         && json[2].is_number())
-        return Made::success(exec::Value{
-            exec::Vec3{json[0].get<double>(), json[1].get<double>(), json[2].get<double>()}});
+        return Made::success(expr::Value{
+            expr::Vec3{json[0].get<double>(), json[1].get<double>(), json[2].get<double>()}});
     return Made::failure("a value must be null, a truth value, a number, a string or [x, y, z], "
                          "not "
                          + json.dump());
@@ -55,19 +55,19 @@ Result<exec::Signal> signalFromJson(const nlohmann::ordered_json &json) {
     } else if (s.kind == exec::SignalKind::Rval) {
         if (json.size() <= next)
             return Made::failure("Rval needs a value: " + json.dump());
-        Result<exec::Value> value = valueFromJson(json[next++]);
+        Result<expr::Value> value = valueFromJson(json[next++]);
         if (!value)
             return Made::failure(value.error());
         s.value = value.value();
     }
     if (next < json.size() && json[next].is_object()) {
-        exec::Params params;
+        expr::Params params;
         const nlohmann::ordered_json &object = json[next];
         for (auto it = object.begin(); it != object.end(); ++it) {
-            Result<exec::Value> value = valueFromJson(it.value());
+            Result<expr::Value> value = valueFromJson(it.value());
             if (!value)
                 return Made::failure("parameter " + it.key() + ": " + value.error());
-            params.push_back(exec::Param{it.key(), value.value()});
+            params.push_back(expr::Param{it.key(), value.value()});
         }
         s.params = std::move(params);
         ++next;

@@ -42,17 +42,17 @@ void appendJsonNumber(std::string &out, double number) {
         out += "null"; // JSON has no infinity
         return;
     }
-    out += exec::numberText(number);
+    out += expr::numberText(number);
 }
 
-void appendJsonValue(std::string &out, const exec::Value &value) {
+void appendJsonValue(std::string &out, const expr::Value &value) {
     struct Visitor {
         std::string &out;
         void operator()(std::monostate) const { out += "null"; }
         void operator()(bool b) const { out += b ? "true" : "false"; }
         void operator()(double d) const { appendJsonNumber(out, d); }
         void operator()(const std::string &s) const { appendJsonString(out, s); }
-        void operator()(const exec::Vec3 &v) const {
+        void operator()(const expr::Vec3 &v) const {
             out += '[';
             appendJsonNumber(out, v.x);
             out += ',';

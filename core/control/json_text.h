@@ -10,7 +10,7 @@ namespace yalta::control {
 // building a JSON object tree for each costs more than the interpreter's reaction.
 void appendJsonString(std::string &out, const std::string &text);
 void appendJsonNumber(std::string &out, double number);
-void appendJsonValue(std::string &out, const exec::Value &value);
+void appendJsonValue(std::string &out, const expr::Value &value);
 // A signal in its JSON form (semantics.md §2): ["Qact","a","pre",{"who":"left"}].
 void appendJsonSignal(std::string &out, const exec::Signal &signal);
 

@@ -6,13 +6,13 @@
 
 namespace yalta::control {
 
-Result<EnvironmentScript> readScriptFile(const std::string &path) {
+Result<script::EnvironmentScript> readScriptFile(const std::string &path) {
     Result<std::string> text = readFile(path);
     if (!text)
-        return Result<EnvironmentScript>::failure(text.error());
-    Result<EnvironmentScript> parsed = parseEnvironmentScript(text.value());
+        return Result<script::EnvironmentScript>::failure(text.error());
+    Result<script::EnvironmentScript> parsed = script::parseEnvironmentScript(text.value());
     if (!parsed)
-        return Result<EnvironmentScript>::failure(locatedError(path, parsed.error()));
+        return Result<script::EnvironmentScript>::failure(locatedError(path, parsed.error()));
     return parsed;
 }
 

@@ -1,7 +1,7 @@
 #pragma once
 
-#include "control/environment_script.h"
 #include "kb/world_file.h"
+#include "script/environment_script.h"
 #include "util/result.h"
 
 #include <string>
@@ -14,7 +14,7 @@ namespace yalta::control {
 // (util/located_error.h), "W: error: /json/pointer: reason" for a malformed world. (The
 // CLI reads them in cli/cli_inputs, where an unreadable file also gets the program's name.)
 
-Result<EnvironmentScript> readScriptFile(const std::string &path);
+Result<script::EnvironmentScript> readScriptFile(const std::string &path);
 // An empty path is the embedded world.
 Result<kb::WorldFile> readWorldFileOrEmbedded(const std::string &path);
 

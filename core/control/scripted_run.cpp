@@ -37,7 +37,8 @@ struct Resumption {
     exec::ResumeMode mode = exec::ResumeMode::Recovery;
 };
 
-Result<Resumption> resumption(const lang::Program &program, ScriptedEnvironment &environment) {
+Result<Resumption> resumption(const lang::Program &program,
+                              script::ScriptedEnvironment &environment) {
     Resumption r;
     if (const lang::SExpr *time = checkpointItem(program, "time")) {
         Result<double> t =
@@ -62,7 +63,7 @@ Result<Resumption> resumption(const lang::Program &program, ScriptedEnvironment 
 } // namespace
 
 RunResult runScripted(std::shared_ptr<lang::Program> program,
-                      ScriptedEnvironment &environment,
+                      script::ScriptedEnvironment &environment,
                       const RunLimits &limits,
                       TraceWriter &trace,
                       bool wantCheckpoint) {

@@ -1,8 +1,8 @@
 #pragma once
 
-#include "control/scripted_environment.h"
 #include "control/trace_writer.h"
 #include "lang/program.h"
+#include "script/scripted_environment.h"
 
 #include <memory>
 #include <optional>
@@ -43,7 +43,7 @@ struct RunResult {
 // A checkpoint program continues its run: exactly, from its step and time, when it holds
 // this script's progress; otherwise in recovery, its waiting nodes asking again.
 RunResult runScripted(std::shared_ptr<lang::Program> program,
-                      ScriptedEnvironment &environment,
+                      script::ScriptedEnvironment &environment,
                       const RunLimits &limits,
                       TraceWriter &trace,
                       bool wantCheckpoint = false);

@@ -66,7 +66,7 @@ Result<TraceReplay> TraceReplay::load(std::shared_ptr<lang::Program> program,
     TraceReplay replay;
     exec::Interpreter interpreter(std::move(program));
     ReplayRecorder recorder;
-    interpreter.setObserver(&recorder);
+    Subscription recording = interpreter.observe(recorder);
     std::istringstream in(text);
     std::string raw;
     std::size_t lineNo = 0;

@@ -37,7 +37,7 @@ std::string checkpointWorldText(const kb::KnowledgeBase &kb,
 Result<exec::ResumeMode> prepareResume(const lang::Program &checkpoint,
                                        const kb::WorldFile &file,
                                        world::World &world,
-                                       ScriptedEnvironment *script) {
+                                       script::ScriptedEnvironment *script) {
     const lang::SExpr *progress = checkpointItem(checkpoint, "script");
     const bool sameScript = script ? progress && script->sameScript(*progress) : !progress;
     if (!file.worldState || !sameScript || !checkpointItem(checkpoint, "controller"))

@@ -1,8 +1,8 @@
 #pragma once
 
-#include "control/scripted_environment.h"
 #include "exec/interpreter.h"
 #include "kb/world_file.h"
+#include "script/scripted_environment.h"
 #include "world/world.h"
 
 #include <string>
@@ -27,6 +27,6 @@ std::string checkpointWorldText(const kb::KnowledgeBase &kb,
 Result<exec::ResumeMode> prepareResume(const lang::Program &checkpoint,
                                        const kb::WorldFile &file,
                                        world::World &world,
-                                       ScriptedEnvironment *script);
+                                       script::ScriptedEnvironment *script);
 
 } // namespace yalta::control

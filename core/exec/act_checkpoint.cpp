@@ -94,10 +94,10 @@ void ActRunner::restoreExtras(CheckpointIn &in) {
     if (std::optional<long long> asked = in.integerAttribute(id(), "asked"))
         m_askedAt = *asked;
     if (const SExpr *params = in.attribute(id(), "params")) {
-        Result<Params> read =
+        Result<expr::Params> read =
             params->items.size() == 2
                 ? paramsFromExpr(params->items[1])
-                : Result<Params>::failure(nodePlace(m_node) + "expected (params (...))");
+                : Result<expr::Params>::failure(nodePlace(m_node) + "expected (params (...))");
         if (!read)
             return in.fail(read.error());
         m_params = read.value();

@@ -57,10 +57,10 @@ void ActRunner::setState(State state) {
     }
 }
 
-Params ActRunner::evaluatedParams(std::string &error) const {
-    Params params;
+expr::Params ActRunner::evaluatedParams(std::string &error) const {
+    expr::Params params;
     for (const lang::Binding &actual : m_decl->actuals) {
-        Result<Value> v = evaluate(actual.value, *m_frame.scope, m_reader.values());
+        Result<expr::Value> v = expr::evaluate(actual.value, *m_frame.scope, m_reader.values());
         if (!v) {
             error = actual.name.text + ": " + v.error();
             return {};
@@ -119,7 +119,7 @@ bool ActRunner::readFirst(Purpose purpose) {
 
 void ActRunner::proceed(Purpose purpose) {
     std::string error;
-    Params params = evaluatedParams(error);
+    expr::Params params = evaluatedParams(error);
     if (!error.empty()) {
         trap(Trapped::ByPrecondition, "pre", error);
         return;

@@ -53,7 +53,7 @@ private:
     void finishAction();
     void launch();
     void setState(State state);
-    Params evaluatedParams(std::string &error) const;
+    expr::Params evaluatedParams(std::string &error) const;
     // Asks the data references of the parameters (Qval) before the signal of `purpose`;
     // false when there are none, and the signal can go at once.
     bool readFirst(Purpose purpose);
@@ -75,8 +75,8 @@ private:
     std::optional<std::string> m_trapReason; // the alarm's, asked again on recovery
     ParamReader m_reader;
     Purpose m_readingFor = Purpose::Pre;
-    Params m_params;
-    EvalScope *m_bodyScope = nullptr;
+    expr::Params m_params;
+    expr::EvalScope *m_bodyScope = nullptr;
     std::unique_ptr<Runner> m_body;
     const lang::Node *m_runningBody = nullptr; // restoring: the body's residual term
 };

@@ -124,7 +124,7 @@ void ParamReader::restore(const SExpr *read, CheckpointIn &in) {
                 Result<std::string> path = atomText(pair.items[0], "a data path");
                 if (!path)
                     return in.fail(path.error());
-                Result<Value> value = valueFromExpr(pair.items[1]);
+                Result<expr::Value> value = valueFromExpr(pair.items[1]);
                 if (!value)
                     return in.fail(value.error());
                 m_values[path.value()] = value.value();

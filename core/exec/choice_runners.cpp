@@ -4,10 +4,10 @@ namespace yalta::exec::detail {
 
 // --- AskingRunner
 
-Params AskingRunner::scopeParams() {
-    Params params;
-    for (const EvalScope::Bound &bound : m_frame.scope->params()) {
-        Result<Value> v = evaluate(*bound.expr, *bound.scope, m_reader.values());
+expr::Params AskingRunner::scopeParams() {
+    expr::Params params;
+    for (const expr::EvalScope::Bound &bound : m_frame.scope->params()) {
+        Result<expr::Value> v = expr::evaluate(*bound.expr, *bound.scope, m_reader.values());
         if (!v) {
             // §3.3: the alarm names the condition or event; the query goes out with null.
             Signal alarm;
@@ -16,7 +16,7 @@ Params AskingRunner::scopeParams() {
             alarm.word = "pre";
             alarm.reason = bound.name + ": " + v.error();
             m_machine.emit(std::move(alarm));
-            params.push_back({bound.name, Value{}});
+            params.push_back({bound.name, expr::Value{}});
             continue;
         }
         params.push_back({bound.name, std::move(v).value()});
@@ -27,7 +27,7 @@ Params AskingRunner::scopeParams() {
 void AskingRunner::ask() {
     std::vector<std::string> paths;
     if (question().kind != SignalKind::Qalt)
-        for (const EvalScope::Bound &bound : m_frame.scope->params())
+        for (const expr::EvalScope::Bound &bound : m_frame.scope->params())
             collectDataPaths(*bound.expr, *bound.scope, paths);
     if (!m_reader.start(std::move(paths))) {
         sendQuestion();

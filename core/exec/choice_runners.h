@@ -36,7 +36,7 @@ protected:
     static bool isConditionAnswer(const Signal &input, std::string &reason);
     // Sends the question once its parameters are read.
     void sendQuestion();
-    Params scopeParams();
+    expr::Params scopeParams();
     // The end line's state (cli.md §3): "values" while it reads, else "await".
     const char *waitState() const { return m_phase == Phase::Reading ? "values" : "await"; }
     void setPhase(Phase phase);

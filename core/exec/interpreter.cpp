@@ -91,7 +91,7 @@ bool ParamReader::expects(const std::string &path) const {
            && !m_values.count(path);
 }
 
-void ParamReader::receive(const std::string &path, const Value &value) {
+void ParamReader::receive(const std::string &path, const expr::Value &value) {
     m_values[path] = value;
 }
 
@@ -259,8 +259,8 @@ Machine::~Machine() {
     m_root.reset();
 }
 
-EvalScope *Machine::newScope() {
-    m_scopes.push_back(std::make_unique<EvalScope>());
+expr::EvalScope *Machine::newScope() {
+    m_scopes.push_back(std::make_unique<expr::EvalScope>());
     return m_scopes.back().get();
 }
 
@@ -274,8 +274,7 @@ const lang::SyncDecl *Machine::syncFor(const lang::Node &par, const lang::ClassD
 }
 
 void Machine::emit(Signal signal) {
-    if (m_observer)
-        m_observer->signalEmitted(signal);
+    m_observers.signalEmitted(signal);
     m_current->outputs.push_back(std::move(signal));
 }
 
@@ -294,14 +293,12 @@ void Machine::setStatus(const std::string &id, NodeStatus status) {
     if (!fresh && it->second == status)
         return;
     it->second = status;
-    if (m_observer)
-        m_observer->statusChanged(id, status);
+    m_observers.statusChanged(id, status);
 }
 
 void Machine::setIterations(const std::string &id, int count) {
     m_iterations[id] = count;
-    if (m_observer)
-        m_observer->loopIteration(id, count);
+    m_observers.loopIteration(id, count);
 }
 
 NodeStatus Machine::status(const std::string &id) const {
@@ -644,8 +641,8 @@ int Interpreter::iterations(const std::string &tqNodeId) const {
     return m_machine->iterations(tqNodeId);
 }
 
-void Interpreter::setObserver(InterpreterObserver *observer) {
-    m_machine->setObserver(observer);
+Subscription Interpreter::observe(InterpreterObserver &observer) {
+    return m_machine->observe(observer);
 }
 
 } // namespace yalta::exec

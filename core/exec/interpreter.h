@@ -4,6 +4,7 @@
 #include "exec/signal.h"
 #include "lang/program.h"
 #include "util/result.h"
+#include "util/subscription.h"
 
 #include <memory>
 #include <string>
@@ -94,7 +95,9 @@ public:
 
     NodeStatus status(const std::string &nodeId) const;
     int iterations(const std::string &tqNodeId) const;
-    void setObserver(InterpreterObserver *observer);
+    // The observer hears every status change, loop iteration and output until the
+    // returned handle goes.
+    [[nodiscard]] Subscription observe(InterpreterObserver &observer);
 
     // Between reactions: would the edit be accepted? If not, which node stops it.
     EditVerdict verify(const PlanEdit &edit) const;

@@ -6,9 +6,10 @@
 
 #include "exec/checkpoint_in.h"
 #include "exec/checkpoint_out.h"
-#include "exec/evaluator.h"
 #include "exec/graph_runtime.h"
 #include "exec/interpreter.h"
+#include "exec/interpreter_observers.h"
+#include "expr/evaluator.h"
 #include "lang/program.h"
 
 #include <cstdint>
@@ -56,7 +57,7 @@ struct ParState {
 // to (prem G; none at the top of a composite body), the par whose γ collects its
 // continuous actions, and how its names and ids are prefixed inside composite bodies.
 struct Frame {
-    const EvalScope *scope = nullptr;
+    const expr::EvalScope *scope = nullptr;
     ParState *graphPar = nullptr;
     ParState *gammaPar = nullptr;
     std::string pathPrefix; // "" or "cm." for the body of composite instance cm
@@ -182,9 +183,9 @@ public:
     long long ask(Machine &machine) const;
     const std::vector<std::string> &paths() const { return m_paths; }
     bool expects(const std::string &path) const;
-    void receive(const std::string &path, const Value &value);
+    void receive(const std::string &path, const expr::Value &value);
     bool complete() const { return m_values.size() == m_paths.size(); }
-    const DataValues &values() const { return m_values; }
+    const expr::DataValues &values() const { return m_values; }
     void reset();
     // (read (paths P ...) (values (P V) ...)) for a checkpoint, and back.
     lang::SExpr toExpr() const;
@@ -192,7 +193,7 @@ public:
 
 private:
     std::vector<std::string> m_paths;
-    DataValues m_values;
+    expr::DataValues m_values;
 };
 
 std::unique_ptr<Runner> makeRunner(
@@ -276,10 +277,10 @@ public:
     std::vector<Waiting> waiting() const;
     NodeStatus status(const std::string &id) const;
     int iterations(const std::string &id) const;
-    void setObserver(InterpreterObserver *observer) { m_observer = observer; }
+    Subscription observe(InterpreterObserver &observer) { return m_observers.subscribe(observer); }
     // Evaluation scopes live as long as the run: a composite's body keeps a pointer to
     // its own.
-    EvalScope *newScope();
+    expr::EvalScope *newScope();
 
 private:
     void start();
@@ -295,14 +296,14 @@ private:
     lang::Program &m_program;
     ActionTable m_planActions;
     std::unordered_map<const lang::ClassDecl *, ActionTable> m_classActions;
-    std::vector<std::unique_ptr<EvalScope>> m_scopes;
-    EvalScope *m_planScope;
+    std::vector<std::unique_ptr<expr::EvalScope>> m_scopes;
+    expr::EvalScope *m_planScope;
     std::unique_ptr<Runner> m_root;
     std::unordered_map<std::string, NodeStatus> m_status;
     std::unordered_map<std::string, int> m_iterations;
     std::vector<std::string> m_planGamma;           // continuous actions launched outside any par
     std::unordered_map<std::string, int> m_running; // launched continuous actions, by path
-    InterpreterObserver *m_observer = nullptr;
+    InterpreterObservers m_observers;
     Reaction *m_current = nullptr;
     long long m_askOrder = 0;
     long long m_reactionNumber = 0;

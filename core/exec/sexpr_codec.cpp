@@ -67,7 +67,7 @@ Result<long long> integerOf(const SExpr &expr, const char *what) {
     return Result<long long>::failure(placeOf(expr) + "expected " + what + " (an integer)");
 }
 
-SExpr valueExpr(const Value &value) {
+SExpr valueExpr(const expr::Value &value) {
     struct Visitor {
         SExpr operator()(std::monostate) const { return symbolExpr("null"); }
         SExpr operator()(bool b) const { return symbolExpr(b ? "true" : "false"); }
@@ -76,15 +76,15 @@ SExpr valueExpr(const Value &value) {
             return std::isnan(d) ? symbolExpr("nan") : numberExpr(d);
         }
         SExpr operator()(const std::string &s) const { return stringExpr(s); }
-        SExpr operator()(const Vec3 &v) const {
+        SExpr operator()(const expr::Vec3 &v) const {
             return formExpr("vec", {numberExpr(v.x), numberExpr(v.y), numberExpr(v.z)});
         }
     };
     return std::visit(Visitor{}, value);
 }
 
-Result<Value> valueFromExpr(const SExpr &expr) {
-    using R = Result<Value>;
+Result<expr::Value> valueFromExpr(const SExpr &expr) {
+    using R = Result<expr::Value>;
     switch (expr.kind) {
     case SExpr::Kind::Number:
         return R::success(expr.number);
@@ -94,7 +94,7 @@ Result<Value> valueFromExpr(const SExpr &expr) {
         if (expr.text == "true" || expr.text == "false")
             return R::success(expr.text == "true");
         if (expr.text == "null")
-            return R::success(Value{});
+            return R::success(expr::Value{});
         if (expr.text == "nan")
             return R::success(std::nan(""));
         if (expr.text == "inf" || expr.text == "-inf")
@@ -102,7 +102,7 @@ Result<Value> valueFromExpr(const SExpr &expr) {
         break;
     case SExpr::Kind::List:
         if (isForm(expr, "vec") && expr.items.size() == 4) {
-            Vec3 v;
+            expr::Vec3 v;
             double *parts[] = {&v.x, &v.y, &v.z};
             for (std::size_t i = 0; i < 3; ++i) {
                 Result<double> n = numberOf(expr.items[i + 1], "a coordinate");
@@ -120,25 +120,25 @@ Result<Value> valueFromExpr(const SExpr &expr) {
                       + "expected a value (a number, a string, true, false, null or (vec X Y Z))");
 }
 
-SExpr paramsExpr(const Params &params) {
+SExpr paramsExpr(const expr::Params &params) {
     std::vector<SExpr> items;
-    for (const Param &p : params)
+    for (const expr::Param &p : params)
         items.push_back(listExpr({symbolExpr(p.name), valueExpr(p.value)}));
     return listExpr(std::move(items));
 }
 
-Result<Params> paramsFromExpr(const SExpr &expr) {
-    using R = Result<Params>;
+Result<expr::Params> paramsFromExpr(const SExpr &expr) {
+    using R = Result<expr::Params>;
     if (expr.kind != SExpr::Kind::List)
         return R::failure(placeOf(expr) + "expected a list of (NAME VALUE)");
-    Params params;
+    expr::Params params;
     for (const SExpr &item : expr.items) {
         if (item.kind != SExpr::Kind::List || item.items.size() != 2)
             return R::failure(placeOf(item) + "expected (NAME VALUE)");
         Result<std::string> name = atomText(item.items[0], "a parameter name");
         if (!name)
             return R::failure(name.error());
-        Result<Value> value = valueFromExpr(item.items[1]);
+        Result<expr::Value> value = valueFromExpr(item.items[1]);
         if (!value)
             return R::failure(value.error());
         params.push_back({name.value(), value.value()});
@@ -186,7 +186,7 @@ Result<Signal> signalFromExpr(const SExpr &expr) {
             return R::failure(branch.error());
         signal.branch = branch.value();
     } else if (signal.kind == SignalKind::Rval) {
-        Result<Value> value = valueFromExpr(third);
+        Result<expr::Value> value = valueFromExpr(third);
         if (!value)
             return R::failure(value.error());
         signal.value = value.value();
@@ -199,7 +199,7 @@ Result<Signal> signalFromExpr(const SExpr &expr) {
     for (std::size_t i = 3; i < expr.items.size(); ++i) {
         const SExpr &extra = expr.items[i];
         if (isForm(extra, "params") && extra.items.size() == 2) {
-            Result<Params> params = paramsFromExpr(extra.items[1]);
+            Result<expr::Params> params = paramsFromExpr(extra.items[1]);
             if (!params)
                 return R::failure(params.error());
             signal.params = params.value();

@@ -21,11 +21,11 @@ lang::SExpr listExpr(std::vector<lang::SExpr> items);
 lang::SExpr formExpr(const char *head, std::vector<lang::SExpr> items = {});
 
 // A value: a number, a string, true/false/null, or (vec X Y Z).
-lang::SExpr valueExpr(const Value &value);
-Result<Value> valueFromExpr(const lang::SExpr &expr);
+lang::SExpr valueExpr(const expr::Value &value);
+Result<expr::Value> valueFromExpr(const lang::SExpr &expr);
 // Parameters: ((NAME VALUE) ...).
-lang::SExpr paramsExpr(const Params &params);
-Result<Params> paramsFromExpr(const lang::SExpr &expr);
+lang::SExpr paramsExpr(const expr::Params &params);
+Result<expr::Params> paramsFromExpr(const lang::SExpr &expr);
 // A signal: (Name SUBJECT WORD|BRANCH|VALUE [(params ...)] [(reason TEXT)]).
 lang::SExpr signalExpr(const Signal &signal);
 Result<Signal> signalFromExpr(const lang::SExpr &expr);

@@ -8,19 +8,19 @@ constexpr const char *kNames[] = {"Qact", "Qalarm",   "Qcond",   "Qevent", "Qalt
                                   "Qval", "Qconfirm", "Ract",    "Rcond",  "Revent",
                                   "Ralt", "Rval",     "Rconfirm"};
 
-std::string paramsText(const Params &params) {
+std::string paramsText(const expr::Params &params) {
     std::string text = "{";
     for (std::size_t i = 0; i < params.size(); ++i) {
         if (i > 0)
             text += ", ";
-        text += params[i].name + ": " + valueText(params[i].value);
+        text += params[i].name + ": " + expr::valueText(params[i].value);
     }
     return text + "}";
 }
 
 } // namespace
 
-Signal Signal::qact(std::string action, std::string word, std::optional<Params> params) {
+Signal Signal::qact(std::string action, std::string word, std::optional<expr::Params> params) {
     Signal s;
     s.kind = SignalKind::Qact;
     s.subject = std::move(action);
@@ -66,7 +66,7 @@ std::vector<std::string> argumentTexts(const Signal &signal) {
         args.push_back(std::to_string(signal.branch));
         break;
     case SignalKind::Rval:
-        args.push_back(valueText(signal.value));
+        args.push_back(expr::valueText(signal.value));
         break;
     case SignalKind::Qcond:
     case SignalKind::Qevent:

@@ -1,6 +1,6 @@
 #pragma once
 
-#include "exec/value.h"
+#include "expr/value.h"
 
 #include <optional>
 #include <string>
@@ -36,14 +36,15 @@ struct Signal {
     SignalKind kind = SignalKind::Qact;
     std::string subject;
     std::string word;
-    std::optional<Params> params;
+    std::optional<expr::Params> params;
     std::optional<std::string> reason;
     long long branch = 0; // Ralt: the branch chosen, from 1
-    Value value;          // Rval
+    expr::Value value;    // Rval
 
     bool operator==(const Signal &) const = default;
 
-    static Signal qact(std::string action, std::string word, std::optional<Params> params = {});
+    static Signal
+    qact(std::string action, std::string word, std::optional<expr::Params> params = {});
     static Signal
     ract(std::string action, std::string word, std::optional<std::string> reason = {});
 };

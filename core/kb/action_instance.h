@@ -1,6 +1,6 @@
 #pragma once
 
-#include "exec/value.h"
+#include "expr/value.h"
 
 #include <string>
 
@@ -11,7 +11,7 @@ namespace yalta::kb {
 struct ActionInstance {
     std::string path;
     std::string className;
-    exec::Params params;
+    expr::Params params;
 };
 
 } // namespace yalta::kb

@@ -12,7 +12,7 @@ lang::Expr number(double d) {
 }
 
 // The literal expression that evaluates to value (a vector as `(vec x y z)`).
-lang::Expr literal(const exec::Value &value) {
+lang::Expr literal(const expr::Value &value) {
     lang::Expr e;
     if (const bool *b = std::get_if<bool>(&value)) {
         e.kind = lang::ExprKind::Boolean;
@@ -22,7 +22,7 @@ lang::Expr literal(const exec::Value &value) {
     } else if (const std::string *s = std::get_if<std::string>(&value)) {
         e.kind = lang::ExprKind::String;
         e.text = *s;
-    } else if (const exec::Vec3 *v = std::get_if<exec::Vec3>(&value)) {
+    } else if (const expr::Vec3 *v = std::get_if<expr::Vec3>(&value)) {
         e.kind = lang::ExprKind::Call;
         e.text = "vec";
         e.args = {number(v->x), number(v->y), number(v->z)};
@@ -32,8 +32,8 @@ lang::Expr literal(const exec::Value &value) {
 
 } // namespace
 
-ActionScope::ActionScope(const exec::Params &params) {
-    for (const exec::Param &p : params) {
+ActionScope::ActionScope(const expr::Params &params) {
+    for (const expr::Param &p : params) {
         if (std::holds_alternative<std::monostate>(p.value))
             continue;
         m_literals.push_back(literal(p.value));
@@ -45,9 +45,9 @@ void ActionScope::bindExpr(const std::string &name, const lang::Expr *expr) {
     m_scope.bind(name, expr, &m_empty);
 }
 
-Result<exec::Value> ActionScope::evaluate(const lang::Expr &expr,
-                                          const exec::DataSource &data) const {
-    return exec::evaluate(expr, m_scope, data);
+Result<expr::Value> ActionScope::evaluate(const lang::Expr &expr,
+                                          const expr::DataSource &data) const {
+    return expr::evaluate(expr, m_scope, data);
 }
 
 } // namespace yalta::kb

@@ -1,8 +1,8 @@
 #pragma once
 
-#include "exec/data_source.h"
-#include "exec/evaluator.h"
-#include "exec/value.h"
+#include "expr/data_source.h"
+#include "expr/evaluator.h"
+#include "expr/value.h"
 #include "lang/expr.h"
 #include "util/result.h"
 
@@ -17,20 +17,20 @@ namespace yalta::kb {
 class ActionScope {
 public:
     ActionScope() = default;
-    explicit ActionScope(const exec::Params &params);
+    explicit ActionScope(const expr::Params &params);
     ActionScope(const ActionScope &) = delete;
     ActionScope &operator=(const ActionScope &) = delete;
 
     // Binds a parameter to an expression read in an empty scope (the plan's parameters).
     void bindExpr(const std::string &name, const lang::Expr *expr);
 
-    Result<exec::Value> evaluate(const lang::Expr &expr, const exec::DataSource &data) const;
-    const exec::EvalScope &scope() const { return m_scope; }
+    Result<expr::Value> evaluate(const lang::Expr &expr, const expr::DataSource &data) const;
+    const expr::EvalScope &scope() const { return m_scope; }
 
 private:
     std::deque<lang::Expr> m_literals; // a deque: bound pointers stay valid as it grows
-    exec::EvalScope m_scope;
-    exec::EvalScope m_empty;
+    expr::EvalScope m_scope;
+    expr::EvalScope m_empty;
 };
 
 } // namespace yalta::kb

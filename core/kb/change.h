@@ -1,6 +1,6 @@
 #pragma once
 
-#include "exec/value.h"
+#include "expr/value.h"
 
 #include <string>
 
@@ -23,8 +23,8 @@ struct Change {
     double time = 0.0;
     ChangeKind kind = ChangeKind::SetValue;
     std::string subject;
-    exec::Value before;
-    exec::Value after;
+    expr::Value before;
+    expr::Value after;
 
     bool operator==(const Change &) const = default;
 };

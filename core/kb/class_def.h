@@ -1,6 +1,6 @@
 #pragma once
 
-#include "exec/value.h"
+#include "expr/value.h"
 
 #include <functional>
 #include <map>
@@ -10,7 +10,7 @@ namespace yalta::kb {
 
 // Ordered by name (files are written in that order); transparent, so that a path's part
 // can be looked up without copying it.
-using Attributes = std::map<std::string, exec::Value, std::less<>>;
+using Attributes = std::map<std::string, expr::Value, std::less<>>;
 
 // A class of the object store: its parent (single inheritance, "" for a root) and the
 // default values its instances inherit.

@@ -8,7 +8,7 @@ Result<Fact>
 evaluateFact(const lang::Expr &call, const ActionScope &scope, const KnowledgeBase &kb) {
     Fact fact{call.text, {}};
     for (const lang::Expr &arg : call.args) {
-        Result<exec::Value> v = scope.evaluate(arg, kb);
+        Result<expr::Value> v = scope.evaluate(arg, kb);
         if (!v)
             return Result<Fact>::failure(v.error());
         fact.args.push_back(std::move(v).value());
@@ -18,7 +18,7 @@ evaluateFact(const lang::Expr &call, const ActionScope &scope, const KnowledgeBa
 
 Status applyKbEffect(const lang::Effect &effect, const ActionScope &scope, KnowledgeBase &kb) {
     if (effect.kind == lang::EffectKind::Set) {
-        Result<exec::Value> v = scope.evaluate(effect.expr, kb);
+        Result<expr::Value> v = scope.evaluate(effect.expr, kb);
         if (!v)
             return Status::failure(v.error());
         return kb.setValue(effect.text, std::move(v).value());

@@ -1,6 +1,6 @@
 #pragma once
 
-#include "exec/value.h"
+#include "expr/value.h"
 
 #include <string>
 #include <vector>
@@ -10,7 +10,7 @@ namespace yalta::kb {
 // A ground relation tuple of the knowledge base, `(holds "bras1" "male")` (control.md §1).
 struct Fact {
     std::string relation;
-    std::vector<exec::Value> args;
+    std::vector<expr::Value> args;
 
     bool operator==(const Fact &) const = default;
 };

@@ -48,14 +48,14 @@ Status InferenceEngine::checkPreconditions(const ActionInstance &action) const {
         return Status::failure("unknown class '" + action.className + "'");
     ActionScope scope(action.params);
     for (const lang::Expr &pre : c->pre) {
-        Result<exec::Value> v = scope.evaluate(pre, m_kb);
+        Result<expr::Value> v = scope.evaluate(pre, m_kb);
         if (!v)
             return Status::failure("precondition " + lang::printExpr(pre)
                                    + " cannot be evaluated: " + v.error());
         const bool *truth = std::get_if<bool>(&v.value());
         if (!truth)
             return Status::failure("precondition " + lang::printExpr(pre)
-                                   + " is not a truth value: " + exec::valueText(v.value()));
+                                   + " is not a truth value: " + expr::valueText(v.value()));
         if (!*truth)
             return Status::failure("precondition " + lang::printExpr(pre) + " does not hold");
     }
@@ -63,20 +63,20 @@ Status InferenceEngine::checkPreconditions(const ActionInstance &action) const {
 }
 
 Result<bool> InferenceEngine::checkCondition(const std::string &name,
-                                             const exec::Params &params) const {
+                                             const expr::Params &params) const {
     if (name == "T")
         return Result<bool>::success(true);
     auto c = std::find_if(m_program.conditions.begin(), m_program.conditions.end(),
                           [&](const lang::ConditionDecl &d) { return d.name.text == name; });
     if (c == m_program.conditions.end())
         return Result<bool>::failure("unknown condition '" + name + "'");
-    Result<exec::Value> v = ActionScope(params).evaluate(c->expr, m_kb);
+    Result<expr::Value> v = ActionScope(params).evaluate(c->expr, m_kb);
     if (!v)
         return Result<bool>::failure("condition " + name + " cannot be evaluated: " + v.error());
     if (const bool *truth = std::get_if<bool>(&v.value()))
         return Result<bool>::success(*truth);
     return Result<bool>::failure("condition " + name
-                                 + " is not a truth value: " + exec::valueText(v.value()));
+                                 + " is not a truth value: " + expr::valueText(v.value()));
 }
 
 std::vector<ControlRequest> InferenceEngine::applyEffects(const ActionInstance &action) {
@@ -233,7 +233,7 @@ void InferenceEngine::evaluateRule(int id, std::vector<ControlRequest> &requests
     ActiveRule &rule = m_rules.at(id);
     ++m_evaluations;
     RecordingSource source(m_kb);
-    Result<exec::Value> v = rule.scope->evaluate(rule.rule->when, source);
+    Result<expr::Value> v = rule.scope->evaluate(rule.rule->when, source);
 
     updateReadSet(id, rule, source);
 
@@ -241,7 +241,7 @@ void InferenceEngine::evaluateRule(int id, std::vector<ControlRequest> &requests
     bool error = !truth;
     if (error && !rule.wasError) {
         std::string why =
-            v ? "'when' is not a truth value: " + exec::valueText(v.value()) : v.error();
+            v ? "'when' is not a truth value: " + expr::valueText(v.value()) : v.error();
         requests.push_back({RequestKind::Alarm, rule.action, rule.rule->name.text,
                             "rule " + rule.rule->name.text + " cannot be evaluated: " + why});
     }

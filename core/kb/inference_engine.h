@@ -37,7 +37,7 @@ public:
     // Qcond(c): the named condition with the parameter values in force where it is asked
     // (`T` always holds); an error when it is unknown, cannot be evaluated or is no truth
     // value.
-    Result<bool> checkCondition(const std::string &name, const exec::Params &params) const;
+    Result<bool> checkCondition(const std::string &name, const expr::Params &params) const;
     // Qact(a, effet): the class's effects, in order. The rules see the changes at the next
     // evaluate().
     std::vector<ControlRequest> applyEffects(const ActionInstance &action);

@@ -1,6 +1,6 @@
 #pragma once
 
-#include "exec/value.h"
+#include "expr/value.h"
 
 #include <nlohmann/json.hpp>
 
@@ -8,6 +8,6 @@ namespace yalta::kb {
 
 // A knowledge-base value in the world file: numbers, truth values, strings, and a vector as
 // an array of three numbers; null for the null value.
-nlohmann::json toJson(const exec::Value &value);
+nlohmann::json toJson(const expr::Value &value);
 
 } // namespace yalta::kb

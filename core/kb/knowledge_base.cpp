@@ -136,13 +136,13 @@ bool KnowledgeBase::isInside(const std::string &object, const std::string &ances
     return false;
 }
 
-Status KnowledgeBase::setValue(const std::string &path, exec::Value value) {
+Status KnowledgeBase::setValue(const std::string &path, expr::Value value) {
     std::size_t dot = path.find('.');
     if (dot == std::string::npos) {
         if (!validName(path))
             return failed("invalid variable name '" + path + "'");
         auto it = m_variables.find(path);
-        exec::Value before = it == m_variables.end() ? exec::Value{} : it->second;
+        expr::Value before = it == m_variables.end() ? expr::Value{} : it->second;
         if (it != m_variables.end() && before == value)
             return succeeded();
         m_variables[path] = value;
@@ -158,18 +158,18 @@ Status KnowledgeBase::setValue(const std::string &path, exec::Value value) {
         return failed("invalid attribute path *" + path);
     if (name == "class" || name == "contains")
         return failed("*" + path + " is not a value (use the hierarchy calls)");
-    const exec::Value *current = attribute(it->second, name);
+    const expr::Value *current = attribute(it->second, name);
     if (!current && m_sensors && m_sensors->provides(objectName, name))
         return failed("*" + path + " is a sensor: it cannot be written");
     if (current && *current == value && it->second.values.count(name))
         return succeeded();
-    exec::Value before = current ? *current : exec::Value{};
+    expr::Value before = current ? *current : expr::Value{};
     it->second.values[name] = value;
     record(ChangeKind::SetValue, path, std::move(before), std::move(value));
     return succeeded();
 }
 
-const exec::Value *KnowledgeBase::attribute(const ObjectDef &object, std::string_view name) const {
+const expr::Value *KnowledgeBase::attribute(const ObjectDef &object, std::string_view name) const {
     auto own = object.values.find(name);
     if (own != object.values.end())
         return &own->second;
@@ -194,12 +194,12 @@ const ObjectDef *KnowledgeBase::objectOf(std::string_view path, std::string_view
     return &it->second;
 }
 
-std::optional<exec::Value> KnowledgeBase::read(const std::string &path) const {
+std::optional<expr::Value> KnowledgeBase::read(const std::string &path) const {
     bool fromSensor = false;
     return read(path, fromSensor);
 }
 
-std::optional<exec::Value> KnowledgeBase::read(const std::string &path, bool &fromSensor) const {
+std::optional<expr::Value> KnowledgeBase::read(const std::string &path, bool &fromSensor) const {
     fromSensor = false;
     if (path.find('.') == std::string::npos) {
         auto it = m_variables.find(path);
@@ -211,22 +211,22 @@ std::optional<exec::Value> KnowledgeBase::read(const std::string &path, bool &fr
     const ObjectDef *object = objectOf(path, name);
     if (!object)
         return std::nullopt;
-    if (const exec::Value *v = attribute(*object, name))
+    if (const expr::Value *v = attribute(*object, name))
         return *v;
     if (!m_sensors)
         return std::nullopt;
-    std::optional<exec::Value> sensed = m_sensors->sense(object->name, std::string(name));
+    std::optional<expr::Value> sensed = m_sensors->sense(object->name, std::string(name));
     fromSensor = sensed.has_value();
     return sensed;
 }
 
-Result<exec::Value> KnowledgeBase::acquire(const std::string &path) const {
-    if (std::optional<exec::Value> v = read(path))
-        return Result<exec::Value>::success(std::move(*v));
+Result<expr::Value> KnowledgeBase::acquire(const std::string &path) const {
+    if (std::optional<expr::Value> v = read(path))
+        return Result<expr::Value>::success(std::move(*v));
     std::size_t dot = path.find('.');
     if (dot != std::string::npos && !m_objects.count(path.substr(0, dot)))
-        return Result<exec::Value>::failure("no object '" + path.substr(0, dot) + "' for *" + path);
-    return Result<exec::Value>::failure("no value for *" + path);
+        return Result<expr::Value>::failure("no object '" + path.substr(0, dot) + "' for *" + path);
+    return Result<expr::Value>::failure("no value for *" + path);
 }
 
 bool KnowledgeBase::isSensor(const std::string &path) const {
@@ -252,7 +252,7 @@ Status KnowledgeBase::delFact(const Fact &fact) {
 }
 
 std::optional<bool> KnowledgeBase::holds(const std::string &relation,
-                                         const std::vector<exec::Value> &args) const {
+                                         const std::vector<expr::Value> &args) const {
     return hasFact(Fact{relation, args});
 }
 
@@ -290,8 +290,8 @@ bool KnowledgeBase::sameContent(const KnowledgeBase &other) const {
 
 void KnowledgeBase::record(ChangeKind kind,
                            std::string subject,
-                           exec::Value before,
-                           exec::Value after) {
+                           expr::Value before,
+                           expr::Value after) {
     m_history.push_back(
         Change{m_time, kind, std::move(subject), std::move(before), std::move(after)});
     if (m_historyCapacity && m_history.size() > m_historyCapacity)

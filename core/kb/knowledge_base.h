@@ -1,6 +1,6 @@
 #pragma once
 
-#include "exec/data_source.h"
+#include "expr/data_source.h"
 #include "kb/change.h"
 #include "kb/class_def.h"
 #include "kb/fact.h"
@@ -26,7 +26,7 @@ namespace yalta::kb {
 // of the sensor source. Every change is applied at once, stamped with the current
 // simulated time in the history, and sent to the observers. Owned by the controller;
 // the world and the inference engine hold references to it.
-class KnowledgeBase : public exec::DataSource {
+class KnowledgeBase : public expr::DataSource {
 public:
     KnowledgeBase() = default;
     KnowledgeBase(const KnowledgeBase &) = delete;
@@ -68,12 +68,12 @@ public:
 
     // Values by path. Writing a variable creates it; writing an attribute needs the object;
     // a sensor cannot be written. Writing the value a path already has changes nothing.
-    Status setValue(const std::string &path, exec::Value value);
-    std::optional<exec::Value> read(const std::string &path) const override;
+    Status setValue(const std::string &path, expr::Value value);
+    std::optional<expr::Value> read(const std::string &path) const override;
     // The same, telling whether the sensor source answered (the value changes with time).
-    std::optional<exec::Value> read(const std::string &path, bool &fromSensor) const;
+    std::optional<expr::Value> read(const std::string &path, bool &fromSensor) const;
     // A read with the reason when there is no value (Qval, control.md §1).
-    Result<exec::Value> acquire(const std::string &path) const;
+    Result<expr::Value> acquire(const std::string &path) const;
     // Whether path is answered by the sensor source (its value changes with time).
     bool isSensor(const std::string &path) const;
     const Attributes &variables() const { return m_variables; }
@@ -83,7 +83,7 @@ public:
     Status delFact(const Fact &fact);
     bool hasFact(const Fact &fact) const { return m_facts.count(factKey(fact)) > 0; }
     std::optional<bool> holds(const std::string &relation,
-                              const std::vector<exec::Value> &args) const override;
+                              const std::vector<expr::Value> &args) const override;
     const std::map<std::string, Fact> &facts() const { return m_facts; }
 
     // The sensor source (the world), not owned; nullptr removes it.
@@ -103,7 +103,7 @@ public:
     bool sameContent(const KnowledgeBase &other) const;
 
 private:
-    void record(ChangeKind kind, std::string subject, exec::Value before, exec::Value after);
+    void record(ChangeKind kind, std::string subject, expr::Value before, expr::Value after);
     // Hashes std::string and std::string_view alike, so that finding an object by a part
     // of a path copies nothing (reads are the hot path of the inference engine).
     struct NameHash {
@@ -113,7 +113,7 @@ private:
         }
     };
 
-    const exec::Value *attribute(const ObjectDef &object, std::string_view name) const;
+    const expr::Value *attribute(const ObjectDef &object, std::string_view name) const;
     const ObjectDef *objectOf(std::string_view path, std::string_view &name) const;
 
     double m_time = 0.0;

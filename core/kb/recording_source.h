@@ -1,6 +1,6 @@
 #pragma once
 
-#include "exec/data_source.h"
+#include "expr/data_source.h"
 #include "kb/knowledge_base.h"
 
 #include <string>
@@ -12,17 +12,17 @@ namespace yalta::kb {
 // Reads through a knowledge base and remembers what was read: the inference engine learns
 // a rule's read-set from it (to re-evaluate the rule only when one of those changes), and
 // logs the values that made the rule true.
-class RecordingSource : public exec::DataSource {
+class RecordingSource : public expr::DataSource {
 public:
     explicit RecordingSource(const KnowledgeBase &kb)
         : m_kb(kb) {}
 
-    std::optional<exec::Value> read(const std::string &path) const override;
+    std::optional<expr::Value> read(const std::string &path) const override;
     std::optional<bool> holds(const std::string &relation,
-                              const std::vector<exec::Value> &args) const override;
+                              const std::vector<expr::Value> &args) const override;
 
     // Each path read, once, with the value it had (null when it had none).
-    const std::vector<std::pair<std::string, exec::Value>> &values() const { return m_values; }
+    const std::vector<std::pair<std::string, expr::Value>> &values() const { return m_values; }
     // Each fact asked, as text, with whether it held.
     const std::vector<std::pair<std::string, bool>> &facts() const { return m_facts; }
     // The relations asked, each once.
@@ -32,7 +32,7 @@ public:
 private:
     const KnowledgeBase &m_kb;
     // Recording is not a change of the source the evaluator sees.
-    mutable std::vector<std::pair<std::string, exec::Value>> m_values;
+    mutable std::vector<std::pair<std::string, expr::Value>> m_values;
     mutable std::vector<std::pair<std::string, bool>> m_facts;
     mutable std::vector<std::string> m_relations;
     mutable bool m_readSensor = false;

@@ -1,6 +1,6 @@
 #pragma once
 
-#include "exec/value.h"
+#include "expr/value.h"
 
 #include <string>
 #include <utility>
@@ -14,7 +14,7 @@ struct RuleFiring {
     double time = 0.0;
     std::string rule;
     std::string action; // "" for a plan-wide rule
-    std::vector<std::pair<std::string, exec::Value>> values;
+    std::vector<std::pair<std::string, expr::Value>> values;
     std::vector<std::pair<std::string, bool>> facts;
 };
 

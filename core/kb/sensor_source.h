@@ -1,6 +1,6 @@
 #pragma once
 
-#include "exec/value.h"
+#include "expr/value.h"
 
 #include <optional>
 #include <string>
@@ -15,7 +15,7 @@ public:
     // Whether object has a sensor named quantity: cheap, unlike reading it.
     virtual bool provides(const std::string &object, const std::string &quantity) const = 0;
     // The value of quantity for object, or nothing when this source has no such sensor.
-    virtual std::optional<exec::Value> sense(const std::string &object,
+    virtual std::optional<expr::Value> sense(const std::string &object,
                                              const std::string &quantity) const = 0;
 };
 

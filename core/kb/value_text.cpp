@@ -1,6 +1,6 @@
 #include "kb/value_text.h"
 
-#include "exec/evaluator.h"
+#include "expr/evaluator.h"
 #include "lang/parse_parts.h"
 
 #include <string>
@@ -31,29 +31,29 @@ Result<lang::Expr> parseOne(std::string_view text) {
     return Result<lang::Expr>::success(std::move(*expr));
 }
 
-Result<exec::Value> evaluateTyped(const lang::Expr &expr, const exec::DataSource &data) {
-    const exec::EvalScope noParameters;
-    Result<exec::Value> value = exec::evaluate(expr, noParameters, data);
+Result<expr::Value> evaluateTyped(const lang::Expr &expr, const expr::DataSource &data) {
+    const expr::EvalScope noParameters;
+    Result<expr::Value> value = expr::evaluate(expr, noParameters, data);
     if (!value) {
         std::string message = value.error();
         // The operator's text has no parameters: a bare word is most often a name.
         if (expr.kind == lang::ExprKind::Param)
             message += " (write a name as a string: \"" + expr.text + "\")";
-        return Result<exec::Value>::failure(at(expr.pos, message));
+        return Result<expr::Value>::failure(at(expr.pos, message));
     }
     return value;
 }
 
 } // namespace
 
-Result<exec::Value> parseValueText(std::string_view text, const exec::DataSource &data) {
+Result<expr::Value> parseValueText(std::string_view text, const expr::DataSource &data) {
     Result<lang::Expr> expr = parseOne(text);
     if (!expr)
-        return Result<exec::Value>::failure(expr.error());
+        return Result<expr::Value>::failure(expr.error());
     return evaluateTyped(expr.value(), data);
 }
 
-Result<Fact> parseFactText(std::string_view text, const exec::DataSource &data) {
+Result<Fact> parseFactText(std::string_view text, const expr::DataSource &data) {
     Result<lang::Expr> expr = parseOne(text);
     if (!expr)
         return Result<Fact>::failure(expr.error());
@@ -64,7 +64,7 @@ Result<Fact> parseFactText(std::string_view text, const exec::DataSource &data) 
     Fact fact;
     fact.relation = call.text;
     for (const lang::Expr &arg : call.args) {
-        Result<exec::Value> value = evaluateTyped(arg, data);
+        Result<expr::Value> value = evaluateTyped(arg, data);
         if (!value)
             return Result<Fact>::failure(value.error());
         fact.args.push_back(std::move(value).value());

@@ -78,10 +78,10 @@ Status checkKeys(const json &object,
 }
 
 // A value of the store: a number, a truth value, a string or a vector of three numbers.
-Result<exec::Value> readValue(const json &j, const std::string &path) {
-    using R = Result<exec::Value>;
+Result<expr::Value> readValue(const json &j, const std::string &path) {
+    using R = Result<expr::Value>;
     if (j.is_null())
-        return R::success(exec::Value{});
+        return R::success(expr::Value{});
     if (j.is_boolean())
         return R::success(j.get<bool>());
     if (j.is_number())
@@ -99,7 +99,7 @@ Result<exec::Value> readValue(const json &j, const std::string &path) {
                 return R::failure(n.error());
             xyz[i] = j[i].get<double>();
         }
-        return R::success(exec::Vec3{xyz[0], xyz[1], xyz[2]});
+        return R::success(expr::Vec3{xyz[0], xyz[1], xyz[2]});
     }
     return R::failure(path
                       + ": expected a number, a truth value, a string, null or a vector "
@@ -108,9 +108,9 @@ Result<exec::Value> readValue(const json &j, const std::string &path) {
 }
 
 // The attributes the world reads must have its types wherever they are given.
-Status checkKnownAttribute(const std::string &name, const exec::Value &v, const std::string &path) {
+Status checkKnownAttribute(const std::string &name, const expr::Value &v, const std::string &path) {
     if (name == "position" || name == "base")
-        if (!std::holds_alternative<exec::Vec3>(v))
+        if (!std::holds_alternative<expr::Vec3>(v))
             return refuse(path, "expected a vector of 3 numbers");
     if (name == "speed" || name == "reach") {
         const double *d = std::get_if<double>(&v);
@@ -122,13 +122,13 @@ Status checkKnownAttribute(const std::string &name, const exec::Value &v, const 
     return succeeded();
 }
 
-Result<exec::Value> readAttribute(const std::string &name, const json &j, const std::string &path) {
-    Result<exec::Value> v = readValue(j, path);
+Result<expr::Value> readAttribute(const std::string &name, const json &j, const std::string &path) {
+    Result<expr::Value> v = readValue(j, path);
     if (!v)
         return v;
     Status known = checkKnownAttribute(name, v.value(), path);
     if (!known)
-        return Result<exec::Value>::failure(known.error());
+        return Result<expr::Value>::failure(known.error());
     return v;
 }
 
@@ -221,7 +221,7 @@ private:
         Attributes defaults;
         if (def.contains("attributes"))
             for (const auto &[key, value] : def["attributes"].items()) {
-                Result<exec::Value> v =
+                Result<expr::Value> v =
                     readAttribute(key, value, child(child(at, "attributes"), key));
                 if (!v)
                     return Status::failure(v.error());
@@ -263,7 +263,7 @@ private:
             if (!validName(it.key()))
                 return refuse(child(path, it.key()),
                               "an attribute name is not empty and has no '.'");
-            Result<exec::Value> v = readAttribute(it.key(), *it, child(path, it.key()));
+            Result<expr::Value> v = readAttribute(it.key(), *it, child(path, it.key()));
             if (!v)
                 return Status::failure(v.error());
             values[it.key()] = v.value();
@@ -307,7 +307,7 @@ private:
                            child(at, 0), "a relation name");
             Fact fact;
             for (std::size_t a = 1; s && a < tuple.size(); ++a) {
-                Result<exec::Value> v = readValue(tuple[a], child(at, a));
+                Result<expr::Value> v = readValue(tuple[a], child(at, a));
                 if (!v)
                     return Status::failure(v.error());
                 fact.args.push_back(v.value());
@@ -328,7 +328,7 @@ private:
             std::string at = child(path, it.key());
             if (!validName(it.key()))
                 return refuse(at, "a variable name is not empty and has no '.'");
-            Result<exec::Value> v = readValue(*it, at);
+            Result<expr::Value> v = readValue(*it, at);
             if (!v)
                 return Status::failure(v.error());
             s = m_file.kb.setValue(it.key(), v.value());
@@ -362,7 +362,7 @@ private:
             return s;
         fault.at = f["at"].get<double>();
         fault.effector = f["effector"].get<std::string>();
-        if (m_file.kb.read(fault.effector + ".effector") != std::optional<exec::Value>(true))
+        if (m_file.kb.read(fault.effector + ".effector") != std::optional<expr::Value>(true))
             return refuse(child(path, "effector"), "'" + fault.effector + "' is not an effector");
         std::string kind = f["kind"].is_string() ? f["kind"].get<std::string>() : "";
         if (kind != "blocked" && kind != "slip")

@@ -37,7 +37,7 @@ nlohmann::json worldJson(const KnowledgeBase &kb, const std::vector<FaultSpec> &
     doc["facts"] = nlohmann::json::array();
     for (const auto &[key, fact] : kb.facts()) {
         nlohmann::json tuple = nlohmann::json::array({fact.relation});
-        for (const exec::Value &arg : fact.args)
+        for (const expr::Value &arg : fact.args)
             tuple.push_back(toJson(arg));
         doc["facts"].push_back(tuple);
     }

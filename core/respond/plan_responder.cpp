@@ -10,7 +10,7 @@ using exec::SignalKind;
 namespace {
 
 kb::ActionInstance instanceOf(const Signal &query, const lang::ClassDecl &cls) {
-    return {query.subject, cls.name.text, query.params.value_or(exec::Params{})};
+    return {query.subject, cls.name.text, query.params.value_or(expr::Params{})};
 }
 
 } // namespace
@@ -26,7 +26,7 @@ Signal PlanResponder::replied(const Signal &query, Signal reply) const {
 }
 
 Signal PlanResponder::value(const Signal &query, std::string &problem) {
-    Result<exec::Value> value = m_kb.acquire(query.subject);
+    Result<expr::Value> value = m_kb.acquire(query.subject);
     Signal reply;
     reply.kind = SignalKind::Rval;
     reply.subject = query.subject;
@@ -39,7 +39,7 @@ Signal PlanResponder::value(const Signal &query, std::string &problem) {
 
 Signal PlanResponder::condition(const Signal &query, std::string &problem) {
     Result<bool> holds =
-        m_inference.checkCondition(query.subject, query.params.value_or(exec::Params{}));
+        m_inference.checkCondition(query.subject, query.params.value_or(expr::Params{}));
     Signal reply;
     reply.kind = SignalKind::Rcond;
     reply.subject = query.subject;

@@ -16,7 +16,7 @@ const lang::Node *findAlt(const lang::Node &node, const std::string &number) {
 } // namespace
 
 int alternativeBranches(const lang::Program &program,
-                        control::ActionClasses &classes,
+                        lang::ActionClasses &classes,
                         const std::string &name) {
     std::size_t dot = name.rfind('.');
     const lang::Node *body = nullptr;

@@ -1,6 +1,6 @@
 #include "sim/simulation_csv.h"
 
-#include "exec/value.h"
+#include "expr/value.h"
 
 namespace yalta::sim {
 
@@ -25,7 +25,7 @@ void line(std::string &out,
           double end,
           const std::string &detail) {
     out += kind;
-    out += ',' + field(name) + ',' + exec::numberText(start) + ',' + exec::numberText(end) + ','
+    out += ',' + field(name) + ',' + expr::numberText(start) + ',' + expr::numberText(end) + ','
            + field(detail) + "\n";
 }
 

@@ -13,13 +13,13 @@ Json number(double d) {
     return std::isfinite(d) ? Json(d) : Json(nullptr); // JSON has no infinity
 }
 
-Json valueJson(const exec::Value &value) {
+Json valueJson(const expr::Value &value) {
     struct Visitor {
         Json operator()(std::monostate) const { return nullptr; }
         Json operator()(bool b) const { return b; }
         Json operator()(double d) const { return number(d); }
         Json operator()(const std::string &s) const { return s; }
-        Json operator()(const exec::Vec3 &v) const {
+        Json operator()(const expr::Vec3 &v) const {
             return Json::array({number(v.x), number(v.y), number(v.z)});
         }
     };
@@ -45,7 +45,7 @@ std::string simulationJson(const SimulationResult &result,
     std::vector<Json> facts;
     for (const FactTimeline &f : result.facts) {
         Json fact = Json::array({f.fact.relation});
-        for (const exec::Value &arg : f.fact.args)
+        for (const expr::Value &arg : f.fact.args)
             fact.push_back(valueJson(arg));
         Json spans = Json::array();
         for (const auto &[from, to] : f.spans)

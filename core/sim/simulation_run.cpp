@@ -16,12 +16,12 @@ namespace {
 // The first precondition of c that does not hold for these params, as the class writes
 // it, and why (the inference engine said that one fails; this names it for the record).
 std::pair<std::string, std::string> failingPre(const lang::ClassDecl &c,
-                                               const exec::Params &params,
+                                               const expr::Params &params,
                                                const kb::KnowledgeBase &kb,
                                                const std::string &verdict) {
     kb::ActionScope scope(params);
     for (const lang::Expr &pre : c.pre) {
-        Result<exec::Value> v = scope.evaluate(pre, kb);
+        Result<expr::Value> v = scope.evaluate(pre, kb);
         const bool *truth = v ? std::get_if<bool>(&v.value()) : nullptr;
         if (!truth || !*truth)
             return {lang::printExpr(pre), verdict};
@@ -49,7 +49,7 @@ std::string waitingText(const std::vector<exec::Waiting> &waiting) {
 
 SimulationRun::SimulationRun(std::shared_ptr<lang::Program> program,
                              kb::WorldFile world,
-                             const control::EnvironmentScript *script,
+                             const script::EnvironmentScript *script,
                              const SimOptions &options,
                              DecisionLog &decisions)
     : m_program(program)
@@ -76,7 +76,7 @@ Result<SimulationResult> SimulationRun::run() {
             return Result<SimulationResult>::success(
                 finish(SimOutcome::Limit, "the step limit (" + std::to_string(m_options.maxSteps)
                                               + " reactions) was reached at time "
-                                              + exec::numberText(m_time)));
+                                              + expr::numberText(m_time)));
         ++m_step;
         m_world.kb.setTime(m_time);
         for (const Signal &in : inputs)
@@ -97,11 +97,11 @@ Result<SimulationResult> SimulationRun::run() {
         std::optional<double> next = nextTime();
         if (!next)
             return Result<SimulationResult>::success(finish(
-                SimOutcome::Stalled, "nothing more can happen at time " + exec::numberText(m_time)
+                SimOutcome::Stalled, "nothing more can happen at time " + expr::numberText(m_time)
                                          + "; waiting: " + waitingText(m_interpreter.waiting())));
         if (m_options.maxTime && *next > *m_options.maxTime)
             return Result<SimulationResult>::success(
-                finish(SimOutcome::Limit, "the time limit (" + exec::numberText(*m_options.maxTime)
+                finish(SimOutcome::Limit, "the time limit (" + expr::numberText(*m_options.maxTime)
                                               + " s) was reached"));
         m_time = *next;
         inputs = takeDue();
@@ -151,7 +151,7 @@ void SimulationRun::answerAction(const Signal &output) {
         answer(m_time, m_responder.preconditions(output, cls));
     if (!cls)
         return;
-    exec::Params params = output.params.value_or(exec::Params{});
+    expr::Params params = output.params.value_or(expr::Params{});
     kb::ActionInstance instance{path, cls->name.text, params};
     const std::string &word = output.word;
     bool continuous = cls->kind == lang::ClassKind::Continuous;
@@ -213,7 +213,7 @@ void SimulationRun::alarm(const Signal &output) {
                 }
         }
         m_inference.deactivate(path);
-        trap(path + " was stopped at time " + exec::numberText(m_time) + ": "
+        trap(path + " was stopped at time " + expr::numberText(m_time) + ": "
                  + output.reason.value_or("interrupted"),
              m_decisions.made().size());
         return;
@@ -228,7 +228,7 @@ void SimulationRun::alarm(const Signal &output) {
             m_timeline.preFailed({path, m_time, output.reason.value_or(""),
                                   output.reason.value_or("precondition failed")});
         }
-        trap(path + " trapped at time " + exec::numberText(m_time) + ": "
+        trap(path + " trapped at time " + expr::numberText(m_time) + ": "
                  + output.reason.value_or("its preconditions failed"),
              decisive);
     }

@@ -1,11 +1,11 @@
 #pragma once
 
-#include "control/action_classes.h"
-#include "control/scripted_environment.h"
 #include "exec/interpreter.h"
 #include "kb/inference_engine.h"
 #include "kb/world_file.h"
+#include "lang/action_classes.h"
 #include "respond/plan_responder.h"
+#include "script/scripted_environment.h"
 #include "sim/decision_log.h"
 #include "sim/sim_options.h"
 #include "sim/simulation_result.h"
@@ -30,7 +30,7 @@ class SimulationRun {
 public:
     SimulationRun(std::shared_ptr<lang::Program> program,
                   kb::WorldFile world,
-                  const control::EnvironmentScript *script,
+                  const script::EnvironmentScript *script,
                   const SimOptions &options,
                   DecisionLog &decisions);
     ~SimulationRun();
@@ -70,10 +70,10 @@ private:
     DecisionLog &m_decisions;
     kb::InferenceEngine m_inference;
     respond::PlanResponder m_responder;
-    control::ActionClasses m_classes;
+    lang::ActionClasses m_classes;
     Timeline m_timeline;
     exec::Interpreter m_interpreter;
-    std::optional<control::ScriptedEnvironment> m_script;
+    std::optional<script::ScriptedEnvironment> m_script;
 
     double m_time = 0.0;
     long long m_step = 0;

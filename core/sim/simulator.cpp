@@ -7,7 +7,7 @@ namespace yalta::sim {
 
 Simulator::Simulator(std::shared_ptr<lang::Program> program,
                      nlohmann::json world,
-                     std::optional<control::EnvironmentScript> script,
+                     std::optional<script::EnvironmentScript> script,
                      SimOptions options)
     : m_program(std::move(program))
     , m_world(std::move(world))

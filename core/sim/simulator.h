@@ -1,7 +1,7 @@
 #pragma once
 
-#include "control/environment_script.h"
 #include "lang/program.h"
+#include "script/environment_script.h"
 #include "sim/decision_log.h"
 #include "sim/sim_options.h"
 #include "sim/simulation_result.h"
@@ -29,7 +29,7 @@ class Simulator {
 public:
     Simulator(std::shared_ptr<lang::Program> program,
               nlohmann::json world,
-              std::optional<control::EnvironmentScript> script,
+              std::optional<script::EnvironmentScript> script,
               SimOptions options);
 
     // The initial world must be a valid world file (the CLI reads it once to say so); an
@@ -40,7 +40,7 @@ public:
 private:
     std::shared_ptr<lang::Program> m_program;
     nlohmann::json m_world;
-    std::optional<control::EnvironmentScript> m_script;
+    std::optional<script::EnvironmentScript> m_script;
     SimOptions m_options;
 };
 

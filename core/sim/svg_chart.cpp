@@ -1,6 +1,6 @@
 #include "sim/svg_chart.h"
 
-#include "exec/value.h"
+#include "expr/value.h"
 #include "sim/chart_rows.h"
 
 #include <algorithm>
@@ -40,7 +40,7 @@ std::string escaped(const std::string &text) {
 }
 
 std::string num(double d) {
-    return exec::numberText(std::round(d * 100) / 100);
+    return expr::numberText(std::round(d * 100) / 100);
 }
 
 // A tick step of 1, 2 or 5 times a power of ten that gives about ten ticks.

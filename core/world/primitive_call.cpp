@@ -23,7 +23,7 @@ Result<PrimitiveCall> primitiveCall(const lang::ClassDecl &c,
     call.primitive = c.primitive->name.text;
     kb::ActionScope scope(action.params);
     for (const lang::Binding &arg : c.primitive->args) {
-        Result<exec::Value> v = scope.evaluate(arg.value, kb);
+        Result<expr::Value> v = scope.evaluate(arg.value, kb);
         if (!v)
             return Result<PrimitiveCall>::failure("argument " + arg.name.text + " of "
                                                   + call.primitive + ": " + v.error());

@@ -1,6 +1,6 @@
 #pragma once
 
-#include "exec/value.h"
+#include "expr/value.h"
 #include "kb/action_instance.h"
 #include "kb/knowledge_base.h"
 #include "lang/declarations.h"
@@ -17,7 +17,7 @@ namespace yalta::world {
 struct PrimitiveCall {
     std::string action;
     std::string primitive;
-    std::map<std::string, exec::Value> args;
+    std::map<std::string, expr::Value> args;
     double duration = 0.0;
 };
 

@@ -6,7 +6,7 @@ namespace yalta::world {
 
 namespace {
 
-Eigen::Vector3d toEigen(const exec::Vec3 &v) {
+Eigen::Vector3d toEigen(const expr::Vec3 &v) {
     return {v.x, v.y, v.z};
 }
 
@@ -21,7 +21,7 @@ World::World(kb::KnowledgeBase &kb, std::vector<kb::FaultSpec> faults)
     m_time = kb.time();
     // Bases are taken now, before anything moves.
     kb.forEachObject([&](const kb::ObjectDef &object) {
-        if (m_kb.read(object.name + ".effector") == std::optional<exec::Value>(true))
+        if (m_kb.read(object.name + ".effector") == std::optional<expr::Value>(true))
             effector(object.name);
     });
     m_kb.setSensorSource(this);
@@ -95,7 +95,7 @@ void World::applyFaults(kb::FaultKind kind, double from, std::vector<WorldEvent>
         if (fault.kind == kb::FaultKind::Blocked) {
             e.blockedFrom = std::max(fault.at, from);
             e.blockedUntil = fault.at + fault.duration;
-            text = fault.effector + " blocked for " + exec::numberText(fault.duration) + " s";
+            text = fault.effector + " blocked for " + expr::numberText(fault.duration) + " s";
         } else if (e.held.empty()) {
             text = "slip on " + fault.effector + ", which holds nothing";
         } else {
@@ -155,11 +155,11 @@ double World::freeTime(const std::string &name, double from, double dt) const {
 }
 
 void World::moveTo(const std::string &name, const Eigen::Vector3d &to) {
-    m_kb.setValue(name + ".position", exec::Vec3{to.x(), to.y(), to.z()});
+    m_kb.setValue(name + ".position", expr::Vec3{to.x(), to.y(), to.z()});
     const Effector &e = effector(name);
     if (!e.held.empty()) {
         Eigen::Vector3d carried = to + e.heldOffset;
-        m_kb.setValue(e.held + ".position", exec::Vec3{carried.x(), carried.y(), carried.z()});
+        m_kb.setValue(e.held + ".position", expr::Vec3{carried.x(), carried.y(), carried.z()});
     }
 }
 
@@ -178,12 +178,12 @@ std::optional<Eigen::Vector3d> World::base(const std::string &name) const {
 std::string World::effectorProblem(const std::string &name) const {
     if (!m_kb.findObject(name))
         return "unknown object '" + name + "'";
-    if (m_kb.read(name + ".effector") != std::optional<exec::Value>(true))
+    if (m_kb.read(name + ".effector") != std::optional<expr::Value>(true))
         return "'" + name + "' is not an effector";
     if (!position(name))
         return "effector " + name + " has no position";
     for (const char *quantity : {"speed", "reach"}) {
-        std::optional<exec::Value> v = m_kb.read(name + "." + quantity);
+        std::optional<expr::Value> v = m_kb.read(name + "." + quantity);
         if (!v || !std::holds_alternative<double>(*v))
             return "effector " + name + " has no " + quantity;
     }
@@ -194,14 +194,14 @@ std::string World::effectorProblem(const std::string &name) const {
 }
 
 std::optional<Eigen::Vector3d> World::position(const std::string &object) const {
-    std::optional<exec::Value> v = m_kb.read(object + ".position");
-    if (!v || !std::holds_alternative<exec::Vec3>(*v))
+    std::optional<expr::Value> v = m_kb.read(object + ".position");
+    if (!v || !std::holds_alternative<expr::Vec3>(*v))
         return std::nullopt;
-    return toEigen(std::get<exec::Vec3>(*v));
+    return toEigen(std::get<expr::Vec3>(*v));
 }
 
 double World::number(const std::string &path) const {
-    std::optional<exec::Value> v = m_kb.read(path);
+    std::optional<expr::Value> v = m_kb.read(path);
     return v && std::holds_alternative<double>(*v) ? std::get<double>(*v) : 0.0;
 }
 
@@ -210,9 +210,9 @@ World::Effector &World::effector(const std::string &name) {
     if (it != m_effectors.end())
         return it->second;
     Effector &e = m_effectors[name];
-    std::optional<exec::Value> base = m_kb.read(name + ".base");
-    if (base && std::holds_alternative<exec::Vec3>(*base))
-        e.base = toEigen(std::get<exec::Vec3>(*base));
+    std::optional<expr::Value> base = m_kb.read(name + ".base");
+    if (base && std::holds_alternative<expr::Vec3>(*base))
+        e.base = toEigen(std::get<expr::Vec3>(*base));
     else if (std::optional<Eigen::Vector3d> at = position(name))
         e.base = *at;
     return e;
@@ -228,12 +228,12 @@ World::argText(const PrimitiveCall &call, const std::string &arg, std::string &p
     if (const std::string *s = std::get_if<std::string>(&it->second))
         return *s;
     problem = "argument " + arg + " of " + call.primitive + " must be an object name, found "
-              + exec::valueText(it->second);
+              + expr::valueText(it->second);
     return "";
 }
 
-std::optional<Eigen::Vector3d> World::target(const exec::Value &value, std::string &problem) const {
-    if (const exec::Vec3 *v = std::get_if<exec::Vec3>(&value))
+std::optional<Eigen::Vector3d> World::target(const expr::Value &value, std::string &problem) const {
+    if (const expr::Vec3 *v = std::get_if<expr::Vec3>(&value))
         return toEigen(*v);
     if (const std::string *name = std::get_if<std::string>(&value)) {
         if (std::optional<Eigen::Vector3d> at = position(*name))
@@ -241,7 +241,7 @@ std::optional<Eigen::Vector3d> World::target(const exec::Value &value, std::stri
         problem = "no position for '" + *name + "'";
         return std::nullopt;
     }
-    problem = "target of move must be a vector or an object name, found " + exec::valueText(value);
+    problem = "target of move must be a vector or an object name, found " + expr::valueText(value);
     return std::nullopt;
 }
 

@@ -66,7 +66,7 @@ public:
     Status restoreState(const nlohmann::json &state);
 
     bool provides(const std::string &object, const std::string &quantity) const override;
-    std::optional<exec::Value> sense(const std::string &object,
+    std::optional<expr::Value> sense(const std::string &object,
                                      const std::string &quantity) const override;
 
 private:
@@ -116,7 +116,7 @@ private:
     Effector &effector(const std::string &name);
     std::string
     argText(const PrimitiveCall &call, const std::string &arg, std::string &problem) const;
-    std::optional<Eigen::Vector3d> target(const exec::Value &value, std::string &problem) const;
+    std::optional<Eigen::Vector3d> target(const expr::Value &value, std::string &problem) const;
     double clearance(const std::string &object) const;
 
     kb::KnowledgeBase &m_kb;

@@ -7,7 +7,7 @@ namespace yalta::world {
 namespace {
 
 std::string metres(double d) {
-    return exec::numberText(d) + " m";
+    return expr::numberText(d) + " m";
 }
 
 } // namespace

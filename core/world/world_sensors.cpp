@@ -11,11 +11,11 @@ bool World::provides(const std::string &object, const std::string &quantity) con
         return m_kb.findObject(object) != nullptr;
     if (quantity == "holding" || quantity == "moving" || quantity == "blocked")
         return m_effectors.count(object) > 0
-               || m_kb.read(object + ".effector") == std::optional<exec::Value>(true);
+               || m_kb.read(object + ".effector") == std::optional<expr::Value>(true);
     return false;
 }
 
-std::optional<exec::Value> World::sense(const std::string &object,
+std::optional<expr::Value> World::sense(const std::string &object,
                                         const std::string &quantity) const {
     if (!provides(object, quantity))
         return std::nullopt;

@@ -21,6 +21,7 @@ if(NOT YALTA_CORE_ONLY)
 
     # Run mode in the real main window (issue 6's figures): its own main, as above.
     add_executable(yalta_bench_monitor bench_monitor.cpp plan_generator.cpp)
+    target_include_directories(yalta_bench_monitor PRIVATE ${PROJECT_SOURCE_DIR})
     target_link_libraries(yalta_bench_monitor PRIVATE yalta::studio_app yalta::monitor Qt6::Test
                           yalta::warnings benchmark::benchmark)
     target_compile_definitions(yalta_bench_monitor PRIVATE

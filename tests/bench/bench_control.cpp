@@ -54,11 +54,11 @@ struct Cell {
         (void)kb.defineClass("arm", "", {{"effector", true}, {"speed", 0.1}, {"reach", 1e6}});
         (void)kb.defineClass("part", "", {});
         for (int i = 0; i < kEffectors; ++i)
-            (void)kb.createObject(armName(i), "arm", {{"position", exec::Vec3{double(i), 0, 0}}});
+            (void)kb.createObject(armName(i), "arm", {{"position", expr::Vec3{double(i), 0, 0}}});
         for (int i = 0; i < kObjects; ++i)
             (void)kb.createObject(
                 "part" + std::to_string(i), "part",
-                {{"position", exec::Vec3{double(i % 100), 1.0, double(i / 100)}}});
+                {{"position", expr::Vec3{double(i % 100), 1.0, double(i / 100)}}});
         kb.setHistoryCapacity(10000); // a long run keeps the newest changes only
 
         sim = std::make_unique<world::World>(kb);
@@ -73,7 +73,7 @@ struct Cell {
             engine->activate({"g" + std::to_string(i), "guard" + std::to_string(i), {}});
             sim->start({"m" + std::to_string(i),
                         "move",
-                        {{"effector", armName(i)}, {"target", exec::Vec3{double(i), 1e5, 0}}},
+                        {{"effector", armName(i)}, {"target", expr::Vec3{double(i), 1e5, 0}}},
                         0});
         }
         engine->evaluate();

@@ -6,9 +6,9 @@
 // too. The counters give the executions visited; a second case puts every check at the
 // end, where no pruning helps (the blind enumeration, for comparison).
 
-#include "control/environment_script.h"
 #include "kb/world_file.h"
 #include "lang/analysis.h"
+#include "script/environment_script.h"
 #include "sim/explorer.h"
 
 #include <benchmark/benchmark.h>

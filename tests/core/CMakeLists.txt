@@ -1,5 +1,7 @@
 add_executable(yalta_core_tests
     test_support.cpp
+    layer_map_test.cpp
+    observer_subscription_test.cpp
     lexer_test.cpp
     parser_test.cpp
     printer_test.cpp

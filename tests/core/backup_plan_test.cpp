@@ -40,10 +40,9 @@ Traced runWith(const std::string &script) {
     EXPECT_FALSE(lang::hasErrors(analysis.diagnostics)) << describe(analysis.diagnostics);
     Result<kb::WorldFile> world = kb::readWorldFile(kWorld);
     EXPECT_TRUE(world) << (world ? "" : world.error());
-    Result<control::EnvironmentScript> parsed = control::parseEnvironmentScript(script);
+    Result<script::EnvironmentScript> parsed = script::parseEnvironmentScript(script);
     EXPECT_TRUE(parsed) << (parsed ? "" : parsed.error());
-    control::ScriptedEnvironment environment(parsed ? parsed.value()
-                                                    : control::EnvironmentScript{});
+    script::ScriptedEnvironment environment(parsed ? parsed.value() : script::EnvironmentScript{});
     std::ostringstream out;
     control::TraceWriter trace(out);
     Traced run;
@@ -127,7 +126,7 @@ TEST(BackupPlan, theControllerNamesItsBackupsAndReportsTheirStatusesPrefixed) {
         std::vector<std::string> ids;
         void statusChanged(const std::string &id, exec::NodeStatus) override { ids.push_back(id); }
     } statuses;
-    controller.setInterpreterObserver(&statuses);
+    Subscription watching = controller.observeInterpreters(statuses);
     for (int i = 0; i < 1000 && controller.advance() != control::Controller::Advance::Idle; ++i) {
     }
     EXPECT_TRUE(controller.interpreter().completed());

@@ -22,10 +22,10 @@ struct RunOutput {
     control::RunResult result;
 };
 
-control::EnvironmentScript scriptOf(const std::string &text) {
-    Result<control::EnvironmentScript> script = control::parseEnvironmentScript(text);
+script::EnvironmentScript scriptOf(const std::string &text) {
+    Result<script::EnvironmentScript> script = script::parseEnvironmentScript(text);
     EXPECT_TRUE(script) << (script ? "" : script.error());
-    return script ? script.value() : control::EnvironmentScript{};
+    return script ? script.value() : script::EnvironmentScript{};
 }
 
 RunOutput run(const std::string &planText,
@@ -35,7 +35,7 @@ RunOutput run(const std::string &planText,
     lang::Analysis analysis = lang::analyze(planText);
     EXPECT_FALSE(lang::hasErrors(analysis.diagnostics)) << describe(analysis.diagnostics) << "\n"
                                                         << planText;
-    control::ScriptedEnvironment environment(scriptOf(scriptText));
+    script::ScriptedEnvironment environment(scriptOf(scriptText));
     std::ostringstream out;
     control::TraceWriter trace(out);
     RunOutput r;

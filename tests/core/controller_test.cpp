@@ -45,10 +45,9 @@ struct RunLog {
 RunLog runIn(const std::string &plan, const std::string &world, const std::string &script = "") {
     std::ostringstream out;
     control::TraceWriter trace(out);
-    Result<control::EnvironmentScript> parsed = control::parseEnvironmentScript(script);
+    Result<script::EnvironmentScript> parsed = script::parseEnvironmentScript(script);
     EXPECT_TRUE(parsed) << (parsed ? "" : parsed.error());
-    control::ScriptedEnvironment environment(parsed ? parsed.value()
-                                                    : control::EnvironmentScript{});
+    script::ScriptedEnvironment environment(parsed ? parsed.value() : script::EnvironmentScript{});
     RunLog run;
     run.result = control::runEmbedded(checked(plan), worldOf(world),
                                       script.empty() ? nullptr : &environment, {}, trace);
@@ -220,7 +219,7 @@ TEST_F(ControllerDriven, anInterruptedActionResumesWithBackFromWhereItStopped) {
     ASSERT_TRUE(runUntil([&] { return m_controller->time() >= 0.5; }));
     m_controller->interruptAll();
     ASSERT_TRUE(runUntil([&] { return statusOf("0.0") == exec::NodeStatus::Trapped; }));
-    exec::Value stoppedAt = *m_file.kb.read("bras1.position");
+    expr::Value stoppedAt = *m_file.kb.read("bras1.position");
     // Paused: time does not move while interrupted.
     double pausedAt = m_controller->time();
     EXPECT_EQ(m_controller->advance(), control::Controller::Advance::Idle);
@@ -228,16 +227,16 @@ TEST_F(ControllerDriven, anInterruptedActionResumesWithBackFromWhereItStopped) {
     m_controller->resumeAll();
     ASSERT_TRUE(runUntil([&] { return m_controller->interpreter().completed(); }));
     EXPECT_NE(*m_file.kb.read("bras1.position"), stoppedAt);
-    EXPECT_EQ(*m_file.kb.read("bras1.position"), exec::Value(exec::Vec3{0.5, 0, 0}));
+    EXPECT_EQ(*m_file.kb.read("bras1.position"), expr::Value(expr::Vec3{0.5, 0, 0}));
 }
 
 TEST_F(ControllerDriven, aFailedGraspTrapsAndRedoAfterFixingTheWorldRecoversIt) {
-    ASSERT_TRUE(m_file.kb.setValue("male.position", exec::Vec3{0.7, 0, 0}));
+    ASSERT_TRUE(m_file.kb.setValue("male.position", expr::Vec3{0.7, 0, 0}));
     ASSERT_TRUE(runUntil([&] { return statusOf("0.1") == exec::NodeStatus::Trapped; }));
     EXPECT_NE(m_out.str().find(R"("action":"take","event":"fail")"), std::string::npos)
         << m_out.str();
     // The operator puts the connector within reach of the gripper, then asks to redo.
-    ASSERT_TRUE(m_file.kb.setValue("male.position", exec::Vec3{0.5, 0, 0}));
+    ASSERT_TRUE(m_file.kb.setValue("male.position", expr::Vec3{0.5, 0, 0}));
     m_controller->queueOperatorInput(exec::Signal::ract("take", "redo"));
     ASSERT_TRUE(runUntil([&] { return m_controller->interpreter().completed(); }));
     EXPECT_TRUE(m_file.kb.hasFact({"holds", {std::string("bras1"), std::string("male")}}));
@@ -263,7 +262,7 @@ TEST_F(ControllerDriven, ActAtom8_redoAfterAStopRestartsTheHaltedActionFromNil) 
     EXPECT_NE(m_out.str().find(R"("action":"go","event":"cancel","detail":"restarted")"),
               std::string::npos)
         << m_out.str();
-    EXPECT_EQ(*m_file.kb.read("bras1.position"), exec::Value(exec::Vec3{0.5, 0, 0}));
+    EXPECT_EQ(*m_file.kb.read("bras1.position"), expr::Value(expr::Vec3{0.5, 0, 0}));
 }
 
 // control.md §5: lateness counts only while the action runs (from start to end or stop,

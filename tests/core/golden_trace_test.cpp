@@ -18,11 +18,10 @@ namespace {
 std::string traceOf(const std::filesystem::path &folder) {
     lang::Analysis analysis = lang::analyze(readText(folder / "plan.yalta"));
     EXPECT_FALSE(lang::hasErrors(analysis.diagnostics)) << describe(analysis.diagnostics);
-    Result<control::EnvironmentScript> script =
-        control::parseEnvironmentScript(readText(folder / "script.env"));
+    Result<script::EnvironmentScript> script =
+        script::parseEnvironmentScript(readText(folder / "script.env"));
     EXPECT_TRUE(script) << (script ? "" : script.error());
-    control::ScriptedEnvironment environment(script ? script.value()
-                                                    : control::EnvironmentScript{});
+    script::ScriptedEnvironment environment(script ? script.value() : script::EnvironmentScript{});
     std::ostringstream out;
     control::TraceWriter trace(out);
     control::runScripted(std::make_shared<lang::Program>(analysis.program), environment, {}, trace);

@@ -7,7 +7,7 @@
 #include <gtest/gtest.h>
 
 using namespace yalta;
-using exec::Value;
+using expr::Value;
 using kb::ControlRequest;
 using kb::RequestKind;
 
@@ -64,9 +64,9 @@ protected:
         ASSERT_TRUE(parsed.diagnostics.empty());
         program = std::move(parsed.program);
         ASSERT_TRUE(kb.defineClass("thing", "", {}));
-        ASSERT_TRUE(kb.createObject("bras1", "thing", {{"position", exec::Vec3{0, 0, 0}}}));
-        ASSERT_TRUE(kb.createObject("male", "thing", {{"position", exec::Vec3{0.3, 0, 0}}}));
-        ASSERT_TRUE(kb.createObject("far", "thing", {{"position", exec::Vec3{3, 0, 0}}}));
+        ASSERT_TRUE(kb.createObject("bras1", "thing", {{"position", expr::Vec3{0, 0, 0}}}));
+        ASSERT_TRUE(kb.createObject("male", "thing", {{"position", expr::Vec3{0.3, 0, 0}}}));
+        ASSERT_TRUE(kb.createObject("far", "thing", {{"position", expr::Vec3{3, 0, 0}}}));
         ASSERT_TRUE(kb.addFact({"free", {std::string("bras1")}}));
         ASSERT_TRUE(kb.setValue("battery", 50.0));
         ASSERT_TRUE(kb.setValue("label", std::string("x")));

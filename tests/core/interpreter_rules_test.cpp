@@ -429,7 +429,7 @@ TEST(Observer, reportsStatusChangesAndSignalsInFiringOrder) {
     PlanRun run(planOf("(condition more (< *n 1)) (action a step (who \"w\"))",
                        "(seq (tq (condition more) (seq (act ActAtom a))))"));
     RecordingObserver observer;
-    run.interpreter().setObserver(&observer);
+    Subscription watching = run.interpreter().observe(observer);
     run.react();
     run.react("Rcond(more, ok)");
     run.react("Ract(a, ok)");

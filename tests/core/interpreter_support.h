@@ -1,8 +1,8 @@
 #pragma once
 
-#include "control/environment_script.h"
 #include "exec/interpreter.h"
 #include "lang/analysis.h"
+#include "script/environment_script.h"
 
 #include <gtest/gtest.h>
 #include <memory>
@@ -40,13 +40,13 @@ public:
         std::vector<exec::Signal> signals;
         if (inputs.empty())
             return signals;
-        Result<control::EnvironmentScript> script =
-            control::parseEnvironmentScript("at 0 send " + inputs);
+        Result<script::EnvironmentScript> script =
+            script::parseEnvironmentScript("at 0 send " + inputs);
         EXPECT_TRUE(script) << (script ? "" : script.error());
         if (!script)
             return signals;
-        for (const control::ScriptSignal &s : script.value().rules.front().send)
-            signals.push_back(control::instantiate(s, exec::Signal{}).value());
+        for (const script::ScriptSignal &s : script.value().rules.front().send)
+            signals.push_back(script::instantiate(s, exec::Signal{}).value());
         return signals;
     }
 

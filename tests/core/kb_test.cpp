@@ -1,7 +1,7 @@
 // The knowledge base (control.md §1): classes and inheritance, objects, containment, facts,
 // variables, sensors, the history of changes and its observers, and expressions over it.
 
-#include "exec/evaluator.h"
+#include "expr/evaluator.h"
 #include "kb/knowledge_base.h"
 #include "lang/parser.h"
 
@@ -9,8 +9,8 @@
 #include <gtest/gtest.h>
 
 using namespace yalta;
-using exec::Value;
-using exec::Vec3;
+using expr::Value;
+using expr::Vec3;
 using kb::ChangeKind;
 using kb::Fact;
 using kb::KnowledgeBase;
@@ -50,7 +50,7 @@ public:
 Result<Value> eval(const KnowledgeBase &kb, const std::string &expression) {
     lang::ParseResult parsed = lang::parse("(condition c " + expression + ")");
     EXPECT_TRUE(parsed.diagnostics.empty()) << expression;
-    return exec::evaluate(parsed.program.conditions.at(0).expr, exec::EvalScope{}, kb);
+    return expr::evaluate(parsed.program.conditions.at(0).expr, expr::EvalScope{}, kb);
 }
 
 } // namespace
@@ -215,6 +215,6 @@ TEST(KnowledgeBaseExpressions, runTimeTypeErrorsAreMessages) {
 TEST(KnowledgeBaseExpressions, receivedValuesStillCannotAnswerRelations) {
     lang::ParseResult parsed = lang::parse("(condition c (holds \"a\" \"b\"))");
     Result<Value> v =
-        exec::evaluate(parsed.program.conditions.at(0).expr, exec::EvalScope{}, exec::DataValues{});
+        expr::evaluate(parsed.program.conditions.at(0).expr, expr::EvalScope{}, expr::DataValues{});
     EXPECT_EQ(v.error(), "relation 'holds' is answered by the knowledge base, not in a parameter");
 }

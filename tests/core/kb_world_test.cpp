@@ -9,8 +9,8 @@
 #include <gtest/gtest.h>
 
 using namespace yalta;
-using exec::Value;
-using exec::Vec3;
+using expr::Value;
+using expr::Vec3;
 
 namespace {
 

@@ -32,15 +32,15 @@ protected:
 };
 
 TEST_F(RunInputFilesTest, aScriptIsReadOrRefusedAtItsLine) {
-    const Result<EnvironmentScript> good =
+    const Result<script::EnvironmentScript> good =
         readScriptFile(write("good.env", "at 1 send Revent(e)\n"));
     ASSERT_TRUE(good.ok()) << good.error();
     const std::string bad = write("bad.env", "at 1 send Revent(e)\nat 2 nonsense\n");
-    const Result<EnvironmentScript> refused = readScriptFile(bad);
+    const Result<script::EnvironmentScript> refused = readScriptFile(bad);
     ASSERT_FALSE(refused.ok());
     EXPECT_EQ(refused.error().rfind(bad + ":2:", 0), 0u) << refused.error();
     EXPECT_NE(refused.error().find(": error: "), std::string::npos) << refused.error();
-    const Result<EnvironmentScript> missing = readScriptFile((m_dir / "none.env").string());
+    const Result<script::EnvironmentScript> missing = readScriptFile((m_dir / "none.env").string());
     ASSERT_FALSE(missing.ok());
     EXPECT_NE(missing.error().find("cannot open"), std::string::npos) << missing.error();
 }

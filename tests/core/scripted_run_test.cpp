@@ -16,10 +16,9 @@ struct Outcome {
 
 Outcome
 runText(const lang::Program &program, const std::string &script, control::RunLimits limits = {}) {
-    Result<control::EnvironmentScript> parsed = control::parseEnvironmentScript(script);
+    Result<script::EnvironmentScript> parsed = script::parseEnvironmentScript(script);
     EXPECT_TRUE(parsed) << (parsed ? "" : parsed.error());
-    control::ScriptedEnvironment environment(parsed ? parsed.value()
-                                                    : control::EnvironmentScript{});
+    script::ScriptedEnvironment environment(parsed ? parsed.value() : script::EnvironmentScript{});
     std::ostringstream out;
     control::TraceWriter trace(out);
     control::RunResult result =
@@ -147,14 +146,14 @@ TEST(EnvironmentScript, malformedLinesArePositionedErrors) {
              Case{"on Qact(a, pre) send Ract(a, ok) times 1e60", "1:40: times is at most"},
              Case{"on Qalt(1) send Ralt(1, 1e300)", "1:17: Ralt's branch is an integer"},
          }) {
-        Result<control::EnvironmentScript> script = control::parseEnvironmentScript(c.text);
+        Result<script::EnvironmentScript> script = script::parseEnvironmentScript(c.text);
         ASSERT_FALSE(script) << c.text;
         EXPECT_EQ(script.error().rfind(c.error, 0), 0u) << c.text << "\n -> " << script.error();
     }
 }
 
 TEST(EnvironmentScript, commentsBlankLinesAndPatterns) {
-    Result<control::EnvironmentScript> script = control::parseEnvironmentScript(
+    Result<script::EnvironmentScript> script = script::parseEnvironmentScript(
         "# a comment\n\non Qact(act3, start) after 2 send Ract(act3, end) # trailing\n"
         "on Qcond(c1) send Rcond(c1, ok) times 3\nat 5 send Revent(door_open), Revent(bell)\n");
     ASSERT_TRUE(script) << script.error();
@@ -163,20 +162,20 @@ TEST(EnvironmentScript, commentsBlankLinesAndPatterns) {
     EXPECT_EQ(script.value().rules[1].times, 3);
     EXPECT_TRUE(script.value().rules[2].isAt);
     EXPECT_EQ(script.value().rules[2].send.size(), 2u);
-    exec::Signal start = exec::Signal::qact("act3", "start", exec::Params{});
-    EXPECT_TRUE(control::matches(script.value().rules[0].pattern, start));
+    exec::Signal start = exec::Signal::qact("act3", "start", expr::Params{});
+    EXPECT_TRUE(script::matches(script.value().rules[0].pattern, start));
     EXPECT_FALSE(
-        control::matches(script.value().rules[0].pattern, exec::Signal::qact("act4", "start")));
+        script::matches(script.value().rules[0].pattern, exec::Signal::qact("act4", "start")));
     // A literal matches an argument with the same text: 7 matches 7 and "7".
-    Result<control::EnvironmentScript> numbers = control::parseEnvironmentScript(
+    Result<script::EnvironmentScript> numbers = script::parseEnvironmentScript(
         "on Qalt(7) send Ralt(7, 1)\non Qalt(\"8\") send Ralt(8, 1)");
     exec::Signal alt7;
     alt7.kind = exec::SignalKind::Qalt;
     alt7.subject = "7";
     exec::Signal alt8 = alt7;
     alt8.subject = "8";
-    EXPECT_TRUE(control::matches(numbers.value().rules[0].pattern, alt7));
-    EXPECT_TRUE(control::matches(numbers.value().rules[1].pattern, alt8));
+    EXPECT_TRUE(script::matches(numbers.value().rules[0].pattern, alt7));
+    EXPECT_TRUE(script::matches(numbers.value().rules[1].pattern, alt8));
 }
 
 TEST(ScriptedRun, anActionWithoutADeclarationTrapsInsteadOfCrashing) {

@@ -1,3 +1,4 @@
+#include "alternative_plans.h"
 #include "cli/cli_commands.h"
 #include "control/embedded_run.h"
 #include "kb/world_file.h"
@@ -5,7 +6,6 @@
 #include "sim/explorer.h"
 #include "sim/simulation_csv.h"
 #include "sim/svg_chart.h"
-#include "alternative_plans.h"
 #include "test_support.h"
 
 #include <atomic>
@@ -39,9 +39,9 @@ Simulation simulation(const std::string &planText,
     EXPECT_FALSE(lang::hasErrors(analysis.diagnostics)) << describe(analysis.diagnostics);
     Result<kb::WorldFile> world = kb::readWorldFile(worldText);
     EXPECT_TRUE(world) << (world ? "" : world.error());
-    std::optional<control::EnvironmentScript> environment;
+    std::optional<script::EnvironmentScript> environment;
     if (!script.empty()) {
-        Result<control::EnvironmentScript> parsed = control::parseEnvironmentScript(script);
+        Result<script::EnvironmentScript> parsed = script::parseEnvironmentScript(script);
         EXPECT_TRUE(parsed) << (parsed ? "" : parsed.error());
         environment = parsed.value();
     }

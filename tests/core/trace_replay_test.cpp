@@ -114,11 +114,11 @@ TEST(TraceReplayRefuses, anEmptyTrace) {
 TEST(JsonSignal, readsBackWhatAppendJsonSignalWrites) {
     exec::Signal qact =
         exec::Signal::qact("a.b", "start",
-                           exec::Params{{"who", exec::Value{std::string("bras1")}},
-                                        {"to", exec::Value{exec::Vec3{0.5, 0, 0.25}}},
-                                        {"n", exec::Value{2.0}},
-                                        {"ok", exec::Value{true}},
-                                        {"none", exec::Value{}}});
+                           expr::Params{{"who", expr::Value{std::string("bras1")}},
+                                        {"to", expr::Value{expr::Vec3{0.5, 0, 0.25}}},
+                                        {"n", expr::Value{2.0}},
+                                        {"ok", expr::Value{true}},
+                                        {"none", expr::Value{}}});
     exec::Signal ralt;
     ralt.kind = exec::SignalKind::Ralt;
     ralt.subject = "3";
@@ -126,7 +126,7 @@ TEST(JsonSignal, readsBackWhatAppendJsonSignalWrites) {
     exec::Signal rval;
     rval.kind = exec::SignalKind::Rval;
     rval.subject = "male.position";
-    rval.value = exec::Vec3{1, 2, 3};
+    rval.value = expr::Vec3{1, 2, 3};
     for (const exec::Signal &s :
          {qact, exec::Signal::ract("a", "stop", std::string("operator")), ralt, rval}) {
         std::string text;

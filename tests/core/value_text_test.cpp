@@ -15,32 +15,32 @@ class ValueText : public testing::Test {
 protected:
     void SetUp() override {
         ASSERT_TRUE(m_kb.defineClass("thing", "", {}).ok());
-        ASSERT_TRUE(m_kb.createObject("male", "thing", {{"position", exec::Vec3{0.5, 0, 0}}}).ok());
+        ASSERT_TRUE(m_kb.createObject("male", "thing", {{"position", expr::Vec3{0.5, 0, 0}}}).ok());
         ASSERT_TRUE(m_kb.setValue("battery", 80.0).ok());
     }
     kb::KnowledgeBase m_kb;
 };
 
 TEST_F(ValueText, literalsAndExpressionsAreEvaluatedOverTheKb) {
-    EXPECT_EQ(kb::parseValueText("0.25", m_kb).value(), exec::Value(0.25));
-    EXPECT_EQ(kb::parseValueText("true", m_kb).value(), exec::Value(true));
-    EXPECT_EQ(kb::parseValueText(R"("male")", m_kb).value(), exec::Value(std::string("male")));
+    EXPECT_EQ(kb::parseValueText("0.25", m_kb).value(), expr::Value(0.25));
+    EXPECT_EQ(kb::parseValueText("true", m_kb).value(), expr::Value(true));
+    EXPECT_EQ(kb::parseValueText(R"("male")", m_kb).value(), expr::Value(std::string("male")));
     EXPECT_EQ(kb::parseValueText("(vec 0.5 0 0.3)", m_kb).value(),
-              exec::Value(exec::Vec3{0.5, 0, 0.3}));
-    EXPECT_EQ(kb::parseValueText("(+ *battery 10)", m_kb).value(), exec::Value(90.0));
+              expr::Value(expr::Vec3{0.5, 0, 0.3}));
+    EXPECT_EQ(kb::parseValueText("(+ *battery 10)", m_kb).value(), expr::Value(90.0));
     EXPECT_EQ(kb::parseValueText("*male.position", m_kb).value(),
-              exec::Value(exec::Vec3{0.5, 0, 0}));
+              expr::Value(expr::Vec3{0.5, 0, 0}));
 }
 
 TEST_F(ValueText, aBadValueIsRefusedWithItsColumn) {
     for (const char *bad : {"", "(vec 0.5 0", "0.3 0.4", "(+ 1 \"a\")", "bras1", ")"}) {
-        Result<exec::Value> v = kb::parseValueText(bad, m_kb);
+        Result<expr::Value> v = kb::parseValueText(bad, m_kb);
         EXPECT_FALSE(v.ok()) << bad;
     }
-    const Result<exec::Value> extra = kb::parseValueText("0.3 0.4", m_kb);
+    const Result<expr::Value> extra = kb::parseValueText("0.3 0.4", m_kb);
     ASSERT_FALSE(extra.ok());
     EXPECT_EQ(extra.error().rfind("column 5: ", 0), 0u) << extra.error();
-    const Result<exec::Value> name = kb::parseValueText("bras1", m_kb);
+    const Result<expr::Value> name = kb::parseValueText("bras1", m_kb);
     ASSERT_FALSE(name.ok());
     EXPECT_NE(name.error().find(R"("bras1")"), std::string::npos) << name.error();
 }

@@ -32,10 +32,9 @@ WorldRun runIn(const std::string &planText,
                                                         << planText;
     Result<kb::WorldFile> world = kb::readWorldFile(worldText);
     EXPECT_TRUE(world) << (world ? "" : world.error()) << "\n" << worldText;
-    Result<control::EnvironmentScript> script = control::parseEnvironmentScript(scriptText);
+    Result<script::EnvironmentScript> script = script::parseEnvironmentScript(scriptText);
     EXPECT_TRUE(script) << (script ? "" : script.error());
-    control::ScriptedEnvironment environment(script ? script.value()
-                                                    : control::EnvironmentScript{});
+    script::ScriptedEnvironment environment(script ? script.value() : script::EnvironmentScript{});
     std::ostringstream out;
     control::TraceWriter trace(out);
     control::RunLimits limits;

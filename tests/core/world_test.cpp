@@ -9,8 +9,8 @@
 #include <nlohmann/json.hpp>
 
 using namespace yalta;
-using exec::Value;
-using exec::Vec3;
+using expr::Value;
+using expr::Vec3;
 using world::PrimitiveCall;
 using world::World;
 using world::WorldEvent;

@@ -37,6 +37,8 @@ add_executable(yalta_gui_tests
     newcomer_from_scratch_test.cpp
     deep_nesting_test.cpp
 )
+# Tests name their shared fixtures and the studio by path from the repository root.
+target_include_directories(yalta_gui_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(yalta_gui_tests PRIVATE
     yalta::studio_app yalta::editor Qt6::Test GTest::gtest yalta::warnings)
 target_compile_definitions(yalta_gui_tests PRIVATE YALTA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

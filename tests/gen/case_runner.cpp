@@ -15,12 +15,12 @@ CaseRun runCase(const RunRequest &request) {
         r.error = "the plan does not check";
         return r;
     }
-    Result<control::EnvironmentScript> script = control::parseEnvironmentScript(request.script);
+    Result<script::EnvironmentScript> script = script::parseEnvironmentScript(request.script);
     if (!script) {
         r.error = "script: " + script.error();
         return r;
     }
-    control::ScriptedEnvironment environment(script.value());
+    script::ScriptedEnvironment environment(script.value());
     std::ostringstream out;
     control::TraceWriter trace(out);
     control::RunLimits limits;

@@ -324,7 +324,7 @@ private:
     // the same atomic actions in the same order.
     void checkSimulation(const CaseRun &full) {
         lang::Analysis a = lang::analyze(m_case.plan);
-        Result<control::EnvironmentScript> script = control::parseEnvironmentScript(m_case.script);
+        Result<script::EnvironmentScript> script = script::parseEnvironmentScript(m_case.script);
         sim::Simulator simulator(std::make_shared<lang::Program>(a.program),
                                  nlohmann::json::parse(control::defaultWorldText()),
                                  script ? std::optional(script.value()) : std::nullopt, {});

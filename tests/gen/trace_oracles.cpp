@@ -1,7 +1,7 @@
 #include "trace_oracles.h"
 
-#include "control/environment_script.h"
 #include "control/json_signal.h"
+#include "script/environment_script.h"
 
 #include <map>
 #include <nlohmann/json.hpp>
@@ -168,7 +168,7 @@ std::optional<std::string> checkTraceShape(const GeneratedCase &c, const std::st
         return std::nullopt;
     // What the script scheduled: every `at` line's signals, and for each output the
     // signals of the first `on` line that matches it and is not used up.
-    Result<control::EnvironmentScript> script = control::parseEnvironmentScript(c.script);
+    Result<script::EnvironmentScript> script = script::parseEnvironmentScript(c.script);
     if (!script)
         return "script: " + script.error();
     std::vector<int> uses(script.value().rules.size(), 0);
@@ -184,9 +184,9 @@ std::optional<std::string> checkTraceShape(const GeneratedCase &c, const std::st
         for (const Json &s : j["out"]) {
             Result<exec::Signal> output = control::signalFromJson(s);
             for (std::size_t r = 0; output && r < script.value().rules.size(); ++r) {
-                const control::ScriptRule &rule = script.value().rules[r];
+                const script::ScriptRule &rule = script.value().rules[r];
                 if (rule.isAt || (rule.times && uses[r] >= *rule.times)
-                    || !control::matches(rule.pattern, output.value()))
+                    || !script::matches(rule.pattern, output.value()))
                     continue;
                 ++uses[r];
                 scheduled += static_cast<long long>(rule.send.size());

@@ -18,6 +18,8 @@ add_executable(yalta_monitor_tests
     diagram_controls_test.cpp
     operator_desk_test.cpp
 )
+# Tests name their shared fixtures and the studio by path from the repository root.
+target_include_directories(yalta_monitor_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(yalta_monitor_tests PRIVATE
     yalta::studio_app yalta::monitor Qt6::Test GTest::gtest yalta::warnings)
 target_compile_definitions(yalta_monitor_tests PRIVATE YALTA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

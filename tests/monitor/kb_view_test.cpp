@@ -92,11 +92,11 @@ TEST_F(KbViewTest, valuesAreTypedAndABadOneIsRefusedWithTheReason) {
     EXPECT_FALSE(view()->addFact(QStringLiteral(R"((nosuch "x"))")).ok());
     EXPECT_FALSE(view()->addFact(QStringLiteral(R"((free "bras1" "male"))")).ok());
     EXPECT_EQ(session()->kb().read("male.position"),
-              std::optional<exec::Value>(exec::Vec3{0.5, 0, 0}));
+              std::optional<expr::Value>(expr::Vec3{0.5, 0, 0}));
 
     // Expressions are evaluated over the KB; a new variable appears in the view.
     ASSERT_TRUE(view()->setValue("battery", QStringLiteral("(+ 40 2)")).ok());
-    EXPECT_EQ(session()->kb().read("battery"), std::optional<exec::Value>(42.0));
+    EXPECT_EQ(session()->kb().read("battery"), std::optional<expr::Value>(42.0));
     ASSERT_NE(view()->valueItem("battery"), nullptr);
     EXPECT_EQ(view()->valueItem("battery")->text(1), QStringLiteral("42"));
     // Editing the cell is the same edit; a refused one puts the row back.
@@ -104,7 +104,7 @@ TEST_F(KbViewTest, valuesAreTypedAndABadOneIsRefusedWithTheReason) {
     ASSERT_NE(male, nullptr);
     male->setText(1, QStringLiteral("(vec 0.4 0 0)"));
     EXPECT_EQ(session()->kb().read("male.position"),
-              std::optional<exec::Value>(exec::Vec3{0.4, 0, 0}));
+              std::optional<expr::Value>(expr::Vec3{0.4, 0, 0}));
     view()->valueItem("male.position")->setText(1, QStringLiteral("\"left\""));
     EXPECT_EQ(view()->valueItem("male.position")->text(1), QStringLiteral("(vec 0.4 0 0)"));
     EXPECT_TRUE(view()->feedback()->text().startsWith(QStringLiteral("Refused")));
@@ -125,7 +125,7 @@ TEST_F(KbViewTest, numbersAreShownForReadingAndEditedExactly) {
     auto *editor = tree->findChild<QLineEdit *>();
     ASSERT_NE(editor, nullptr);
     EXPECT_EQ(editor->text(), QStringLiteral("-0.25000000000000006"));
-    EXPECT_EQ(session()->kb().read("battery"), std::optional<exec::Value>(-0.25000000000000006));
+    EXPECT_EQ(session()->kb().read("battery"), std::optional<expr::Value>(-0.25000000000000006));
 }
 
 TEST_F(KbViewTest, classesInstancesAndStockAreCreatedAndLogged) {
@@ -148,7 +148,7 @@ TEST_F(KbViewTest, classesInstancesAndStockAreCreatedAndLogged) {
     ASSERT_NE(tray, nullptr);
     EXPECT_EQ(tray->contains, (std::vector<std::string>{"thing_1", "thing_2"}));
     EXPECT_EQ(session()->kb().read("thing_2.position"),
-              std::optional<exec::Value>(exec::Vec3{0.3, 0.3, 0}));
+              std::optional<expr::Value>(expr::Vec3{0.3, 0.3, 0}));
     EXPECT_FALSE(view()->addStock(QStringLiteral("tray"), QStringLiteral("nosuch"), 1).ok());
     // The new objects are in the tree, under their stock.
     ASSERT_NE(view()->valueItem("thing_1.position"), nullptr);

@@ -25,8 +25,8 @@ namespace {
 
 using exec::NodeStatus;
 
-exec::Vec3 positionOf(RunSession *session, const std::string &object) {
-    return std::get<exec::Vec3>(*session->kb().read(object + ".position"));
+expr::Vec3 positionOf(RunSession *session, const std::string &object) {
+    return std::get<expr::Vec3>(*session->kb().read(object + ".position"));
 }
 
 class OperatorControls : public RunFixture {};
@@ -51,7 +51,7 @@ TEST_F(OperatorControls, anAwaitedEventAndAnAlternativesBranchAreSentFromThePane
     EXPECT_TRUE(session()->runToEnd());
     EXPECT_EQ(statusOf("0.1.1.0"), NodeStatus::Done);
     EXPECT_EQ(statusOf("0.1.0.0"), NodeStatus::Skipped);
-    EXPECT_EQ(positionOf(session(), "bras1"), (exec::Vec3{0, 0.2, 0}));
+    EXPECT_EQ(positionOf(session(), "bras1"), (expr::Vec3{0, 0.2, 0}));
     // The operator's inputs are in the trace.
     QTableWidget *trace = run()->traceDock()->table();
     bool sawBranch = false;
@@ -84,7 +84,7 @@ TEST_F(OperatorControls, aFailedGraspIsLoggedTrappedAndRedoneAfterTheKbIsFixed) 
     EXPECT_EQ(m_window->diagramPane()->scene()->nodeItem("0.1")->status(), NodeStatus::Trapped);
 
     // The operator puts the connector within reach, then redoes the grasp.
-    ASSERT_TRUE(session()->kb().setValue("male.position", exec::Vec3{0.5, 0, 0}).ok());
+    ASSERT_TRUE(session()->kb().setValue("male.position", expr::Vec3{0.5, 0, 0}).ok());
     ASSERT_TRUE(click(QStringLiteral("redo_take")));
     EXPECT_TRUE(session()->runToEnd());
     EXPECT_TRUE(session()->kb().hasFact({"holds", {std::string("bras1"), std::string("male")}}));
@@ -121,11 +121,11 @@ TEST_F(OperatorControls, aStoppedMotionIsResumedWithBack) {
     ASSERT_TRUE(click(QStringLiteral("stop_go")));
     ASSERT_TRUE(stepUntil([&] { return statusOf("0.0") == NodeStatus::Trapped; }));
     EXPECT_FALSE(session()->runToEnd());
-    const exec::Vec3 stoppedAt = positionOf(session(), "bras1");
+    const expr::Vec3 stoppedAt = positionOf(session(), "bras1");
     EXPECT_LT(stoppedAt.x, 0.5);
     ASSERT_TRUE(click(QStringLiteral("back_go")));
     EXPECT_TRUE(session()->runToEnd());
-    EXPECT_EQ(positionOf(session(), "bras1"), (exec::Vec3{0.5, 0, 0}));
+    EXPECT_EQ(positionOf(session(), "bras1"), (expr::Vec3{0.5, 0, 0}));
 }
 
 TEST_F(OperatorControls, interruptAllPausesTheClockAndResumeFinishesTheRun) {
@@ -140,7 +140,7 @@ TEST_F(OperatorControls, interruptAllPausesTheClockAndResumeFinishesTheRun) {
     EXPECT_TRUE(button(QStringLiteral("back_go"))->isEnabled());
     ASSERT_TRUE(click(QStringLiteral("resumeAllButton")));
     EXPECT_TRUE(session()->runToEnd());
-    EXPECT_EQ(positionOf(session(), "bras1"), (exec::Vec3{0.5, 0, 0}));
+    EXPECT_EQ(positionOf(session(), "bras1"), (expr::Vec3{0.5, 0, 0}));
 }
 
 TEST_F(OperatorControls, aSemiStartWaitsForTheConfirmButton) {
@@ -149,10 +149,10 @@ TEST_F(OperatorControls, aSemiStartWaitsForTheConfirmButton) {
 )",
           armWorld());
     EXPECT_FALSE(session()->runToEnd());
-    EXPECT_EQ(positionOf(session(), "bras1"), (exec::Vec3{0, 0, 0}));
+    EXPECT_EQ(positionOf(session(), "bras1"), (expr::Vec3{0, 0, 0}));
     ASSERT_TRUE(click(QStringLiteral("confirm_s")));
     EXPECT_TRUE(session()->runToEnd());
-    EXPECT_EQ(positionOf(session(), "bras1"), (exec::Vec3{0.1, 0, 0}));
+    EXPECT_EQ(positionOf(session(), "bras1"), (expr::Vec3{0.1, 0, 0}));
 }
 
 TEST_F(OperatorControls, aManualActionIsDrivenWithThePadAndEnded) {
@@ -171,7 +171,7 @@ TEST_F(OperatorControls, aManualActionIsDrivenWithThePadAndEnded) {
     pad->stepSpin()->setValue(0.1);
     for (const char *name : {"jog_+x", "jog_+x", "jog_+z"})
         QTest::mouseClick(pad->findChild<QPushButton *>(QLatin1String(name)), Qt::LeftButton);
-    const exec::Vec3 jogged = positionOf(session(), "bras1");
+    const expr::Vec3 jogged = positionOf(session(), "bras1");
     EXPECT_NEAR(jogged.x, 0.2, 1e-9);
     EXPECT_NEAR(jogged.z, 0.1, 1e-9);
     ASSERT_TRUE(click(QStringLiteral("end_m")));

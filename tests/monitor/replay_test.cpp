@@ -18,6 +18,7 @@
 #include "tests/monitor/run_fixture.h"
 
 #include <QAction>
+#include <QFile>
 #include <QLabel>
 #include <QSlider>
 #include <QToolButton>
@@ -33,6 +34,12 @@ const QString kConnecteurs = QStringLiteral(YALTA_SOURCE_DIR "/plans/connecteurs
 
 using Statuses = std::map<std::string, exec::NodeStatus>;
 using SceneStatuses = std::map<std::string, std::optional<exec::NodeStatus>>;
+
+std::string fileText(const QString &path) {
+    QFile file(path);
+    EXPECT_TRUE(file.open(QIODevice::ReadOnly)) << path.toStdString();
+    return file.readAll().toStdString();
+}
 
 SceneStatuses sceneStatuses(const editor::diagram::DiagramScene &scene) {
     SceneStatuses statuses;
@@ -216,3 +223,45 @@ TEST_F(ReplayRefused, aReactionOutOfOrder) {
 
 } // namespace
 } // namespace yalta::monitor::test
+
+// Run ▸ Save Trace (issue 15, item 3): the session keeps a trace of the run it drives,
+// through its own subscription beside the monitor's; saved, it is the trace `yalta run`
+// writes of the same run, and replay opens it.
+TEST_F(Replay, aTraceSavedFromTheStudioIsTheCliTraceAndReplaysTheRun) {
+    startFile(kConnecteurs);
+    const std::string cliTrace = recordTrace();
+    ASSERT_TRUE(session()->runToEnd());
+    const QString savedPath = m_files.path(QStringLiteral("saved"));
+    m_window->setTracePathPrompt([&] { return savedPath; });
+    QAction *save = m_window->findChild<QAction *>(QStringLiteral("saveTraceAction"));
+    ASSERT_NE(save, nullptr);
+    ASSERT_TRUE(save->isEnabled());
+    save->trigger();
+    const std::string saved = fileText(savedPath + QStringLiteral(".jsonl"));
+    EXPECT_EQ(saved, cliTrace);
+    m_window->stopRun();
+    EXPECT_FALSE(save->isEnabled());
+
+    const Status started = m_window->startReplay(savedPath + QStringLiteral(".jsonl"));
+    ASSERT_TRUE(started.ok()) << started.error();
+    EXPECT_EQ(replay()->replay().outcome(), "completed");
+    EXPECT_GT(replay()->count(), 5);
+}
+
+TEST_F(Replay, aTraceSavedMidRunHasNoEndLineAndReplaysTheReactionsSoFar) {
+    startFile(kConnecteurs);
+    for (int i = 0; i < 5; ++i)
+        session()->step();
+    ASSERT_FALSE(session()->completed());
+    const long long steps = session()->controller().step();
+    ASSERT_GT(steps, 0);
+    const QString savedPath = m_files.path(QStringLiteral("partial.jsonl"));
+    ASSERT_TRUE(session()->saveTrace(savedPath.toStdString()).ok());
+    const std::string saved = fileText(savedPath);
+    EXPECT_EQ(saved.find("\"kind\":\"end\""), std::string::npos) << saved;
+    m_window->stopRun();
+
+    ASSERT_TRUE(m_window->startReplay(savedPath).ok());
+    EXPECT_EQ(replay()->count(), steps);
+    EXPECT_EQ(replay()->replay().outcome(), "");
+}

@@ -67,9 +67,9 @@ TEST_F(ConnectorAssembly, runsToTheEndWithEveryNodeDoneAndTheCompositeWindowsInO
     EXPECT_TRUE(
         session()->kb().hasFact({"assembled", {std::string("male"), std::string("femelle")}}));
     for (const char *arm : {"bras1.position", "bras2.position"}) {
-        const exec::Vec3 at = std::get<exec::Vec3>(*session()->kb().read(arm));
+        const expr::Vec3 at = std::get<expr::Vec3>(*session()->kb().read(arm));
         const double d = std::hypot(at.x - 0.4, at.y, at.z - 0.3);
-        EXPECT_LT(d, 0.06) << arm << " at " << exec::valueText(at);
+        EXPECT_LT(d, 0.06) << arm << " at " << expr::valueText(at);
     }
 }
 

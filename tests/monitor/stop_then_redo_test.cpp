@@ -27,8 +27,8 @@ TEST_F(StopThenRedo, redoAfterAStopRunsTheActionAgainWithoutANewAlarm) {
     ASSERT_TRUE(click(QStringLiteral("redo_go")));
     EXPECT_TRUE(session()->runToEnd());
     EXPECT_EQ(statusOf("0.0"), NodeStatus::Done);
-    EXPECT_EQ(std::get<exec::Vec3>(*session()->kb().read("bras1.position")),
-              (exec::Vec3{0.5, 0, 0}));
+    EXPECT_EQ(std::get<expr::Vec3>(*session()->kb().read("bras1.position")),
+              (expr::Vec3{0.5, 0, 0}));
     // No alarm came after the stop's own: neither "already running" nor `late`.
     EXPECT_EQ(alarms->rowCount(), alarmsAfterStop);
 }

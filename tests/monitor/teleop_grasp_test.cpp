@@ -16,8 +16,8 @@ namespace {
 
 using exec::NodeStatus;
 
-exec::Vec3 positionOf(RunSession *session, const std::string &object) {
-    return std::get<exec::Vec3>(*session->kb().read(object + ".position"));
+expr::Vec3 positionOf(RunSession *session, const std::string &object) {
+    return std::get<expr::Vec3>(*session->kb().read(object + ".position"));
 }
 
 class TeleopGrasp : public RunFixture {

@@ -42,11 +42,11 @@ TEST_F(WorldViewTest, afterTheConnectorAssemblyTheArmsAreDrawnAtTheMeetingPlace)
         const WorldCanvas::Body *b = find(after, arm);
         ASSERT_NE(b, nullptr) << arm;
         // What the view draws is what the world reports, and that is the meeting place.
-        const exec::Vec3 reported =
-            std::get<exec::Vec3>(*session()->kb().read(std::string(arm) + ".position"));
+        const expr::Vec3 reported =
+            std::get<expr::Vec3>(*session()->kb().read(std::string(arm) + ".position"));
         EXPECT_EQ(b->position, reported) << arm;
         EXPECT_LT(std::hypot(b->position.x - 0.4, b->position.y, b->position.z - 0.3), 0.06)
-            << arm << " at " << exec::valueText(b->position);
+            << arm << " at " << expr::valueText(b->position);
         EXPECT_EQ(b->holding, session()->world().holding(arm)) << arm;
         // The reach is measured from where the arm started.
         ASSERT_TRUE(b->base.has_value());
@@ -58,8 +58,8 @@ TEST_F(WorldViewTest, afterTheConnectorAssemblyTheArmsAreDrawnAtTheMeetingPlace)
     // Drawn inside each view, and the two arms side by side from above (bras1 at -y).
     canvas()->resize(600, 300);
     canvas()->layoutViews();
-    const exec::Vec3 arm1 = find(after, "bras1")->position;
-    const exec::Vec3 arm2 = find(after, "bras2")->position;
+    const expr::Vec3 arm1 = find(after, "bras1")->position;
+    const expr::Vec3 arm2 = find(after, "bras2")->position;
     EXPECT_TRUE(canvas()->topRect().contains(canvas()->topPoint(arm1)));
     EXPECT_TRUE(canvas()->sideRect().contains(canvas()->sidePoint(arm1)));
     EXPECT_GT(canvas()->topPoint(arm1).y(), canvas()->topPoint(arm2).y() - 1e-9);

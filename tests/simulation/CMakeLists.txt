@@ -6,6 +6,8 @@ add_executable(yalta_simulation_tests
     simulation_view_test.cpp
     chart_export_test.cpp
 )
+# Tests name their shared fixtures and the studio by path from the repository root.
+target_include_directories(yalta_simulation_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(yalta_simulation_tests PRIVATE
     yalta::studio_app yalta::simulation Qt6::Test GTest::gtest yalta::warnings)
 target_compile_definitions(yalta_simulation_tests PRIVATE YALTA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -17,5 +19,6 @@ gtest_discover_tests(yalta_simulation_tests
 
 # A picture of the view for people (not a test): yalta_simulation_screenshot PLAN OUT.png.
 add_executable(yalta_simulation_screenshot simulation_screenshot.cpp)
+target_include_directories(yalta_simulation_screenshot PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(yalta_simulation_screenshot PRIVATE
     yalta::studio_app yalta::simulation Qt6::Test yalta::warnings)

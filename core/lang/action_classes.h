@@ -6,7 +6,7 @@
 #include <string_view>
 #include <unordered_map>
 
-namespace yalta::control {
+namespace yalta::lang {
 
 // The class of each action instance the interpreter names in its signals: `a` for a plan
 // instance, `cm.go` for instance go of the body of composite instance cm (semantics.md
@@ -26,4 +26,4 @@ private:
     std::unordered_map<std::string, const lang::ClassDecl *> m_known;
 };
 
-} // namespace yalta::control
+} // namespace yalta::lang

@@ -1,6 +1,6 @@
-#include "control/action_classes.h"
+#include "lang/action_classes.h"
 
-namespace yalta::control {
+namespace yalta::lang {
 
 const lang::ClassDecl *ActionClasses::classOf(const std::string &path) {
     auto it = m_known.find(path);
@@ -30,4 +30,4 @@ const lang::ClassDecl *ActionClasses::resolve(std::string_view path) const {
     return cls;
 }
 
-} // namespace yalta::control
+} // namespace yalta::lang

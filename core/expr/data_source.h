@@ -1,12 +1,12 @@
 #pragma once
 
-#include "exec/value.h"
+#include "expr/value.h"
 
 #include <optional>
 #include <string>
 #include <vector>
 
-namespace yalta::exec {
+namespace yalta::expr {
 
 // Where an expression's data references and relations are read (language.md §4): the
 // knowledge base implements it; the interpreter's parameter evaluation reads only the
@@ -23,4 +23,4 @@ public:
                                       const std::vector<Value> &args) const = 0;
 };
 
-} // namespace yalta::exec
+} // namespace yalta::expr

@@ -1,8 +1,8 @@
-#include "control/scripted_environment.h"
+#include "script/scripted_environment.h"
 
 #include "exec/sexpr_codec.h"
 
-namespace yalta::control {
+namespace yalta::script {
 
 ScriptedEnvironment::ScriptedEnvironment(EnvironmentScript script)
     : m_script(std::move(script))
@@ -136,4 +136,4 @@ Status ScriptedEnvironment::restore(const lang::SExpr &progress) {
     return succeeded();
 }
 
-} // namespace yalta::control
+} // namespace yalta::script

@@ -1,7 +1,7 @@
 #pragma once
 
-#include "exec/data_source.h"
-#include "exec/value.h"
+#include "expr/data_source.h"
+#include "expr/value.h"
 #include "lang/expr.h"
 #include "util/result.h"
 
@@ -9,7 +9,7 @@
 #include <unordered_map>
 #include <vector>
 
-namespace yalta::exec {
+namespace yalta::expr {
 
 // The parameters in force at a place of the plan (ρ's top set, semantics.md §1): each
 // bound to its expression and the scope that expression is read in, so that a parameter
@@ -55,4 +55,4 @@ Result<Value> evaluate(const lang::Expr &expr, const EvalScope &scope, const Dat
 // The same over any data source: the knowledge base answers relations through it too.
 Result<Value> evaluate(const lang::Expr &expr, const EvalScope &scope, const DataSource &data);
 
-} // namespace yalta::exec
+} // namespace yalta::expr

@@ -4,7 +4,7 @@
 #include <variant>
 #include <vector>
 
-namespace yalta::exec {
+namespace yalta::expr {
 
 struct Vec3 {
     double x = 0.0;
@@ -29,4 +29,4 @@ using Params = std::vector<Param>;
 std::string valueText(const Value &value);
 std::string numberText(double number);
 
-} // namespace yalta::exec
+} // namespace yalta::expr

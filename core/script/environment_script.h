@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-namespace yalta::control {
+namespace yalta::script {
 
 // FNV-1a of a text, 16 hex digits.
 std::string textHash(const std::string &text);
@@ -59,4 +59,4 @@ bool matches(const ScriptSignal &pattern, const exec::Signal &output);
 // N-th argument); an error "LINE:COL: ..." if $N is past the output's last argument.
 Result<exec::Signal> instantiate(const ScriptSignal &signal, const exec::Signal &matched);
 
-} // namespace yalta::control
+} // namespace yalta::script

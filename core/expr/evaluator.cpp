@@ -1,10 +1,10 @@
-#include "exec/evaluator.h"
+#include "expr/evaluator.h"
 
 #include <algorithm>
 #include <cmath>
 #include <optional>
 
-namespace yalta::exec {
+namespace yalta::expr {
 
 namespace {
 
@@ -277,4 +277,4 @@ Result<Value> evaluate(const Expr &expr, const EvalScope &scope, const DataSourc
     return Evaluator(data).eval(expr, scope);
 }
 
-} // namespace yalta::exec
+} // namespace yalta::expr

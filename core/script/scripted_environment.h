@@ -1,8 +1,8 @@
 #pragma once
 
-#include "control/environment_script.h"
 #include "exec/signal.h"
 #include "lang/declarations.h"
+#include "script/environment_script.h"
 #include "util/result.h"
 
 #include <map>
@@ -10,7 +10,7 @@
 #include <utility>
 #include <vector>
 
-namespace yalta::control {
+namespace yalta::script {
 
 // The environment of `yalta run --script` (cli.md §2): answers each output with the first
 // `on` rule that matches it and is not used up, `after` its delay, and sends the `at`
@@ -47,4 +47,4 @@ private:
     long long m_order = 0;
 };
 
-} // namespace yalta::control
+} // namespace yalta::script

@@ -1,9 +1,9 @@
-#include "exec/value.h"
+#include "expr/value.h"
 
 #include <charconv>
 #include <cmath>
 
-namespace yalta::exec {
+namespace yalta::expr {
 
 std::string numberText(double number) {
     if (std::isfinite(number) && number == std::floor(number) && std::fabs(number) < 1e15)
@@ -29,4 +29,4 @@ std::string valueText(const Value &value) {
     return std::visit(Visitor{}, value);
 }
 
-} // namespace yalta::exec
+} // namespace yalta::expr

@@ -1,4 +1,4 @@
-#include "control/environment_script.h"
+#include "script/environment_script.h"
 
 #include <cctype>
 #include <charconv>
@@ -7,7 +7,7 @@
 #include <cstdio>
 #include <sstream>
 
-namespace yalta::control {
+namespace yalta::script {
 
 namespace {
 
@@ -93,7 +93,7 @@ bool parseNumber(const std::string &text, double &out) {
 std::string normalized(const ScriptArg &arg) {
     double number = 0;
     if (!arg.quoted && parseNumber(arg.text, number))
-        return exec::numberText(number);
+        return expr::numberText(number);
     return arg.text;
 }
 
@@ -395,4 +395,4 @@ Result<exec::Signal> instantiate(const ScriptSignal &signal, const exec::Signal 
     return Result<exec::Signal>::success(s);
 }
 
-} // namespace yalta::control
+} // namespace yalta::script
