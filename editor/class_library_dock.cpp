@@ -118,7 +118,10 @@ ClassLibraryDock::ClassLibraryDock(PlanDocument *document, QWidget *parent)
     connect(m_list, &QListWidget::itemDoubleClicked, this,
             [this] { emit bodyRequested(selectedClass()); });
     connect(m_kind, &QComboBox::activated, this, [this] { applyField(ClassField::Kind); });
-    connect(m_document, &PlanDocument::changed, this, &ClassLibraryDock::reload);
+    connect(m_document, &PlanDocument::edited, this, [this](const DocumentChange &change) {
+        if (change.mayChangeDeclarations())
+            reload();
+    });
     reload();
 }
 

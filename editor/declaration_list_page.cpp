@@ -94,7 +94,12 @@ DeclarationListPage::DeclarationListPage(PlanDocument *document,
     m_message->setStyleSheet(QStringLiteral("color: #b00020"));
     layout->addWidget(m_message);
     m_message->hide();
-    connect(m_document, &PlanDocument::changed, this, &DeclarationListPage::reload);
+    // An edit of the plan's term leaves every declaration as it was: no reload, so a
+    // 5,000-instance list is not rebuilt for each box drawn.
+    connect(m_document, &PlanDocument::edited, this, [this](const DocumentChange &change) {
+        if (change.mayChangeDeclarations())
+            reload();
+    });
     connect(m_list, &QListWidget::itemDoubleClicked, this, &DeclarationListPage::editInteractively);
     reload();
 }

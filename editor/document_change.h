@@ -15,6 +15,11 @@ struct DocumentChange {
     Kind kind = Kind::Whole;
     std::string nodeId; // Term: the root of the subtree that changed
 
+    // Whether a view of the declarations must look again: anything but an edit of the
+    // main plan's term ("CLASS:0.1" is in a class body, which its declaration holds).
+    bool mayChangeDeclarations() const {
+        return kind != Kind::Term || nodeId.find(':') != std::string::npos;
+    }
     bool operator==(const DocumentChange &other) const = default;
 };
 

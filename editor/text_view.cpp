@@ -7,6 +7,7 @@
 #include <QHelpEvent>
 #include <QKeyEvent>
 #include <QPainter>
+#include <QScrollBar>
 #include <QTextBlock>
 #include <QToolTip>
 #include <algorithm>
@@ -84,13 +85,48 @@ void TextView::documentChanged() {
 void TextView::reload() {
     const bool wasEdited = m_edited || m_behind;
     m_reloading = true;
-    setPlainText(QString::fromStdString(m_document->text()));
+    showText(QString::fromStdString(m_document->text()));
     m_reloading = false;
     m_edited = false;
     m_behind = false;
     showDiagnostics(m_document->diagnostics());
     if (wasEdited)
         emit editStateChanged();
+}
+
+void TextView::showText(const QString &text) {
+    const QString shown = toPlainText();
+    if (shown == text)
+        return;
+    const qsizetype shorter = std::min(shown.size(), text.size());
+    qsizetype prefix = 0;
+    while (prefix < shorter && shown[prefix] == text[prefix])
+        ++prefix;
+    qsizetype suffix = 0;
+    while (suffix < shorter - prefix
+           && shown[shown.size() - 1 - suffix] == text[text.size() - 1 - suffix])
+        ++suffix;
+    // Never cut a surrogate pair in two.
+    if (prefix > 0 && shown[prefix - 1].isHighSurrogate())
+        --prefix;
+    if (suffix > 0 && shown[shown.size() - suffix].isLowSurrogate())
+        --suffix;
+    if (shown.isEmpty() || prefix + suffix < shown.size() / 2) {
+        setPlainText(text); // mostly new: faster whole, and nothing to keep
+        return;
+    }
+    const int vertical = verticalScrollBar()->value();
+    const int horizontal = horizontalScrollBar()->value();
+    // The document's text is not the view's to undo: as setPlainText does, the change
+    // leaves no undo step (setUndoRedoEnabled(false) clears the history).
+    document()->setUndoRedoEnabled(false);
+    QTextCursor cursor(document());
+    cursor.setPosition(static_cast<int>(prefix));
+    cursor.setPosition(static_cast<int>(shown.size() - suffix), QTextCursor::KeepAnchor);
+    cursor.insertText(text.mid(prefix, text.size() - prefix - suffix));
+    document()->setUndoRedoEnabled(true);
+    verticalScrollBar()->setValue(vertical);
+    horizontalScrollBar()->setValue(horizontal);
 }
 
 void TextView::textEdited() {

@@ -89,6 +89,9 @@ private:
     void updateMargin(const QRect &rect, int dy);
     void documentChanged();
     void reload();
+    // Shows text by replacing only the part that differs from what is shown, so that the
+    // cursor and the scroll position stay where they were.
+    void showText(const QString &text);
     void textEdited();
     void updateSelections();
 

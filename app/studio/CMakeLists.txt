@@ -17,6 +17,7 @@ target_link_libraries(yalta_studio_app
 # yalta-studio: the editor and monitor. It lands in build/app/, next to yalta.
 qt_add_resources(studio_resources ${PROJECT_SOURCE_DIR}/resources/studio.qrc)
 add_executable(yalta-studio main.cpp ${studio_resources})
+target_include_directories(yalta-studio PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(yalta-studio PRIVATE yalta::studio_app yalta::warnings)
 set_target_properties(yalta-studio PROPERTIES
     OUTPUT_NAME yalta-studio

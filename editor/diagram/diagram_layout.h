@@ -54,6 +54,14 @@ struct NodeBox {
     std::vector<Caption> captions;
 
     bool operator==(const NodeBox &other) const = default;
+    // Whether the two draw the same: all but `parent`, an index into the layout's boxes
+    // that moves whenever a node is added or removed before this one.
+    bool drawsAs(const NodeBox &other) const {
+        return id == other.id && shape == other.shape && rect == other.rect
+               && depth == other.depth && title == other.title && subtitle == other.subtitle
+               && icon == other.icon && bars == other.bars && markers == other.markers
+               && connectors == other.connectors && captions == other.captions;
+    }
 };
 
 // A synchronisation rule of a par drawn between its two actions: a cubic curve from

@@ -41,9 +41,11 @@ void DiagramScene::showTerm(const lang::Node &root,
     showLayout(onLargeStack([&] { return engine.layoutTerm(root, program, owner); }));
 }
 
-// The items are kept and given their new boxes, rather than made anew: deleting
-// thousands of items one by one is quadratic in QGraphicsScene. Statuses and the
-// selection stay with the node ids.
+// Only what changed is touched (issue 15, item 4): a node whose box is the same as before
+// keeps its item as it was (no geometry change, no repaint); a node that moved or changed
+// gets its box on the item that showed its id; new nodes take the items of the ids that
+// are gone, and only then are items made or deleted (deleting thousands one by one is
+// quadratic in QGraphicsScene). Statuses and the selection stay with the node ids.
 void DiagramScene::showLayout(DiagramLayout layout) {
     const std::vector<std::string> selected = selectedIds();
     std::unordered_map<std::string, std::pair<std::optional<exec::NodeStatus>, int>> statuses;
@@ -53,33 +55,55 @@ void DiagramScene::showLayout(DiagramLayout layout) {
 
     m_layout = std::move(layout);
     const std::size_t boxes = m_layout.boxes.size(), links = m_layout.syncs.size();
-    // The BSP tree is built once at the end instead of being updated item by item.
-    setItemIndexMethod(NoIndex);
-    while (m_nodeItems.size() > boxes) {
-        NodeItem *item = m_nodeItems.back();
-        m_nodeItems.pop_back(); // before the delete, which may announce a selection change
-        delete item;
+    std::unordered_map<std::string_view, NodeItem *> previous = std::move(m_byId);
+    m_byId.clear();
+    std::vector<NodeItem *> items(boxes, nullptr);
+    for (std::size_t i = 0; i < boxes; ++i) {
+        const auto it = previous.find(m_layout.boxes[i].id);
+        if (it != previous.end() && it->second) {
+            items[i] = it->second;
+            it->second = nullptr; // taken
+        }
     }
+    std::vector<NodeItem *> spare; // the items of ids that are gone, in their old order
+    for (NodeItem *item : m_nodeItems)
+        if (const auto it = previous.find(item->nodeId()); it != previous.end() && it->second)
+            spare.push_back(item);
+    std::size_t changed = 0;
+    for (std::size_t i = 0; i < boxes; ++i)
+        if (!items[i] || !items[i]->box().drawsAs(m_layout.boxes[i]))
+            ++changed;
+    // Many moved boxes: the BSP tree is built once at the end rather than item by item.
+    const bool rebuildIndex = changed > boxes / 8 + 16;
+    if (rebuildIndex)
+        setItemIndexMethod(NoIndex);
+    std::size_t nextSpare = 0;
+    for (std::size_t i = 0; i < boxes; ++i) {
+        const NodeBox &box = m_layout.boxes[i];
+        if (!items[i] && nextSpare < spare.size())
+            items[i] = spare[nextSpare++];
+        if (items[i]) {
+            items[i]->setBox(box); // nothing when the box is the same
+        } else {
+            items[i] = new NodeItem(box, m_style);
+            addItem(items[i]);
+        }
+    }
+    m_nodeItems = std::move(items);
+    m_byId.reserve(boxes);
+    for (NodeItem *item : m_nodeItems) {
+        m_byId.emplace(item->nodeId(), item);
+        const auto kept = statuses.find(item->nodeId());
+        item->setStatus(kept == statuses.end() ? std::nullopt : kept->second.first);
+        item->setIteration(kept == statuses.end() ? 0 : kept->second.second);
+    }
+    // Out of the tables first: a delete may announce a selection change.
+    for (std::size_t k = nextSpare; k < spare.size(); ++k)
+        delete spare[k];
     while (m_syncItems.size() > links) {
         SyncItem *item = m_syncItems.back();
         m_syncItems.pop_back();
         delete item;
-    }
-    m_byId.clear();
-    m_byId.reserve(boxes);
-    for (std::size_t i = 0; i < boxes; ++i) {
-        const NodeBox &box = m_layout.boxes[i];
-        if (i < m_nodeItems.size()) {
-            m_nodeItems[i]->setBox(box);
-        } else {
-            m_nodeItems.push_back(new NodeItem(box, m_style));
-            addItem(m_nodeItems.back());
-        }
-        NodeItem *item = m_nodeItems[i];
-        m_byId.emplace(item->nodeId(), item);
-        const auto kept = statuses.find(box.id);
-        item->setStatus(kept == statuses.end() ? std::nullopt : kept->second.first);
-        item->setIteration(kept == statuses.end() ? 0 : kept->second.second);
     }
     for (std::size_t i = 0; i < links; ++i) {
         if (i < m_syncItems.size()) {
@@ -89,7 +113,8 @@ void DiagramScene::showLayout(DiagramLayout layout) {
             addItem(m_syncItems.back());
         }
     }
-    setItemIndexMethod(BspTreeIndex);
+    if (rebuildIndex)
+        setItemIndexMethod(BspTreeIndex);
     setSceneRect(m_layout.bounds.adjusted(-kMargin, -kMargin, kMargin, kMargin));
     selectIds(selected);
 }

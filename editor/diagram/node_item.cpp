@@ -40,6 +40,10 @@ NodeItem::NodeItem(NodeBox box, const DiagramStyle &style)
 void NodeItem::setBox(const NodeBox &box) {
     if (box == m_box)
         return;
+    if (box.drawsAs(m_box)) {
+        m_box = box; // the same drawing: no geometry change, no repaint
+        return;
+    }
     prepareGeometryChange();
     m_box = box;
     describe();

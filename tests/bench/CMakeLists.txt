@@ -26,6 +26,12 @@ if(NOT YALTA_CORE_ONLY)
                           yalta::warnings benchmark::benchmark)
     target_compile_definitions(yalta_bench_monitor PRIVATE
                                YALTA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+    # Issue 15's editing targets in the real main window: its own main, as above.
+    add_executable(yalta_bench_studio bench_studio_edits.cpp plan_generator.cpp)
+    target_include_directories(yalta_bench_studio PRIVATE ${PROJECT_SOURCE_DIR})
+    target_link_libraries(yalta_bench_studio PRIVATE yalta::studio_app Qt6::Test yalta::warnings
+                          benchmark::benchmark)
 endif()
 
 add_executable(yalta_bench_simulate bench_simulate.cpp)

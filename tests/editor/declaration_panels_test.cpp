@@ -177,3 +177,32 @@ TEST_F(DeclarationPanelsTest, DoubleClickingACompositeActionOpensItsBody) {
 
 } // namespace
 } // namespace yalta::editor
+
+namespace yalta::editor {
+namespace {
+
+// Issue 15, item 4: an edit of the plan's term changes no declaration, so the
+// declarations' lists and the class library keep their items (not rebuilt).
+TEST_F(DeclarationPanelsTest, AnEditOfThePlansTermLeavesTheDeclarationListsUntouched) {
+    DeclarationListPage &instances = *m_window.declarationsDock()->showPage(
+        DeclarationKind::Instance);
+    ClassLibraryDock &library = *m_window.classLibraryDock();
+    ASSERT_GT(instances.list()->count(), 0);
+    ASSERT_GT(library.classList()->count(), 0);
+    const QListWidgetItem *firstInstance = instances.list()->item(0);
+    const QListWidgetItem *firstClass = library.classList()->item(0);
+    const int instanceRows = instances.list()->count();
+
+    const int nodesBefore = nodeCount(document().program().plan->body);
+    document().undoStack()->push(new commands::DeleteNodeCommand(&document(), "0.1"));
+    ASSERT_LT(nodeCount(document().program().plan->body), nodesBefore);
+    EXPECT_EQ(instances.list()->item(0), firstInstance);
+    EXPECT_EQ(library.classList()->item(0), firstClass);
+    EXPECT_EQ(instances.list()->count(), instanceRows);
+    document().undoStack()->undo();
+    EXPECT_EQ(instances.list()->item(0), firstInstance);
+    EXPECT_EQ(library.classList()->item(0), firstClass);
+}
+
+} // namespace
+} // namespace yalta::editor

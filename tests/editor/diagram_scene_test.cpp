@@ -1,3 +1,4 @@
+#include "editor/commands/insert_nodes_command.h"
 #include "editor/diagram/diagram_export.h"
 #include "editor/diagram/diagram_scene.h"
 #include "editor/diagram/diagram_view.h"
@@ -16,6 +17,7 @@
 #include <QMouseEvent>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QUndoStack>
 #include <QWheelEvent>
 #include <functional>
 #include <gtest/gtest.h>
@@ -360,6 +362,54 @@ TEST(DiagramSceneTest, MinimapShowsWhenThePlanOverflowsAndMovesTheView) {
     const QPointF shown = view.mapToScene(view.viewport()->rect().center());
     EXPECT_NEAR(shown.x(), sceneCentre.x(), 4.0);
     EXPECT_NEAR(shown.y(), sceneCentre.y(), 4.0);
+}
+
+} // namespace
+} // namespace yalta::editor::diagram
+
+namespace yalta::editor::diagram {
+namespace {
+
+// Issue 15, item 4: an action added at the end of one branch leaves the other branch's
+// items as they were (the same items, the same boxes), where a relayout by position
+// would have given every item after the insertion another node's box.
+TEST(DiagramSceneTest, AnEditLeavesTheItemsOfUnrelatedNodesUntouched) {
+    test::PlanFiles files;
+    PlanDocument document;
+    DiagramPane pane(&document);
+    const std::string plan = "(class step (kind atomic))\n"
+                             "(action a step) (action b step) (action c step) (action d step)\n"
+                             "(action e step) (action x step)\n"
+                             "(plan p (params) (seq (par none (seq (act ActAtom a) (act ActAtom b))"
+                             " (seq (act ActAtom c) (act ActAtom d))) (act ActAtom e)))\n";
+    ASSERT_TRUE(document.load(files.write(QStringLiteral("two.yalta"), plan)).ok());
+    DiagramScene &scene = *pane.scene();
+    const std::vector<std::string> unrelated = {"0.0.1.0", "0.0.1.1"};
+    std::vector<NodeItem *> items;
+    std::vector<NodeBox> boxes;
+    for (const std::string &id : unrelated) {
+        ASSERT_NE(scene.nodeItem(id), nullptr) << id;
+        items.push_back(scene.nodeItem(id));
+        boxes.push_back(scene.nodeItem(id)->box());
+    }
+    const std::size_t before = scene.nodeItems().size();
+
+    lang::Node act;
+    act.kind = lang::NodeKind::Act;
+    act.name.text = "x";
+    document.undoStack()->push(new commands::InsertNodesCommand(&document, "0.0.0", 2, {act}));
+    ASSERT_EQ(scene.nodeItems().size(), before + 1);
+    ASSERT_NE(scene.nodeItem("0.0.0.2"), nullptr);
+    EXPECT_EQ(scene.nodeItem("0.0.0.2")->box().title, "x");
+    for (std::size_t i = 0; i < unrelated.size(); ++i) {
+        EXPECT_EQ(scene.nodeItem(unrelated[i]), items[i]) << unrelated[i];
+        EXPECT_TRUE(scene.nodeItem(unrelated[i])->box().drawsAs(boxes[i])) << unrelated[i];
+    }
+    document.undoStack()->undo();
+    EXPECT_EQ(scene.nodeItems().size(), before);
+    EXPECT_EQ(scene.nodeItem("0.0.0.2"), nullptr);
+    for (std::size_t i = 0; i < unrelated.size(); ++i)
+        EXPECT_EQ(scene.nodeItem(unrelated[i]), items[i]) << unrelated[i];
 }
 
 } // namespace

@@ -224,6 +224,9 @@ TEST_F(ReplayRefused, aReactionOutOfOrder) {
 } // namespace
 } // namespace yalta::monitor::test
 
+namespace yalta::monitor::test {
+namespace {
+
 // Run ▸ Save Trace (issue 15, item 3): the session keeps a trace of the run it drives,
 // through its own subscription beside the monitor's; saved, it is the trace `yalta run`
 // writes of the same run, and replay opens it.
@@ -265,3 +268,6 @@ TEST_F(Replay, aTraceSavedMidRunHasNoEndLineAndReplaysTheReactionsSoFar) {
     EXPECT_EQ(replay()->count(), steps);
     EXPECT_EQ(replay()->replay().outcome(), "");
 }
+
+} // namespace
+} // namespace yalta::monitor::test

@@ -1,0 +1,186 @@
+// Issue 15's editing targets, in the real main window (offscreen unless told otherwise):
+// on a generated plan of 5,000 and of 50,000 actions, the time from one edit command
+// (insert, move, delete one action, and the undo of an insert) to the next idle turn of
+// the event loop, every view connected to the document having caught up; and the time
+// to open the 50,000-action file until the window is idle.
+
+#include "app/studio/main_window.h"
+#include "editor/commands/delete_node_command.h"
+#include "editor/commands/insert_nodes_command.h"
+#include "editor/commands/move_node_command.h"
+#include "editor/plan_document.h"
+#include "plan_generator.h"
+
+#include <QApplication>
+#include <QElapsedTimer>
+#include <QFile>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QUndoStack>
+#include <benchmark/benchmark.h>
+#include <map>
+#include <memory>
+
+using namespace yalta;
+
+namespace {
+
+QString writePlan(const QTemporaryDir &dir, int actions) {
+    const QString path = dir.filePath(QStringLiteral("nested%1.yalta").arg(actions));
+    QFile file(path);
+    if (!file.open(QIODevice::WriteOnly))
+        return {};
+    const std::string text = bench::generateNestedPlan(actions);
+    file.write(text.data(), static_cast<qint64>(text.size()));
+    return path;
+}
+
+// Lets every posted event and due zero-time timer run: the next idle turn.
+void untilIdle() {
+    QCoreApplication::sendPostedEvents();
+    QCoreApplication::processEvents(QEventLoop::AllEvents);
+    QCoreApplication::sendPostedEvents();
+}
+
+// One shown main window per plan size, opened once for all the edit benchmarks.
+struct OpenPlan {
+    QTemporaryDir dir;
+    std::unique_ptr<studio::MainWindow> window;
+};
+
+// They go before the QApplication (main clears them).
+std::map<int, std::unique_ptr<OpenPlan>> &openPlans() {
+    static std::map<int, std::unique_ptr<OpenPlan>> open;
+    return open;
+}
+
+studio::MainWindow *windowOn(int actions) {
+    std::unique_ptr<OpenPlan> &plan = openPlans()[actions];
+    if (!plan) {
+        plan = std::make_unique<OpenPlan>();
+        plan->window = std::make_unique<studio::MainWindow>();
+        const QString path = writePlan(plan->dir, actions);
+        if (path.isEmpty() || !plan->window->openFile(path).ok()) {
+            plan->window.reset();
+            return nullptr;
+        }
+        plan->window->show();
+        if (!QTest::qWaitForWindowExposed(plan->window.get())) {
+            plan->window.reset();
+            return nullptr;
+        }
+        untilIdle();
+    }
+    return plan->window.get();
+}
+
+lang::Node oneAction() {
+    lang::Node act;
+    act.kind = lang::NodeKind::Act;
+    act.name.text = "a0"; // used twice: a checker error, which an edit may well cause
+    return act;
+}
+
+// Times `edit` pushed on the window's undo stack until idle, undoing it untimed after.
+template<class MakeCommand>
+void timeEdit(benchmark::State &state, MakeCommand makeCommand) {
+    studio::MainWindow *window = windowOn(static_cast<int>(state.range(0)));
+    if (!window) {
+        state.SkipWithError("cannot open the generated plan");
+        return;
+    }
+    editor::PlanDocument *document = window->document();
+    for (auto _ : state) {
+        document->undoStack()->push(makeCommand(document));
+        untilIdle();
+        state.PauseTiming();
+        if (document->undoStack()->index() != 1)
+            state.SkipWithError("the edit was refused");
+        document->undoStack()->undo();
+        untilIdle();
+        document->undoStack()->clear();
+        state.ResumeTiming();
+    }
+}
+
+void BM_StudioInsertOneAction(benchmark::State &state) {
+    timeEdit(state, [](editor::PlanDocument *document) {
+        return new editor::commands::InsertNodesCommand(document, "0.0.0", 1, {oneAction()});
+    });
+}
+BENCHMARK(BM_StudioInsertOneAction)->Arg(5000)->Arg(50000)->Unit(benchmark::kMillisecond);
+
+void BM_StudioMoveOneAction(benchmark::State &state) {
+    const editor::commands::InsertionTarget target{
+        editor::commands::InsertionTarget::Kind::Instruction, std::string("0.0.1"), 0};
+    timeEdit(state, [&](editor::PlanDocument *document) {
+        return new editor::commands::MoveNodeCommand(document, "0.0.0.0", target);
+    });
+}
+BENCHMARK(BM_StudioMoveOneAction)->Arg(5000)->Arg(50000)->Unit(benchmark::kMillisecond);
+
+void BM_StudioDeleteOneAction(benchmark::State &state) {
+    timeEdit(state, [](editor::PlanDocument *document) {
+        return new editor::commands::DeleteNodeCommand(document, "0.0.0.0");
+    });
+}
+BENCHMARK(BM_StudioDeleteOneAction)->Arg(5000)->Arg(50000)->Unit(benchmark::kMillisecond);
+
+// The undo of an insert, timed; the insert itself untimed.
+void BM_StudioUndoInsert(benchmark::State &state) {
+    studio::MainWindow *window = windowOn(static_cast<int>(state.range(0)));
+    if (!window) {
+        state.SkipWithError("cannot open the generated plan");
+        return;
+    }
+    editor::PlanDocument *document = window->document();
+    for (auto _ : state) {
+        state.PauseTiming();
+        document->undoStack()->push(
+            new editor::commands::InsertNodesCommand(document, "0.0.0", 1, {oneAction()}));
+        untilIdle();
+        state.ResumeTiming();
+        document->undoStack()->undo();
+        untilIdle();
+        state.PauseTiming();
+        document->undoStack()->clear();
+        state.ResumeTiming();
+    }
+}
+BENCHMARK(BM_StudioUndoInsert)->Arg(5000)->Arg(50000)->Unit(benchmark::kMillisecond);
+
+// Opening the file in a fresh window, until the window is idle.
+void BM_StudioOpen(benchmark::State &state) {
+    QTemporaryDir dir;
+    const QString path = writePlan(dir, static_cast<int>(state.range(0)));
+    for (auto _ : state) {
+        studio::MainWindow window;
+        window.show();
+        untilIdle();
+        QElapsedTimer opening;
+        opening.start();
+        if (!window.openFile(path).ok())
+            state.SkipWithError("cannot open the generated plan");
+        untilIdle();
+        state.SetIterationTime(opening.nsecsElapsed() / 1e9);
+    }
+}
+BENCHMARK(BM_StudioOpen)
+    ->Arg(5000)
+    ->Arg(50000)
+    ->Iterations(3)
+    ->UseManualTime()
+    ->Unit(benchmark::kMillisecond);
+
+} // namespace
+
+int main(int argc, char **argv) {
+    if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM"))
+        qputenv("QT_QPA_PLATFORM", "offscreen");
+    QApplication app(argc, argv);
+    benchmark::Initialize(&argc, argv);
+    benchmark::RunSpecifiedBenchmarks();
+    benchmark::Shutdown();
+    openPlans().clear();
+    return 0;
+}
