@@ -245,6 +245,9 @@ bool RunSession::advanceUntil(double target, int limit, int budgetMs) {
 void RunSession::runUntil(double time) {
     m_pauseRequested = false;
     advanceUntil(time, std::numeric_limits<int>::max(), 0);
+    // Waiting for something scheduled after `time`: the clock stands at `time`, as the
+    // display's would.
+    m_controller->advanceClockTo(time);
     m_target = m_controller->time();
     emit stateChanged();
 }
@@ -264,11 +267,18 @@ void RunSession::slot() {
     // Waiting for something scheduled: the clock runs on towards it at the chosen speed.
     const std::optional<double> next = m_controller->nextTime();
     m_clock = canMove && next ? std::min(m_target, *next) : m_controller->time();
+    const double reachedByAdvances = m_controller->time();
+    // The controller's clock goes along with the one shown, so that an operator's input
+    // given now reacts at the time the operator sees (issue 18); at *fastest* the wait was
+    // jumped over already.
+    if (canMove && m_speed != kFastest)
+        m_controller->advanceClockTo(m_clock);
     if (completed() || m_controller->error())
         m_timer.stop();
     // Once per turn, not per reaction: what waits is known only after the controller has
     // answered the reaction's outputs (a motion started, a confirmation asked).
-    if (!playing() || m_controller->step() != stepBefore || m_controller->time() != timeBefore)
+    // The wait's clock alone moving is a clockMoved(), not a change of state.
+    if (!playing() || m_controller->step() != stepBefore || reachedByAdvances != timeBefore)
         emit stateChanged();
     else if (clock() != clockBefore)
         emit clockMoved(clock());

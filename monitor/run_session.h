@@ -77,8 +77,9 @@ public:
     // Runs headless until the plan completes or nothing can happen without the operator,
     // or maxAdvances; for --screenshot and tests. Returns whether the plan completed.
     bool runToEnd(long long maxAdvances = 1'000'000);
-    // Runs headless up to the simulated time (every reaction and tick due by then); for
-    // tests and for stopping a run at a chosen moment.
+    // Runs headless up to the simulated time (every reaction and tick due by then; a run
+    // that then waits for something scheduled later has its clock at `time`); for tests
+    // and for stopping a run at a chosen moment.
     void runUntil(double time);
     // Completed, or stalled: nothing can happen without the operator.
     bool completed() const;
@@ -97,7 +98,8 @@ public:
     // the wall clock has taken it (at *fastest* it jumps); otherwise the controller's time.
     double clock() const { return std::max(m_clock, m_controller->time()); }
 
-    // Operator inputs (control.md §4), delivered at the next reaction.
+    // Operator inputs (control.md §4), delivered at the next reaction: at clock(), the
+    // controller's clock following the one shown while the run waits (issue 18).
     void chooseBranch(const std::string &alternative, long long branch);
     void sendEvent(const std::string &event);
     void actOn(const std::string &action, const std::string &word); // redo back terminate stop end

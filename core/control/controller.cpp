@@ -106,19 +106,33 @@ std::optional<double> Controller::nextTime() const {
     return next;
 }
 
+void Controller::moveClockTo(double time) {
+    const double dt = time - m_time;
+    m_time = time;
+    m_kb.setTime(m_time);
+    handle(m_world.tick(dt));
+    handle(m_inference.tick());
+    reportFirings();
+    checkTiming();
+}
+
+double Controller::advanceClockTo(double t) {
+    const double target = onClock(t);
+    const std::optional<double> next = nextTime();
+    // Only within a wait: a tick while the robot moves is advance()'s, on its grid.
+    if (!next || *next <= m_time || target <= m_time || target > *next || robotBusy())
+        return m_time;
+    moveClockTo(target);
+    return m_time;
+}
+
 Controller::Advance Controller::advance() {
     std::optional<double> next = nextTime();
     if (!next)
         return Advance::Idle;
     if (*next > m_time) {
         // Nothing to react to now: the world and the rules move on to the next moment.
-        double dt = *next - m_time;
-        m_time = *next;
-        m_kb.setTime(m_time);
-        handle(m_world.tick(dt));
-        handle(m_inference.tick());
-        reportFirings();
-        checkTiming();
+        moveClockTo(*next);
         return Advance::Waited;
     }
     std::vector<Signal> inputs;

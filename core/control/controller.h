@@ -53,6 +53,15 @@ public:
     Advance advance();
     // The time of the reaction or tick advance() would perform next (for --max-time).
     std::optional<double> nextTime() const;
+    // The monitor's clock (issue 18): while the run waits for something scheduled later (a
+    // script's input, a fault, a deadline) and the robot is still, the clock moves on to t
+    // as the operator sees it run, the world and the rules ticking as in advance()'s wait,
+    // so that an operator's input queued then reacts at the time shown. Nothing moves when
+    // t is not after time(), when t is past nextTime(), when something is due now, while
+    // interrupted or while the robot moves (its ticks keep the clock within one tick of
+    // the display, on their own grid). advance() alone, the CLI's way, never calls it.
+    // Returns time().
+    double advanceClockTo(double t);
 
     // Operator inputs, delivered at the next reaction in order (control.md §4).
     void queueOperatorInput(exec::Signal input);
@@ -143,6 +152,8 @@ private:
         double runTime(double now) const { return ranBeforeTrap.value_or(now - startedAt); }
     };
 
+    // The wait's move of the clock: the world, the rules and the deadlines at `time`.
+    void moveClockTo(double time);
     void react(PlanRun &run, std::vector<exec::Signal> inputs);
     void route(const exec::Signal &output, PlanRun &run);
     void answerAction(const exec::Signal &output, PlanRun &run);

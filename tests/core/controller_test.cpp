@@ -294,3 +294,71 @@ TEST(Controller, theEndLinesTimeIsTheLastReactionsNotTheLastDeadlines) {
     EXPECT_EQ(run.lines.back()["time"], 0);
     EXPECT_EQ(run.lines.back()["step"], 2);
 }
+
+// issue 18: while the run waits for a scheduled input, the monitor moves the controller's
+// clock along with the one it shows; an operator's input queued then reacts at the time
+// shown, not at the last reaction's.
+TEST(Controller, anOperatorInputQueuedAfterTheClockAdvancedReactsAtThatTime) {
+    const std::string plan = "(event go_on \"the operator lets the plan go on\")\n"
+                             "(event bell \"the cell's bell\")\n"
+                             "(plan p (params) (seq (react go_on) (react bell)))\n";
+    kb::WorldFile file = worldOf(R"({"objects": {}})");
+    world::World world(file.kb, file.faults);
+    Result<control::EnvironmentScript> parsed =
+        control::parseEnvironmentScript("at 20 send Revent(bell)\n");
+    ASSERT_TRUE(parsed) << parsed.error();
+    control::ScriptedEnvironment script(parsed.value());
+    std::ostringstream out;
+    control::TraceWriter trace(out);
+    control::Controller controller(checked(plan), file.kb, world, &script, trace,
+                                   control::Controller::Options{});
+    ASSERT_EQ(controller.advance(), control::Controller::Advance::Reacted);
+    EXPECT_EQ(controller.time(), 0.0);
+    // Nothing due before the bell at 20.
+    ASSERT_EQ(controller.nextTime(), std::optional<double>(20.0));
+
+    // Not backwards, not past the next scheduled input.
+    EXPECT_EQ(controller.advanceClockTo(-1.0), 0.0);
+    EXPECT_EQ(controller.advanceClockTo(25.0), 0.0);
+    EXPECT_EQ(controller.advanceClockTo(7.5), 7.5);
+    EXPECT_EQ(controller.advanceClockTo(12.0), 12.0);
+    EXPECT_EQ(controller.time(), 12.0);
+    EXPECT_EQ(file.kb.time(), 12.0);
+    EXPECT_EQ(controller.lastReactionTime(), 0.0);
+
+    controller.queueOperatorInput([] {
+        exec::Signal go;
+        go.kind = exec::SignalKind::Revent;
+        go.subject = "go_on";
+        return go;
+    }());
+    EXPECT_EQ(controller.nextTime(), std::optional<double>(12.0));
+    ASSERT_EQ(controller.advance(), control::Controller::Advance::Reacted);
+    EXPECT_EQ(controller.lastReactionTime(), 12.0);
+    // Something is due now: the clock does not move without a reaction.
+    EXPECT_EQ(controller.advanceClockTo(13.0), 12.0);
+
+    std::vector<json> lines;
+    std::istringstream text(out.str());
+    for (std::string line; std::getline(text, line);)
+        lines.push_back(json::parse(line));
+    bool reactedAt12 = false, loggedAt12 = false;
+    for (const json &line : lines) {
+        if (line["kind"] == "operator")
+            loggedAt12 = loggedAt12 || line["time"] == 12;
+        if (line["kind"] == "reaction")
+            for (const json &in : line["in"])
+                if (in[0] == "Revent" && in[1] == "go_on") {
+                    EXPECT_EQ(line["time"], 12) << line.dump();
+                    reactedAt12 = true;
+                }
+    }
+    EXPECT_TRUE(reactedAt12) << out.str();
+    EXPECT_TRUE(loggedAt12) << out.str();
+
+    // The bell still comes at 20, and the plan completes then.
+    for (int i = 0; i < 100 && !controller.completed(); ++i)
+        controller.advance();
+    EXPECT_TRUE(controller.completed());
+    EXPECT_EQ(controller.lastReactionTime(), 20.0);
+}
