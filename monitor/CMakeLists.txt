@@ -62,6 +62,8 @@ add_library(yalta_monitor STATIC
     world_canvas.h
     world_view.cpp
     world_view.h
+    value_texts.cpp
+    value_texts.h
     exact_value_delegate.cpp
     exact_value_delegate.h
 )

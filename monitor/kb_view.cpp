@@ -3,6 +3,7 @@
 #include "kb/knowledge_base.h"
 #include "monitor/exact_value_delegate.h"
 #include "monitor/run_session.h"
+#include "monitor/value_texts.h"
 
 #include <QDialog>
 #include <QDialogButtonBox>
@@ -24,38 +25,6 @@ constexpr int kKeyRole = Qt::UserRole + 1; // what the expansion is remembered b
 
 QString qs(const std::string &text) {
     return QString::fromStdString(text);
-}
-
-// A value as the operator types it back (kb/value_text.h): strings quoted, vectors as vec.
-QString literal(const exec::Value &value) {
-    struct Text {
-        QString operator()(std::monostate) const { return QStringLiteral("null"); }
-        QString operator()(bool b) const {
-            return b ? QStringLiteral("true") : QStringLiteral("false");
-        }
-        QString operator()(double d) const { return qs(exec::numberText(d)); }
-        QString operator()(const std::string &s) const {
-            return QLatin1Char('"') + qs(s) + QLatin1Char('"');
-        }
-        QString operator()(const exec::Vec3 &v) const {
-            return QStringLiteral("(vec %1 %2 %3)")
-                .arg(qs(exec::numberText(v.x)), qs(exec::numberText(v.y)),
-                     qs(exec::numberText(v.z)));
-        }
-    };
-    return std::visit(Text{}, value);
-}
-
-// The same for reading: numbers with a few significant digits (issue 18).
-QString readable(const exec::Value &value) {
-    auto number = [](double d) {
-        return QString::number(d, 'g', 6);
-    };
-    if (const double *d = std::get_if<double>(&value))
-        return number(*d);
-    if (const exec::Vec3 *v = std::get_if<exec::Vec3>(&value))
-        return QStringLiteral("(vec %1 %2 %3)").arg(number(v->x), number(v->y), number(v->z));
-    return literal(value);
 }
 
 QTreeWidgetItem *section(QTreeWidget *tree, const QString &title, const QString &key) {
@@ -216,7 +185,7 @@ void KbView::rebuild() {
             {qs(name), def.parent.empty() ? QString() : tr("is a %1").arg(qs(def.parent))});
         item->setData(0, kKeyRole, QStringLiteral("class:") + qs(name));
         for (const auto &[attr, value] : def.defaults)
-            new QTreeWidgetItem(item, {qs(attr), readable(value)});
+            new QTreeWidgetItem(item, {qs(attr), readableValueText(value)});
     }
 
     m_factsRoot = section(m_tree, tr("Facts"), QStringLiteral("section:facts"));
@@ -281,8 +250,8 @@ QTreeWidgetItem *KbView::addValueRow(QTreeWidgetItem *parent,
 
 void KbView::showValue(QTreeWidgetItem *item, const std::string &path) {
     std::optional<exec::Value> value = m_session->kb().read(path);
-    const QString exact = value ? literal(*value) : QString();
-    item->setText(1, value ? readable(*value) : QString());
+    const QString exact = value ? exactValueText(*value) : QString();
+    item->setText(1, value ? readableValueText(*value) : QString());
     item->setData(1, ExactValueDelegate::kExactRole, exact);
     item->setToolTip(1, exact);
 }

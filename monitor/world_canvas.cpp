@@ -2,10 +2,13 @@
 
 #include "kb/knowledge_base.h"
 #include "monitor/run_session.h"
+#include "monitor/value_texts.h"
 #include "world/world.h"
 
+#include <QHelpEvent>
 #include <QPaintEvent>
 #include <QPainter>
+#include <QToolTip>
 #include <algorithm>
 #include <limits>
 #include <map>
@@ -216,42 +219,132 @@ void WorldCanvas::paintView(QPainter &painter,
             painter.drawRect(QRectF(p.x() - 4, p.y() - 4, 8, 8));
         }
     }
-    // Labels last, each moved down below the ones it would cover (bodies at one place:
-    // the arms and their connectors at the meeting place).
+    // Labels last.
     painter.setPen(pal.color(QPalette::Text));
-    const QFontMetricsF metrics(painter.font());
-    // Bodies drawn at one point (two arms seen from the side) share one label.
-    std::vector<std::pair<QPointF, QStringList>> labels;
-    for (const Body *body : order) {
-        const QPointF p = at[body->name];
-        auto same = std::find_if(labels.begin(), labels.end(),
-                                 [&](const auto &l) { return QLineF(l.first, p).length() < 4.0; });
-        if (same == labels.end())
-            labels.push_back({p, {QString::fromStdString(body->name)}});
-        else
-            same->second << QString::fromStdString(body->name);
-    }
-    std::vector<QRectF> placed;
-    for (const auto &[p, names] : labels) {
-        const QString label = names.join(QStringLiteral(", "));
-        QRectF box(p.x() + 8, p.y() - 6 - metrics.ascent(), metrics.horizontalAdvance(label),
-                   metrics.height());
-        if (box.right() > view.right()) // near the right edge: the label goes to the left
-            box.moveRight(p.x() - 8);
-        if (box.left() < view.left()) // a long label in a narrow view: kept whole, inside
-            box.moveLeft(view.left());
-        for (bool moved = true; moved;) {
-            moved = false;
-            for (const QRectF &other : placed)
-                if (other.intersects(box)) {
-                    box.moveTop(other.bottom());
-                    moved = true;
-                }
-        }
-        placed.push_back(box);
-        painter.drawText(box, Qt::AlignLeft | Qt::AlignVCenter, label);
-    }
+    for (const Label &label : labels(all, top))
+        painter.drawText(label.box, Qt::AlignLeft | Qt::AlignVCenter, label.text);
     painter.restore();
+}
+
+QRectF WorldCanvas::markRect(const Body &body, bool top) const {
+    const QPointF p = project(body.position, top);
+    const double half = body.effector ? 7.0 : 5.0; // the disc or square, and its pen
+    return QRectF(p.x() - half, p.y() - half, 2 * half, 2 * half);
+}
+
+// Each label tries the places about its mark in turn (above right first, as maps do) and
+// takes the first inside the view that covers no mark and no label placed before it; with
+// no such place, the one that covers the least, kept inside the view. Bodies drawn at one
+// point (two arms seen from the side) share one label.
+std::vector<WorldCanvas::Label> WorldCanvas::labels(const std::vector<Body> &all, bool top) const {
+    const QRectF view = top ? m_top : m_side;
+    const QFontMetricsF metrics(font());
+    std::vector<QRectF> marks;
+    std::vector<std::pair<QRectF, QStringList>> groups;
+    // Effectors first: where an arm holds a part, the label names the arm first.
+    std::vector<const Body *> order;
+    for (const Body &b : all)
+        if (b.effector)
+            order.push_back(&b);
+    for (const Body &b : all)
+        if (!b.effector)
+            order.push_back(&b);
+    for (const Body *body : order) {
+        const QRectF mark = markRect(*body, top);
+        marks.push_back(mark);
+        auto same = std::find_if(groups.begin(), groups.end(), [&](const auto &g) {
+            return QLineF(g.first.center(), mark.center()).length() < 4.0;
+        });
+        if (same == groups.end())
+            groups.push_back({mark, {QString::fromStdString(body->name)}});
+        else {
+            same->first |= mark;
+            same->second << QString::fromStdString(body->name);
+        }
+    }
+    std::vector<Label> placed;
+    for (const auto &[mark, names] : groups) {
+        QString text = names.join(QStringLiteral(", "));
+        QSizeF size(metrics.horizontalAdvance(text) + 2, metrics.height());
+        if (size.width() > view.width() / 2 && names.size() > 1) {
+            // Too wide for the view beside its mark: one name a line.
+            text = names.join(QLatin1Char('\n'));
+            double widest = 0;
+            for (const QString &name : names)
+                widest = std::max(widest, metrics.horizontalAdvance(name));
+            size = QSizeF(widest + 2, metrics.lineSpacing() * names.size());
+        }
+        const double gap = 2;
+        const QPointF c = mark.center();
+        const QRectF places[] = {
+            QRectF(QPointF(mark.right() + gap, mark.top() - size.height() + 4), size),
+            QRectF(QPointF(mark.left() - gap - size.width(), mark.top() - size.height() + 4), size),
+            QRectF(QPointF(mark.right() + gap, mark.bottom() - 4), size),
+            QRectF(QPointF(mark.left() - gap - size.width(), mark.bottom() - 4), size),
+            QRectF(QPointF(mark.right() + gap, c.y() - size.height() / 2), size),
+            QRectF(QPointF(mark.left() - gap - size.width(), c.y() - size.height() / 2), size),
+            QRectF(QPointF(c.x() - size.width() / 2, mark.top() - gap - size.height()), size),
+            QRectF(QPointF(c.x() - size.width() / 2, mark.bottom() + gap), size),
+        };
+        auto inside = [&](QRectF box) {
+            // Wider than the view: its start stays in sight.
+            box.moveLeft(std::max(view.left(), std::min(box.left(), view.right() - box.width())));
+            box.moveTop(std::max(view.top(), std::min(box.top(), view.bottom() - box.height())));
+            return box;
+        };
+        auto covered = [&](const QRectF &box) {
+            int count = 0;
+            for (const QRectF &m : marks)
+                count += box.intersects(m) ? 2 : 0; // a mark hidden is worse than a label
+            for (const Label &other : placed)
+                count += box.intersects(other.box) ? 1 : 0;
+            return count;
+        };
+        QRectF best;
+        int least = std::numeric_limits<int>::max();
+        for (const QRectF &place : places) {
+            const QRectF box = inside(place);
+            const int count = covered(box) + (box == place ? 0 : 1);
+            if (count < least) {
+                least = count;
+                best = box;
+            }
+            if (count == 0)
+                break;
+        }
+        placed.push_back({text, best});
+    }
+    return placed;
+}
+
+QString WorldCanvas::toolTipAt(const QPointF &point) const {
+    const std::vector<Body> all = bodies();
+    for (bool top : {true, false})
+        for (const Body &b : all) {
+            if (!markRect(b, top).adjusted(-2, -2, 2, 2).contains(point))
+                continue;
+            QStringList lines;
+            lines << tr("%1 at %2")
+                         .arg(QString::fromStdString(b.name), readableValueText(b.position));
+            if (b.effector && b.reach > 0)
+                lines << tr("reach %1 m").arg(readableNumberText(b.reach));
+            if (b.safety > 0)
+                lines << tr("safety %1 m").arg(readableNumberText(b.safety));
+            if (!b.holding.empty())
+                lines << tr("holding %1").arg(QString::fromStdString(b.holding));
+            lines << tr("exactly: %1").arg(exactValueText(b.position));
+            return lines.join(QLatin1Char('\n'));
+        }
+    return toolTip();
+}
+
+bool WorldCanvas::event(QEvent *event) {
+    if (event->type() == QEvent::ToolTip) {
+        const auto *help = static_cast<QHelpEvent *>(event);
+        QToolTip::showText(help->globalPos(), toolTipAt(help->pos()), this);
+        return true;
+    }
+    return QWidget::event(event);
 }
 
 } // namespace yalta::monitor

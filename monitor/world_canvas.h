@@ -18,7 +18,8 @@ class RunSession;
 // in a tall one, both at one scale that fits every body and reach. Effectors are discs
 // with their reach (a dashed circle about their base) and, when the KB gives them one,
 // their `safety` distance (a red circle about them); other bodies with a position are
-// squares; a line joins an effector to what it holds; names label them. The world moves
+// squares; a line joins an effector to what it holds; names label them, and a body's
+// tooltip gives its position for reading and exactly (issue 18). The world moves
 // every tick (50 ms of simulated time): changes only mark the canvas, which repaints at
 // most every kRepaintMs of wall time.
 class WorldCanvas : public QWidget {
@@ -50,9 +51,22 @@ public:
     // Lays the views out for the bodies as they are now (paintEvent does it too).
     void layoutViews();
 
+    // A body's mark in a view (its disc or square), and the labels of a view as drawn:
+    // inside the view, clear of every mark and of each other when there is room.
+    struct Label {
+        QString text;
+        QRectF box;
+    };
+    QRectF markRect(const Body &body, bool top) const;
+    std::vector<Label> labels(const std::vector<Body> &bodies, bool top) const;
+    // The tooltip over a widget point: the body drawn there, its position (and reach,
+    // safety) for reading, and the exact values (issue 18); the canvas's own tip elsewhere.
+    QString toolTipAt(const QPointF &point) const;
+
     QSize sizeHint() const override { return {480, 260}; }
 
 protected:
+    bool event(QEvent *event) override;
     void paintEvent(QPaintEvent *event) override;
     void resizeEvent(QResizeEvent *event) override;
 

@@ -17,6 +17,8 @@ add_executable(yalta_monitor_tests
     breakpoint_test.cpp
     diagram_controls_test.cpp
     operator_desk_test.cpp
+    run_clock_test.cpp
+    readable_numbers_test.cpp
 )
 target_link_libraries(yalta_monitor_tests PRIVATE
     yalta::studio_app yalta::monitor Qt6::Test GTest::gtest yalta::warnings)

@@ -2,11 +2,13 @@
 // facts and variables, live; its edits go through the RunSession, are typed, refused with
 // the reason, logged as operator edits, and seen by the rules and the plan.
 
+#include "editor/theme_chooser.h"
 #include "monitor/alarm_dock.h"
 #include "monitor/kb_view.h"
 #include "monitor/trace_dock.h"
 #include "tests/monitor/run_fixture.h"
 
+#include <QImage>
 #include <QLabel>
 #include <QLineEdit>
 #include <QSignalSpy>
@@ -178,6 +180,21 @@ TEST_F(KbViewTest, anEditIsSeenByTheRulesAtOnce) {
     ASSERT_EQ(fired.count(), 1);
     EXPECT_EQ(fired.first().at(2).toString(), QStringLiteral("low"));
     EXPECT_EQ(run()->alarmDock()->table()->rowCount(), alarmsBefore + 1);
+}
+
+// issue 18, item 11: in the dark theme the KB view's tree and the trace's table are dark.
+TEST_F(KbViewTest, inTheDarkThemeTheTreeAndTheTraceAreDark) {
+    start(kFetch, armWorld());
+    m_window->themeChooser()->setTheme(editor::ThemeChooser::Theme::Dark);
+    for (QAbstractScrollArea *table : std::initializer_list<QAbstractScrollArea *>{
+             view()->tree(), run()->traceDock()->table()}) {
+        EXPECT_LT(table->palette().color(QPalette::Base).lightness(), 80);
+        const QImage shot = table->viewport()->grab().toImage();
+        const QColor corner = shot.pixelColor(shot.width() - 3, shot.height() - 3);
+        EXPECT_LT(corner.lightness(), 80) << corner.name().toStdString();
+    }
+    m_window->themeChooser()->setTheme(editor::ThemeChooser::Theme::System);
+    EXPECT_GT(view()->tree()->palette().color(QPalette::Base).lightness(), 200);
 }
 
 } // namespace

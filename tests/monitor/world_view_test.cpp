@@ -78,5 +78,40 @@ TEST_F(WorldViewTest, afterTheConnectorAssemblyTheArmsAreDrawnAtTheMeetingPlace)
     EXPECT_GT(pixel.blue(), pixel.red() + 60) << pixel.name().toStdString();
 }
 
+// issue 18, item 12: the labels stay inside their view and clear of the marks, at the
+// meeting place too where four bodies crowd (the arms holding their connectors).
+TEST_F(WorldViewTest, theLabelsStayInsideTheirViewAndOffTheMarks) {
+    startFile(QStringLiteral(YALTA_SOURCE_DIR "/plans/connecteurs.yalta"));
+    for (bool end : {false, true}) {
+        if (end)
+            ASSERT_TRUE(session()->runToEnd());
+        for (const QSize size : {QSize(600, 300), QSize(320, 200), QSize(300, 600)}) {
+            canvas()->resize(size);
+            canvas()->layoutViews();
+            const std::vector<WorldCanvas::Body> all = canvas()->bodies();
+            for (bool top : {true, false}) {
+                const QRectF view = top ? canvas()->topRect() : canvas()->sideRect();
+                const std::vector<WorldCanvas::Label> labels = canvas()->labels(all, top);
+                ASSERT_FALSE(labels.empty());
+                std::size_t named = 0;
+                for (const WorldCanvas::Label &label : labels) {
+                    // Names are joined by commas, or one a line when that is too wide.
+                    named += static_cast<std::size_t>(label.text.count(QLatin1Char(','))
+                                                      + label.text.count(QLatin1Char('\n')) + 1);
+                    const std::string where = label.text.toStdString() + (end ? " at the end" : "")
+                                              + (top ? " from above " : " from the side ")
+                                              + std::to_string(size.width()) + "x"
+                                              + std::to_string(size.height());
+                    EXPECT_TRUE(view.contains(label.box)) << where;
+                    for (const WorldCanvas::Body &b : all)
+                        EXPECT_FALSE(label.box.intersects(canvas()->markRect(b, top)))
+                            << where << " covers " << b.name;
+                }
+                EXPECT_EQ(named, all.size()); // every body is named once
+            }
+        }
+    }
+}
+
 } // namespace
 } // namespace yalta::monitor::test

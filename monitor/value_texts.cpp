@@ -1,0 +1,45 @@
+#include "monitor/value_texts.h"
+
+namespace yalta::monitor {
+
+namespace {
+
+QString qs(const std::string &text) {
+    return QString::fromStdString(text);
+}
+
+} // namespace
+
+QString exactValueText(const exec::Value &value) {
+    struct Text {
+        QString operator()(std::monostate) const { return QStringLiteral("null"); }
+        QString operator()(bool b) const {
+            return b ? QStringLiteral("true") : QStringLiteral("false");
+        }
+        QString operator()(double d) const { return qs(exec::numberText(d)); }
+        QString operator()(const std::string &s) const {
+            return QLatin1Char('"') + qs(s) + QLatin1Char('"');
+        }
+        QString operator()(const exec::Vec3 &v) const {
+            return QStringLiteral("(vec %1 %2 %3)")
+                .arg(qs(exec::numberText(v.x)), qs(exec::numberText(v.y)),
+                     qs(exec::numberText(v.z)));
+        }
+    };
+    return std::visit(Text{}, value);
+}
+
+QString readableNumberText(double number) {
+    return QString::number(number, 'g', 6);
+}
+
+QString readableValueText(const exec::Value &value) {
+    if (const double *d = std::get_if<double>(&value))
+        return readableNumberText(*d);
+    if (const exec::Vec3 *v = std::get_if<exec::Vec3>(&value))
+        return QStringLiteral("(vec %1 %2 %3)")
+            .arg(readableNumberText(v->x), readableNumberText(v->y), readableNumberText(v->z));
+    return exactValueText(value);
+}
+
+} // namespace yalta::monitor
