@@ -149,6 +149,8 @@ add_library(yalta_editor STATIC
     diagram/minimap_widget.h
     diagram/node_item.cpp
     diagram/node_item.h
+    diagram/paper_scene.cpp
+    diagram/paper_scene.h
     diagram/sync_item.cpp
     diagram/sync_item.h
     diagram/text_measure.cpp

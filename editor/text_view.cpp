@@ -7,9 +7,11 @@
 #include <QHelpEvent>
 #include <QKeyEvent>
 #include <QPainter>
+#include <QScrollBar>
 #include <QTextBlock>
 #include <QToolTip>
 #include <algorithm>
+#include <cmath>
 
 namespace yalta::editor {
 
@@ -200,6 +202,14 @@ QString TextView::diagnosticsOnLine(int line) const {
     const std::map<int, LineMarks> marks = marksByLine();
     const auto found = marks.find(line);
     return found == marks.end() ? QString() : found->second.messages.join(QLatin1Char('\n'));
+}
+
+QSize TextView::sizeHint() const {
+    const QSize base = QPlainTextEdit::sizeHint();
+    const int documentMargin = static_cast<int>(std::ceil(document()->documentMargin()));
+    const int width = kColumns * fontMetrics().averageCharWidth() + 2 * documentMargin
+                      + marginWidth() + 2 * frameWidth() + verticalScrollBar()->sizeHint().width();
+    return {std::max(base.width(), width), base.height()};
 }
 
 // A marker's column as wide as a line is high, then the digits of the last line's number,

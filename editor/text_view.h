@@ -54,6 +54,11 @@ public:
     std::vector<int> markedLines() const;
     QString diagnosticsOnLine(int line) const;
 
+    // Wide enough for kColumns columns of text beside the margin (issue 18): the main
+    // window's splitter gives the text view its size hint.
+    static constexpr int kColumns = 60;
+    QSize sizeHint() const override;
+
     LineMargin *margin() const { return m_margin; }
     // Wide enough for the markers and the last line's number: it grows with the text.
     int marginWidth() const;

@@ -13,8 +13,9 @@ namespace yalta::editor {
 // View ▸ Theme: System (the palette the application started with), Light or Dark, as
 // Fusion palettes (Qt 6.4 cannot ask the platform for its colour scheme, DESIGN.md §4).
 // The choice is applied to the whole application and kept in QSettings (organization,
-// application) under `view/theme`; restore() applies the one kept. The diagram keeps its
-// own paper colours in every theme, so that plans print and export alike.
+// application) under `view/theme`; restore() applies the one kept. The diagram and the
+// Simulation chart follow the palette on screen and keep their light paper colours in
+// exports, so that plans print and export alike in every theme (diagram/paper_scene.h).
 class ThemeChooser : public QObject {
     Q_OBJECT
 

@@ -18,8 +18,6 @@ namespace {
 constexpr double kMargin = 8.0;
 constexpr double kRightMargin = 16.0;
 constexpr double kIndent = 14.0; // per composite level
-constexpr double kAxisHeight = 28.0;
-constexpr double kRowHeight = 22.0;
 constexpr double kBarHeight = 14.0;
 constexpr double kMinTickGap = 70.0; // pixels between two labelled ticks, at least
 constexpr double kMinPixelsPerSecond = 0.01;
@@ -34,6 +32,23 @@ double tickStep(double minStep) {
     return 10.0 * power;
 }
 
+// The chart's colours, light on paper and dark on a dark screen.
+struct ChartColours {
+    QColor background, ink, band, rowLine, axis, grid;
+};
+
+ChartColours coloursFor(bool dark) {
+    if (dark)
+        return {QColor(0x1e, 0x1f, 0x22), QColor(0xdf, 0xe1, 0xe5), QColor(0x2c, 0x31, 0x3a),
+                QColor(0x36, 0x39, 0x3e), QColor(0xa0, 0xa4, 0xaa), QColor(0x48, 0x4c, 0x52)};
+    return {Qt::white,
+            QColor(0x1e, 0x1e, 0x1e),
+            QColor(0xee, 0xf1, 0xf6),
+            QColor(0xe4, 0xe4, 0xe4),
+            QColor(0x55, 0x55, 0x55),
+            QColor(0xd0, 0xd0, 0xd0)};
+}
+
 QFont groupFont() {
     QFont font;
     font.setBold(true);
@@ -43,9 +58,20 @@ QFont groupFont() {
 } // namespace
 
 ChartScene::ChartScene(QObject *parent)
-    : QGraphicsScene(parent) {
-    setBackgroundBrush(Qt::white);
+    : PaperScene(parent) {
+    applyColours();
+}
+
+// Every item takes its colour when it is made: the chart is laid out again.
+void ChartScene::applyColours() {
+    setBackgroundBrush(coloursFor(dark()).background);
     layOut();
+}
+
+void ChartScene::setLabelOffset(double offset) {
+    m_labelOffset = std::max(0.0, offset);
+    if (m_labelColumn)
+        m_labelColumn->setX(onPaper() ? 0.0 : m_labelOffset);
 }
 
 void ChartScene::showResult(const lang::Program &program, sim::SimulationResult result) {
@@ -85,11 +111,15 @@ double ChartScene::fittingPixelsPerSecond(double width) const {
 
 void ChartScene::layOut() {
     clear();
+    m_labelColumn = nullptr;
     m_bars.clear();
     m_failureMarks.clear();
+    const ChartColours colours = coloursFor(dark());
     if (!m_hasResult) {
-        addSimpleText(tr("No simulation yet: choose the durations, then Run or Explore."))
-            ->setPos(kMargin, kMargin);
+        QGraphicsSimpleTextItem *text =
+            addSimpleText(tr("No simulation yet: choose the durations, then Run or Explore."));
+        text->setBrush(colours.ink);
+        text->setPos(kMargin, kMargin);
         setSceneRect(itemsBoundingRect().adjusted(-kMargin, -kMargin, kMargin, kMargin));
         return;
     }
@@ -107,22 +137,34 @@ void ChartScene::layOut() {
     const double end = endTime();
     const double right = xOf(end) + kRightMargin; // room for a cross at the very end
 
+    const double bottom = kAxisHeight + m_rows.size() * kRowHeight;
+    // The label column: over the bars that scroll under it, below nothing.
+    m_labelColumn =
+        addRect(0, 0, m_timeOrigin - kMargin, bottom + kMargin, Qt::NoPen, colours.background);
+    m_labelColumn->setZValue(10);
+    auto inColumn = [this](QGraphicsItem *item) {
+        item->setParentItem(m_labelColumn);
+        return item;
+    };
     double y = kAxisHeight;
     for (const sim::ChartRow &row : m_rows) {
         const QString label = QString::fromStdString(row.label);
         const double barY = y + (kRowHeight - kBarHeight) / 2;
         if (row.kind == sim::ChartRow::Kind::Group) {
-            QGraphicsRectItem *band =
-                addRect(0, y, right, kRowHeight, Qt::NoPen, QColor(0xee, 0xf1, 0xf6));
+            QGraphicsRectItem *band = addRect(0, y, right, kRowHeight, Qt::NoPen, colours.band);
             band->setZValue(-2);
+            inColumn(addRect(0, y, m_timeOrigin - kMargin, kRowHeight, Qt::NoPen, colours.band));
             QGraphicsSimpleTextItem *text = addSimpleText(label, groupFont());
+            text->setBrush(colours.ink);
             text->setPos(kMargin, y + (kRowHeight - bold.height()) / 2);
+            inColumn(text);
         } else {
             QGraphicsSimpleTextItem *text = addSimpleText(label);
+            text->setBrush(colours.ink);
             text->setPos(kMargin + row.depth * kIndent, y + (kRowHeight - plain.height()) / 2);
             text->setToolTip(label);
-            addLine(m_timeOrigin, y + kRowHeight, right, y + kRowHeight,
-                    QPen(QColor(0xe4, 0xe4, 0xe4)))
+            inColumn(text);
+            addLine(m_timeOrigin, y + kRowHeight, right, y + kRowHeight, QPen(colours.rowLine))
                 ->setZValue(-1);
         }
         if (row.kind == sim::ChartRow::Kind::Action) {
@@ -155,11 +197,13 @@ void ChartScene::layOut() {
     }
     drawAxis(kAxisHeight, y, end);
     setSceneRect(QRectF(0, 0, right + kMargin, y + kMargin));
+    setLabelOffset(m_labelOffset);
 }
 
 void ChartScene::drawAxis(double top, double bottom, double end) {
-    const QPen axisPen(QColor(0x55, 0x55, 0x55));
-    const QPen gridPen(QColor(0xd0, 0xd0, 0xd0), 0, Qt::DotLine);
+    const ChartColours colours = coloursFor(dark());
+    const QPen axisPen(colours.axis);
+    const QPen gridPen(colours.grid, 0, Qt::DotLine);
     addLine(m_timeOrigin, top, xOf(end), top, axisPen);
     const double step = tickStep(kMinTickGap / m_pixelsPerSecond);
     const double minor = step / 5;
@@ -175,10 +219,13 @@ void ChartScene::drawAxis(double top, double bottom, double end) {
         addLine(x, top, x, bottom, gridPen)->setZValue(-1.5);
         // As many decimals as the step has, so that 0.1 * 7 reads 0.7.
         QGraphicsSimpleTextItem *text = addSimpleText(QString::number(t, 'f', decimals));
+        text->setBrush(colours.ink);
         text->setPos(x - text->boundingRect().width() / 2, top - 9 - text->boundingRect().height());
     }
     QGraphicsSimpleTextItem *unit = addSimpleText(tr("time (s)"));
+    unit->setBrush(colours.ink);
     unit->setPos(kMargin, top - 9 - unit->boundingRect().height());
+    unit->setParentItem(m_labelColumn);
 }
 
 void ChartScene::mousePressEvent(QGraphicsSceneMouseEvent *event) {

@@ -20,6 +20,19 @@ ChartView::ChartView(ChartScene *scene, QWidget *parent)
     setAlignment(Qt::AlignLeft | Qt::AlignTop);
     setRenderHint(QPainter::Antialiasing);
     setDragMode(QGraphicsView::NoDrag);
+    // The row labels stay at the left edge however far in time the chart is scrolled
+    // (issue 18): the scene's label column follows the scroll bar.
+    connect(horizontalScrollBar(), &QScrollBar::valueChanged, this, &ChartView::freezeLabels);
+    connect(horizontalScrollBar(), &QScrollBar::rangeChanged, this, &ChartView::freezeLabels);
+}
+
+void ChartView::freezeLabels() {
+    m_scene->setLabelOffset(mapToScene(0, 0).x());
+}
+
+void ChartView::resizeEvent(QResizeEvent *event) {
+    QGraphicsView::resizeEvent(event);
+    freezeLabels();
 }
 
 void ChartView::zoomIn() {
@@ -33,6 +46,7 @@ void ChartView::zoomOut() {
 void ChartView::fitTime() {
     m_scene->setPixelsPerSecond(m_scene->fittingPixelsPerSecond(viewport()->width()));
     horizontalScrollBar()->setValue(horizontalScrollBar()->minimum());
+    freezeLabels();
 }
 
 void ChartView::zoomAt(double factor, int viewportX) {
@@ -41,6 +55,7 @@ void ChartView::zoomAt(double factor, int viewportX) {
     // Put that time back under viewportX.
     const double offset = m_scene->xOf(time) - mapToScene(viewportX, 0).x();
     horizontalScrollBar()->setValue(horizontalScrollBar()->value() + static_cast<int>(offset));
+    freezeLabels();
 }
 
 void ChartView::wheelEvent(QWheelEvent *event) {

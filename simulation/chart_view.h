@@ -8,7 +8,8 @@ class ChartScene;
 
 // Shows a ChartScene. Zoom is in time only: Ctrl+wheel, zoomIn() and zoomOut() change
 // the scene's pixels per second and keep the time under the cursor (or the view's centre)
-// in place; fitTime() fits the whole run in the view's width.
+// in place; fitTime() fits the whole run in the view's width. The scene's label column
+// is kept at the view's left edge.
 class ChartView : public QGraphicsView {
     Q_OBJECT
 
@@ -22,8 +23,11 @@ public:
 
 protected:
     void wheelEvent(QWheelEvent *event) override;
+    void resizeEvent(QResizeEvent *event) override;
 
 private:
+    // Puts the scene's label column at the viewport's left edge.
+    void freezeLabels();
     // Scales time by factor, keeping the time at viewport x where it is.
     void zoomAt(double factor, int viewportX);
 

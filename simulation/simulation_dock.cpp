@@ -19,11 +19,14 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QListWidget>
+#include <QMainWindow>
 #include <QMessageBox>
 #include <QSpinBox>
 #include <QSplitter>
+#include <QTimer>
 #include <QToolButton>
 #include <QVBoxLayout>
+#include <cmath>
 
 namespace yalta::simulation {
 
@@ -111,6 +114,22 @@ SimulationDock::SimulationDock(editor::PlanDocument *document,
             showStatus(m_summary + tr(" — the plan has changed since"), false);
     });
     showStatus(tr("Run simulates the plan once; Explore searches for a good execution."), false);
+    // Once the raised tab is laid out: its height is known then.
+    connect(this, &QDockWidget::visibilityChanged, this, [this](bool visible) {
+        if (visible)
+            QTimer::singleShot(0, this, [this] { showRows(); });
+    });
+}
+
+void SimulationDock::showRows(int rows) {
+    auto *window = qobject_cast<QMainWindow *>(parentWidget());
+    if (!window || isFloating() || !isVisible())
+        return;
+    const int wanted =
+        static_cast<int>(std::ceil(ChartScene::kAxisHeight + rows * ChartScene::kRowHeight));
+    const int shortfall = wanted - m_view->viewport()->height();
+    if (shortfall > 0)
+        window->resizeDocks({this}, {height() + shortfall}, Qt::Vertical);
 }
 
 SimulationDock::~SimulationDock() = default;

@@ -55,6 +55,12 @@ public:
     // Writes the chart to path, SVG or PNG after its suffix; the error says why not.
     bool exportTo(const QString &path, QString *error = nullptr);
 
+    // When the view comes forward (its tab raised, a simulation started) in a main window,
+    // its dock is made tall enough for kShownRows rows of the chart (issue 18: beside the
+    // diagnostics it showed two); showRows() does it now.
+    static constexpr int kShownRows = 8;
+    void showRows(int rows = kShownRows);
+
     ChartScene *chartScene() const { return m_chart; }
     ChartView *chartView() const { return m_view; }
     QListWidget *witnessList() const { return m_witness; }

@@ -41,6 +41,7 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QPushButton>
+#include <QScreen>
 #include <QSettings>
 #include <QSplitter>
 #include <QStatusBar>
@@ -94,8 +95,10 @@ MainWindow::MainWindow(QWidget *parent)
     m_diagramTabs = new editor::DiagramTabs(m_document, m_diagramPane, this);
     m_splitter->addWidget(m_diagramTabs);
     m_splitter->addWidget(m_textPane);
-    m_splitter->setStretchFactor(0, 3); // the diagram gets most of the room
-    m_splitter->setStretchFactor(1, 2);
+    // The text view gets its size hint, sixty columns (issue 18: on a 1280x720 screen it
+    // had forty); the diagram gets the rest of the room, and what a wider window adds.
+    m_splitter->setStretchFactor(0, 1);
+    m_splitter->setStretchFactor(1, 0);
     setCentralWidget(m_splitter);
     addDockWidget(Qt::BottomDockWidgetArea, m_diagnosticsDock);
     // Beside the diagnostics, a tab: it comes forward when a simulation starts.
@@ -224,7 +227,14 @@ bool MainWindow::recoverAutosave() {
 
 void MainWindow::readSettings() {
     QSettings settings = studioSettings();
-    restoreGeometry(settings.value(QStringLiteral("mainWindow/geometry")).toByteArray());
+    const QByteArray geometry = settings.value(QStringLiteral("mainWindow/geometry")).toByteArray();
+    if (geometry.isEmpty()) {
+        // The first start: the default size, within the screen (issue 18: a 1280x720
+        // screen had the bottom of a 1280x800 window out of sight), less a title bar.
+        if (const QScreen *shown = screen())
+            resize(size().boundedTo(shown->availableGeometry().size() - QSize(0, 32)));
+    }
+    restoreGeometry(geometry);
     restoreState(settings.value(QStringLiteral("mainWindow/state")).toByteArray(), kStateVersion);
     m_splitter->restoreState(settings.value(QStringLiteral("mainWindow/splitter")).toByteArray());
     m_themeChooser->restore();

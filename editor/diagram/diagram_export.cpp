@@ -1,5 +1,7 @@
 #include "editor/diagram/diagram_export.h"
 
+#include "editor/diagram/paper_scene.h"
+
 #include <QBuffer>
 #include <QGraphicsScene>
 #include <QImage>
@@ -21,9 +23,32 @@ Status writeAtomically(const QString &path, const QByteArray &bytes) {
     return succeeded();
 }
 
+// An export is on paper whatever the theme (docs/decisions.md): the scene is put on paper
+// for the export's duration, then back as it was.
+class OnPaper {
+public:
+    explicit OnPaper(QGraphicsScene &scene)
+        : m_scene(qobject_cast<PaperScene *>(&scene))
+        , m_was(m_scene && m_scene->onPaper()) {
+        if (m_scene)
+            m_scene->setOnPaper(true);
+    }
+    ~OnPaper() {
+        if (m_scene)
+            m_scene->setOnPaper(m_was);
+    }
+    OnPaper(const OnPaper &) = delete;
+    OnPaper &operator=(const OnPaper &) = delete;
+
+private:
+    PaperScene *m_scene;
+    bool m_was;
+};
+
 } // namespace
 
 Status exportSvg(QGraphicsScene &scene, const QString &path) {
+    const OnPaper paper(scene);
     const QRectF source = scene.sceneRect();
     QBuffer buffer;
     buffer.open(QIODevice::WriteOnly);
@@ -41,6 +66,7 @@ Status exportSvg(QGraphicsScene &scene, const QString &path) {
 }
 
 QImage renderScene(QGraphicsScene &scene, double scale) {
+    const OnPaper paper(scene);
     const QRectF source = scene.sceneRect();
     QImage image(std::max(1, static_cast<int>(std::ceil(source.width() * scale))),
                  std::max(1, static_cast<int>(std::ceil(source.height() * scale))),

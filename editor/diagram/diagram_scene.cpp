@@ -19,8 +19,15 @@ constexpr double kMargin = 24;
 } // namespace
 
 DiagramScene::DiagramScene(QObject *parent)
-    : QGraphicsScene(parent) {
-    setBackgroundBrush(QColor(0xfc, 0xfc, 0xfd));
+    : PaperScene(parent) {
+    applyColours();
+}
+
+// The items paint with the style's colours: a repaint is all they need.
+void DiagramScene::applyColours() {
+    m_style.setDark(dark());
+    setBackgroundBrush(m_style.paper());
+    update();
 }
 
 // The layout recurses once per level of the term, as deep as a file may nest (10,000

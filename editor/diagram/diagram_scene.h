@@ -2,9 +2,9 @@
 
 #include "editor/diagram/diagram_layout.h"
 #include "editor/diagram/diagram_style.h"
+#include "editor/diagram/paper_scene.h"
 #include "lang/program.h"
 
-#include <QGraphicsScene>
 #include <string>
 #include <string_view>
 #include <unordered_map>
@@ -19,8 +19,9 @@ class SyncItem;
 // found by its stable id, and one SyncItem per synchronisation rule drawn. Shared by the
 // editor and the monitor: the monitor calls showPlan() once, then setStatus() as the
 // interpreter reports; the editor calls showPlan() after every edit. A new layout
-// replaces every item but keeps the selection (by id) and the statuses (by id).
-class DiagramScene : public QGraphicsScene {
+// replaces every item but keeps the selection (by id) and the statuses (by id). On screen
+// it takes the theme's colours, on paper for exports (PaperScene).
+class DiagramScene : public PaperScene {
     Q_OBJECT
 
 public:
@@ -54,6 +55,7 @@ public:
 
 protected:
     void helpEvent(QGraphicsSceneHelpEvent *event) override;
+    void applyColours() override;
 
 private:
     void showLayout(DiagramLayout layout);

@@ -91,28 +91,30 @@ QPixmap DiagramStyle::icon(const std::string &name, int size) const {
     return pixmap;
 }
 
+// On dark, the statuses keep their hues (green runs, red is trapped, amber waits) as
+// deep fills under light ink, with bright borders, so that they read as on paper.
 QColor DiagramStyle::fill(std::optional<exec::NodeStatus> status) const {
     if (!status)
-        return QColor(0xff, 0xff, 0xff);
+        return m_dark ? QColor(0x2b, 0x2d, 0x30) : QColor(0xff, 0xff, 0xff);
     switch (*status) {
     case exec::NodeStatus::Pending:
-        return QColor(0xf6, 0xf8, 0xfa);
+        return m_dark ? QColor(0x30, 0x33, 0x38) : QColor(0xf6, 0xf8, 0xfa);
     case exec::NodeStatus::Delayed:
-        return QColor(0xff, 0xf5, 0xd6);
+        return m_dark ? QColor(0x45, 0x3c, 0x1e) : QColor(0xff, 0xf5, 0xd6);
     case exec::NodeStatus::Checking:
-        return QColor(0xff, 0xea, 0x9e);
+        return m_dark ? QColor(0x5a, 0x4a, 0x12) : QColor(0xff, 0xea, 0x9e);
     case exec::NodeStatus::Armed:
-        return QColor(0xff, 0xdd, 0xb0);
+        return m_dark ? QColor(0x5c, 0x3f, 0x1a) : QColor(0xff, 0xdd, 0xb0);
     case exec::NodeStatus::Running:
-        return QColor(0xc9, 0xf0, 0xd0);
+        return m_dark ? QColor(0x1d, 0x4d, 0x2b) : QColor(0xc9, 0xf0, 0xd0);
     case exec::NodeStatus::Trapped:
-        return QColor(0xff, 0xc9, 0xc9);
+        return m_dark ? QColor(0x5e, 0x1f, 0x22) : QColor(0xff, 0xc9, 0xc9);
     case exec::NodeStatus::Done:
-        return QColor(0xdc, 0xe6, 0xdc);
+        return m_dark ? QColor(0x2a, 0x3a, 0x2e) : QColor(0xdc, 0xe6, 0xdc);
     case exec::NodeStatus::Skipped:
-        return QColor(0xec, 0xec, 0xec);
+        return m_dark ? QColor(0x36, 0x36, 0x36) : QColor(0xec, 0xec, 0xec);
     }
-    return QColor(0xff, 0xff, 0xff);
+    return fill(std::nullopt);
 }
 
 QColor DiagramStyle::border(std::optional<exec::NodeStatus> status) const {
@@ -120,15 +122,15 @@ QColor DiagramStyle::border(std::optional<exec::NodeStatus> status) const {
         return ink();
     switch (*status) {
     case exec::NodeStatus::Running:
-        return QColor(0x1a, 0x7f, 0x37);
+        return m_dark ? QColor(0x4c, 0xc3, 0x6a) : QColor(0x1a, 0x7f, 0x37);
     case exec::NodeStatus::Trapped:
-        return QColor(0xcf, 0x22, 0x2e);
+        return m_dark ? QColor(0xff, 0x6b, 0x6b) : QColor(0xcf, 0x22, 0x2e);
     case exec::NodeStatus::Checking:
     case exec::NodeStatus::Armed:
     case exec::NodeStatus::Delayed:
-        return QColor(0xbf, 0x87, 0x00);
+        return m_dark ? QColor(0xe8, 0xb3, 0x30) : QColor(0xbf, 0x87, 0x00);
     case exec::NodeStatus::Skipped:
-        return QColor(0xaa, 0xaa, 0xaa);
+        return m_dark ? QColor(0x80, 0x80, 0x80) : QColor(0xaa, 0xaa, 0xaa);
     default:
         return ink();
     }

@@ -62,7 +62,7 @@ void MinimapWidget::render() {
 
 void MinimapWidget::paintEvent(QPaintEvent *) {
     QPainter painter(this);
-    painter.fillRect(rect(), QColor(0xee, 0xf0, 0xf3));
+    painter.fillRect(rect(), palette().color(QPalette::AlternateBase)); // the theme's
     if (m_picture.isNull())
         return;
     painter.drawPixmap(m_sceneToMap.map(m_view->sceneRect().topLeft()), m_picture);

@@ -152,7 +152,7 @@ void NodeItem::paintCaptions(QPainter *painter) const {
         case CaptionRole::Guard: {
             const QColor ink = m_box.shape == BoxShape::Tq ? m_style.loopInk() : m_style.guardInk();
             painter->setPen(Qt::NoPen);
-            painter->setBrush(QColor(0xff, 0xfb, 0xf0));
+            painter->setBrush(m_style.guardFill());
             painter->drawRoundedRect(caption.rect, 4, 4);
             painter->setPen(ink);
             painter->drawText(caption.rect, Qt::AlignCenter, qs(caption.text));
@@ -162,7 +162,7 @@ void NodeItem::paintCaptions(QPainter *painter) const {
             const double side = caption.rect.height();
             const QRectF disc(caption.rect.center().x() - side / 2, caption.rect.top(), side, side);
             painter->setPen(QPen(m_style.choiceInk(), 1.2));
-            painter->setBrush(Qt::white);
+            painter->setBrush(m_style.discFill());
             painter->drawEllipse(disc);
             painter->setPen(m_style.choiceInk());
             painter->drawText(disc, Qt::AlignCenter, qs(caption.text));
@@ -218,7 +218,7 @@ void NodeItem::paintReact(QPainter *painter, bool detailed) const {
     const QPointF shape[5] = {QPointF(r.left() + notch, r.top()), r.topRight(), r.bottomRight(),
                               QPointF(r.left() + notch, r.bottom()),
                               QPointF(r.left(), r.center().y())};
-    painter->setBrush(m_status ? m_style.fill(m_status) : QColor(0xfd, 0xf6, 0xe3));
+    painter->setBrush(m_status ? m_style.fill(m_status) : m_style.eventFill());
     painter->setPen(QPen(m_style.border(m_status), 1.4));
     painter->drawPolygon(shape, 5);
     if (!detailed)
@@ -272,12 +272,12 @@ void NodeItem::paintConstruct(QPainter *painter, bool detailed) const {
                 QPointF(c.x(), marker.top()), QPointF(marker.right(), c.y()),
                 QPointF(c.x(), marker.bottom()), QPointF(marker.left(), c.y())};
             painter->setPen(QPen(m_style.guardInk(), 1.4));
-            painter->setBrush(QColor(0xff, 0xf1, 0xd6));
+            painter->setBrush(m_style.decisionFill());
             painter->drawPolygon(diamond, 4);
         } else {
             // The operator's choice: a disc with a question mark.
             painter->setPen(QPen(m_style.choiceInk(), 1.4));
-            painter->setBrush(QColor(0xf0, 0xe8, 0xff));
+            painter->setBrush(m_style.choiceFill());
             painter->drawEllipse(marker);
             if (detailed) {
                 painter->setFont(m_style.font(TextRole::Title));

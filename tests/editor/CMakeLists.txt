@@ -36,6 +36,8 @@ add_executable(yalta_gui_tests
     class_body_editing_test.cpp
     newcomer_from_scratch_test.cpp
     deep_nesting_test.cpp
+    dark_theme_test.cpp
+    default_layout_test.cpp
 )
 target_link_libraries(yalta_gui_tests PRIVATE
     yalta::studio_app yalta::editor Qt6::Test GTest::gtest yalta::warnings)

@@ -5,6 +5,7 @@ add_executable(yalta_simulation_tests
     simulation_fixture.h
     simulation_view_test.cpp
     chart_export_test.cpp
+    chart_theme_test.cpp
 )
 target_link_libraries(yalta_simulation_tests PRIVATE
     yalta::studio_app yalta::simulation Qt6::Test GTest::gtest yalta::warnings)
