@@ -80,6 +80,9 @@ ClassLibraryDock::ClassLibraryDock(PlanDocument *document, QWidget *parent)
     layout->addLayout(buttons);
 
     auto *form = new QFormLayout;
+    // Each label above its field: in the narrow left column a field beside its label
+    // showed a dozen characters of its clause (issue 18); under it, the column's width.
+    form->setRowWrapPolicy(QFormLayout::WrapAllRows);
     m_kind->setObjectName(QStringLiteral("classKindCombo"));
     m_kind->setToolTip(tr("The class's kind: atomic, continuous or composite"));
     for (lang::ClassKind kind : kKinds)

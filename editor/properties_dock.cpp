@@ -118,6 +118,10 @@ void PropertiesDock::rebuild() {
     m_form = new QWidget(this);
     auto *outer = new QVBoxLayout(m_form);
     auto *form = new QFormLayout;
+    // A row too wide for the dock puts its field under its label rather than widening the
+    // right column (issue 18: at 1280x720 the plan's form made it 360 px wide and left the
+    // diagram 160).
+    form->setRowWrapPolicy(QFormLayout::WrapLongRows);
     outer->addLayout(form);
     outer->addStretch();
     setWidget(m_form);
@@ -132,10 +136,12 @@ void PropertiesDock::rebuild() {
         // The plan itself, when nothing of its diagram is selected (its root draws nothing).
         const bool plan = selected.empty() && commands::scopeOf(m_scene->rootId()).empty()
                           && m_document->program().plan;
-        form->addRow(
+        auto *hint =
             new QLabel(plan ? tr("The plan; select a node of the diagram for its properties.")
                        : selected.empty() ? tr("Select a node of the diagram.")
-                                          : tr("%1 nodes selected.").arg(selected.size())));
+                                          : tr("%1 nodes selected.").arg(selected.size()));
+        hint->setWordWrap(true); // a sentence must not set the right column's width
+        form->addRow(hint);
         if (plan)
             addPlanRows(form);
         return;
@@ -458,6 +464,9 @@ void PropertiesDock::addPlanRows(QFormLayout *form) {
                                         std::move(*value)});
         propose(name, changed);
     });
+    // Short names and defaults: the two fields may be narrow.
+    for (QLineEdit *edit : {newName, newValue})
+        edit->setMinimumWidth(6 * edit->fontMetrics().averageCharWidth());
     for (QWidget *w : {static_cast<QWidget *>(newName), static_cast<QWidget *>(newValue),
                        static_cast<QWidget *>(add)})
         layout->addWidget(w);

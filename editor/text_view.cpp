@@ -207,7 +207,8 @@ QString TextView::diagnosticsOnLine(int line) const {
 QSize TextView::sizeHint() const {
     const QSize base = QPlainTextEdit::sizeHint();
     const int documentMargin = static_cast<int>(std::ceil(document()->documentMargin()));
-    const int width = kColumns * fontMetrics().averageCharWidth() + 2 * documentMargin
+    // A column more than asked: the frame and the cursor take a few pixels of their own.
+    const int width = (kColumns + 1) * fontMetrics().averageCharWidth() + 2 * documentMargin
                       + marginWidth() + 2 * frameWidth() + verticalScrollBar()->sizeHint().width();
     return {std::max(base.width(), width), base.height()};
 }

@@ -68,9 +68,12 @@ RunMode::RunMode(std::unique_ptr<RunSession> session,
     window->addDockWidget(Qt::BottomDockWidgetArea, m_kbView);
     window->tabifyDockWidget(m_traceDock, m_kbView);
     window->tabifyDockWidget(m_alarmDock, m_breakpointTool->dock());
-    m_alarmDock->raise();
+    m_alarmDock->raise(); // after the last tab: the alarms in front, not the breakpoints
     window->resizeDocks({m_operatorDock}, {320}, Qt::Horizontal);
     window->resizeDocks({m_operatorDock, m_worldView}, {480, 360}, Qt::Vertical);
+    // The bottom tabs as low as in Edit mode, whatever height a simulation left them: the
+    // diagram keeps the room (issue 18, a 1280x720 screen).
+    window->resizeDocks({m_alarmDock}, {170}, Qt::Vertical);
     m_overlay->showAll();
     connect(m_alarmDock, &AlarmDock::nodeActivated, this, &RunMode::showNode);
     connect(m_breakpointTool->dock(), &BreakpointDock::nodeActivated, this, &RunMode::showNode);

@@ -17,10 +17,12 @@
 #include <QGraphicsView>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QLayout>
 #include <QLineEdit>
 #include <QListWidget>
 #include <QMainWindow>
 #include <QMessageBox>
+#include <QScrollBar>
 #include <QSpinBox>
 #include <QSplitter>
 #include <QTimer>
@@ -118,18 +120,21 @@ SimulationDock::SimulationDock(editor::PlanDocument *document,
     connect(this, &QDockWidget::visibilityChanged, this, [this](bool visible) {
         if (visible)
             QTimer::singleShot(0, this, [this] { showRows(); });
+        else
+            m_view->setMinimumHeight(0);
     });
 }
 
+// The chart's least height while the view is in front: the main window makes the room
+// (resizeDocks() alone gave a few pixels where the dock areas met). Behind another tab the
+// least height goes, so that the Diagnostics tab does not keep it.
 void SimulationDock::showRows(int rows) {
-    auto *window = qobject_cast<QMainWindow *>(parentWidget());
-    if (!window || isFloating() || !isVisible())
-        return;
     const int wanted =
         static_cast<int>(std::ceil(ChartScene::kAxisHeight + rows * ChartScene::kRowHeight));
-    const int shortfall = wanted - m_view->viewport()->height();
-    if (shortfall > 0)
-        window->resizeDocks({this}, {height() + shortfall}, Qt::Vertical);
+    // The frame, and the time scroll bar under the rows.
+    const int chrome =
+        2 * m_view->frameWidth() + m_view->horizontalScrollBar()->sizeHint().height();
+    m_view->setMinimumHeight(rows > 0 && isVisible() ? wanted + chrome : 0);
 }
 
 SimulationDock::~SimulationDock() = default;
@@ -281,6 +286,7 @@ void SimulationDock::jobFinished() {
     m_summary = outcomeSummary(done);
     showStatus(m_summary, !good);
     m_exportAction->setEnabled(true);
+    showRows(); // the result in sight, whatever the dock's height was when it came forward
     emit finished();
 }
 

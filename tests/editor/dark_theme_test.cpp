@@ -12,6 +12,7 @@
 
 #include <QAction>
 #include <QApplication>
+#include <QCoreApplication>
 #include <QFile>
 #include <QImage>
 #include <QListWidget>
@@ -49,11 +50,13 @@ protected:
         auto *theme = m_window.findChild<QAction *>(QString::fromLatin1(action));
         ASSERT_NE(theme, nullptr) << action;
         theme->trigger();
+        // The application palette reaches the widgets and scenes through posted events.
+        QCoreApplication::processEvents();
     }
     DiagramScene *scene() const { return m_window.diagramPane()->scene(); }
     NodeItem *firstAction() const {
         for (NodeItem *item : scene()->nodeItems())
-            if (item->box().shape == BoxShape::Atomic)
+            if (item->box().shape == BoxShape::Atomic || item->box().shape == BoxShape::Composite)
                 return item;
         return nullptr;
     }
@@ -68,7 +71,7 @@ protected:
         return image.pixelColor(image.width() - 12, image.height() / 2 + 6);
     }
 
-    MainWindow m_window;
+    studio::MainWindow m_window;
 };
 
 TEST_F(DarkThemeTest, theDiagramCanvasAndItsBoxesTurnDarkAndBackToLight) {

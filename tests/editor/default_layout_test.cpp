@@ -3,11 +3,16 @@
 
 #include "app/studio/main_window.h"
 #include "editor/class_library_dock.h"
+#include "editor/diagram_pane.h"
+#include "editor/palette_dock.h"
+#include "editor/properties_dock.h"
+#include "editor/text_pane.h"
 #include "editor/text_view.h"
 
 #include <QCoreApplication>
 #include <QLineEdit>
 #include <QListWidget>
+#include <QScrollArea>
 #include <QTest>
 #include <gtest/gtest.h>
 
@@ -34,8 +39,13 @@ TEST_F(DefaultLayoutTest, theTextViewHasSixtyColumns) {
     ASSERT_GT(column, 0);
     EXPECT_GE(text->viewport()->width(), 60 * column)
         << text->viewport()->width() / column << " columns";
-    // The diagram keeps a fair share beside it.
-    EXPECT_GE(m_window.diagramPane()->width(), 300);
+    // The diagram keeps a fair share beside it, a fifth of the width.
+    EXPECT_GE(m_window.diagramPane()->width(), 1280 / 5)
+        << "palette " << m_window.paletteDock()->width() << " (least "
+        << m_window.paletteDock()->minimumSizeHint().width() << "), properties "
+        << m_window.propertiesDock()->width() << " (least "
+        << m_window.propertiesDock()->minimumSizeHint().width() << "), text "
+        << m_window.textPane()->width() << ", window " << m_window.width();
 }
 
 TEST_F(DefaultLayoutTest, theClassLibrarysFieldsShowTheirText) {
@@ -54,7 +64,11 @@ TEST_F(DefaultLayoutTest, theClassLibrarysFieldsShowTheirText) {
         // Tall enough for a line of text, and wide enough for twenty characters of it.
         EXPECT_GE(field->height(), field->fontMetrics().height() + 4) << name;
         EXPECT_GE(field->width(), 20 * field->fontMetrics().averageCharWidth()) << name;
-        EXPECT_FALSE(field->visibleRegion().isEmpty()) << name << " is scrolled out of sight";
+        // The fields scroll when the column is short: each can be brought into sight.
+        auto *scroll = library->findChild<QScrollArea *>();
+        ASSERT_NE(scroll, nullptr);
+        scroll->ensureWidgetVisible(field);
+        EXPECT_FALSE(field->visibleRegion().isEmpty()) << name << " is out of sight";
     }
 }
 

@@ -8,6 +8,7 @@
 #include "monitor/trace_dock.h"
 #include "tests/monitor/run_fixture.h"
 
+#include <QCoreApplication>
 #include <QImage>
 #include <QLabel>
 #include <QLineEdit>
@@ -186,6 +187,7 @@ TEST_F(KbViewTest, anEditIsSeenByTheRulesAtOnce) {
 TEST_F(KbViewTest, inTheDarkThemeTheTreeAndTheTraceAreDark) {
     start(kFetch, armWorld());
     m_window->themeChooser()->setTheme(editor::ThemeChooser::Theme::Dark);
+    QCoreApplication::processEvents(); // the palette reaches the widgets through posted events
     for (QAbstractScrollArea *table : std::initializer_list<QAbstractScrollArea *>{
              view()->tree(), run()->traceDock()->table()}) {
         EXPECT_LT(table->palette().color(QPalette::Base).lightness(), 80);
@@ -194,6 +196,7 @@ TEST_F(KbViewTest, inTheDarkThemeTheTreeAndTheTraceAreDark) {
         EXPECT_LT(corner.lightness(), 80) << corner.name().toStdString();
     }
     m_window->themeChooser()->setTheme(editor::ThemeChooser::Theme::System);
+    QCoreApplication::processEvents();
     EXPECT_GT(view()->tree()->palette().color(QPalette::Base).lightness(), 200);
 }
 

@@ -2,6 +2,8 @@
 // paper (item 11); its row labels stay when zooming in time, and the default layout of a
 // 1280x720 screen shows eight of its rows (item 12).
 
+#include "editor/class_library_dock.h"
+#include "editor/properties_dock.h"
 #include "editor/theme_chooser.h"
 #include "simulation/chart_view.h"
 #include "simulation_fixture.h"
@@ -41,6 +43,7 @@ TEST_F(ChartThemeTest, inTheDarkThemeTheChartIsDarkAndItsExportLight) {
     simulate(false);
     ASSERT_GT(chart()->backgroundBrush().color().lightness(), 200);
     theme()->setTheme(editor::ThemeChooser::Theme::Dark);
+    QCoreApplication::processEvents(); // the palette reaches the scenes through posted events
     EXPECT_TRUE(chart()->dark());
     EXPECT_LT(chart()->backgroundBrush().color().lightness(), 80);
     ASSERT_FALSE(labels().empty());
@@ -109,7 +112,12 @@ TEST_F(ChartThemeTest, theDefaultLayoutOfA1280By720ScreenShowsEightRowsOfTheChar
     ChartView *view = dock()->chartView();
     ASSERT_GE(chart()->rows().size(), 8u);
     // Eight rows of 22 px under the 28 px time axis.
-    EXPECT_GE(view->viewport()->height(), 28 + 8 * 22) << "viewport " << view->viewport()->height();
+    EXPECT_GE(view->viewport()->height(), ChartScene::kAxisHeight + 8 * ChartScene::kRowHeight)
+        << "viewport " << view->viewport()->height() << ", dock " << dock()->height() << ", window "
+        << m_window->height() << ", central's least "
+        << m_window->centralWidget()->minimumSizeHint().height() << ", properties' least "
+        << m_window->propertiesDock()->minimumSizeHint().height() << ", class library's least "
+        << m_window->classLibraryDock()->minimumSizeHint().height();
 }
 
 } // namespace yalta::simulation::test
