@@ -68,7 +68,7 @@ RunMode::RunMode(std::unique_ptr<RunSession> session,
     window->addDockWidget(Qt::BottomDockWidgetArea, m_kbView);
     window->tabifyDockWidget(m_traceDock, m_kbView);
     window->tabifyDockWidget(m_alarmDock, m_breakpointTool->dock());
-    m_alarmDock->raise(); // after the last tab: the alarms in front, not the breakpoints
+    m_alarmDock->raise();
     window->resizeDocks({m_operatorDock}, {320}, Qt::Horizontal);
     window->resizeDocks({m_operatorDock, m_worldView}, {480, 360}, Qt::Vertical);
     // The bottom tabs as low as in Edit mode, whatever height a simulation left them: the

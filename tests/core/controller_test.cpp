@@ -333,10 +333,12 @@ TEST(Controller, anOperatorInputQueuedAfterTheClockAdvancedReactsAtThatTime) {
         return go;
     }());
     EXPECT_EQ(controller.nextTime(), std::optional<double>(12.0));
+    // Something is due now: the clock does not move on without its reaction.
+    EXPECT_EQ(controller.advanceClockTo(13.0), 12.0);
     ASSERT_EQ(controller.advance(), control::Controller::Advance::Reacted);
     EXPECT_EQ(controller.lastReactionTime(), 12.0);
-    // Something is due now: the clock does not move without a reaction.
-    EXPECT_EQ(controller.advanceClockTo(13.0), 12.0);
+    // Then the wait for the bell goes on.
+    EXPECT_EQ(controller.advanceClockTo(13.0), 13.0);
 
     std::vector<json> lines;
     std::istringstream text(out.str());

@@ -160,8 +160,10 @@ TEST_F(OperatorDesk, theClockRunsOnWhileTheRunWaitsForAScheduledInput) {
     QSignalSpy moved(session(), &RunSession::clockMoved);
     session()->play();
     ASSERT_TRUE(moved.wait(5000));
-    // No reaction yet: the controller is still at its last one; the clock has moved.
-    EXPECT_EQ(session()->controller().time(), 0.0);
+    // No reaction yet: the last one is still at 0; the clock has moved, and the
+    // controller's with it (issue 18 item 4: an operator input now reacts at that time).
+    EXPECT_EQ(session()->controller().lastReactionTime(), 0.0);
+    EXPECT_NEAR(session()->controller().time(), session()->clock(), 1e-6);
     EXPECT_GT(session()->clock(), 0.0);
     EXPECT_LT(session()->clock(), 20.0);
     EXPECT_TRUE(stateText().startsWith(QStringLiteral("  t = ")));
