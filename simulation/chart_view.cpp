@@ -27,6 +27,9 @@ ChartView::ChartView(ChartScene *scene, QWidget *parent)
 }
 
 void ChartView::freezeLabels() {
+    // The scene being destroyed detaches the view first, which changes the scroll range.
+    if (scene() != m_scene)
+        return;
     m_scene->setLabelOffset(mapToScene(0, 0).x());
 }
 

@@ -137,7 +137,10 @@ void SimulationDock::showRows(int rows) {
     m_view->setMinimumHeight(rows > 0 && isVisible() ? wanted + chrome : 0);
 }
 
-SimulationDock::~SimulationDock() = default;
+SimulationDock::~SimulationDock() {
+    // A dock may be hidden on its way out, its chart view gone: no showRows() then.
+    disconnect(this, &QDockWidget::visibilityChanged, this, nullptr);
+}
 
 QWidget *SimulationDock::createControls() {
     // Two rows, the inputs and the commands: in one the dock was 1,290 px wide at least,

@@ -83,8 +83,9 @@ TEST_F(WorldViewTest, afterTheConnectorAssemblyTheArmsAreDrawnAtTheMeetingPlace)
 TEST_F(WorldViewTest, theLabelsStayInsideTheirViewAndOffTheMarks) {
     startFile(QStringLiteral(YALTA_SOURCE_DIR "/plans/connecteurs.yalta"));
     for (bool end : {false, true}) {
-        if (end)
+        if (end) {
             ASSERT_TRUE(session()->runToEnd());
+        }
         for (const QSize size : {QSize(600, 300), QSize(320, 200), QSize(300, 600)}) {
             canvas()->resize(size);
             canvas()->layoutViews();
