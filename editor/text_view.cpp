@@ -11,6 +11,7 @@
 #include <QTextBlock>
 #include <QToolTip>
 #include <algorithm>
+#include <cmath>
 
 namespace yalta::editor {
 
@@ -236,6 +237,15 @@ QString TextView::diagnosticsOnLine(int line) const {
     const std::map<int, LineMarks> marks = marksByLine();
     const auto found = marks.find(line);
     return found == marks.end() ? QString() : found->second.messages.join(QLatin1Char('\n'));
+}
+
+QSize TextView::sizeHint() const {
+    const QSize base = QPlainTextEdit::sizeHint();
+    const int documentMargin = static_cast<int>(std::ceil(document()->documentMargin()));
+    // A column more than asked: the frame and the cursor take a few pixels of their own.
+    const int width = (kColumns + 1) * fontMetrics().averageCharWidth() + 2 * documentMargin
+                      + marginWidth() + 2 * frameWidth() + verticalScrollBar()->sizeHint().width();
+    return {std::max(base.width(), width), base.height()};
 }
 
 // A marker's column as wide as a line is high, then the digits of the last line's number,

@@ -71,6 +71,9 @@ RunMode::RunMode(std::unique_ptr<RunSession> session,
     m_alarmDock->raise();
     window->resizeDocks({m_operatorDock}, {320}, Qt::Horizontal);
     window->resizeDocks({m_operatorDock, m_worldView}, {480, 360}, Qt::Vertical);
+    // The bottom tabs as low as in Edit mode, whatever height a simulation left them: the
+    // diagram keeps the room (issue 18, a 1280x720 screen).
+    window->resizeDocks({m_alarmDock}, {170}, Qt::Vertical);
     m_overlay->showAll();
     connect(m_alarmDock, &AlarmDock::nodeActivated, this, &RunMode::showNode);
     connect(m_breakpointTool->dock(), &BreakpointDock::nodeActivated, this, &RunMode::showNode);

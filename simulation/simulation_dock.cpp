@@ -17,13 +17,18 @@
 #include <QGraphicsView>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QLayout>
 #include <QLineEdit>
 #include <QListWidget>
+#include <QMainWindow>
 #include <QMessageBox>
+#include <QScrollBar>
 #include <QSpinBox>
 #include <QSplitter>
+#include <QTimer>
 #include <QToolButton>
 #include <QVBoxLayout>
+#include <cmath>
 
 namespace yalta::simulation {
 
@@ -111,9 +116,31 @@ SimulationDock::SimulationDock(editor::PlanDocument *document,
             showStatus(m_summary + tr(" — the plan has changed since"), false);
     });
     showStatus(tr("Run simulates the plan once; Explore searches for a good execution."), false);
+    // Once the raised tab is laid out: its height is known then.
+    connect(this, &QDockWidget::visibilityChanged, this, [this](bool visible) {
+        if (visible)
+            QTimer::singleShot(0, this, [this] { showRows(); });
+        else
+            m_view->setMinimumHeight(0);
+    });
 }
 
-SimulationDock::~SimulationDock() = default;
+// The chart's least height while the view is in front: the main window makes the room
+// (resizeDocks() alone gave a few pixels where the dock areas met). Behind another tab the
+// least height goes, so that the Diagnostics tab does not keep it.
+void SimulationDock::showRows(int rows) {
+    const int wanted =
+        static_cast<int>(std::ceil(ChartScene::kAxisHeight + rows * ChartScene::kRowHeight));
+    // The frame, and the time scroll bar under the rows.
+    const int chrome =
+        2 * m_view->frameWidth() + m_view->horizontalScrollBar()->sizeHint().height();
+    m_view->setMinimumHeight(rows > 0 && isVisible() ? wanted + chrome : 0);
+}
+
+SimulationDock::~SimulationDock() {
+    // A dock may be hidden on its way out, its chart view gone: no showRows() then.
+    disconnect(this, &QDockWidget::visibilityChanged, this, nullptr);
+}
 
 QWidget *SimulationDock::createControls() {
     // Two rows, the inputs and the commands: in one the dock was 1,290 px wide at least,
@@ -262,6 +289,7 @@ void SimulationDock::jobFinished() {
     m_summary = outcomeSummary(done);
     showStatus(m_summary, !good);
     m_exportAction->setEnabled(true);
+    showRows(); // the result in sight, whatever the dock's height was when it came forward
     emit finished();
 }
 

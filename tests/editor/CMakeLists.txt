@@ -36,6 +36,8 @@ add_executable(yalta_gui_tests
     class_body_editing_test.cpp
     newcomer_from_scratch_test.cpp
     deep_nesting_test.cpp
+    dark_theme_test.cpp
+    default_layout_test.cpp
 )
 # Tests name their shared fixtures and the studio by path from the repository root.
 target_include_directories(yalta_gui_tests PRIVATE ${PROJECT_SOURCE_DIR})

@@ -17,6 +17,8 @@ add_executable(yalta_monitor_tests
     breakpoint_test.cpp
     diagram_controls_test.cpp
     operator_desk_test.cpp
+    run_clock_test.cpp
+    readable_numbers_test.cpp
 )
 # Tests name their shared fixtures and the studio by path from the repository root.
 target_include_directories(yalta_monitor_tests PRIVATE ${PROJECT_SOURCE_DIR})

@@ -5,6 +5,7 @@ add_executable(yalta_simulation_tests
     simulation_fixture.h
     simulation_view_test.cpp
     chart_export_test.cpp
+    chart_theme_test.cpp
 )
 # Tests name their shared fixtures and the studio by path from the repository root.
 target_include_directories(yalta_simulation_tests PRIVATE ${PROJECT_SOURCE_DIR})
