@@ -25,6 +25,11 @@ add_library(yalta_cli STATIC
 add_library(yalta::cli ALIAS yalta_cli)
 target_include_directories(yalta_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(yalta_cli PUBLIC yalta::core yalta::help PRIVATE yalta::warnings)
+# --robot needs Qt WebSockets: a core-only build has no robot link, and says so (exit 2).
+if(TARGET yalta::robot)
+    target_link_libraries(yalta_cli PUBLIC yalta::robot)
+    target_compile_definitions(yalta_cli PRIVATE YALTA_WITH_ROBOT=1)
+endif()
 
 add_executable(yalta cli/main.cpp)
 target_link_libraries(yalta PRIVATE yalta::cli yalta::warnings)

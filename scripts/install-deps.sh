@@ -5,7 +5,7 @@ set -euo pipefail
 
 packages=(
     build-essential cmake ninja-build git
-    qt6-base-dev qt6-svg-dev libgl1-mesa-dev
+    qt6-base-dev qt6-svg-dev qt6-websockets-dev libgl1-mesa-dev
     libeigen3-dev nlohmann-json3-dev
     libgtest-dev libgmock-dev libbenchmark-dev
     clang libclang-rt-14-dev

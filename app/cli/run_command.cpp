@@ -12,6 +12,10 @@
 #include "lang/printer.h"
 #include "util/files.h"
 
+#ifdef YALTA_WITH_ROBOT
+#include "robot/robot_run.h"
+#endif
+
 #include <fstream>
 #include <optional>
 #include <ostream>
@@ -26,6 +30,8 @@ struct RunOptions {
     std::optional<std::string> trace;
     std::optional<std::string> checkpoint;
     std::optional<std::string> world;
+    std::optional<std::string> robot;  // ws://HOST:9090
+    std::optional<std::string> bridge; // B.bridge.json
     bool noWorld = false;
     control::RunLimits limits;
 };
@@ -59,6 +65,12 @@ int runCommand(const std::vector<std::string> &args, std::ostream &out, std::ost
              : arg == "--trace"      ? options.trace
              : arg == "--checkpoint" ? options.checkpoint
                                      : options.world) = v;
+        } else if (arg == "--robot" || arg == "--bridge") {
+            if (!value(v))
+                return usage(
+                    err,
+                    arg + (arg == "--robot" ? " needs a URL (ws://HOST:9090)" : " needs a file"));
+            (arg == "--robot" ? options.robot : options.bridge) = v;
         } else if (arg == "--stop-at-step") {
             long long step = 0;
             if (!value(v) || !parseNumber(v, step) || step < 0)
@@ -87,6 +99,27 @@ int runCommand(const std::vector<std::string> &args, std::ostream &out, std::ost
         return usage(err, "--stop-at-step needs --checkpoint C.yalta (where to write the run)");
     if (options.noWorld && options.world)
         return usage(err, "--world and --no-world exclude each other");
+    if (options.robot.has_value() != options.bridge.has_value())
+        return usage(err, "--robot and --bridge go together");
+    if (options.robot && (options.noWorld || options.checkpoint))
+        return usage(err, std::string(options.noWorld ? "--no-world" : "--checkpoint")
+                              + " cannot go with --robot");
+#ifdef YALTA_WITH_ROBOT
+    std::optional<robot::BridgeFile> bridge;
+    if (options.bridge) {
+        // Checked whole before anything runs (docs/bridge.md).
+        Result<robot::BridgeFile> read = robot::readBridgeFile(*options.bridge);
+        if (!read) {
+            err << read.error() << "\n";
+            return kExitErrors;
+        }
+        bridge = std::move(read).value();
+    }
+#else
+    if (options.robot)
+        return usage(err, "--robot needs Qt WebSockets: this yalta was built with "
+                          "-DYALTA_CORE_ONLY=ON (docs/decisions.md)");
+#endif
 
     Result<std::string> text = readFile(options.file);
     if (!text) {
@@ -125,6 +158,24 @@ int runCommand(const std::vector<std::string> &args, std::ostream &out, std::ost
     control::TraceWriter trace(options.trace ? static_cast<std::ostream &>(traceFile) : out);
     control::ScriptedEnvironment environment(std::move(script));
     auto program = std::make_shared<lang::Program>(std::move(analysis.program));
+#ifdef YALTA_WITH_ROBOT
+    if (bridge) {
+        if (program->isCheckpoint())
+            return usage(err, "a checkpoint cannot run with --robot");
+        robot::RobotRunResult onRobot =
+            robot::runOnRobot(program, std::move(*world), *bridge, *options.robot,
+                              options.script ? &environment : nullptr, options.limits, trace);
+        if (!onRobot.linkError.empty()) {
+            err << "yalta: " << onRobot.linkError << "\n";
+            return kExitErrors;
+        }
+        if (onRobot.run.outcome == control::Outcome::ScriptError) {
+            printLocated(err, options.script.value_or("script"), onRobot.run.error);
+            return kExitErrors;
+        }
+        return onRobot.run.outcome == control::Outcome::Completed ? kExitOk : kExitNotCompleted;
+    }
+#endif
     control::RunResult result =
         world ? control::runEmbedded(program, std::move(*world),
                                      options.script ? &environment : nullptr, options.limits, trace,

@@ -51,7 +51,8 @@ CommandHelp runCommand() {
         "run",
         {"FILE [--world W.json | --no-world] [--script S]",
          "FILE ... [--trace T.jsonl] [--max-steps N] [--max-time SECONDS]",
-         "FILE ... [--checkpoint C.yalta [--stop-at-step N]]"},
+         "FILE ... [--checkpoint C.yalta [--stop-at-step N]]",
+         "FILE ... --robot ws://HOST:9090 --bridge B.bridge.json"},
         "execute a plan; the JSONL trace on stdout",
         "Executes the plan on a simulated clock, as fast as possible, and writes its JSON Lines "
         "trace, one JSON object a line, written as the run goes (a run that stops keeps its "
@@ -62,7 +63,11 @@ CommandHelp runCommand() {
         "A checkpoint (--checkpoint) is itself a plan file: yalta run C.yalta [--world "
         "C.world.json], with the same --script, continues the run where it stopped. Without a "
         "script, an alternative or an event that nothing answers leaves the plan stalled: exit "
-        "3, and the trace's last line says what it waits for.",
+        "3, and the trace's last line says what it waits for.\n\n"
+        "With --robot and --bridge, the plan runs on a ROS 2 robot through rosbridge v2 on robot "
+        "(wall-clock) time: the bridge file maps each primitive to an action or a service and "
+        "the KB's attributes to topics (docs/bridge.md); a malformed bridge file is an error "
+        "and nothing runs.",
         {{"--world", "W.json", "the initial knowledge base and world (default: the embedded one)"},
          {"--no-world", "", "no embedded environment: only the script answers (excludes --world)"},
          {"--script", "S",
@@ -79,6 +84,10 @@ CommandHelp runCommand() {
           "C.world.json"},
          {"--stop-at-step", "N",
           "with --checkpoint: write it after reaction N, and end the run there as limit"},
+         {"--robot", "URL",
+          "run on the robot behind the rosbridge server at URL (ws://HOST:9090), with --bridge"},
+         {"--bridge", "B.bridge.json",
+          "the bridge file mapping the plan's primitives and KB attributes onto the robot"},
          kHelpOption}};
 }
 

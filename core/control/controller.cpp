@@ -1,5 +1,6 @@
 #include "control/controller.h"
 
+#include "control/world_robot.h"
 #include "kb/action_instance.h"
 #include "world/primitive_call.h"
 
@@ -31,9 +32,33 @@ Controller::Controller(std::shared_ptr<lang::Program> program,
                        ScriptedEnvironment *script,
                        ControllerObserver &observer,
                        Options options)
+    : Controller(std::move(program),
+                 kb,
+                 std::make_unique<WorldRobot>(world),
+                 nullptr,
+                 script,
+                 observer,
+                 options) {}
+
+Controller::Controller(std::shared_ptr<lang::Program> program,
+                       kb::KnowledgeBase &kb,
+                       Robot &robot,
+                       ScriptedEnvironment *script,
+                       ControllerObserver &observer,
+                       Options options)
+    : Controller(std::move(program), kb, nullptr, &robot, script, observer, options) {}
+
+Controller::Controller(std::shared_ptr<lang::Program> program,
+                       kb::KnowledgeBase &kb,
+                       std::unique_ptr<Robot> owned,
+                       Robot *robot,
+                       ScriptedEnvironment *script,
+                       ControllerObserver &observer,
+                       Options options)
     : m_program(program)
     , m_kb(kb)
-    , m_world(world)
+    , m_ownedRobot(std::move(owned))
+    , m_robot(robot ? *robot : *m_ownedRobot)
     , m_script(script)
     , m_observer(observer)
     , m_options(options)
@@ -72,7 +97,7 @@ bool Controller::robotBusy() const {
     // makes the clock tick on (a plan that waits only on them waits for the operator).
     for (const auto &[action, running] : m_running)
         if (running.onRobot && !running.halted && running.cls->kind != lang::ClassKind::Continuous
-            && m_world.isRunning(action))
+            && m_robot.isRunning(action))
             return true;
     return false;
 }
@@ -106,16 +131,46 @@ std::optional<double> Controller::nextTime() const {
     return next;
 }
 
+bool Controller::followRobot(Advance &advanced) {
+    std::optional<double> clock = m_robot.clock();
+    if (!clock)
+        return false;
+    // The controller's clock follows the robot's, never backwards.
+    double now = std::max(onClock(*clock), m_time);
+    if (!m_robot.pending()) {
+        std::optional<double> next = nextTime();
+        if (next && *next > m_time && *next > now) {
+            advanced = Advance::Waited; // not yet: the driver waits for the robot's clock
+            return true;
+        }
+        return false;
+    }
+    m_time = now;
+    m_kb.setTime(m_time);
+    handle(m_robot.poll());
+    handle(m_inference.tick());
+    reportFirings();
+    checkTiming();
+    advanced = Advance::Waited;
+    return true;
+}
+
 Controller::Advance Controller::advance() {
+    Advance followed = Advance::Waited;
+    if (followRobot(followed))
+        return followed;
     std::optional<double> next = nextTime();
     if (!next)
         return Advance::Idle;
     if (*next > m_time) {
-        // Nothing to react to now: the world and the rules move on to the next moment.
-        double dt = *next - m_time;
-        m_time = *next;
+        // Nothing to react to now: the world and the rules move on to the next moment
+        // (with a real robot, to the robot's time, which has passed it).
+        std::optional<double> clock = m_robot.clock();
+        double to = clock ? std::max(onClock(*clock), *next) : *next;
+        double dt = to - m_time;
+        m_time = to;
         m_kb.setTime(m_time);
-        handle(m_world.tick(dt));
+        handle(m_robot.tick(dt));
         handle(m_inference.tick());
         reportFirings();
         checkTiming();
@@ -254,7 +309,7 @@ void Controller::answerAction(const Signal &output, PlanRun &run) {
         }
     } else if (word == "end") {
         // A continuous action stopped by the end of its par (Par 6) or of the plan.
-        m_world.cancel(path);
+        m_robot.cancel(path);
         m_observer.robot(m_time, path, "cancel", "");
         m_inference.deactivate(path);
         m_running.erase(path);
@@ -272,8 +327,8 @@ void Controller::answerAction(const Signal &output, PlanRun &run) {
         if (!running.onRobot)
             return;
         running.halted = false;
-        if (m_world.isRunning(path)) {
-            m_world.back(path);
+        if (m_robot.isRunning(path)) {
+            m_robot.back(path);
             m_observer.robot(m_time, path, "back", "");
         } else {
             startOnRobot(path); // its primitive failed and was dropped: it starts again
@@ -302,7 +357,7 @@ void Controller::start(const std::string &action,
                        PlanRun &run) {
     auto already = m_running.find(action);
     if (cls.kind == lang::ClassKind::Continuous && already != m_running.end()
-        && already->second.onRobot && m_world.isRunning(action))
+        && already->second.onRobot && m_robot.isRunning(action))
         return; // launched again by a loop while it still runs: one motion (γ is a set)
     // Redone after a stop (semantics.md §10): the robot treats the halted action as not
     // running, so the motion it left behind is dropped and the action starts afresh.
@@ -348,15 +403,15 @@ void Controller::startOnRobot(const std::string &action) {
     }
     running.onRobot = true;
     m_observer.robot(m_time, action, "start", call.value().primitive);
-    handle(m_world.start(call.value()));
+    handle(m_robot.start(call.value()));
 }
 
 void Controller::halt(const std::string &action, const std::string &why) {
     auto it = m_running.find(action);
-    if (it == m_running.end() || it->second.halted || !m_world.isRunning(action))
+    if (it == m_running.end() || it->second.halted || !m_robot.isRunning(action))
         return;
     it->second.halted = true;
-    m_world.stop(action); // at once: the motion must not go on
+    m_robot.stop(action); // at once: the motion must not go on
     m_observer.robot(m_time, action, "stop", why);
 }
 
@@ -372,9 +427,9 @@ void Controller::stopped(const std::string &action) {
 
 void Controller::dropHaltedMotion(const std::string &action, const std::string &why) {
     auto it = m_running.find(action);
-    if (it == m_running.end() || !it->second.halted || !m_world.isRunning(action))
+    if (it == m_running.end() || !it->second.halted || !m_robot.isRunning(action))
         return;
-    m_world.cancel(action);
+    m_robot.cancel(action);
     m_observer.robot(m_time, action, "cancel", why);
 }
 
@@ -391,6 +446,15 @@ void Controller::handle(const std::vector<world::WorldEvent> &events) {
             break;
         case world::WorldEventKind::Fault:
             m_observer.robot(m_time, e.action, "fault", e.reason);
+            break;
+        case world::WorldEventKind::Feedback:
+            m_observer.robot(m_time, e.action, "feedback", e.reason);
+            break;
+        case world::WorldEventKind::Alarm:
+            m_observer.alarm(m_time, e.action, "robot", e.reason);
+            break;
+        case world::WorldEventKind::Link:
+            m_observer.robot(m_time, e.action, "link", e.reason);
             break;
         }
     }

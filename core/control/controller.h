@@ -2,6 +2,7 @@
 
 #include "control/action_classes.h"
 #include "control/controller_observer.h"
+#include "control/robot.h"
 #include "control/scripted_environment.h"
 #include "exec/interpreter.h"
 #include "kb/inference_engine.h"
@@ -35,6 +36,14 @@ public:
     Controller(std::shared_ptr<lang::Program> program,
                kb::KnowledgeBase &kb,
                world::World &world,
+               ScriptedEnvironment *script,
+               ControllerObserver &observer,
+               Options options);
+    // The same over any robot behind the seam (control/robot.h), a real one included; the
+    // robot must outlive the controller.
+    Controller(std::shared_ptr<lang::Program> program,
+               kb::KnowledgeBase &kb,
+               Robot &robot,
                ScriptedEnvironment *script,
                ControllerObserver &observer,
                Options options);
@@ -117,6 +126,15 @@ public:
     void changed(const kb::Change &change) override;
 
 private:
+    // Both public constructors: `owned` is the simulated world's adapter, or none.
+    Controller(std::shared_ptr<lang::Program> program,
+               kb::KnowledgeBase &kb,
+               std::unique_ptr<Robot> owned,
+               Robot *robot,
+               ScriptedEnvironment *script,
+               ControllerObserver &observer,
+               Options options);
+
     // One plan the controller runs: the main one, or a backup plan launched by a rule.
     struct PlanRun {
         std::string backup; // "" for the main plan, else the composite instance it runs
@@ -173,10 +191,14 @@ private:
         const; // gives the run the interpreter observer, prefixed for a backup
     lang::Mode modeOf(const lang::ClassDecl &cls, const exec::Params &params) const;
     bool robotBusy() const;
+    // A real robot's clock and what arrived from it (control/robot.h); false when there
+    // is nothing to do at the robot's time (advance() then follows the schedule).
+    bool followRobot(Advance &advanced);
 
     std::shared_ptr<lang::Program> m_program;
     kb::KnowledgeBase &m_kb;
-    world::World &m_world;
+    std::unique_ptr<Robot> m_ownedRobot; // the simulated world's adapter
+    Robot &m_robot;                      // the robot the plan drives
     ScriptedEnvironment *m_script;
     ControllerObserver &m_observer;
     Options m_options;

@@ -8,9 +8,14 @@ enum class WorldEventKind {
     Ended,  // the primitive of `action` is done: Ract(action, end)
     Failed, // it cannot be done: the action is stopped and traps with `reason`
     Fault,  // an injected fault happened (to trace and to exercise alarms)
+    // A real robot only (control/robot.h): a progress line for the trace, and an alarm of
+    // the link itself (the connection lost) for the operator, and the link's coming up.
+    Feedback,
+    Alarm,
+    Link,
 };
 
-// What the simulated world reports to the controller.
+// What the simulated world, or a real robot, reports to the controller.
 struct WorldEvent {
     WorldEventKind kind = WorldEventKind::Ended;
     std::string action; // "" for a fault on an idle effector

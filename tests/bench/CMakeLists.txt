@@ -30,3 +30,10 @@ endif()
 add_executable(yalta_bench_simulate bench_simulate.cpp)
 target_link_libraries(yalta_bench_simulate PRIVATE yalta::core yalta::warnings
                       benchmark::benchmark benchmark::benchmark_main)
+
+if(NOT YALTA_CORE_ONLY)
+    # The robot link's round trips on loopback (issue 16): its own main (a QCoreApplication).
+    add_executable(yalta_bench_robot bench_robot.cpp)
+    target_link_libraries(yalta_bench_robot PRIVATE yalta::robot yalta_robot_test_server
+                          yalta::warnings benchmark::benchmark)
+endif()

@@ -1,0 +1,19 @@
+# yalta_robot: real robots behind the controller's robot seam (control/robot.h), through
+# rosbridge v2 (JSON over WebSocket). Outside the core, which stays Qt-free: it links
+# Qt WebSockets and the core, and the CLI links it when Qt is there (docs/decisions.md).
+add_library(yalta_robot STATIC
+    bridge_file.cpp
+    goal_builder.cpp
+    topic_field.cpp
+    rosbridge_client.cpp
+    robot_link.cpp
+    robot_sensors.cpp
+    robot_driver.cpp
+    robot_run.cpp
+)
+add_library(yalta::robot ALIAS yalta_robot)
+target_include_directories(yalta_robot PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(yalta_robot
+    PUBLIC yalta::core Qt6::Core Qt6::WebSockets
+    PRIVATE yalta::warnings)
+set_target_properties(yalta_robot PROPERTIES AUTOMOC ON)

@@ -1,0 +1,83 @@
+#include "robot/goal_builder.h"
+
+namespace yalta::robot {
+
+using nlohmann::json;
+
+json valueJson(const exec::Value &value, bool asArray) {
+    if (const bool *b = std::get_if<bool>(&value))
+        return *b;
+    if (const double *d = std::get_if<double>(&value))
+        return *d;
+    if (const std::string *s = std::get_if<std::string>(&value))
+        return *s;
+    if (const exec::Vec3 *v = std::get_if<exec::Vec3>(&value))
+        return asArray ? json::array({v->x, v->y, v->z})
+                       : json{{"x", v->x}, {"y", v->y}, {"z", v->z}};
+    return nullptr;
+}
+
+Result<std::string> expandName(const std::string &pattern, const world::PrimitiveCall &call) {
+    std::string out;
+    for (std::size_t i = 0; i < pattern.size(); ++i) {
+        if (pattern[i] != '{') {
+            out += pattern[i];
+            continue;
+        }
+        std::size_t close = pattern.find('}', i);
+        if (close == std::string::npos)
+            return Result<std::string>::failure("'" + pattern + "': a { without its }");
+        std::string arg = pattern.substr(i + 1, close - i - 1);
+        auto it = call.args.find(arg);
+        if (it == call.args.end())
+            return Result<std::string>::failure("'" + pattern + "': primitive " + call.primitive
+                                                + " has no argument '" + arg + "'");
+        out += exec::valueText(it->second);
+        i = close;
+    }
+    return Result<std::string>::success(out);
+}
+
+Result<json>
+buildGoal(const json &templ, const world::PrimitiveCall &call, const kb::KnowledgeBase &kb) {
+    if (templ.is_array()) {
+        json out = json::array();
+        for (const json &item : templ) {
+            Result<json> built = buildGoal(item, call, kb);
+            if (!built)
+                return built;
+            out.push_back(std::move(built).value());
+        }
+        return Result<json>::success(std::move(out));
+    }
+    if (!templ.is_object())
+        return Result<json>::success(templ);
+    bool asArray = templ.value("as", "point") == "array";
+    if (templ.contains("param")) {
+        const std::string arg = templ["param"].get<std::string>();
+        auto it = call.args.find(arg);
+        if (it == call.args.end())
+            return Result<json>::failure("primitive " + call.primitive + " has no argument '" + arg
+                                         + "'");
+        return Result<json>::success(valueJson(it->second, asArray));
+    }
+    if (templ.contains("kb")) {
+        Result<std::string> path = expandName(templ["kb"].get<std::string>(), call);
+        if (!path)
+            return Result<json>::failure(path.error());
+        std::optional<exec::Value> value = kb.read(path.value());
+        if (!value)
+            return Result<json>::failure("the knowledge base has no '" + path.value() + "'");
+        return Result<json>::success(valueJson(*value, asArray));
+    }
+    json out = json::object();
+    for (const auto &[key, item] : templ.items()) {
+        Result<json> built = buildGoal(item, call, kb);
+        if (!built)
+            return built;
+        out[key] = std::move(built).value();
+    }
+    return Result<json>::success(std::move(out));
+}
+
+} // namespace yalta::robot
