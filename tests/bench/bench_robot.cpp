@@ -27,7 +27,7 @@ const char *const kPlan = R"((yalta 1)
   (kind atomic)
   (params effecteur ou)
   (primitive move (effector effecteur) (target ou)))
-(action a aller (effecteur bras1) (ou (vec 0.4 0 0.3)))
+(action a aller (effecteur "bras1") (ou (vec 0.4 0 0.3)))
 (plan p (act ActAtom a))
 )";
 

@@ -83,9 +83,11 @@ TEST_F(RobotLinkTest, TheArmsPoseTopicFeedsTheKnowledgeBase) {
     EXPECT_EQ(m_server.received("subscribe")[0]["type"], "geometry_msgs/msg/PoseStamped");
     m_server.publish("/bras1/pose",
                      {{"pose", {{"position", {{"x", 0.2}, {"y", 0.1}, {"z", 0.3}}}}}});
-    ASSERT_TRUE(test::waitUntil([&] { return link.pending(); }));
-    link.poll();
-    EXPECT_EQ(m_world.kb.read("bras1.position"), exec::Value(exec::Vec3{0.2, 0.1, 0.3}));
+    // poll() writes what arrived into the KB.
+    EXPECT_TRUE(test::waitUntil([&] {
+        link.poll();
+        return m_world.kb.read("bras1.position") == exec::Value(exec::Vec3{0.2, 0.1, 0.3});
+    }));
     // A message without the field: one alarm, the KB keeps its value.
     m_server.publish("/bras1/pose", {{"header", json::object()}});
     std::optional<WorldEvent> alarm = waitFor(WorldEventKind::Alarm, "");

@@ -133,7 +133,7 @@ TEST_F(RobotRunTest, AResultThatNeverComesIsLateOnRobotTime) {
   (params effecteur ou)
   (duration 0 0.1)
   (primitive move (effector effecteur) (target ou)))
-(action a aller (effecteur bras1) (ou (vec 0.4 0 0.3)))
+(action a aller (effecteur "bras1") (ou (vec 0.4 0 0.3)))
 (plan p (act ActAtom a))
 )");
     m_server.setBehaviour("/bras1/move_to", {RosbridgeTestServer::Play::Hang, 10, ""});

@@ -133,13 +133,13 @@ void RosbridgeTestServer::goal(QWebSocket *client, const json &op) {
             return;
         }
         // A move that succeeds leaves its arm at the target: its pose topic says so.
-        const json goal = m_goals[id].goal;
-        const std::string action = goal.value("action", "");
-        const json args = goal.value("args", json::object());
+        const json sent = m_goals[id].goal;
+        const std::string name = sent.value("action", "");
+        const json args = sent.value("args", json::object());
         finish(id, 4, {{"message", "done"}});
-        std::size_t slash = action.find('/', 1);
+        std::size_t slash = name.find('/', 1);
         if (slash != std::string::npos && args.contains("target"))
-            publish(action.substr(0, slash) + "/pose",
+            publish(name.substr(0, slash) + "/pose",
                     {{"header", {{"frame_id", "cell"}}},
                      {"pose",
                       {{"position", args["target"]},
