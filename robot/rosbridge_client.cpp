@@ -1,5 +1,6 @@
 #include "robot/rosbridge_client.h"
 
+#include <QAbstractSocket>
 #include <algorithm>
 
 namespace yalta::robot {
@@ -13,6 +14,11 @@ RosbridgeClient::RosbridgeClient(QUrl url, double initial, double max, QObject *
     m_retry.setSingleShot(true);
     connect(&m_retry, &QTimer::timeout, this, &RosbridgeClient::retry);
     connect(&m_socket, &QWebSocket::connected, this, [this] {
+        // Small messages both ways, each answered: without TCP_NODELAY, Nagle's algorithm
+        // and the peer's delayed ACK hold a message back for 40 ms. QWebSocket keeps its
+        // socket a child of its own, which is the one way to reach it.
+        for (QAbstractSocket *tcp : m_socket.findChildren<QAbstractSocket *>())
+            tcp->setSocketOption(QAbstractSocket::LowDelayOption, 1);
         m_connected = true;
         m_delay = m_initial; // the back-off starts over after each success
         if (onUp)
@@ -55,6 +61,7 @@ bool RosbridgeClient::send(const nlohmann::json &operation) {
     if (!m_connected)
         return false;
     m_socket.sendTextMessage(QString::fromStdString(operation.dump()));
+    m_socket.flush(); // on the wire now, not at the event loop's next turn
     return true;
 }
 

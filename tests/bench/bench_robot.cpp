@@ -122,7 +122,7 @@ void BM_StartToGoalOnTheWire(benchmark::State &state) {
     }
     report(state, samples);
 }
-BENCHMARK(BM_StartToGoalOnTheWire)->UseManualTime()->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_StartToGoalOnTheWire)->Iterations(500)->UseManualTime()->Unit(benchmark::kMicrosecond);
 
 void BM_ResultToRactEnd(benchmark::State &state) {
     std::vector<double> samples;
@@ -133,7 +133,7 @@ void BM_ResultToRactEnd(benchmark::State &state) {
     }
     report(state, samples);
 }
-BENCHMARK(BM_ResultToRactEnd)->UseManualTime()->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ResultToRactEnd)->Iterations(500)->UseManualTime()->Unit(benchmark::kMicrosecond);
 
 } // namespace
 

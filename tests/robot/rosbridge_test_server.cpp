@@ -1,5 +1,6 @@
 #include "rosbridge_test_server.h"
 
+#include <QAbstractSocket>
 #include <QHostAddress>
 
 namespace yalta::robot::test {
@@ -38,6 +39,12 @@ void RosbridgeTestServer::accept() {
     while (QWebSocket *client = m_server.nextPendingConnection()) {
         ++m_connections;
         m_clients.push_back(client);
+        // As rosbridge's server does (tornado's set_nodelay): no Nagle delay. The accepted
+        // TCP sockets are the server's children, or the WebSocket's.
+        for (QAbstractSocket *tcp : m_server.findChildren<QAbstractSocket *>())
+            tcp->setSocketOption(QAbstractSocket::LowDelayOption, 1);
+        for (QAbstractSocket *tcp : client->findChildren<QAbstractSocket *>())
+            tcp->setSocketOption(QAbstractSocket::LowDelayOption, 1);
         connect(client, &QWebSocket::textMessageReceived, this,
                 [this, client](const QString &text) { message(client, text); });
         connect(client, &QWebSocket::disconnected, this, [this, client] {
