@@ -64,7 +64,7 @@ install(FILES ${gen}/yalta.1.gz DESTINATION ${CMAKE_INSTALL_MANDIR}/man1 COMPONE
 install(FILES ${gen}/completions/yalta
         DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions COMPONENT cli)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/plans/ DESTINATION ${CMAKE_INSTALL_DATADIR}/yalta/plans
-        COMPONENT cli FILES_MATCHING PATTERN "*.yalta")
+        COMPONENT cli FILES_MATCHING PATTERN "*.yalta" PATTERN "*.bridge.json")
 install(FILES ${PROJECT_SOURCE_DIR}/resources/default.world.json
         DESTINATION ${CMAKE_INSTALL_DATADIR}/yalta COMPONENT cli)
 install(FILES copyright ${gen}/yalta/changelog.gz DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/yalta

@@ -18,3 +18,7 @@ target_compile_definitions(yalta_robot_tests PRIVATE YALTA_SOURCE_DIR="${PROJECT
 gtest_discover_tests(yalta_robot_tests
     DISCOVERY_TIMEOUT 60
     PROPERTIES LABELS robot)
+
+# The same server alone, to try yalta run --robot by hand (README).
+add_executable(yalta_rosbridge_test_server test_server_main.cpp)
+target_link_libraries(yalta_rosbridge_test_server PRIVATE yalta_robot_test_server yalta::warnings)

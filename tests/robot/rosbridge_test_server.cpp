@@ -7,10 +7,10 @@ namespace yalta::robot::test {
 
 using nlohmann::json;
 
-RosbridgeTestServer::RosbridgeTestServer(QObject *parent)
+RosbridgeTestServer::RosbridgeTestServer(QObject *parent, quint16 port)
     : QObject(parent)
     , m_server("yalta test rosbridge", QWebSocketServer::NonSecureMode) {
-    m_server.listen(QHostAddress::LocalHost, 0); // loopback only, any free port
+    m_server.listen(QHostAddress::LocalHost, port); // loopback only
     connect(&m_server, &QWebSocketServer::newConnection, this, &RosbridgeTestServer::accept);
 }
 

@@ -28,7 +28,8 @@ public:
         std::string text; // an abort's message
     };
 
-    explicit RosbridgeTestServer(QObject *parent = nullptr);
+    // On a free port, or on `port` (by hand: the usual 9090).
+    explicit RosbridgeTestServer(QObject *parent = nullptr, quint16 port = 0);
     ~RosbridgeTestServer() override;
 
     // ws://127.0.0.1:PORT
