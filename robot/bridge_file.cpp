@@ -106,15 +106,19 @@ Result<BridgeFile> parseBridge(const std::string &text) {
     };
     if (!root.is_object())
         return c.fail("", "must be an object"), failed();
-    if (!c.onlyKeys(
-            root, "",
-            {"bridge", "accept_timeout", "connect_timeout", "reconnect", "primitives", "topics"}))
+    if (!c.onlyKeys(root, "",
+                    {"bridge", "accept_timeout", "connect_timeout", "reconnect", "primitives",
+                     "topics", "alarm_topic"}))
         return failed();
     if (!root.contains("bridge") || root["bridge"] != 1)
         return c.fail(root.contains("bridge") ? "/bridge" : "", "needs \"bridge\": 1"), failed();
     if (!c.seconds(root, "", "accept_timeout", bridge.acceptTimeout)
         || !c.seconds(root, "", "connect_timeout", bridge.connectTimeout))
         return failed();
+    if (!c.string(root, "", "alarm_topic", bridge.alarmTopic, false))
+        return failed();
+    if (!bridge.alarmTopic.empty() && bridge.alarmTopic.front() != '/')
+        return c.fail("/alarm_topic", "must start with /"), failed();
     if (root.contains("reconnect")) {
         const json &r = root["reconnect"];
         if (!r.is_object())

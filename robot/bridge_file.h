@@ -39,6 +39,9 @@ struct TopicMapping {
 struct BridgeFile {
     std::map<std::string, PrimitiveMapping> primitives; // by primitive: move, grasp...
     std::vector<TopicMapping> topics;
+    // Where the run's alarms go on the robot's side (advertised, std_msgs/msg/String),
+    // for the cell's dashboards; "" for nowhere.
+    std::string alarmTopic;
     double acceptTimeout = 5.0;    // s, each mapping's default
     double connectTimeout = 5.0;   // s: the first connection, before the run starts
     double reconnectInitial = 0.5; // s: the back-off's first delay, doubled each time

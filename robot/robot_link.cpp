@@ -389,7 +389,18 @@ void RobotLink::published(const json &message) {
         emit arrived();
 }
 
+void RobotLink::publishAlarm(const std::string &text) {
+    if (!m_bridge.alarmTopic.empty())
+        m_client.send(
+            {{"op", "publish"}, {"topic", m_bridge.alarmTopic}, {"msg", {{"data", text}}}});
+}
+
 void RobotLink::up() {
+    if (!m_bridge.alarmTopic.empty())
+        m_client.send({{"op", "advertise"},
+                       {"id", "yalta_alarms"},
+                       {"topic", m_bridge.alarmTopic},
+                       {"type", "std_msgs/msg/String"}});
     for (std::size_t i = 0; i < m_bridge.topics.size(); ++i) {
         const TopicMapping &t = m_bridge.topics[i];
         json op = {

@@ -40,6 +40,9 @@ public:
     void close();
     bool isConnected() const { return m_client.isConnected(); }
     const QUrl &url() const { return m_client.url(); }
+    // Publishes an alarm of the run on the bridge's alarm_topic, when it has one and the
+    // link is up (an alarm while the link is down is the operator's alone).
+    void publishAlarm(const std::string &text);
     // Robot time starts at 0 now (the run's first reaction).
     void startClock() { m_clock.start(); }
 

@@ -1,6 +1,7 @@
 #include "robot/robot_run.h"
 
 #include "control/controller.h"
+#include "robot/alarm_forwarder.h"
 #include "robot/robot_driver.h"
 #include "robot/robot_link.h"
 #include "robot/robot_sensors.h"
@@ -51,7 +52,8 @@ RobotRunResult runOnRobot(std::shared_ptr<lang::Program> program,
         }
     }
     link.startClock();
-    control::Controller controller(std::move(program), kb, link, script, trace,
+    AlarmForwarder observer(trace, link);
+    control::Controller controller(std::move(program), kb, link, script, observer,
                                    control::Controller::Options{});
     RobotDriver driver(controller, link, limits);
     result.run = driver.run(trace, script);

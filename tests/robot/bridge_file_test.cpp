@@ -78,6 +78,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadBridge{R"({"bridge": 1, "accept_timeout": -1})",
                   "/accept_timeout: must be a number of seconds, 0 or more"},
         BadBridge{R"({"bridge": 1, "topics": {}})", "/topics: must be an array"},
+        BadBridge{R"({"bridge": 1, "alarm_topic": "alarms"})", "/alarm_topic: must start with /"},
         BadBridge{R"({"bridge": 1, "topics": [{"topic": "p", "kb": "a.b"}]})",
                   "/topics/0/topic: must start with /"},
         BadBridge{R"({"bridge": 1, "topics": [{"topic": "/p", "kb": "position"}]})",

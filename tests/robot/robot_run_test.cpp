@@ -137,8 +137,8 @@ TEST_F(RobotRunTest, AResultThatNeverComesIsLateOnRobotTime) {
 (plan p (act ActAtom a))
 )");
     m_server.setBehaviour("/bras1/move_to", {RosbridgeTestServer::Play::Hang, 10, ""});
-    int status = run({plan, "--robot", m_server.url(), "--bridge",
-                      kSource + "/plans/connecteurs.bridge.json", "--trace", tracePath(),
+    std::string b = bridge({{"alarm_topic", "/yalta/alarms"}});
+    int status = run({plan, "--robot", m_server.url(), "--bridge", b, "--trace", tracePath(),
                       "--max-time", "0.4"});
     EXPECT_EQ(status, cli::kExitNotCompleted) << m_err.str();
     std::optional<double> late;
@@ -154,6 +154,17 @@ TEST_F(RobotRunTest, AResultThatNeverComesIsLateOnRobotTime) {
     EXPECT_LT(*late, 0.4);
     EXPECT_TRUE(feedback);
     EXPECT_EQ(trace().back()["outcome"], "limit");
+    // The alarm went to the robot's side too, on the advertised topic.
+    ASSERT_EQ(m_server.received("advertise").size(), 1u);
+    EXPECT_EQ(m_server.received("advertise")[0]["topic"], "/yalta/alarms");
+    EXPECT_EQ(m_server.received("advertise")[0]["type"], "std_msgs/msg/String");
+    bool published = false;
+    for (const json &p : m_server.received("publish"))
+        published = published
+                    || (p["topic"] == "/yalta/alarms"
+                        && p["msg"]["data"].get<std::string>().find(" late a: running longer")
+                               != std::string::npos);
+    EXPECT_TRUE(published);
 }
 
 } // namespace
