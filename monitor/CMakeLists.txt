@@ -64,9 +64,15 @@ add_library(yalta_monitor STATIC
     world_view.h
     exact_value_delegate.cpp
     exact_value_delegate.h
+    robot_indicator.cpp
+    robot_indicator.h
+    run_environment.cpp
+    run_environment.h
+    run_environment_dialog.cpp
+    run_environment_dialog.h
 )
 add_library(yalta::monitor ALIAS yalta_monitor)
 target_include_directories(yalta_monitor PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(yalta_monitor
-    PUBLIC yalta::core yalta::editor Qt6::Widgets
+    PUBLIC yalta::core yalta::editor yalta::robot Qt6::Widgets
     PRIVATE yalta::warnings)

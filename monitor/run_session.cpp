@@ -6,6 +6,9 @@
 #include "editor/large_stack_call.h"
 #include "kb/value_text.h"
 #include "lang/printer.h"
+#include "robot/bridge_file.h"
+#include "robot/robot_link.h"
+#include "robot/robot_sensors.h"
 #include "util/files.h"
 #include "world/primitive_call.h"
 
@@ -108,6 +111,36 @@ exec::NodeStatus RunSession::nodeStatus(const std::string &shownId) const {
 
 int RunSession::nodeIterations(const std::string &shownId) const {
     return m_controller->iterations(m_ids.original(shownId));
+}
+
+Result<std::unique_ptr<RunSession>>
+RunSession::createOnRobot(std::shared_ptr<lang::Program> program,
+                          const std::string &worldFile,
+                          const std::string &url,
+                          const std::string &bridgeFile) {
+    using Made = Result<std::unique_ptr<RunSession>>;
+    if (program->isCheckpoint())
+        return Made::failure("a checkpoint cannot run on a robot");
+    Result<robot::BridgeFile> bridge = robot::readBridgeFile(bridgeFile);
+    if (!bridge)
+        return Made::failure(bridge.error());
+    Made made = create(std::move(program), worldFile, "");
+    if (!made)
+        return made;
+    RunSession &session = *made.value();
+    // The robot, not the simulated world, runs the primitives from now on: the controller
+    // is made again over the link, before any reaction.
+    session.m_sensors = std::make_unique<robot::RobotSensors>(session.m_file.kb);
+    session.m_link = std::make_unique<robot::RobotLink>(
+        std::move(bridge).value(), session.m_file.kb, QUrl(QString::fromStdString(url)));
+    control::ControllerObserver &observer = session;
+    session.m_controller =
+        std::make_unique<control::Controller>(session.m_program, session.m_file.kb, *session.m_link,
+                                              nullptr, observer, control::Controller::Options{});
+    session.m_controller->setInterpreterObserver(&session);
+    session.m_link->open();
+    session.m_link->startClock();
+    return made;
 }
 
 RunSession::RunSession(std::shared_ptr<lang::Program> program,
@@ -232,6 +265,10 @@ bool RunSession::advanceUntil(double target, int limit, int budgetMs) {
     QElapsedTimer budget;
     budget.start();
     for (int i = 0; i < limit && (budgetMs <= 0 || budget.elapsed() < budgetMs); ++i) {
+        if (m_link && m_link->pending() && !m_pauseRequested) {
+            m_controller->advance(); // what the robot said, at the robot's time
+            continue;
+        }
         std::optional<double> next = m_controller->nextTime();
         if (!next || m_controller->error())
             return false;
@@ -251,8 +288,10 @@ void RunSession::runUntil(double time) {
 
 void RunSession::slot() {
     const double wall = m_wall.restart() / 1000.0;
-    m_target =
-        m_speed == kFastest ? std::numeric_limits<double>::infinity() : m_target + wall * m_speed;
+    // On a robot the clock is the robot's: no speed, no jump ahead.
+    m_target = m_link                ? m_link->clock().value_or(0.0)
+               : m_speed == kFastest ? std::numeric_limits<double>::infinity()
+                                     : m_target + wall * m_speed;
     const long long stepBefore = m_controller->step();
     const double timeBefore = m_controller->time();
     const double clockBefore = clock();
@@ -319,6 +358,8 @@ void RunSession::resumeAll() {
 }
 
 Status RunSession::jog(const std::string &effector, double dx, double dy, double dz) {
+    if (m_link)
+        return Status::failure("on a robot, teleoperate with the robot's own controls");
     m_file.kb.setTime(m_controller->time());
     Status moved = m_world->jog(effector, Eigen::Vector3d(dx, dy, dz));
     if (!moved)
@@ -327,6 +368,8 @@ Status RunSession::jog(const std::string &effector, double dx, double dy, double
 }
 
 Status RunSession::grasp(const std::string &effector, const std::string &object) {
+    if (m_link)
+        return Status::failure("on a robot, teleoperate with the robot's own controls");
     m_file.kb.setTime(m_controller->time());
     // An instantaneous primitive of its own: it ends (or fails) within start().
     world::PrimitiveCall call{"operator." + effector, "grasp", {}, 0.0};
@@ -339,6 +382,8 @@ Status RunSession::grasp(const std::string &effector, const std::string &object)
 }
 
 Status RunSession::release(const std::string &effector) {
+    if (m_link)
+        return Status::failure("on a robot, teleoperate with the robot's own controls");
     m_file.kb.setTime(m_controller->time());
     world::PrimitiveCall call{"operator." + effector, "release", {}, 0.0};
     call.args["effector"] = effector;

@@ -18,6 +18,11 @@
 #include <string>
 #include <vector>
 
+namespace yalta::robot {
+class RobotLink;
+class RobotSensors;
+} // namespace yalta::robot
+
 namespace yalta::monitor {
 
 // One run of a plan in the studio (gui.md §3): it owns the knowledge base, the simulated
@@ -45,7 +50,16 @@ public:
     static Result<std::unique_ptr<RunSession>> create(std::shared_ptr<lang::Program> program,
                                                       const std::string &worldFile,
                                                       const std::string &scriptFile);
+    // The same run on a ROS 2 robot through rosbridge (Run ▸ Environment): the KB of
+    // `worldFile` fed from the robot's topics, the robot link of `bridgeFile` at `url`
+    // (connecting in the background; robot_indicator.h shows it), robot time for the clock.
+    static Result<std::unique_ptr<RunSession>> createOnRobot(std::shared_ptr<lang::Program> program,
+                                                             const std::string &worldFile,
+                                                             const std::string &url,
+                                                             const std::string &bridgeFile);
     ~RunSession() override;
+    // The robot link of a run on a robot, else none.
+    robot::RobotLink *robotLink() const { return m_link.get(); }
 
     const lang::Program &program() const override { return *m_program; }
     // The run continues a checkpoint: exactly, or in recovery.
@@ -208,6 +222,9 @@ private:
     bool m_pauseRequested = false;
     std::set<std::string> m_halted;
     std::set<std::string> m_manual;
+    // A run on a robot (createOnRobot): last, so that they go first.
+    std::unique_ptr<robot::RobotSensors> m_sensors;
+    std::unique_ptr<robot::RobotLink> m_link;
 };
 
 } // namespace yalta::monitor

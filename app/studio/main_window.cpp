@@ -26,9 +26,13 @@
 #include "monitor/online_edit.h"
 #include "monitor/replay_mode.h"
 #include "monitor/replay_session.h"
+#include "monitor/robot_indicator.h"
+#include "monitor/run_environment.h"
+#include "monitor/run_environment_dialog.h"
 #include "monitor/run_mode.h"
 #include "monitor/run_session.h"
 #include "monitor/run_tool_bar.h"
+#include "robot/robot_link.h"
 #include "simulation/simulation_dock.h"
 
 #include <QAction>
@@ -341,6 +345,12 @@ void MainWindow::createActions() {
     m_startRunAction->setObjectName(QStringLiteral("startRunAction"));
     m_startRunAction->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_R));
     m_startRunAction->setStatusTip(tr("Run the plan in the embedded world and supervise it"));
+    QAction *environment =
+        runMenu->addAction(tr("&Environment…"), this, &MainWindow::chooseRunEnvironment);
+    environment->setObjectName(QStringLiteral("runEnvironmentAction"));
+    environment->setStatusTip(
+        tr("Choose what Run mode runs the plan against: the simulated world, a script, or a "
+           "ROS 2 robot"));
     m_stopRunAction = runMenu->addAction(tr("&Leave Run Mode"), this, &MainWindow::stopRun);
     m_stopRunAction->setObjectName(QStringLiteral("stopRunAction"));
     m_stopRunAction->setStatusTip(tr("End the run and go back to editing"));
@@ -482,12 +492,19 @@ void MainWindow::about() {
 }
 
 Status MainWindow::startRun(const std::string &world, const std::string &script) {
+    return startRunOn([&](std::shared_ptr<lang::Program> program) {
+        return monitor::RunSession::create(std::move(program), world, script);
+    });
+}
+
+Status MainWindow::startRunOn(const std::function<Result<std::unique_ptr<monitor::RunSession>>(
+                                  std::shared_ptr<lang::Program>)> &make) {
     if (m_runMode)
         return Status::failure("a run is already going on");
     if (!m_document->syntaxOk() || m_document->errorCount() > 0)
         return Status::failure(planErrors(*m_document, "running it"));
-    Result<std::unique_ptr<monitor::RunSession>> session = monitor::RunSession::create(
-        std::make_shared<lang::Program>(m_document->program()), world, script);
+    Result<std::unique_ptr<monitor::RunSession>> session =
+        make(std::make_shared<lang::Program>(m_document->program()));
     if (!session.ok())
         return Status::failure(session.error());
     m_runMode = new monitor::RunMode(std::move(session).value(), this, m_diagramPane->scene(),
@@ -507,6 +524,8 @@ Status MainWindow::startRun(const std::string &world, const std::string &script)
     m_runMenu->insertActions(m_clockAnchor,
                              {clock->playAction(), clock->pauseAction(), clock->stepAction()});
     m_runMenu->insertMenu(m_clockAnchor, clock->speedMenu());
+    if (robot::RobotLink *link = m_runMode->session()->robotLink())
+        clock->addWidget(new monitor::RobotIndicator(*link, clock));
     for (QAction *action : {m_stopRunAction, m_saveCheckpointAction, m_editRunAction})
         action->setEnabled(true);
     return succeeded();
@@ -576,8 +595,26 @@ bool MainWindow::maybeLeaveRun() {
     return false;
 }
 
+void MainWindow::chooseRunEnvironment() {
+    monitor::RunEnvironmentDialog dialog(monitor::RunEnvironment::load(kOrganization, kApplication),
+                                         this);
+    if (dialog.exec() == QDialog::Accepted)
+        dialog.environment().save(kOrganization, kApplication);
+}
+
 void MainWindow::startRunInteractively() {
-    const Status started = startRun();
+    // The environment Run ▸ Environment chose, remembered across sessions.
+    const monitor::RunEnvironment e = monitor::RunEnvironment::load(kOrganization, kApplication);
+    const std::string world = e.worldFile.toStdString();
+    const Status started = e.kind == monitor::RunEnvironment::Kind::Robot
+                               ? startRunOn([&](std::shared_ptr<lang::Program> program) {
+                                     return monitor::RunSession::createOnRobot(
+                                         std::move(program), world, e.robotUrl.toStdString(),
+                                         e.bridgeFile.toStdString());
+                                 })
+                               : startRun(world, e.kind == monitor::RunEnvironment::Kind::Script
+                                                     ? e.scriptFile.toStdString()
+                                                     : std::string());
     if (!started.ok())
         QMessageBox::warning(this, tr("Run"), QString::fromStdString(started.error()));
 }

@@ -6,6 +6,7 @@
 #include <QMainWindow>
 #include <QPointer>
 #include <functional>
+#include <memory>
 
 class QAction;
 class QMenu;
@@ -37,10 +38,15 @@ class DiagramView;
 } // namespace diagram
 } // namespace yalta::editor
 
+namespace yalta::lang {
+struct Program;
+} // namespace yalta::lang
+
 namespace yalta::monitor {
 class OnlineEdit;
 class ReplayMode;
 class RunMode;
+class RunSession;
 } // namespace yalta::monitor
 
 namespace yalta::simulation {
@@ -142,6 +148,11 @@ private:
     void documentChanged();
     void writeSettings() const;
     void startRunInteractively();
+    // Run ▸ Environment: the dialog, its choice saved in the settings.
+    void chooseRunEnvironment();
+    // startRun's work with the session `make` gives (the simulated world or a robot).
+    Status startRunOn(const std::function<Result<std::unique_ptr<monitor::RunSession>>(
+                          std::shared_ptr<lang::Program>)> &make);
     // Pauses the run and writes its checkpoint where the path prompt says; false when
     // cancelled or refused (a dialog says why).
     bool saveRunCheckpoint();
