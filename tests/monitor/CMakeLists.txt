@@ -17,9 +17,11 @@ add_executable(yalta_monitor_tests
     breakpoint_test.cpp
     diagram_controls_test.cpp
     operator_desk_test.cpp
+    robot_run_mode_test.cpp
 )
 target_link_libraries(yalta_monitor_tests PRIVATE
-    yalta::studio_app yalta::monitor Qt6::Test GTest::gtest yalta::warnings)
+    yalta::studio_app yalta::monitor yalta_robot_test_server Qt6::Test GTest::gtest
+    yalta::warnings)
 target_compile_definitions(yalta_monitor_tests PRIVATE YALTA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # Discovery runs the binary at build time without ENVIRONMENT: the main sets offscreen
 # itself when QT_QPA_PLATFORM is unset (DESIGN.md §4).
