@@ -126,6 +126,28 @@ TEST_F(RobotRunTest, ALostConnectionTrapsTheActionsAndRaisesAnAlarm) {
     EXPECT_EQ(trace().back()["outcome"], "stalled");
 }
 
+TEST_F(RobotRunTest, AfterTheLinkComesBackTheOperatorRedoesAndThePlanCompletes) {
+    // The first goal of each arm is lost with the connection; the link reconnects and the
+    // operator (here a script, on robot time) redoes both: the plan then completes.
+    m_server.setBehaviour("/bras1/move_to", {RosbridgeTestServer::Play::Close, 20, ""});
+    m_server.setBehaviour("/bras2/move_to", {RosbridgeTestServer::Play::Hang, 20, ""});
+    QObject::connect(&m_server, &RosbridgeTestServer::operation, [this](const QString &op) {
+        if (op == "send_action_goal" && m_server.received("send_action_goal").size() == 2) {
+            m_server.setBehaviour("/bras1/move_to", {RosbridgeTestServer::Play::Succeed, 10, ""});
+            m_server.setBehaviour("/bras2/move_to", {RosbridgeTestServer::Play::Succeed, 10, ""});
+        }
+    });
+    std::string script =
+        write("redo.env", "at 0.3 send Ract(chercher_male.aller_objet, redo)\n"
+                          "at 0.3 send Ract(chercher_femelle.aller_objet, redo)\n");
+    std::string b = bridge({{"reconnect", {{"initial", 0.02}}}});
+    int status = run({kSource + "/plans/connecteurs.yalta", "--robot", m_server.url(), "--bridge",
+                      b, "--script", script, "--trace", tracePath()});
+    ASSERT_EQ(status, cli::kExitOk) << m_err.str();
+    EXPECT_EQ(m_server.connections(), 2);
+    EXPECT_EQ(trace().back()["outcome"], "completed");
+}
+
 TEST_F(RobotRunTest, AResultThatNeverComesIsLateOnRobotTime) {
     std::string plan = write("late.yalta", R"((yalta 1)
 (class aller
