@@ -191,8 +191,9 @@ private:
         const; // gives the run the interpreter observer, prefixed for a backup
     lang::Mode modeOf(const lang::ClassDecl &cls, const exec::Params &params) const;
     bool robotBusy() const;
-    // A real robot's clock and what arrived from it (control/robot.h); false when there
-    // is nothing to do at the robot's time (advance() then follows the schedule).
+    // With a robot that keeps its own time (control/robot.h): handles what arrived, at the
+    // robot's time, or holds the clock while the next moment is still ahead on it; true
+    // then, with `advanced` saying so. False: advance() goes on as with a simulation.
     bool followRobot(Advance &advanced);
 
     std::shared_ptr<lang::Program> m_program;

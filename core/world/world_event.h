@@ -8,8 +8,8 @@ enum class WorldEventKind {
     Ended,  // the primitive of `action` is done: Ract(action, end)
     Failed, // it cannot be done: the action is stopped and traps with `reason`
     Fault,  // an injected fault happened (to trace and to exercise alarms)
-    // A real robot only (control/robot.h): a progress line for the trace, and an alarm of
-    // the link itself (the connection lost) for the operator, and the link's coming up.
+    // From a real robot only (control/robot.h): a progress line for the trace, an alarm of
+    // the link itself for the operator (the connection lost), the link coming up.
     Feedback,
     Alarm,
     Link,
