@@ -66,9 +66,15 @@ add_library(yalta_monitor STATIC
     value_texts.h
     exact_value_delegate.cpp
     exact_value_delegate.h
+    robot_indicator.cpp
+    robot_indicator.h
+    run_environment.cpp
+    run_environment.h
+    run_environment_dialog.cpp
+    run_environment_dialog.h
 )
 add_library(yalta::monitor ALIAS yalta_monitor)
 yalta_part_headers(yalta_monitor ${CMAKE_CURRENT_SOURCE_DIR} monitor)
 target_link_libraries(yalta_monitor
-    PUBLIC yalta::control yalta::editor Qt6::Widgets
+    PUBLIC yalta::control yalta::editor yalta::robot Qt6::Widgets
     PRIVATE yalta::warnings)

@@ -2,6 +2,7 @@
 
 #include "control/controller_observer.h"
 #include "control/controller_observers.h"
+#include "control/robot.h"
 #include "exec/interpreter.h"
 #include "exec/interpreter_observers.h"
 #include "kb/inference_engine.h"
@@ -37,6 +38,14 @@ public:
     Controller(std::shared_ptr<lang::Program> program,
                kb::KnowledgeBase &kb,
                world::World &world,
+               script::ScriptedEnvironment *script,
+               ControllerObserver &observer,
+               Options options);
+    // The same over any robot behind the seam (control/robot.h), a real one included; the
+    // robot must outlive the controller.
+    Controller(std::shared_ptr<lang::Program> program,
+               kb::KnowledgeBase &kb,
+               Robot &robot,
                script::ScriptedEnvironment *script,
                ControllerObserver &observer,
                Options options);
@@ -132,6 +141,15 @@ public:
     void changed(const kb::Change &change) override;
 
 private:
+    // Both public constructors: `owned` is the simulated world's adapter, or none.
+    Controller(std::shared_ptr<lang::Program> program,
+               kb::KnowledgeBase &kb,
+               std::unique_ptr<Robot> owned,
+               Robot *robot,
+               script::ScriptedEnvironment *script,
+               ControllerObserver &observer,
+               Options options);
+
     // One plan the controller runs: the main one, or a backup plan launched by a rule.
     struct PlanRun {
         std::string backup; // "" for the main plan, else the composite instance it runs
@@ -191,10 +209,15 @@ private:
     std::pair<const PlanRun *, std::string> runOfId(const std::string &runId) const;
     lang::Mode modeOf(const lang::ClassDecl &cls, const expr::Params &params) const;
     bool robotBusy() const;
+    // With a robot that keeps its own time (control/robot.h): handles what arrived, at the
+    // robot's time, or holds the clock while the next moment is still ahead on it; true
+    // then, with `advanced` saying so. False: advance() goes on as with a simulation.
+    bool followRobot(Advance &advanced);
 
     std::shared_ptr<lang::Program> m_program;
     kb::KnowledgeBase &m_kb;
-    world::World &m_world;
+    std::unique_ptr<Robot> m_ownedRobot; // the simulated world's adapter
+    Robot &m_robot;                      // the robot the plan drives
     script::ScriptedEnvironment *m_script;
     ControllerObservers m_observers;
     Subscription m_constructorObserver; // the observer given to the constructor
