@@ -2,6 +2,7 @@
 # same MainWindow, option parser and screenshot code as yalta-studio.
 add_library(yalta_studio_app STATIC
     main_window.cpp
+    main_window_menus.cpp
     main_window.h
     screenshot.cpp
     screenshot.h

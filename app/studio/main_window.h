@@ -135,6 +135,13 @@ protected:
 
 private:
     void createActions();
+    // One builder per menu (main_window_menus.cpp).
+    void buildFileMenu();
+    void buildEditMenu();
+    void buildViewMenu();
+    void buildRunMenu();
+    void buildSimulateMenu();
+    void buildHelpMenu();
     void equipClassTab(editor::ClassBodyView *tab);
     void activateDiagram(editor::diagram::DiagramScene *scene, editor::diagram::DiagramView *view);
     void showViewActions(editor::DiagramViewActions *actions);
