@@ -1,20 +1,16 @@
 #include "robot/goal_builder.h"
 
+#include "kb/json_value.h"
+
 namespace yalta::robot {
 
 using nlohmann::json;
 
 json valueJson(const expr::Value &value, bool asArray) {
-    if (const bool *b = std::get_if<bool>(&value))
-        return *b;
-    if (const double *d = std::get_if<double>(&value))
-        return *d;
-    if (const std::string *s = std::get_if<std::string>(&value))
-        return *s;
-    if (const expr::Vec3 *v = std::get_if<expr::Vec3>(&value))
-        return asArray ? json::array({v->x, v->y, v->z})
-                       : json{{"x", v->x}, {"y", v->y}, {"z", v->z}};
-    return nullptr;
+    const expr::Vec3 *v = std::get_if<expr::Vec3>(&value);
+    if (v && !asArray)
+        return json{{"x", v->x}, {"y", v->y}, {"z", v->z}}; // a geometry_msgs Point
+    return kb::toJson(value); // as the world files write values
 }
 
 Result<std::string> expandName(const std::string &pattern, const world::PrimitiveCall &call) {
