@@ -10,7 +10,7 @@ json valueJson(const expr::Value &value, bool asArray) {
     const expr::Vec3 *v = std::get_if<expr::Vec3>(&value);
     if (v && !asArray)
         return json{{"x", v->x}, {"y", v->y}, {"z", v->z}}; // a geometry_msgs Point
-    return kb::toJson(value); // as the world files write values
+    return kb::toJson(value);                               // as the world files write values
 }
 
 Result<std::string> expandName(const std::string &pattern, const world::PrimitiveCall &call) {
