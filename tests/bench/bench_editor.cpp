@@ -12,6 +12,7 @@
 #include "editor/plan_document.h"
 #include "lang/analysis.h"
 #include "plan_generator.h"
+#include "qt_bench.h"
 
 #include <QApplication>
 #include <QFile>
@@ -26,13 +27,8 @@ using namespace yalta;
 namespace {
 
 QString writePlan(const QTemporaryDir &dir, int actions) {
-    const QString path = dir.filePath(QStringLiteral("nested.yalta"));
-    QFile file(path);
-    if (!file.open(QIODevice::WriteOnly))
-        return {};
-    const std::string text = bench::generateNestedPlan(actions);
-    file.write(text.data(), static_cast<qint64>(text.size()));
-    return path;
+    return bench::writePlanFile(dir, QStringLiteral("nested.yalta"),
+                                bench::generateNestedPlan(actions));
 }
 
 // Reading the file, parsing, checking, printing the canonical text, laying out and making
@@ -149,11 +145,5 @@ BENCHMARK(BM_MoveOneAction)->Args({5000, 0})->Args({5000, 1})->Unit(benchmark::k
 } // namespace
 
 int main(int argc, char **argv) {
-    if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM"))
-        qputenv("QT_QPA_PLATFORM", "offscreen");
-    QApplication app(argc, argv);
-    benchmark::Initialize(&argc, argv);
-    benchmark::RunSpecifiedBenchmarks();
-    benchmark::Shutdown();
-    return 0;
+    return bench::runQtBenchmarks(argc, argv);
 }

@@ -11,6 +11,7 @@
 #include "monitor/run_mode.h"
 #include "monitor/run_session.h"
 #include "plan_generator.h"
+#include "qt_bench.h"
 
 #include <QApplication>
 #include <QElapsedTimer>
@@ -119,13 +120,10 @@ struct LargePlan {
 LargePlan *largePlan() {
     static LargePlan *plan = [] {
         auto *made = new LargePlan;
-        const QString path = made->dir.filePath(QStringLiteral("big.yalta"));
-        QFile file(path);
-        if (!file.open(QIODevice::WriteOnly))
+        const QString path =
+            bench::writePlanFile(made->dir, QStringLiteral("big.yalta"), bench::generatePlan(5000));
+        if (path.isEmpty())
             return made;
-        const std::string text = bench::generatePlan(5000);
-        file.write(text.data(), static_cast<qint64>(text.size()));
-        file.close();
         made->window = runWindow(path);
         if (!made->window)
             return made;
@@ -191,13 +189,6 @@ BENCHMARK(BM_RootStatusChange5000)->UseManualTime()->Unit(benchmark::kMillisecon
 } // namespace
 
 int main(int argc, char **argv) {
-    if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM"))
-        qputenv("QT_QPA_PLATFORM", "offscreen");
-    QApplication app(argc, argv);
-    benchmark::Initialize(&argc, argv);
-    benchmark::RunSpecifiedBenchmarks();
-    benchmark::Shutdown();
     // The large plan's window goes before the QApplication.
-    delete largePlan();
-    return 0;
+    return bench::runQtBenchmarks(argc, argv, [] { delete largePlan(); });
 }

@@ -10,6 +10,7 @@
 #include "editor/commands/move_node_command.h"
 #include "editor/plan_document.h"
 #include "plan_generator.h"
+#include "qt_bench.h"
 
 #include <QApplication>
 #include <QElapsedTimer>
@@ -26,13 +27,8 @@ using namespace yalta;
 namespace {
 
 QString writePlan(const QTemporaryDir &dir, int actions) {
-    const QString path = dir.filePath(QStringLiteral("nested%1.yalta").arg(actions));
-    QFile file(path);
-    if (!file.open(QIODevice::WriteOnly))
-        return {};
-    const std::string text = bench::generateNestedPlan(actions);
-    file.write(text.data(), static_cast<qint64>(text.size()));
-    return path;
+    return bench::writePlanFile(dir, QStringLiteral("nested%1.yalta").arg(actions),
+                                bench::generateNestedPlan(actions));
 }
 
 // Lets every posted event and due zero-time timer run: the next idle turn.
@@ -175,12 +171,5 @@ BENCHMARK(BM_StudioOpen)
 } // namespace
 
 int main(int argc, char **argv) {
-    if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM"))
-        qputenv("QT_QPA_PLATFORM", "offscreen");
-    QApplication app(argc, argv);
-    benchmark::Initialize(&argc, argv);
-    benchmark::RunSpecifiedBenchmarks();
-    benchmark::Shutdown();
-    openPlans().clear();
-    return 0;
+    return bench::runQtBenchmarks(argc, argv, [] { openPlans().clear(); });
 }
