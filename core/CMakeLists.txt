@@ -35,6 +35,7 @@ yalta_core_part(exec
     SOURCES
         exec/act_checkpoint.cpp
         exec/act_runner.cpp
+        exec/action_table.cpp
         exec/checkpoint_in.cpp
         exec/checkpoint_machine.cpp
         exec/checkpoint_out.cpp
@@ -46,8 +47,10 @@ yalta_core_part(exec
         exec/node_status.cpp
         exec/plan_diff.cpp
         exec/plan_edit.cpp
+        exec/runner_pool.cpp
         exec/sexpr_codec.cpp
         exec/signal.cpp
+        exec/status_table.cpp
     PUBLIC yalta::expr yalta::lang yalta::util)
 
 yalta_core_part(kb

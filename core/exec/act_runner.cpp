@@ -7,10 +7,9 @@ ActRunner::ActRunner(
     : Runner(machine, node, std::move(frame), parent, std::move(key)) {
     // In a checkpoint's body the name is already a path; otherwise the prefix makes it one.
     m_path = m_frame.pathOf(m_node);
-    auto it = m_frame.actions->find(localName());
-    if (it != m_frame.actions->end()) {
-        m_decl = it->second.decl;
-        m_class = it->second.cls;
+    if (const ResolvedAction *resolved = m_frame.actions->find(localName())) {
+        m_decl = resolved->decl;
+        m_class = resolved->cls;
     }
 }
 
@@ -28,31 +27,31 @@ void ActRunner::setState(State state) {
     waitChanged();
     switch (state) {
     case State::Nil:
-        m_machine.setStatus(id(), NodeStatus::Pending);
+        m_machine.setStatus(*this, NodeStatus::Pending);
         break;
     case State::Delay:
-        m_machine.setStatus(id(), NodeStatus::Delayed);
+        m_machine.setStatus(*this, NodeStatus::Delayed);
         break;
     case State::Reading:
     case State::Await:
-        m_machine.setStatus(id(), NodeStatus::Checking);
+        m_machine.setStatus(*this, NodeStatus::Checking);
         break;
     case State::Armed:
-        m_machine.setStatus(id(), NodeStatus::Armed);
+        m_machine.setStatus(*this, NodeStatus::Armed);
         break;
     case State::Exec:
     case State::Body:
-        m_machine.setStatus(id(), NodeStatus::Running);
+        m_machine.setStatus(*this, NodeStatus::Running);
         break;
     case State::Trap:
-        m_machine.setStatus(id(), NodeStatus::Trapped);
+        m_machine.setStatus(*this, NodeStatus::Trapped);
         break;
     case State::Final:
         break;
     case State::Done:
         // A continuous action stays running once launched, until it is stopped.
         if (!m_class || m_class->kind != lang::ClassKind::Continuous)
-            m_machine.setStatus(id(), NodeStatus::Done);
+            m_machine.setStatus(*this, NodeStatus::Done);
         break;
     }
 }
@@ -255,7 +254,7 @@ void ActRunner::alarm(const std::string &word, const std::optional<std::string> 
 void ActRunner::launch() {
     // A continuous action reduces once launched: it leaves the graph and joins γ.
     setState(State::Done);
-    m_machine.setStatus(id(), NodeStatus::Running);
+    m_machine.setStatus(*this, NodeStatus::Running);
     m_machine.launched(m_frame.gammaPar, m_path);
     m_machine.leaveGraph(m_frame.graphPar, localName());
     finish();

@@ -164,7 +164,8 @@ lang::Program Machine::checkpoint(std::vector<SExpr> extra) const {
     eachNode(out.plan->body, [&](const lang::Node &n) { ids.push_back(stringExpr(n.id)); });
     items.push_back(formExpr("ids", std::move(ids)));
     items.push_back(
-        sortedPairs("status", m_status, [](NodeStatus s) { return symbolExpr(statusName(s)); }));
+        sortedPairs("status", m_status.all(m_program.plan->body),
+                    [](NodeStatus s) { return symbolExpr(statusName(s)); }));
     items.push_back(sortedPairs("loops", m_iterations,
                                 [](int n) { return numberExpr(static_cast<double>(n)); }));
     std::vector<SExpr> gamma;
@@ -193,13 +194,15 @@ Status Machine::restore(bool recovery) {
         return Status::failure(nodePlace(m_program.plan->body) + "the checkpoint lists "
                                + std::to_string(in.ids().size()) + " node ids for the "
                                + std::to_string(nodes.size()) + " nodes of the plan term");
+    // A restored run's places do not hold: the residual term is not the plan's.
+    m_status.keepById(m_program.plan->body);
     for (std::size_t i = 0; i < nodes.size(); ++i)
         nodes[i]->id = in.ids()[i];
     m_resumed = true;
     m_reactionNumber = in.step();
     m_askOrder = in.askOrder();
     for (const auto &[id, status] : in.statuses())
-        m_status[id] = status;
+        m_status.byId()[id] = status;
     for (const auto &[id, count] : in.loops())
         m_iterations[id] = count;
     if (in.completed()) {
@@ -219,9 +222,9 @@ Status Machine::restore(bool recovery) {
     m_current = nullptr;
     // The runners' constructors announce a status of their own (a cond is running when
     // made): the table written is the truth at the boundary.
-    m_status.clear();
+    m_status.byId().clear();
     for (const auto &[id, status] : in.statuses())
-        m_status[id] = status;
+        m_status.byId()[id] = status;
     if (in.error())
         return Status::failure(*in.error());
     return succeeded();

@@ -44,7 +44,7 @@ void AskingRunner::sendQuestion() {
     m_machine.emit(std::move(q));
     m_askedAt = m_machine.nextAskOrder();
     setPhase(Phase::Await);
-    m_machine.setStatus(id(), NodeStatus::Checking);
+    m_machine.setStatus(*this, NodeStatus::Checking);
 }
 
 Signal AskingRunner::question() const {
@@ -78,7 +78,7 @@ void AskingRunner::setPhase(Phase phase) {
 }
 
 void AskingRunner::runBranch(const lang::Node &branch, std::uint32_t slot) {
-    m_machine.setStatus(id(), NodeStatus::Running);
+    m_machine.setStatus(*this, NodeStatus::Running);
     setPhase(Phase::Branch);
     m_branch = makeRunner(m_machine, branch, m_frame, this, childKey(slot));
     m_branch->begin();
@@ -91,7 +91,7 @@ void AskingRunner::childFinished(Runner &) {
 
 void AskingRunner::branchDone() {
     setPhase(Phase::Done);
-    m_machine.setStatus(id(), NodeStatus::Done);
+    m_machine.setStatus(*this, NodeStatus::Done);
     finish();
 }
 
@@ -127,7 +127,7 @@ void AskingRunner::take(const Signal &input) {
 CondRunner::CondRunner(
     Machine &machine, const lang::Node &node, Frame frame, Runner *parent, TermKey key)
     : AskingRunner(machine, node, std::move(frame), parent, std::move(key)) {
-    m_machine.setStatus(id(), NodeStatus::Running);
+    m_machine.setStatus(*this, NodeStatus::Running);
 }
 
 const std::string &CondRunner::waitName() const {
@@ -138,7 +138,7 @@ void CondRunner::choose(std::size_t branch) {
     // The other branches can no longer run: skipped, their actions out of the graph.
     for (std::size_t j = m_guard; j < m_node.children.size(); ++j)
         if (j != branch)
-            m_machine.skip(m_node.children[j], m_frame);
+            m_machine.skip(m_node.children[j], m_frame, placeOfChild(m_node.children[j]));
     runBranch(m_node.children[branch], static_cast<std::uint32_t>(branch));
 }
 
@@ -164,7 +164,7 @@ void CondRunner::answered(const Signal &input) {
         return;
     }
     // Cond 3: nok drops the branch; the next condition is asked.
-    m_machine.skip(m_node.children[m_guard], m_frame);
+    m_machine.skip(m_node.children[m_guard], m_frame, placeOfChild(m_node.children[m_guard]));
     ++m_guard;
     setPhase(Phase::Next);
     schedule();
@@ -180,7 +180,7 @@ TqRunner::TqRunner(
     Machine &machine, const lang::Node &node, Frame frame, Runner *parent, TermKey key)
     : AskingRunner(machine, node, std::move(frame), parent, std::move(key))
     , m_base(m_key) {
-    m_machine.setStatus(id(), NodeStatus::Running);
+    m_machine.setStatus(*this, NodeStatus::Running);
 }
 
 void TqRunner::startIteration() {
@@ -224,7 +224,7 @@ void TqRunner::answered(const Signal &input) {
     }
     // Tq 3: the loop ends; its body's actions leave the graph.
     if (m_iterations == 0)
-        m_machine.skip(m_node.children.front(), m_frame);
+        m_machine.skip(m_node.children.front(), m_frame, placeOfChild(m_node.children.front()));
     else
         m_machine.leaveGraphAll(m_node.children.front(), m_frame);
     AskingRunner::branchDone();
@@ -240,7 +240,7 @@ AltRunner::AltRunner(
     Machine &machine, const lang::Node &node, Frame frame, Runner *parent, TermKey key)
     : AskingRunner(machine, node, std::move(frame), parent, std::move(key))
     , m_path(m_frame.pathOf(node)) {
-    m_machine.setStatus(id(), NodeStatus::Running);
+    m_machine.setStatus(*this, NodeStatus::Running);
 }
 
 void AltRunner::next() {
@@ -260,7 +260,7 @@ void AltRunner::answered(const Signal &input) {
     std::size_t chosen = static_cast<std::size_t>(input.branch - 1);
     for (std::size_t j = 0; j < m_node.children.size(); ++j)
         if (j != chosen)
-            m_machine.skip(m_node.children[j], m_frame);
+            m_machine.skip(m_node.children[j], m_frame, placeOfChild(m_node.children[j]));
     runBranch(m_node.children[chosen], static_cast<std::uint32_t>(chosen)); // Alt 2
 }
 

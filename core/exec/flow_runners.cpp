@@ -16,7 +16,7 @@ class NothingRunner : public Runner {
 public:
     using Runner::Runner;
     void begin() override {
-        m_machine.setStatus(id(), NodeStatus::Done);
+        m_machine.setStatus(*this, NodeStatus::Done);
         finish();
     }
 };
@@ -28,7 +28,7 @@ public:
     using Runner::Runner;
 
     void begin() override {
-        m_machine.setStatus(id(), NodeStatus::Running);
+        m_machine.setStatus(*this, NodeStatus::Running);
         advance();
     }
     void childFinished(Runner &) override {
@@ -86,7 +86,7 @@ private:
             if (m_current)
                 return; // it runs on; childFinished continues
         }
-        m_machine.setStatus(id(), NodeStatus::Done);
+        m_machine.setStatus(*this, NodeStatus::Done);
         for (const std::string &owner : m_alsoEnds)
             m_machine.setStatus(owner, NodeStatus::Done);
         finish();
@@ -112,7 +112,7 @@ public:
     ~ParRunner() override { m_machine.parEnded(&m_node); }
 
     void begin() override {
-        m_machine.setStatus(id(), NodeStatus::Running);
+        m_machine.setStatus(*this, NodeStatus::Running);
         if (!m_frame.owner) // the main plan's pars: those an edit can reach
             m_machine.parStarted(&m_node, &m_state, m_frame.owner);
         Frame inner = m_frame;
@@ -257,7 +257,7 @@ private:
     void complete() {
         m_machine.parEnded(&m_node);
         m_machine.stopAll(m_state.gamma); // Par 6
-        m_machine.setStatus(id(), NodeStatus::Done);
+        m_machine.setStatus(*this, NodeStatus::Done);
         finish();
     }
 

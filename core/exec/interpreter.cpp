@@ -17,7 +17,12 @@ Runner::Runner(Machine &machine, const lang::Node &node, Frame frame, Runner *pa
     , m_frame(std::move(frame))
     , m_parent(parent)
     , m_id(m_frame.idPrefix + m_node.id)
-    , m_key(std::move(key)) {}
+    , m_key(std::move(key)) {
+    if (m_parent)
+        m_place = m_parent->placeOfChild(m_node);
+    else if (&m_node == &machine.program().plan->body)
+        m_place = 0;
+}
 
 Runner::~Runner() {
     m_machine.forget(this);
@@ -48,6 +53,15 @@ void Runner::schedule() {
 
 void Runner::waitChanged() {
     m_machine.updateWaiting(this);
+}
+
+int Runner::placeOfChild(const lang::Node &child) {
+    const std::vector<lang::Node> &children = m_node.children;
+    if (m_place == StatusTable::kNoPlace || children.empty() || &child < children.data()
+        || &child >= children.data() + children.size())
+        return StatusTable::kNoPlace; // a composite's body, or a checkpoint's form
+    auto index = static_cast<std::size_t>(&child - children.data());
+    return m_machine.childPlace(m_place, index, m_childHint);
 }
 
 TermKey Runner::childKey(std::uint32_t slot) const {
@@ -105,34 +119,14 @@ void ParamReader::reset() {
 Machine::Machine(std::shared_ptr<lang::Program> program)
     : m_shared(std::move(program))
     , m_program(*m_shared) {
-    std::unordered_map<std::string_view, const lang::ClassDecl *> classes;
+    ActionTable::ClassIndex classes;
     for (const lang::ClassDecl &c : m_program.classes)
         classes.emplace(c.name.text, &c);
-    auto resolve = [&](ActionTable &table, const std::vector<lang::ActionDecl> &actions) {
-        table.reserve(actions.size());
-        for (const lang::ActionDecl &a : actions) {
-            auto cls = classes.find(a.className.text);
-            table.emplace(a.name.text,
-                          ResolvedAction{&a, cls == classes.end() ? nullptr : cls->second});
-        }
-    };
-    resolve(m_planActions, m_program.actions);
+    m_planActions = ActionTable(m_program.actions, classes);
     for (const lang::ClassDecl &c : m_program.classes)
-        resolve(m_classActions[&c], c.actions);
-    if (m_program.plan) {
-        // Every node of the plan gets a status: one table allocation, not a rehash per
-        // doubling as the run goes.
-        std::size_t nodes = 0;
-        std::vector<const lang::Node *> todo{&m_program.plan->body};
-        while (!todo.empty()) {
-            const lang::Node *n = todo.back();
-            todo.pop_back();
-            ++nodes;
-            for (const lang::Node &child : n->children)
-                todo.push_back(&child);
-        }
-        m_status.reserve(nodes);
-    }
+        m_classActions.emplace(&c, ActionTable(c.actions, classes));
+    if (m_program.plan)
+        m_status.index(m_program.plan->body);
     m_planScope = newScope();
     if (m_program.plan)
         for (const lang::Binding &param : m_program.plan->params)
@@ -162,7 +156,7 @@ void Machine::deferReduction(Runner *runner) {
 
 void Machine::unregisterWaiting(Runner *runner) {
     Runner::Registration &was = runner->registration();
-    auto unlist = [runner](std::vector<Runner *> &list) {
+    auto unlist = [runner](RunnerList &list) {
         list.erase(std::remove(list.begin(), list.end(), runner), list.end());
     };
     if (was.kind != WaitKind::None && was.kind != WaitKind::Values) {
@@ -195,15 +189,25 @@ void Machine::unregisterWaiting(Runner *runner) {
 }
 
 void Machine::updateWaiting(Runner *runner) {
-    unregisterWaiting(runner);
-    if (runner->finished())
+    Runner::Registration &was = runner->registration();
+    if (runner->finished()) {
+        unregisterWaiting(runner);
         return;
+    }
+    bool listed = runner->listedAsWaiting();
+    WaitKind kind = runner->waitKind();
+    std::vector<std::string> paths = runner->expectedPaths();
+    bool named = kind != WaitKind::None && kind != WaitKind::Values;
+    if (listed == was.listed && kind == was.kind && paths == was.paths
+        && (!named || runner->waitName() == was.name))
+        return; // waiting as before (an action from await to exec): nothing to move
+    unregisterWaiting(runner);
     Runner::Registration &now = runner->registration();
-    now.listed = runner->listedAsWaiting();
-    now.kind = runner->waitKind();
-    if (now.kind != WaitKind::None && now.kind != WaitKind::Values)
+    now.listed = listed;
+    now.kind = kind;
+    if (named)
         now.name = runner->waitName();
-    now.paths = runner->expectedPaths();
+    now.paths = std::move(paths);
     if (now.listed)
         m_waiting.emplace(&runner->key(), runner);
     if (now.kind != WaitKind::None && now.kind != WaitKind::Values)
@@ -224,8 +228,8 @@ void Machine::forget(Runner *runner) {
     unregisterWaiting(runner);
 }
 
-const std::vector<Runner *> &Machine::waitingFor(WaitKind kind, const std::string &name) const {
-    static const std::vector<Runner *> kNone;
+const Machine::RunnerList &Machine::waitingFor(WaitKind kind, const std::string &name) const {
+    static const RunnerList kNone;
     if (kind == WaitKind::Values) {
         auto it = m_byPath.find(name);
         return it == m_byPath.end() ? kNone : it->second;
@@ -289,11 +293,17 @@ void Machine::ignore(const Signal &signal, std::string reason) {
 void Machine::setStatus(const std::string &id, NodeStatus status) {
     if (id == kNoNode)
         return; // a checkpoint's (seq nothing) for a finished branch, or a marker
-    auto [it, fresh] = m_status.try_emplace(id, status);
-    if (!fresh && it->second == status)
+    if (m_status.set(StatusTable::kNoPlace, id, status))
+        m_observers.statusChanged(id, status);
+}
+
+void Machine::setStatus(const Runner &runner, NodeStatus status) {
+    if (runner.place() == StatusTable::kNoPlace || !m_status.byPlace()) {
+        setStatus(runner.id(), status);
         return;
-    it->second = status;
-    m_observers.statusChanged(id, status);
+    }
+    if (m_status.set(runner.place(), runner.id(), status))
+        m_observers.statusChanged(runner.id(), status);
 }
 
 void Machine::setIterations(const std::string &id, int count) {
@@ -302,8 +312,7 @@ void Machine::setIterations(const std::string &id, int count) {
 }
 
 NodeStatus Machine::status(const std::string &id) const {
-    auto it = m_status.find(id);
-    return it == m_status.end() ? NodeStatus::Pending : it->second;
+    return m_status.get(id);
 }
 
 int Machine::iterations(const std::string &id) const {
@@ -387,22 +396,41 @@ void Machine::leaveGraphAll(const lang::Node &subtree, const Frame &frame) {
         leaveGraphAll(child, frame);
 }
 
-void Machine::skip(const lang::Node &subtree, const Frame &frame) {
-    setStatus(frame.idPrefix + subtree.id, NodeStatus::Skipped);
+void Machine::skip(const lang::Node &subtree, const Frame &frame, int place) {
+    std::string id = frame.idPrefix + subtree.id;
+    if (id != kNoNode && m_status.set(m_status.byPlace() ? place : StatusTable::kNoPlace, id,
+                                      NodeStatus::Skipped))
+        m_observers.statusChanged(id, NodeStatus::Skipped);
     if (subtree.kind == lang::NodeKind::Act)
         leaveGraph(frame.graphPar, frame.localName(subtree));
     Frame inner = frame;
     if (subtree.kind == lang::NodeKind::Par)
         inner.graphPar = nullptr;
-    for (const lang::Node &child : subtree.children)
-        skip(child, inner);
+    StatusTable::ChildHint hint;
+    for (std::size_t i = 0; i < subtree.children.size(); ++i)
+        skip(subtree.children[i], inner, m_status.childPlace(place, i, hint));
 }
 
-void Machine::route(const std::vector<Signal> &inputs,
-                    std::unordered_map<Runner *, std::vector<Signal>> &assigned) {
+const std::vector<const Signal *> &Machine::routed(const Runner *runner) const {
+    static const std::vector<const Signal *> kNone;
+    int slot = runner->routedSlot();
+    return slot < 0 ? kNone : m_routed[static_cast<std::size_t>(slot)];
+}
+
+void Machine::routeTo(Runner *runner, const Signal &input) {
+    if (runner->routedSlot() < 0) {
+        runner->routedSlot() = static_cast<int>(m_receivers.size());
+        m_receivers.push_back(runner);
+        if (m_routed.size() < m_receivers.size())
+            m_routed.emplace_back();
+    }
+    m_routed[static_cast<std::size_t>(runner->routedSlot())].push_back(&input);
+}
+
+void Machine::route(const std::vector<Signal> &inputs) {
     // Routing goes through the waiting registry: an input costs what it reaches.
     auto first = [&](WaitKind kind, const std::string &name) -> Runner * {
-        const std::vector<Runner *> &runners = waitingFor(kind, name);
+        const RunnerList &runners = waitingFor(kind, name);
         Runner *best = nullptr;
         for (Runner *r : runners)
             if (!best || r->key() < best->key())
@@ -435,25 +463,25 @@ void Machine::route(const std::vector<Signal> &inputs,
                 ignore(input, reason);
                 break;
             }
-            std::vector<Signal> &mine = assigned[r];
-            if (!mine.empty()) {
-                if (input.word == "stop" && mine.front().word == "end") {
-                    ignore(mine.front(), "stop wins over end in one reaction");
-                    mine.front() = input;
+            if (!routed(r).empty()) {
+                const Signal *&earlier = m_routed[static_cast<std::size_t>(r->routedSlot())].front();
+                if (input.word == "stop" && earlier->word == "end") {
+                    ignore(*earlier, "stop wins over end in one reaction");
+                    earlier = &input;
                 } else {
                     ignore(input,
                            "an earlier input of this reaction answered '" + input.subject + "'");
                 }
                 break;
             }
-            mine.push_back(input);
+            routeTo(r, input);
             break;
         }
         case SignalKind::Rcond: {
             // Replies go to the nodes asking the same condition in the order they asked.
             Runner *best = nullptr;
             for (Runner *r : waitingFor(WaitKind::Condition, input.subject))
-                if (assigned[r].empty() && (!best || r->askedAt() < best->askedAt()))
+                if (routed(r).empty() && (!best || r->askedAt() < best->askedAt()))
                     best = r;
             if (!best) {
                 ignore(input, "no node waits for condition '" + input.subject + "'");
@@ -463,14 +491,14 @@ void Machine::route(const std::vector<Signal> &inputs,
                 ignore(input, reason);
                 break;
             }
-            assigned[best].push_back(input);
+            routeTo(best, input);
             break;
         }
         case SignalKind::Revent: {
             bool any = false;
             for (Runner *r : waitingFor(WaitKind::Event, input.subject))
-                if (assigned[r].empty()) {
-                    assigned[r].push_back(input);
+                if (routed(r).empty()) {
+                    routeTo(r, input);
                     any = true;
                 }
             if (!any)
@@ -487,20 +515,20 @@ void Machine::route(const std::vector<Signal> &inputs,
                 ignore(input, reason);
                 break;
             }
-            if (!assigned[r].empty()) {
+            if (!routed(r).empty()) {
                 ignore(input, "an earlier input of this reaction chose for alternative '"
                                   + input.subject + "'");
                 break;
             }
-            assigned[r].push_back(input);
+            routeTo(r, input);
             break;
         }
         case SignalKind::Rval: {
             Runner *best = nullptr;
             for (Runner *r : waitingFor(WaitKind::Values, input.subject)) {
                 bool taken = false;
-                for (const Signal &s : assigned[r])
-                    taken = taken || s.subject == input.subject;
+                for (const Signal *s : routed(r))
+                    taken = taken || s->subject == input.subject;
                 if (!taken && (!best || r->askedAt() < best->askedAt()))
                     best = r;
             }
@@ -508,7 +536,7 @@ void Machine::route(const std::vector<Signal> &inputs,
                 ignore(input, "nobody asked for *" + input.subject);
                 break;
             }
-            assigned[best].push_back(input);
+            routeTo(best, input);
             break;
         }
         case SignalKind::Rconfirm:
@@ -520,8 +548,12 @@ void Machine::route(const std::vector<Signal> &inputs,
     }
 }
 
-Reaction Machine::react(const std::vector<Signal> &inputs) {
-    Reaction reaction = std::move(m_restored); // recovery: the queries asked again
+void Machine::react(const std::vector<Signal> &inputs, Reaction &reaction) {
+    reaction.outputs.clear();
+    reaction.internal.clear();
+    reaction.ignored.clear();
+    if (!m_restored.outputs.empty() || !m_restored.internal.empty() || !m_restored.ignored.empty())
+        reaction = std::move(m_restored); // recovery: the queries asked again
     m_restored = {};
     m_current = &reaction;
     ++m_reactionNumber;
@@ -529,19 +561,23 @@ Reaction Machine::react(const std::vector<Signal> &inputs) {
         start();
     if (m_root && !m_completed) {
         // Phase 1: the inputs go to the nodes waiting when the reaction began, in term order.
-        std::unordered_map<Runner *, std::vector<Signal>> assigned;
-        route(inputs, assigned);
-        std::vector<Runner *> receivers;
-        for (const auto &[runner, signals] : assigned)
-            if (!signals.empty())
-                receivers.push_back(runner);
+        route(inputs);
+        std::vector<Runner *> receivers = std::move(m_receivers);
+        m_receivers.clear();
         std::sort(receivers.begin(), receivers.end(),
                   [](Runner *a, Runner *b) { return a->key() < b->key(); });
         m_delivering = true;
         for (Runner *r : receivers)
-            for (const Signal &s : assigned[r])
-                r->take(s);
+            for (const Signal *s : m_routed[static_cast<std::size_t>(r->routedSlot())])
+                r->take(*s);
         m_delivering = false;
+        // Phase 1 frees no runner (its reductions wait for phase 2): every receiver is here.
+        for (Runner *r : receivers) {
+            m_routed[static_cast<std::size_t>(r->routedSlot())].clear();
+            r->routedSlot() = -1;
+        }
+        m_receivers = std::move(receivers);
+        m_receivers.clear();
         // Phase 2: the rules that need no input, until nothing more fires.
         std::vector<Runner *> deferred = std::move(m_deferred);
         m_deferred.clear();
@@ -559,7 +595,6 @@ Reaction Machine::react(const std::vector<Signal> &inputs) {
     }
     m_graveyard.clear();
     m_current = nullptr;
-    return reaction;
 }
 
 std::vector<Waiting> Machine::waiting() const {
@@ -607,7 +642,13 @@ EditVerdict Interpreter::apply(const PlanEdit &edit) {
 Interpreter::~Interpreter() = default;
 
 Reaction Interpreter::react(const std::vector<Signal> &inputs) {
-    return m_machine->react(inputs);
+    Reaction reaction;
+    m_machine->react(inputs, reaction);
+    return reaction;
+}
+
+void Interpreter::react(const std::vector<Signal> &inputs, Reaction &into) {
+    m_machine->react(inputs, into);
 }
 
 bool Interpreter::completed() const {

@@ -77,6 +77,10 @@ public:
     // One reaction: external inputs first, to the nodes waiting when it began (in term
     // order), then every input-free rule until nothing more can fire.
     Reaction react(const std::vector<Signal> &inputs);
+    // The same, into a reaction the caller keeps from one call to the next: it is emptied
+    // first, and its vectors keep their room (a driver that reacts in a loop then does not
+    // allocate them again).
+    void react(const std::vector<Signal> &inputs, Reaction &into);
 
     bool completed() const;
     // A (tq T ...) loop can start another iteration with no input: the next reaction

@@ -4,17 +4,23 @@
 // the state of each running par, and the Machine that owns them and collects what a
 // reaction emits. Used by interpreter.cpp and the runner files only.
 
+#include "exec/action_table.h"
 #include "exec/checkpoint_in.h"
 #include "exec/checkpoint_out.h"
 #include "exec/graph_runtime.h"
 #include "exec/interpreter.h"
 #include "exec/interpreter_observers.h"
+#include "exec/runner_pool.h"
+#include "exec/status_table.h"
+#include "exec/term_key.h"
 #include "expr/evaluator.h"
 #include "lang/program.h"
 
+#include <array>
 #include <cstdint>
 #include <map>
 #include <memory>
+#include <memory_resource>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -23,21 +29,6 @@ namespace yalta::exec::detail {
 
 class Machine;
 class ActRunner;
-
-// An action instance and its class, resolved once per run.
-struct ResolvedAction {
-    const lang::ActionDecl *decl = nullptr;
-    const lang::ClassDecl *cls = nullptr;
-};
-
-// Looked up by the name's view: no string is built to find an instance.
-struct NameHash {
-    using is_transparent = void;
-    std::size_t operator()(std::string_view name) const {
-        return std::hash<std::string_view>{}(name);
-    }
-};
-using ActionTable = std::unordered_map<std::string, ResolvedAction, NameHash, std::equal_to<>>;
 
 // A running par: its synchronisation graph, the actions it holds delayed, the `with`
 // members armed and waiting for their partners, and γ, the continuous actions launched in
@@ -85,11 +76,6 @@ struct Frame {
 enum class WaitKind { None, Action, Condition, Event, Alt, Values };
 constexpr int kWaitKinds = 6;
 
-// A runner's place in term order: the indices of the sub-terms leading to it from the
-// root (depth first, branches left to right). The agenda and the delivery of inputs
-// follow it (semantics.md §3).
-using TermKey = std::vector<std::uint32_t>;
-
 // Orders runners by their keys, held by pointer: a runner outlives its entries (it is
 // freed only after the reaction, and forgets itself then).
 struct ByTermOrder {
@@ -105,6 +91,8 @@ public:
     virtual ~Runner();
     Runner(const Runner &) = delete;
     Runner &operator=(const Runner &) = delete;
+    static void *operator new(std::size_t size) { return allocateRunner(size); }
+    static void operator delete(void *block, std::size_t size) { releaseRunner(block, size); }
 
     // Called once, right after construction: starts the node's children, or puts the node
     // on the agenda when it has a rule to fire.
@@ -144,6 +132,8 @@ public:
     const lang::Node &node() const { return m_node; }
     const Frame &frame() const { return m_frame; }
     const TermKey &key() const { return m_key; }
+    // Its node's place in the main plan's term (StatusTable), or StatusTable::kNoPlace.
+    int place() const { return m_place; }
 
     // The machine's record of how this runner is registered as waiting.
     struct Registration {
@@ -153,6 +143,9 @@ public:
         std::vector<std::string> paths;
     };
     Registration &registration() { return m_registration; }
+    // Where the inputs routed to it in this reaction are (Machine::route), or -1.
+    int &routedSlot() { return m_routedSlot; }
+    int routedSlot() const { return m_routedSlot; }
 
 protected:
     // Reduces: the parent is told (or the machine, for the root).
@@ -161,6 +154,8 @@ protected:
     // To call after every change of what it waits for.
     void waitChanged();
     TermKey childKey(std::uint32_t slot) const;
+    // The place of one of its node's children (kNoPlace for a node of another term).
+    int placeOfChild(const lang::Node &child);
 
     Machine &m_machine;
     const lang::Node &m_node;
@@ -168,10 +163,13 @@ protected:
     Runner *m_parent;
     std::string m_id; // the stable id, prefixed inside composite bodies
     TermKey m_key;
+    int m_place = StatusTable::kNoPlace;
+    StatusTable::ChildHint m_childHint;
     long long m_askedAt = 0;
     bool m_finished = false;
     bool m_reductionPending = false;
     Registration m_registration;
+    int m_routedSlot = -1;
 };
 
 // Reads the values a signal's parameters need (Qval, then Rval), then evaluates them.
@@ -218,12 +216,18 @@ public:
     // The runners go first: each forgets itself in the tables declared after them.
     ~Machine();
 
-    Reaction react(const std::vector<Signal> &inputs);
+    // The reaction's signals go into `into`, emptied first (its vectors keep their room).
+    void react(const std::vector<Signal> &inputs, Reaction &into);
 
     // During a reaction.
     void emit(Signal signal);
     void emitInternal(Signal signal);
     void setStatus(const std::string &id, NodeStatus status);
+    void setStatus(const Runner &runner, NodeStatus status);
+    // A main-plan node's place, from its parent runner's (StatusTable::childPlace).
+    int childPlace(int parentPlace, std::size_t index, StatusTable::ChildHint &hint) const {
+        return m_status.childPlace(parentPlace, index, hint);
+    }
     // Resuming (checkpoint_machine.cpp): restores the run from the program's checkpoint.
     Status restore(bool recovery);
     // The program as a checkpoint of this run, `extra` (the run's own items) added.
@@ -231,7 +235,8 @@ public:
     bool resumed() const { return m_resumed; }
     void setIterations(const std::string &id, int count);
     // Every node of subtree, ids prefixed, marked skipped; its vertices leave graph.
-    void skip(const lang::Node &subtree, const Frame &frame);
+    // `place`: the subtree's place in the main plan's term, or StatusTable::kNoPlace.
+    void skip(const lang::Node &subtree, const Frame &frame, int place);
     // supp(G, v) for an action: leaves the graph and wakes the delayed (Ract again).
     void leaveGraph(ParState *par, std::string_view action);
     // The group's armed members start if every member still in the graph is armed.
@@ -284,14 +289,20 @@ public:
 
 private:
     void start();
-    void route(const std::vector<Signal> &inputs,
-               std::unordered_map<Runner *, std::vector<Signal>> &assigned);
+    void route(const std::vector<Signal> &inputs);
+    const std::vector<const Signal *> &routed(const Runner *runner) const;
+    void routeTo(Runner *runner, const Signal &input);
     void runAgenda();
-    const std::vector<Runner *> &waitingFor(WaitKind kind, const std::string &name) const;
+    using RunnerList = std::pmr::vector<Runner *>;
+    const RunnerList &waitingFor(WaitKind kind, const std::string &name) const;
     void ignore(const Signal &signal, std::string reason);
     void unregisterWaiting(Runner *runner);
     void wakeDelayed(ParState &par);
 
+    // Where the agenda, the waiting registry and the routing take their nodes from: freed
+    // nodes are reused, so a run in steady state does not allocate for them. Declared
+    // first, it goes last.
+    std::pmr::unsynchronized_pool_resource m_pool;
     std::shared_ptr<lang::Program> m_shared; // online edits change it (semantics.md §9)
     lang::Program &m_program;
     ActionTable m_planActions;
@@ -299,7 +310,7 @@ private:
     std::vector<std::unique_ptr<expr::EvalScope>> m_scopes;
     expr::EvalScope *m_planScope;
     std::unique_ptr<Runner> m_root;
-    std::unordered_map<std::string, NodeStatus> m_status;
+    StatusTable m_status;
     std::unordered_map<std::string, int> m_iterations;
     std::vector<std::string> m_planGamma;           // continuous actions launched outside any par
     std::unordered_map<std::string, int> m_running; // launched continuous actions, by path
@@ -313,8 +324,9 @@ private:
     // What restoring emitted (recovery: the queries asked again): the first reaction's.
     Reaction m_restored;
 
-    std::map<const TermKey *, Runner *, ByTermOrder> m_round;
-    std::map<const TermKey *, Runner *, ByTermOrder> m_nextRound;
+    using TermOrdered = std::pmr::map<const TermKey *, Runner *, ByTermOrder>;
+    TermOrdered m_round{&m_pool};
+    TermOrdered m_nextRound{&m_pool};
     const TermKey *m_cursor = nullptr;
     bool m_inRound = false;
     bool m_delivering = false;
@@ -327,9 +339,16 @@ private:
     };
     std::unordered_map<const lang::Node *, RunningPar> m_runningPars;
 
-    std::map<const TermKey *, Runner *, ByTermOrder> m_waiting; // term order
-    std::unordered_map<std::string_view, std::vector<Runner *>> m_byName[kWaitKinds];
-    std::unordered_map<std::string, std::vector<Runner *>> m_byPath;
+    TermOrdered m_waiting{&m_pool}; // term order
+    using ByName = std::pmr::unordered_map<std::string_view, RunnerList>;
+    std::array<ByName, kWaitKinds> m_byName{ByName(&m_pool), ByName(&m_pool), ByName(&m_pool),
+                                            ByName(&m_pool), ByName(&m_pool), ByName(&m_pool)};
+    std::pmr::unordered_map<std::string, RunnerList> m_byPath{&m_pool};
+    // A reaction's inputs, routed: the runners they go to, in the order first reached, and
+    // for each (at its routedSlot) the inputs it takes. Kept from one reaction to the next
+    // for their room.
+    std::vector<Runner *> m_receivers;
+    std::vector<std::vector<const Signal *>> m_routed;
 };
 
 } // namespace yalta::exec::detail

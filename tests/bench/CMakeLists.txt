@@ -4,7 +4,7 @@ add_executable(yalta_bench_language bench_language.cpp plan_generator.cpp)
 target_link_libraries(yalta_bench_language PRIVATE yalta::core yalta::warnings
                       benchmark::benchmark benchmark::benchmark_main)
 
-add_executable(yalta_bench_interpreter bench_interpreter.cpp)
+add_executable(yalta_bench_interpreter bench_interpreter.cpp counting_allocator.cpp)
 target_link_libraries(yalta_bench_interpreter PRIVATE yalta::core yalta::warnings
                       benchmark::benchmark benchmark::benchmark_main)
 

@@ -1,7 +1,9 @@
-// The interpreter against the interpreter issue's targets (in-process, no trace): a
-// sequence of 100,000 atomic actions answered at once; end events in a par of many
-// running branches; a `with` group of many actions starting in one reaction.
+// The interpreter against the interpreter issues' targets (in-process, no trace): a
+// sequence of 100,000 atomic actions answered at once (with its allocations per action);
+// end events in a par of many running branches; a `with` group of many actions starting
+// in one reaction; the heap a loaded and running plan holds per action.
 
+#include "counting_allocator.h"
 #include "exec/interpreter.h"
 #include "lang/analysis.h"
 
@@ -43,9 +45,9 @@ std::string parPlan(int branches, int depth, bool withGroup) {
     return text + (withGroup ? sync + ")\n" : "") + par + ")))";
 }
 
-// The answers an environment that replies at once gives to outputs.
-std::vector<exec::Signal> answers(const std::vector<exec::Signal> &outputs) {
-    std::vector<exec::Signal> in;
+// The answers an environment that replies at once gives to outputs, into `in`.
+void answer(const std::vector<exec::Signal> &outputs, std::vector<exec::Signal> &in) {
+    in.clear();
     for (const exec::Signal &s : outputs) {
         if (s.kind != exec::SignalKind::Qact)
             continue;
@@ -54,6 +56,11 @@ std::vector<exec::Signal> answers(const std::vector<exec::Signal> &outputs) {
         else if (s.word == "start")
             in.push_back(exec::Signal::ract(s.subject, "end"));
     }
+}
+
+std::vector<exec::Signal> answers(const std::vector<exec::Signal> &outputs) {
+    std::vector<exec::Signal> in;
+    answer(outputs, in);
     return in;
 }
 
@@ -61,18 +68,23 @@ void BM_SequenceOfAtomicActions(benchmark::State &state) {
     auto program = std::make_shared<lang::Program>(
         lang::analyze(sequencePlan(static_cast<int>(state.range(0)))).program);
     long long reactions = 0;
+    long long allocationsBefore = bench::heapCounts().allocations;
     for (auto _ : state) {
+        // A driver's loop: one reaction and one input vector, reused from step to step.
         exec::Interpreter interpreter(program);
         std::vector<exec::Signal> inputs;
+        exec::Reaction r;
         while (!interpreter.completed()) {
-            exec::Reaction r = interpreter.react(inputs);
-            inputs = answers(r.outputs);
+            interpreter.react(inputs, r);
+            answer(r.outputs, inputs);
             ++reactions;
         }
     }
-    state.counters["ns_per_action"] = benchmark::Counter(
-        static_cast<double>(state.range(0)) * static_cast<double>(state.iterations()),
-        benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+    double actions = static_cast<double>(state.range(0)) * static_cast<double>(state.iterations());
+    state.counters["ns_per_action"] =
+        benchmark::Counter(actions, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+    state.counters["allocs_per_action"] =
+        static_cast<double>(bench::heapCounts().allocations - allocationsBefore) / actions;
     state.counters["reactions"] =
         static_cast<double>(reactions) / static_cast<double>(state.iterations());
 }
@@ -115,12 +127,49 @@ void BM_WithGroupStartsInOneReaction(benchmark::State &state) {
     }
 }
 
+// The heap a plan holds per action once loaded (the program), and once its interpreter
+// runs (every branch's first action running): for a sequence (`branches` 0) or for a par
+// of `branches` branches of `depth` actions.
+void reportHeapPerAction(benchmark::State &state, const std::string &text, int actions) {
+    long long program = 0;
+    long long running = 0;
+    for (auto _ : state) {
+        long long before = bench::heapCounts().liveBytes;
+        auto loaded = std::make_shared<lang::Program>(lang::analyze(text).program);
+        program = bench::heapCounts().liveBytes - before;
+        {
+            exec::Interpreter interpreter(loaded);
+            interpreter.react(answers(interpreter.react({}).outputs));
+            running = bench::heapCounts().liveBytes - before;
+        }
+    }
+    state.counters["program_B_per_action"] = static_cast<double>(program) / actions;
+    state.counters["running_B_per_action"] = static_cast<double>(running) / actions;
+}
+
+void BM_HeapOfASequence(benchmark::State &state) {
+    int actions = static_cast<int>(state.range(0));
+    reportHeapPerAction(state, sequencePlan(actions), actions);
+}
+
+void BM_HeapOfRunningBranches(benchmark::State &state) {
+    int branches = static_cast<int>(state.range(0));
+    reportHeapPerAction(state, parPlan(branches, 10, false), branches * 10);
+}
+
 } // namespace
 
-BENCHMARK(BM_SequenceOfAtomicActions)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SequenceOfAtomicActions)
+    ->Arg(1000)
+    ->Arg(10000)
+    ->Arg(100000)
+    ->Arg(1000000)
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_EndEventInAParOfRunningBranches)
     ->Arg(100)
     ->Arg(1000)
     ->Arg(10000)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_WithGroupStartsInOneReaction)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_HeapOfASequence)->Arg(100000)->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_HeapOfRunningBranches)->Arg(1000)->Iterations(1)->Unit(benchmark::kMillisecond);
