@@ -14,7 +14,14 @@ ActRunner::ActRunner(
 }
 
 int ActRunner::vertex() const {
-    return m_frame.graphPar ? m_frame.graphPar->runtime.vertexOf(localName()) : -1;
+    if (!m_frame.graphPar)
+        return -1;
+    // Looked up by name once per graph: an online edit gives the par a new one.
+    if (m_vertexGraph != m_frame.graphPar->graphNumber) {
+        m_vertex = m_frame.graphPar->runtime.vertexOf(localName());
+        m_vertexGraph = m_frame.graphPar->graphNumber;
+    }
+    return m_vertex;
 }
 
 bool ActRunner::ready() const {
@@ -162,7 +169,7 @@ void ActRunner::childFinished(Runner &) {
 void ActRunner::finishAction() {
     m_machine.emit(Signal::qact(m_path, "effet", m_params));
     setState(State::Done);
-    m_machine.leaveGraph(m_frame.graphPar, localName());
+    m_machine.leaveGraphAt(m_frame.graphPar, vertex());
     finish();
 }
 
@@ -256,7 +263,7 @@ void ActRunner::launch() {
     setState(State::Done);
     m_machine.setStatus(*this, NodeStatus::Running);
     m_machine.launched(m_frame.gammaPar, m_path);
-    m_machine.leaveGraph(m_frame.graphPar, localName());
+    m_machine.leaveGraphAt(m_frame.graphPar, vertex());
     finish();
 }
 

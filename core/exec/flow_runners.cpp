@@ -164,6 +164,7 @@ public:
         if (!graph)
             return in.fail(std::to_string(m_node.pos.line) + ":" + std::to_string(m_node.pos.column)
                            + ": no (graph \"" + id() + "\" ...) for this running par");
+        ++m_state.graphNumber;
         m_state.runtime = GraphRuntime(
             lang::SyncGraph::fromParts(graph->vertices, graph->edges, graph->withPairs));
         for (const std::string &path : graph->gamma)

@@ -376,9 +376,13 @@ void Machine::startArmedIfComplete(ParState &par, int group) {
 }
 
 void Machine::leaveGraph(ParState *par, std::string_view action) {
+    if (par)
+        leaveGraphAt(par, par->runtime.vertexOf(action));
+}
+
+void Machine::leaveGraphAt(ParState *par, int v) {
     if (!par)
         return;
-    int v = par->runtime.vertexOf(action);
     if (!par->runtime.remove(v))
         return; // an action that was no vertex sends nothing
     wakeDelayed(*par);

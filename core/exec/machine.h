@@ -38,6 +38,7 @@ struct ParState {
         : runtime(std::move(graph)) {}
 
     GraphRuntime runtime;
+    int graphNumber = 0; // counts the graphs runtime held (an online edit makes a new one)
     std::vector<ActRunner *> delayed;
     std::map<int, ActRunner *> armed;     // by vertex, so term order
     std::unordered_map<int, int> armedIn; // by group: how many members are armed
@@ -239,6 +240,7 @@ public:
     void skip(const lang::Node &subtree, const Frame &frame, int place);
     // supp(G, v) for an action: leaves the graph and wakes the delayed (Ract again).
     void leaveGraph(ParState *par, std::string_view action);
+    void leaveGraphAt(ParState *par, int vertex);
     // The group's armed members start if every member still in the graph is armed.
     void startArmedIfComplete(ParState &par, int group);
     // Every action of subtree still in the graph leaves it (a loop that ended).

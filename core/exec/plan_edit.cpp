@@ -104,6 +104,7 @@ EditVerdict Machine::applyEdit(const PlanEdit &edit) {
         std::vector<std::pair<std::string, ActRunner *>> armed;
         for (const auto &[v, runner] : par.armed)
             armed.emplace_back(old.graph().name(v), runner);
+        ++par.graphNumber;
         par.runtime = GraphRuntime(lang::SyncGraph::build(
             *node, lang::syncRulesOf(m_program, *node, running->second.owner)));
         for (const std::string &name : left)
