@@ -25,7 +25,8 @@ ActionTable::ActionTable(const std::vector<lang::ActionDecl> &actions, const Cla
         bool known = false;
         for (; m_slots[at].entry != 0; at = (at + 1) & mask) {
             const Slot &slot = m_slots[at];
-            if (slot.hash == hash && m_resolved[slot.entry - 1].decl->name.text == action.name.text) {
+            if (slot.hash == hash
+                && m_resolved[slot.entry - 1].decl->name.text == action.name.text) {
                 known = true;
                 break;
             }

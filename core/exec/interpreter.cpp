@@ -402,8 +402,9 @@ void Machine::leaveGraphAll(const lang::Node &subtree, const Frame &frame) {
 
 void Machine::skip(const lang::Node &subtree, const Frame &frame, int place) {
     std::string id = frame.idPrefix + subtree.id;
-    if (id != kNoNode && m_status.set(m_status.byPlace() ? place : StatusTable::kNoPlace, id,
-                                      NodeStatus::Skipped))
+    if (id != kNoNode
+        && m_status.set(m_status.byPlace() ? place : StatusTable::kNoPlace, id,
+                        NodeStatus::Skipped))
         m_observers.statusChanged(id, NodeStatus::Skipped);
     if (subtree.kind == lang::NodeKind::Act)
         leaveGraph(frame.graphPar, frame.localName(subtree));
@@ -468,7 +469,8 @@ void Machine::route(const std::vector<Signal> &inputs) {
                 break;
             }
             if (!routed(r).empty()) {
-                const Signal *&earlier = m_routed[static_cast<std::size_t>(r->routedSlot())].front();
+                const Signal *&earlier =
+                    m_routed[static_cast<std::size_t>(r->routedSlot())].front();
                 if (input.word == "stop" && earlier->word == "end") {
                     ignore(*earlier, "stop wins over end in one reaction");
                     earlier = &input;

@@ -4,7 +4,8 @@
 
 namespace yalta::exec::detail {
 
-template <typename Visit> void StatusTable::walk(const lang::Node &plan, Visit visit) {
+template<typename Visit>
+void StatusTable::walk(const lang::Node &plan, Visit visit) {
     // Depth first, children left to right, without recursion (a plan may nest deeply).
     std::vector<const lang::Node *> todo{&plan};
     int place = 0;
@@ -54,9 +55,8 @@ int StatusTable::placeOf(const std::string &id) const {
         return kNoPlace;
     if (m_placeOfId.empty() && m_plan) {
         m_placeOfId.reserve(m_status.size());
-        walk(*m_plan, [&](const lang::Node &node, int place) {
-            m_placeOfId.emplace(node.id, place);
-        });
+        walk(*m_plan,
+             [&](const lang::Node &node, int place) { m_placeOfId.emplace(node.id, place); });
     }
     auto it = m_placeOfId.find(id);
     return it == m_placeOfId.end() ? kNoPlace : it->second;

@@ -49,11 +49,12 @@ private:
 
     int placeOf(const std::string &id) const;
     // Visits the plan's nodes in term order with their places.
-    template <typename Visit> static void walk(const lang::Node &plan, Visit visit);
+    template<typename Visit>
+    static void walk(const lang::Node &plan, Visit visit);
 
     bool m_byPlace = false;
-    std::vector<std::uint8_t> m_status;     // by place: a NodeStatus, or kUnset
-    std::vector<std::uint32_t> m_sizes;     // by place: nodes in the subtree, itself included
+    std::vector<std::uint8_t> m_status; // by place: a NodeStatus, or kUnset
+    std::vector<std::uint32_t> m_sizes; // by place: nodes in the subtree, itself included
     std::unordered_map<std::string, NodeStatus> m_byId;
     // Built at the first look-up by id (views the plan's node ids, which hold as long as
     // places do).

@@ -24,7 +24,9 @@ public:
         ++m_size;
     }
     std::size_t size() const { return m_size; }
-    const std::uint32_t *begin() const { return m_size <= kInline ? m_inline.data() : m_heap.data(); }
+    const std::uint32_t *begin() const {
+        return m_size <= kInline ? m_inline.data() : m_heap.data();
+    }
     const std::uint32_t *end() const { return begin() + m_size; }
 
     friend bool operator<(const TermKey &a, const TermKey &b) {

@@ -13,6 +13,7 @@ add_executable(yalta_core_tests
     run_input_files_test.cpp
     fuzz_corpus_test.cpp
     interpreter_rules_test.cpp
+    run_form_test.cpp
     interpreter_third_pass_test.cpp
     checkpoint_test.cpp
     backup_plan_test.cpp
