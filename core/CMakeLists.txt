@@ -35,6 +35,7 @@ yalta_core_part(exec
     SOURCES
         exec/act_checkpoint.cpp
         exec/act_runner.cpp
+        exec/block_pool.cpp
         exec/action_table.cpp
         exec/checkpoint_in.cpp
         exec/checkpoint_machine.cpp

@@ -147,11 +147,13 @@ void Machine::enqueue(Runner *runner) {
         return;
     // An agenda worked in term order (semantics.md §3): behind the cursor is next round.
     bool ahead = !m_inRound || *m_cursor < runner->key();
-    (ahead ? m_round : m_nextRound).emplace(&runner->key(), runner);
+    if ((ahead ? m_round : m_nextRound).emplace(&runner->key(), runner).second)
+        runner->onAgenda() = true;
 }
 
 void Machine::deferReduction(Runner *runner) {
-    m_round.emplace(&runner->key(), runner);
+    if (m_round.emplace(&runner->key(), runner).second)
+        runner->onAgenda() = true;
 }
 
 void Machine::unregisterWaiting(Runner *runner) {
@@ -217,10 +219,13 @@ void Machine::updateWaiting(Runner *runner) {
 }
 
 void Machine::forget(Runner *runner) {
-    for (auto *round : {&m_round, &m_nextRound}) {
-        auto it = round->find(&runner->key());
-        if (it != round->end() && it->second == runner)
-            round->erase(it);
+    if (runner->onAgenda()) {
+        runner->onAgenda() = false;
+        for (auto *round : {&m_round, &m_nextRound}) {
+            auto it = round->find(&runner->key());
+            if (it != round->end() && it->second == runner)
+                round->erase(it);
+        }
     }
     if (!m_deferred.empty())
         m_deferred.erase(std::remove(m_deferred.begin(), m_deferred.end(), runner),
@@ -248,6 +253,7 @@ void Machine::runAgenda() {
             m_cursor = first->first;
             Runner *runner = first->second;
             m_round.erase(first);
+            runner->onAgenda() = false;
             if (runner->reductionPending())
                 runner->reduce();
             else if (!runner->finished())

@@ -5,6 +5,7 @@
 // reaction emits. Used by interpreter.cpp and the runner files only.
 
 #include "exec/action_table.h"
+#include "exec/block_pool.h"
 #include "exec/checkpoint_in.h"
 #include "exec/checkpoint_out.h"
 #include "exec/graph_runtime.h"
@@ -147,6 +148,8 @@ public:
     // Where the inputs routed to it in this reaction are (Machine::route), or -1.
     int &routedSlot() { return m_routedSlot; }
     int routedSlot() const { return m_routedSlot; }
+    // Whether it is in one of the agenda's rounds (so that forgetting it looks there).
+    bool &onAgenda() { return m_onAgenda; }
 
 protected:
     // Reduces: the parent is told (or the machine, for the root).
@@ -171,6 +174,7 @@ protected:
     bool m_reductionPending = false;
     Registration m_registration;
     int m_routedSlot = -1;
+    bool m_onAgenda = false;
 };
 
 // Reads the values a signal's parameters need (Qval, then Rval), then evaluates them.
@@ -304,7 +308,7 @@ private:
     // Where the agenda, the waiting registry and the routing take their nodes from: freed
     // nodes are reused, so a run in steady state does not allocate for them. Declared
     // first, it goes last.
-    std::pmr::unsynchronized_pool_resource m_pool;
+    BlockPoolResource m_pool;
     std::shared_ptr<lang::Program> m_shared; // online edits change it (semantics.md §9)
     lang::Program &m_program;
     ActionTable m_planActions;
