@@ -7,10 +7,15 @@ ActRunner::ActRunner(
     : Runner(machine, node, std::move(frame), parent, std::move(key)) {
     // In a checkpoint's body the name is already a path; otherwise the prefix makes it one.
     m_path = m_frame.pathOf(m_node);
-    if (const ResolvedAction *resolved = m_frame.actions->find(localName())) {
-        m_decl = resolved->decl;
-        m_class = resolved->cls;
+    if ((m_resolved = m_frame.actions->find(localName()))) {
+        m_decl = m_resolved->decl;
+        m_class = m_resolved->cls;
     }
+}
+
+const ResolvedAction *ActRunner::planAction() const {
+    // The main plan's own actions: their paths are their names.
+    return m_frame.owner || !m_frame.pathPrefix.empty() ? nullptr : m_resolved;
 }
 
 int ActRunner::vertex() const {

@@ -21,6 +21,7 @@ public:
     bool listedAsWaiting() const override;
     std::vector<std::string> expectedPaths() const override;
     const std::string &waitName() const override { return m_path; }
+    const ResolvedAction *planAction() const override;
     bool accepts(const Signal &input, std::string &reason) const override;
     void take(const Signal &input) override;
     Waiting describeWait() const override;
@@ -68,6 +69,7 @@ private:
     bool restoreReading(CheckpointIn &in);
 
     std::string m_path; // instance path
+    const ResolvedAction *m_resolved = nullptr;
     const lang::ActionDecl *m_decl = nullptr;
     const lang::ClassDecl *m_class = nullptr;
     State m_state = State::Nil;

@@ -29,6 +29,11 @@ public:
 
     // Null when no action has that name.
     const ResolvedAction *find(std::string_view name) const;
+    // An action's index among the table's (0 to size() - 1), for arrays beside it.
+    std::size_t indexOf(const ResolvedAction *action) const {
+        return static_cast<std::size_t>(action - m_resolved.data());
+    }
+    std::size_t size() const { return m_resolved.size(); }
 
 private:
     struct Slot {

@@ -163,9 +163,8 @@ lang::Program Machine::checkpoint(std::vector<SExpr> extra) const {
     std::vector<SExpr> ids;
     eachNode(out.plan->body, [&](const lang::Node &n) { ids.push_back(stringExpr(n.id)); });
     items.push_back(formExpr("ids", std::move(ids)));
-    items.push_back(
-        sortedPairs("status", m_status.all(m_program.plan->body),
-                    [](NodeStatus s) { return symbolExpr(statusName(s)); }));
+    items.push_back(sortedPairs("status", m_status.all(m_program.plan->body),
+                                [](NodeStatus s) { return symbolExpr(statusName(s)); }));
     items.push_back(sortedPairs("loops", m_iterations,
                                 [](int n) { return numberExpr(static_cast<double>(n)); }));
     std::vector<SExpr> gamma;

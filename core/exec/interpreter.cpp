@@ -123,6 +123,7 @@ Machine::Machine(std::shared_ptr<lang::Program> program)
     for (const lang::ClassDecl &c : m_program.classes)
         classes.emplace(c.name.text, &c);
     m_planActions = ActionTable(m_program.actions, classes);
+    m_awaitingPlanAction.assign(m_planActions.size(), nullptr);
     for (const lang::ClassDecl &c : m_program.classes)
         m_classActions.emplace(&c, ActionTable(c.actions, classes));
     if (m_program.plan)
@@ -161,7 +162,15 @@ void Machine::unregisterWaiting(Runner *runner) {
     auto unlist = [runner](RunnerList &list) {
         list.erase(std::remove(list.begin(), list.end(), runner), list.end());
     };
-    if (was.kind != WaitKind::None && was.kind != WaitKind::Values) {
+    if (was.planAction >= 0) {
+        Runner *&head = m_awaitingPlanAction[static_cast<std::size_t>(was.planAction)];
+        if (was.previous)
+            was.previous->registration().next = was.next;
+        else
+            head = was.next;
+        if (was.next)
+            was.next->registration().previous = was.previous;
+    } else if (was.kind != WaitKind::None && was.kind != WaitKind::Values) {
         auto &table = m_byName[static_cast<int>(was.kind)];
         auto it = table.find(was.name);
         if (it != table.end()) {
@@ -212,8 +221,15 @@ void Machine::updateWaiting(Runner *runner) {
     now.paths = std::move(paths);
     if (now.listed)
         m_waiting.emplace(&runner->key(), runner);
-    if (now.kind != WaitKind::None && now.kind != WaitKind::Values)
+    if (now.kind == WaitKind::Action && (now.planAction = planActionIndex(*runner)) >= 0) {
+        Runner *&head = m_awaitingPlanAction[static_cast<std::size_t>(now.planAction)];
+        now.next = head;
+        if (head)
+            head->registration().previous = runner;
+        head = runner;
+    } else if (now.kind != WaitKind::None && now.kind != WaitKind::Values) {
         m_byName[static_cast<int>(now.kind)][now.name].push_back(runner);
+    }
     for (const std::string &path : now.paths)
         m_byPath[path].push_back(runner);
 }
@@ -231,6 +247,29 @@ void Machine::forget(Runner *runner) {
         m_deferred.erase(std::remove(m_deferred.begin(), m_deferred.end(), runner),
                          m_deferred.end());
     unregisterWaiting(runner);
+}
+
+int Machine::planActionIndex(const Runner &runner) const {
+    const ResolvedAction *action = runner.planAction();
+    return action && runner.frame().actions == &m_planActions
+               ? static_cast<int>(m_planActions.indexOf(action))
+               : -1;
+}
+
+Runner *Machine::firstAwaiting(const std::string &action) const {
+    Runner *best = nullptr;
+    if (const ResolvedAction *planAction = m_planActions.find(action)) {
+        for (Runner *r = m_awaitingPlanAction[m_planActions.indexOf(planAction)]; r;
+             r = r->registration().next)
+            if (!best || r->key() < best->key())
+                best = r;
+        if (best)
+            return best;
+    }
+    for (Runner *r : waitingFor(WaitKind::Action, action))
+        if (!best || r->key() < best->key())
+            best = r;
+    return best;
 }
 
 const Machine::RunnerList &Machine::waitingFor(WaitKind kind, const std::string &name) const {
@@ -461,7 +500,7 @@ void Machine::route(const std::vector<Signal> &inputs) {
                 ignore(input, "too many arguments");
                 break;
             }
-            Runner *r = first(WaitKind::Action, input.subject);
+            Runner *r = firstAwaiting(input.subject);
             if (!r) {
                 ignore(input, m_running.count(input.subject)
                                   ? "'" + input.subject

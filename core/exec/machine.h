@@ -111,6 +111,8 @@ public:
     virtual bool listedAsWaiting() const { return waitKind() != WaitKind::None; }
     // For routing: the name an input must carry to reach this runner.
     virtual const std::string &waitName() const { return m_node.name.text; }
+    // The main plan's action whose answers it waits for, if it is one (see Registration).
+    virtual const ResolvedAction *planAction() const { return nullptr; }
     // For Qval routing: the data paths it still expects.
     virtual std::vector<std::string> expectedPaths() const { return {}; }
     // Whether this runner would take the input; if not, why.
@@ -143,6 +145,12 @@ public:
         WaitKind kind = WaitKind::None;
         std::string_view name; // views the runner's own name, stable while it lives
         std::vector<std::string> paths;
+        // An answer awaited by an action of the main plan: the runners awaiting one for
+        // that action are a list through their registrations, its head by the action's
+        // index in the plan's table (no name hashed to join or leave it).
+        int planAction = -1;
+        Runner *previous = nullptr;
+        Runner *next = nullptr;
     };
     Registration &registration() { return m_registration; }
     // Where the inputs routed to it in this reaction are (Machine::route), or -1.
@@ -301,6 +309,9 @@ private:
     void runAgenda();
     using RunnerList = std::pmr::vector<Runner *>;
     const RunnerList &waitingFor(WaitKind kind, const std::string &name) const;
+    // The first runner in term order awaiting an answer for this action, or null.
+    Runner *firstAwaiting(const std::string &action) const;
+    int planActionIndex(const Runner &runner) const;
     void ignore(const Signal &signal, std::string reason);
     void unregisterWaiting(Runner *runner);
     void wakeDelayed(ParState &par);
@@ -350,6 +361,7 @@ private:
     std::array<ByName, kWaitKinds> m_byName{ByName(&m_pool), ByName(&m_pool), ByName(&m_pool),
                                             ByName(&m_pool), ByName(&m_pool), ByName(&m_pool)};
     std::pmr::unordered_map<std::string, RunnerList> m_byPath{&m_pool};
+    std::vector<Runner *> m_awaitingPlanAction; // by the action's index in m_planActions
     // A reaction's inputs, routed: the runners they go to, in the order first reached, and
     // for each (at its routedSlot) the inputs it takes. Kept from one reaction to the next
     // for their room.
