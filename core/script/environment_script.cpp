@@ -323,25 +323,32 @@ Result<EnvironmentScript> parseEnvironmentScript(const std::string &text) {
 }
 
 bool matches(const ScriptSignal &pattern, const exec::Signal &output) {
-    if (pattern.kind != output.kind)
-        return false;
-    std::vector<std::string> args = exec::argumentTexts(output);
+    return pattern.kind == output.kind && matches(pattern, exec::argumentTexts(output));
+}
+
+bool matches(const ScriptSignal &pattern, const std::vector<std::string> &args) {
     if (pattern.args.size() > args.size())
         return false;
     for (std::size_t i = 0; i < pattern.args.size(); ++i) {
         const ScriptArg &p = pattern.args[i];
-        if (p.kind == ScriptArg::Kind::Any)
-            continue;
+        if (p.kind == ScriptArg::Kind::Any || p.text == args[i])
+            continue; // the same text is the same number too
+        std::string expected = normalized(p);
         double a = 0, b = 0;
-        bool numbers = parseNumber(normalized(p), a) && parseNumber(args[i], b);
-        if (numbers ? a != b : normalized(p) != args[i])
+        bool numbers = parseNumber(expected, a) && parseNumber(args[i], b);
+        if (numbers ? a != b : expected != args[i])
             return false;
     }
     return true;
 }
 
 Result<exec::Signal> instantiate(const ScriptSignal &signal, const exec::Signal &matched) {
-    std::vector<std::string> given = exec::argumentTexts(matched);
+    return instantiate(signal, matched, exec::argumentTexts(matched));
+}
+
+Result<exec::Signal> instantiate(const ScriptSignal &signal,
+                                 const exec::Signal &matched,
+                                 const std::vector<std::string> &given) {
     std::vector<std::string> args;
     for (const ScriptArg &arg : signal.args) {
         if (arg.kind != ScriptArg::Kind::Match) {

@@ -54,9 +54,16 @@ Result<EnvironmentScript> parseEnvironmentScript(const std::string &text);
 // Whether output matches pattern: same name; each pattern argument * or the same text as
 // the output's argument there (7 matches 7 and "7"); arguments past the pattern's free.
 bool matches(const ScriptSignal &pattern, const exec::Signal &output);
+// The same, given the output's argument texts (exec::argumentTexts), its kind already
+// the pattern's.
+bool matches(const ScriptSignal &pattern, const std::vector<std::string> &outputArgs);
 
 // The input signal a rule sends for the output it matched ($N replaced by the output's
 // N-th argument); an error "LINE:COL: ..." if $N is past the output's last argument.
 Result<exec::Signal> instantiate(const ScriptSignal &signal, const exec::Signal &matched);
+// The same, given the matched signal's argument texts.
+Result<exec::Signal> instantiate(const ScriptSignal &signal,
+                                 const exec::Signal &matched,
+                                 const std::vector<std::string> &matchedArgs);
 
 } // namespace yalta::script

@@ -33,16 +33,26 @@ Status ScriptedEnvironment::respond(const std::vector<exec::Signal> &outputs, do
 }
 
 Result<bool> ScriptedEnvironment::respondTo(const exec::Signal &output, double now) {
+    // The output's argument texts, made once for every rule that looks at them.
+    std::vector<std::string> args;
+    bool made = false;
     for (std::size_t r = 0; r < m_script.rules.size(); ++r) {
         const ScriptRule &rule = m_script.rules[r];
-        if (rule.isAt || (rule.times && m_uses[r] >= *rule.times) || !matches(rule.pattern, output))
+        if (rule.isAt || (rule.times && m_uses[r] >= *rule.times)
+            || rule.pattern.kind != output.kind)
+            continue;
+        if (!made) {
+            args = exec::argumentTexts(output);
+            made = true;
+        }
+        if (!matches(rule.pattern, args))
             continue;
         ++m_uses[r];
         for (const ScriptSignal &signal : rule.send) {
-            Result<exec::Signal> input = instantiate(signal, output);
+            Result<exec::Signal> input = instantiate(signal, output, args);
             if (!input)
                 return Result<bool>::failure(input.error());
-            schedule(now + rule.delay, input.value());
+            schedule(now + rule.delay, std::move(input).value());
         }
         return Result<bool>::success(true);
     }
