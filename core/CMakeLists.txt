@@ -48,7 +48,6 @@ yalta_core_part(exec
         exec/node_status.cpp
         exec/plan_diff.cpp
         exec/plan_edit.cpp
-        exec/runner_pool.cpp
         exec/sexpr_codec.cpp
         exec/signal.cpp
         exec/status_table.cpp

@@ -79,7 +79,7 @@ private:
     Purpose m_readingFor = Purpose::Pre;
     expr::Params m_params;
     expr::EvalScope *m_bodyScope = nullptr;
-    std::unique_ptr<Runner> m_body;
+    RunnerPtr m_body;
     const lang::Node *m_runningBody = nullptr; // restoring: the body's residual term
     mutable int m_vertex = -1; // in its par's graph, as of graph number m_vertexGraph
     mutable int m_vertexGraph = -1;

@@ -41,6 +41,9 @@ private:
 // A BlockPool as a memory resource, for the std::pmr containers of one run (alignment up
 // to 16 bytes, which is what their nodes need).
 class BlockPoolResource : public std::pmr::memory_resource {
+public:
+    BlockPool &blocks() { return m_pool; }
+
 private:
     void *do_allocate(std::size_t bytes, std::size_t alignment) override;
     void do_deallocate(void *block, std::size_t bytes, std::size_t alignment) override;

@@ -68,18 +68,17 @@ lang::Node pendingTerm(const lang::Node &node, const Frame &frame) {
     return copy;
 }
 
-std::unique_ptr<Runner> residualRunner(
+RunnerPtr residualRunner(
     Machine &machine, const lang::Node &node, const Frame &frame, Runner *parent, TermKey key) {
     if (node.kind == lang::NodeKind::Seq && node.id == kNoNode && node.children.size() == 2) {
         const lang::Node &owner = node.children[1];
         if (owner.kind == lang::NodeKind::Act && owner.state == lang::State::Final) {
-            auto runner =
-                std::make_unique<ActRunner>(machine, owner, frame, parent, std::move(key));
+            auto runner = makeRunnerOf<ActRunner>(machine, owner, frame, parent, std::move(key));
             runner->restoreRunningBody(node.children[0]);
             return runner;
         }
         if (owner.kind == lang::NodeKind::Tq) {
-            auto runner = std::make_unique<TqRunner>(machine, owner, frame, parent, std::move(key));
+            auto runner = makeRunnerOf<TqRunner>(machine, owner, frame, parent, std::move(key));
             runner->restoreRunningIteration(node.children[0]);
             return runner;
         }

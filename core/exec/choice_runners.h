@@ -59,7 +59,7 @@ protected:
 
     Phase m_phase = Phase::Next;
     ParamReader m_reader;
-    std::unique_ptr<Runner> m_branch;
+    RunnerPtr m_branch;
 };
 
 // Cond 1-4: each condition in turn is asked; ok runs its branch, nok drops it and tries

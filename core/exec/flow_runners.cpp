@@ -93,7 +93,7 @@ private:
     }
 
     std::size_t m_next = 0;
-    std::unique_ptr<Runner> m_current;
+    RunnerPtr m_current;
     bool m_starting = false;
     // A checkpoint's branch of a cond or alt that chose it: they end with it.
     std::vector<std::string> m_alsoEnds;
@@ -263,34 +263,34 @@ private:
     }
 
     ParState m_state;
-    std::vector<std::unique_ptr<Runner>> m_branches;
+    std::vector<RunnerPtr> m_branches;
     std::size_t m_remaining = 0;
     bool m_starting = false;
 };
 
 } // namespace
 
-std::unique_ptr<Runner> makeRunner(
+RunnerPtr makeRunner(
     Machine &machine, const lang::Node &node, const Frame &frame, Runner *parent, TermKey key) {
     switch (node.kind) {
     case lang::NodeKind::Seq:
-        return std::make_unique<SeqRunner>(machine, node, frame, parent, std::move(key));
+        return makeRunnerOf<SeqRunner>(machine, node, frame, parent, std::move(key));
     case lang::NodeKind::Par:
-        return std::make_unique<ParRunner>(machine, node, frame, parent, std::move(key));
+        return makeRunnerOf<ParRunner>(machine, node, frame, parent, std::move(key));
     case lang::NodeKind::Act:
-        return std::make_unique<ActRunner>(machine, node, frame, parent, std::move(key));
+        return makeRunnerOf<ActRunner>(machine, node, frame, parent, std::move(key));
     case lang::NodeKind::Cond:
-        return std::make_unique<CondRunner>(machine, node, frame, parent, std::move(key));
+        return makeRunnerOf<CondRunner>(machine, node, frame, parent, std::move(key));
     case lang::NodeKind::Tq:
-        return std::make_unique<TqRunner>(machine, node, frame, parent, std::move(key));
+        return makeRunnerOf<TqRunner>(machine, node, frame, parent, std::move(key));
     case lang::NodeKind::Alt:
-        return std::make_unique<AltRunner>(machine, node, frame, parent, std::move(key));
+        return makeRunnerOf<AltRunner>(machine, node, frame, parent, std::move(key));
     case lang::NodeKind::React:
-        return std::make_unique<ReactRunner>(machine, node, frame, parent, std::move(key));
+        return makeRunnerOf<ReactRunner>(machine, node, frame, parent, std::move(key));
     case lang::NodeKind::Nothing:
         break;
     }
-    return std::make_unique<NothingRunner>(machine, node, frame, parent, std::move(key));
+    return makeRunnerOf<NothingRunner>(machine, node, frame, parent, std::move(key));
 }
 
 } // namespace yalta::exec::detail

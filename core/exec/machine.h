@@ -11,7 +11,6 @@
 #include "exec/graph_runtime.h"
 #include "exec/interpreter.h"
 #include "exec/interpreter_observers.h"
-#include "exec/runner_pool.h"
 #include "exec/status_table.h"
 #include "exec/term_key.h"
 #include "expr/evaluator.h"
@@ -29,6 +28,7 @@
 namespace yalta::exec::detail {
 
 class Machine;
+class Runner;
 class ActRunner;
 
 // A running par: its synchronisation graph, the actions it holds delayed, the `with`
@@ -84,6 +84,16 @@ struct ByTermOrder {
     bool operator()(const TermKey *a, const TermKey *b) const { return *a < *b; }
 };
 
+// Runners come and go by the thousand in a long plan (a sequence frees each
+// instruction's runner once it reduces, a loop makes its body again each iteration), so
+// they live in their machine's BlockPool: a run in steady state allocates no runner. A
+// runner is made by makeRunnerOf and owned through a RunnerPtr, which gives its block
+// back to the pool it came from.
+struct RunnerDeleter {
+    void operator()(Runner *runner) const;
+};
+using RunnerPtr = std::unique_ptr<Runner, RunnerDeleter>;
+
 // The run-time counterpart of one plan-term node. Its parent owns it. A runner fires its
 // own input-free rule when the agenda reaches it (step), consumes the inputs routed to
 // it (take), and tells its parent when it reduces (finish).
@@ -93,8 +103,6 @@ public:
     virtual ~Runner();
     Runner(const Runner &) = delete;
     Runner &operator=(const Runner &) = delete;
-    static void *operator new(std::size_t size) { return allocateRunner(size); }
-    static void operator delete(void *block, std::size_t size) { releaseRunner(block, size); }
 
     // Called once, right after construction: starts the node's children, or puts the node
     // on the agenda when it has a rule to fire.
@@ -153,6 +161,12 @@ public:
         Runner *next = nullptr;
     };
     Registration &registration() { return m_registration; }
+    // The block it lives in (makeRunnerOf): its pool and size.
+    struct Block {
+        BlockPool *pool = nullptr;
+        std::size_t size = 0;
+    };
+    Block &block() { return m_block; }
     // Where the inputs routed to it in this reaction are (Machine::route), or -1.
     int &routedSlot() { return m_routedSlot; }
     int routedSlot() const { return m_routedSlot; }
@@ -183,6 +197,7 @@ protected:
     Registration m_registration;
     int m_routedSlot = -1;
     bool m_onAgenda = false;
+    Block m_block;
 };
 
 // Reads the values a signal's parameters need (Qval, then Rval), then evaluates them.
@@ -207,13 +222,17 @@ private:
     expr::DataValues m_values;
 };
 
-std::unique_ptr<Runner> makeRunner(
+// A runner of type T in a block of its machine's pool.
+template<typename T, typename... Args>
+std::unique_ptr<T, RunnerDeleter> makeRunnerOf(Machine &machine, Args &&...args);
+
+RunnerPtr makeRunner(
     Machine &machine, const lang::Node &node, const Frame &frame, Runner *parent, TermKey key);
 // On resuming: the runner for a node of a checkpoint's residual term, to restore (as
 // makeRunner's is to begin). The forms (seq BODY (act ActComp a final)) and
 // (seq BODY (tq c S)), whose seq stands for no plan node, give the composite action a
 // running BODY and the loop running an iteration BODY.
-std::unique_ptr<Runner> residualRunner(
+RunnerPtr residualRunner(
     Machine &machine, const lang::Node &node, const Frame &frame, Runner *parent, TermKey key);
 // The residual term of a node that has not started: itself, with its ids and (in a
 // composite's body) its names as the checkpoint writes them.
@@ -279,7 +298,7 @@ public:
     void updateWaiting(Runner *runner);
     void forget(Runner *runner);
     // A finished child, freed once the reaction is over (it may still be on the stack).
-    void bury(std::unique_ptr<Runner> runner) { m_graveyard.push_back(std::move(runner)); }
+    void bury(RunnerPtr runner) { m_graveyard.push_back(std::move(runner)); }
     void rootFinished() { m_rootFinished = true; }
 
     // Online modification (plan_edit.cpp).
@@ -300,6 +319,8 @@ public:
     // Evaluation scopes live as long as the run: a composite's body keeps a pointer to
     // its own.
     expr::EvalScope *newScope();
+    // Where its runners live (see RunnerPtr).
+    BlockPool &runnerBlocks() { return m_pool.blocks(); }
 
 private:
     void start();
@@ -326,7 +347,7 @@ private:
     std::unordered_map<const lang::ClassDecl *, ActionTable> m_classActions;
     std::vector<std::unique_ptr<expr::EvalScope>> m_scopes;
     expr::EvalScope *m_planScope;
-    std::unique_ptr<Runner> m_root;
+    RunnerPtr m_root;
     StatusTable m_status;
     std::unordered_map<std::string, int> m_iterations;
     std::vector<std::string> m_planGamma;           // continuous actions launched outside any par
@@ -348,7 +369,7 @@ private:
     bool m_inRound = false;
     bool m_delivering = false;
     std::vector<Runner *> m_deferred;
-    std::vector<std::unique_ptr<Runner>> m_graveyard;
+    std::vector<RunnerPtr> m_graveyard;
 
     struct RunningPar {
         ParState *state;
@@ -368,5 +389,26 @@ private:
     std::vector<Runner *> m_receivers;
     std::vector<std::vector<const Signal *>> m_routed;
 };
+
+template<typename T, typename... Args>
+std::unique_ptr<T, RunnerDeleter> makeRunnerOf(Machine &machine, Args &&...args) {
+    BlockPool &pool = machine.runnerBlocks();
+    void *block = pool.take(sizeof(T));
+    T *runner = nullptr;
+    try {
+        runner = new (block) T(machine, std::forward<Args>(args)...);
+    } catch (...) {
+        pool.give(block, sizeof(T));
+        throw;
+    }
+    runner->block() = {&pool, sizeof(T)};
+    return std::unique_ptr<T, RunnerDeleter>(runner);
+}
+
+inline void RunnerDeleter::operator()(Runner *runner) const {
+    Runner::Block block = runner->block();
+    runner->~Runner();
+    block.pool->give(runner, block.size);
+}
 
 } // namespace yalta::exec::detail
