@@ -22,7 +22,12 @@ void appendSignals(std::string &out, const char *key, const std::vector<exec::Si
 
 void TraceWriter::flushLine() {
     m_line += '\n';
-    m_out.write(m_line.data(), static_cast<std::streamsize>(m_line.size()));
+    // Straight to the stream's buffer: a line per reaction, and ostream::write's sentry
+    // cost as much as the line. A short write marks the stream bad, as write would.
+    auto size = static_cast<std::streamsize>(m_line.size());
+    std::streambuf *buffer = m_out.rdbuf();
+    if (!m_out.good() || !buffer || buffer->sputn(m_line.data(), size) != size)
+        m_out.setstate(std::ios::badbit);
     m_line.clear();
 }
 
