@@ -110,13 +110,14 @@ RunResult runScripted(std::shared_ptr<lang::Program> program,
                 {exec::formExpr("time", {exec::numberExpr(result.time)}), environment.progress()});
         return result;
     };
+    exec::Reaction reaction; // one for the whole run: its vectors keep their room
     for (;;) {
         if (reactNow) {
             if (result.step >= limits.maxSteps
                 || (limits.stopAtStep && result.step >= *limits.stopAtStep))
                 return finish(Outcome::Limit);
             ++result.step;
-            exec::Reaction reaction = interpreter->react(inputs);
+            interpreter->react(inputs, reaction);
             trace.reaction(result.step, result.time, inputs, reaction);
             Status answered = environment.respond(reaction.outputs, result.time);
             if (!answered) {

@@ -82,8 +82,8 @@ Result<SimulationResult> SimulationRun::run() {
         for (const Signal &in : inputs)
             if (in.kind == SignalKind::Ralt)
                 m_branches[in.subject] = in.branch;
-        exec::Reaction reaction = m_interpreter.react(inputs);
-        for (const Signal &output : reaction.outputs) {
+        m_interpreter.react(inputs, m_reaction);
+        for (const Signal &output : m_reaction.outputs) {
             route(output);
             if (m_error)
                 return Result<SimulationResult>::failure(*m_error);

@@ -73,6 +73,7 @@ private:
     lang::ActionClasses m_classes;
     Timeline m_timeline;
     exec::Interpreter m_interpreter;
+    exec::Reaction m_reaction; // the last reaction, kept for the room of its vectors
     std::optional<script::ScriptedEnvironment> m_script;
 
     double m_time = 0.0;
