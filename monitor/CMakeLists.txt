@@ -1,5 +1,6 @@
-# yalta_monitor: Run mode. RunSession drives the execution controller from a QTimer and
-# turns its observer callbacks into Qt signals; the windows and panels of Run mode (the
+# yalta_monitor: Run mode. RunSession owns a run and turns the controller's observer
+# callbacks into Qt signals; its parts drive it (RunClock: the QTimer) and act on it
+# (OperatorCommands, Teleoperation, KbEdits); the windows and panels of Run mode (the
 # statuses on the editor's diagram, composite windows, operator, alarm, trace, KB and world docks, the rules on running actions)
 # listen to it. Sources include it as "monitor/...".
 add_library(yalta_monitor STATIC
@@ -19,6 +20,8 @@ add_library(yalta_monitor STATIC
     composite_window.h
     composite_windows.cpp
     composite_windows.h
+    kb_edits.cpp
+    kb_edits.h
     kb_view.cpp
     kb_view.h
     rule_badge.cpp
@@ -31,6 +34,8 @@ add_library(yalta_monitor STATIC
     diagram_controls.h
     online_edit.cpp
     online_edit.h
+    operator_commands.cpp
+    operator_commands.h
     operator_choices.cpp
     operator_choices.h
     operator_dock.cpp
@@ -41,6 +46,8 @@ add_library(yalta_monitor STATIC
     replay_mode.h
     replay_session.cpp
     replay_session.h
+    run_clock.cpp
+    run_clock.h
     run_mode.cpp
     run_mode.h
     resumed_ids.cpp
@@ -56,6 +63,8 @@ add_library(yalta_monitor STATIC
     status_overlay.h
     teleop_pad.cpp
     teleop_pad.h
+    teleoperation.cpp
+    teleoperation.h
     trace_dock.cpp
     trace_dock.h
     world_canvas.cpp

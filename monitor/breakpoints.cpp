@@ -26,7 +26,7 @@ void Breakpoints::statusChanged(const QString &runId, exec::NodeStatus status) {
         || (status != exec::NodeStatus::Running && status != exec::NodeStatus::Trapped))
         return;
     // Called from inside the reaction: the session stops advancing once it is over.
-    m_session->pause();
+    m_session->clock().pause();
     emit hit(runId, status);
 }
 

@@ -285,33 +285,34 @@ Status KbView::report(const Status &status, const QString &done) {
 }
 
 Status KbView::setValue(const std::string &path, const QString &text) {
-    return report(m_session->setValueText(path, text.toStdString()),
+    return report(m_session->kbEdits().setValueText(path, text.toStdString()),
                   tr("%1 = %2").arg(qs(path), text));
 }
 
 Status KbView::createClass(const QString &name, const QString &parent) {
-    return report(m_session->defineClass(name.toStdString(), parent.toStdString()),
+    return report(m_session->kbEdits().defineClass(name.toStdString(), parent.toStdString()),
                   tr("Class %1 created").arg(name));
 }
 
 Status
 KbView::createInstance(const QString &name, const QString &className, const QString &container) {
-    return report(m_session->createInstance(name.toStdString(), className.toStdString(),
-                                            container.toStdString()),
+    return report(m_session->kbEdits().createInstance(name.toStdString(), className.toStdString(),
+                                                      container.toStdString()),
                   tr("%1 created").arg(name));
 }
 
 Status KbView::addFact(const QString &text) {
-    return report(m_session->addFactText(text.toStdString()), tr("Added %1").arg(text));
+    return report(m_session->kbEdits().addFactText(text.toStdString()), tr("Added %1").arg(text));
 }
 
 Status KbView::removeFact(const QString &text) {
-    return report(m_session->removeFactText(text.toStdString()), tr("Removed %1").arg(text));
+    return report(m_session->kbEdits().removeFactText(text.toStdString()),
+                  tr("Removed %1").arg(text));
 }
 
 Status KbView::addStock(const QString &stock, const QString &className, int count) {
     Result<std::vector<std::string>> added =
-        m_session->addStock(stock.toStdString(), className.toStdString(), count);
+        m_session->kbEdits().addStock(stock.toStdString(), className.toStdString(), count);
     QStringList names;
     if (added)
         for (const std::string &n : added.value())

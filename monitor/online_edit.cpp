@@ -39,7 +39,7 @@ OnlineEdit::OnlineEdit(RunSession *session,
 void OnlineEdit::begin() {
     if (m_active)
         return;
-    m_session->pause();
+    m_session->clock().pause();
     m_active = true;
     showLocks();
     emit activeChanged(true);

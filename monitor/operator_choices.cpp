@@ -25,7 +25,7 @@ void addActionChoices(RunSession *session, const std::string &action, OperatorRo
         row.choices.push_back(
             {QLatin1String(verb) + QLatin1Char('_') + QString::fromStdString(action), text, tip,
              enabled, [session, action, v] {
-                 session->actOn(action, v);
+                 session->operatorCommands().actOn(action, v);
              }});
     };
     word("stop", tr("Stop"), tr("Stop the running action (it traps)"), running);
@@ -51,7 +51,7 @@ std::optional<OperatorRow> rowFor(RunSession *session, const exec::Waiting &wait
             row.choices.push_back({QStringLiteral("branch_%1_%2").arg(name).arg(i),
                                    tr("Branch %1").arg(i), tr("Take branch %1").arg(i), true,
                                    [session, subject, i] {
-                                       session->chooseBranch(subject, i);
+                                       session->operatorCommands().chooseBranch(subject, i);
                                    }});
     } else if (waiting.what == "event") {
         row.key = QStringLiteral("event ") + name;
@@ -59,16 +59,16 @@ std::optional<OperatorRow> rowFor(RunSession *session, const exec::Waiting &wait
         row.state = QStringLiteral("awaited");
         row.choices.push_back({QStringLiteral("event_") + name, tr("Send %1").arg(name),
                                tr("Send the event %1").arg(name), true, [session, subject] {
-                                   session->sendEvent(subject);
+                                   session->operatorCommands().sendEvent(subject);
                                }});
     } else if (waiting.what == "action" && (waiting.state == "trap" || waiting.state == "exec")) {
         row.key = QStringLiteral("action ") + name;
         if (waiting.state == "trap")
-            row.state =
-                session->halted(subject) ? QStringLiteral("halted") : QStringLiteral("trapped");
+            row.state = session->operatorCommands().halted(subject) ? QStringLiteral("halted")
+                                                                    : QStringLiteral("trapped");
         else
-            row.state =
-                session->manual(subject) ? QStringLiteral("manual") : QStringLiteral("running");
+            row.state = session->operatorCommands().manual(subject) ? QStringLiteral("manual")
+                                                                    : QStringLiteral("running");
         row.waitsForOperator = row.state != QLatin1String("running");
         row.label = tr("%1 (%2)").arg(name, tr(row.state.toLatin1().constData()));
         addActionChoices(session, subject, row);
@@ -95,7 +95,7 @@ std::vector<OperatorRow> operatorRows(RunSession *session) {
         row.state = QStringLiteral("confirm");
         row.choices.push_back({QStringLiteral("confirm_") + name, tr("Confirm"),
                                tr("Let the robot start %1").arg(name), true, [session, action] {
-                                   session->confirm(action);
+                                   session->operatorCommands().confirm(action);
                                }});
         rows.push_back(std::move(row));
     }

@@ -36,8 +36,10 @@ OperatorDock::OperatorDock(RunSession *session, QWidget *parent)
                                 tr("Stop every running action and pause the clock"));
     auto *resume = addButton(commands, QStringLiteral("resumeAllButton"), tr("Resume"),
                              tr("Send back to every action the interruption stopped"));
-    connect(interrupt, &QPushButton::clicked, session, &RunSession::interruptAll);
-    connect(resume, &QPushButton::clicked, session, &RunSession::resumeAll);
+    connect(interrupt, &QPushButton::clicked, &session->operatorCommands(),
+            &OperatorCommands::interruptAll);
+    connect(resume, &QPushButton::clicked, &session->operatorCommands(),
+            &OperatorCommands::resumeAll);
     layout->addWidget(commands);
 
     auto *events = new QWidget(content);
@@ -51,8 +53,9 @@ OperatorDock::OperatorDock(RunSession *session, QWidget *parent)
     auto *send = addButton(events, QStringLiteral("sendEventButton"), tr("Send"),
                            tr("Send the chosen event to the plan"));
     send->setEnabled(m_events->count() > 0);
-    connect(send, &QPushButton::clicked, this,
-            [this] { m_session->sendEvent(m_events->currentText().toStdString()); });
+    connect(send, &QPushButton::clicked, this, [this] {
+        m_session->operatorCommands().sendEvent(m_events->currentText().toStdString());
+    });
     layout->addWidget(events);
     // The pad and the commands above the rows: rows that come and go never move them.
     layout->addWidget(m_pad);

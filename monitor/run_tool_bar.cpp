@@ -19,15 +19,15 @@ RunToolBar::RunToolBar(RunSession *session, QWidget *parent)
     , m_speedMenu(new QMenu(tr("Spee&d"), this))
     , m_speedGroup(new QActionGroup(this)) {
     setObjectName(QStringLiteral("runToolBar"));
-    m_play = addAction(tr("Play"), session, &RunSession::play);
+    m_play = addAction(tr("Play"), &session->clock(), &RunClock::play);
     m_play->setObjectName(QStringLiteral("runPlayAction"));
     m_play->setShortcut(QKeySequence(Qt::Key_F5));
     m_play->setToolTip(tr("Run the plan on the simulated clock (F5)"));
-    m_pause = addAction(tr("Pause"), session, &RunSession::pause);
+    m_pause = addAction(tr("Pause"), &session->clock(), &RunClock::pause);
     m_pause->setObjectName(QStringLiteral("runPauseAction"));
     m_pause->setShortcut(QKeySequence(Qt::SHIFT | Qt::Key_F5));
     m_pause->setToolTip(tr("Pause the clock (Shift+F5)"));
-    m_step = addAction(tr("Step"), session, &RunSession::step);
+    m_step = addAction(tr("Step"), &session->clock(), &RunClock::step);
     m_step->setObjectName(QStringLiteral("runStepAction"));
     m_step->setShortcut(QKeySequence(Qt::Key_F10));
     m_step->setToolTip(tr("Perform one reaction of the plan (F10)"));
@@ -36,18 +36,20 @@ RunToolBar::RunToolBar(RunSession *session, QWidget *parent)
     m_speed->setToolTip(tr("Simulated seconds per wall-clock second"));
     for (double speed : {0.1, 0.5, 1.0, 2.0, 5.0, 10.0, 100.0})
         m_speed->addItem(QStringLiteral("%1×").arg(speed), speed);
-    m_speed->addItem(tr("fastest"), RunSession::kFastest);
+    m_speed->addItem(tr("fastest"), RunClock::kFastest);
     m_speed->setCurrentIndex(m_speed->findData(1.0));
     addWidget(m_speed);
     connect(m_speed, &QComboBox::currentIndexChanged, this,
-            [this] { m_session->setSpeed(m_speed->currentData().toDouble()); });
+            [this] { m_session->clock().setSpeed(m_speed->currentData().toDouble()); });
     buildSpeedMenu();
 
     addSeparator();
-    QAction *interrupt = addAction(tr("Interrupt all"), session, &RunSession::interruptAll);
+    QAction *interrupt = addAction(tr("Interrupt all"), &session->operatorCommands(),
+                                   &OperatorCommands::interruptAll);
     interrupt->setObjectName(QStringLiteral("interruptAllAction"));
     interrupt->setToolTip(tr("Stop every running action and pause the clock"));
-    QAction *resume = addAction(tr("Resume"), session, &RunSession::resumeAll);
+    QAction *resume =
+        addAction(tr("Resume"), &session->operatorCommands(), &OperatorCommands::resumeAll);
     resume->setObjectName(QStringLiteral("resumeAllAction"));
     resume->setToolTip(tr("Send back to every action the interruption stopped"));
     addSeparator();
@@ -56,7 +58,7 @@ RunToolBar::RunToolBar(RunSession *session, QWidget *parent)
 
     connect(session, &RunSession::stateChanged, this, &RunToolBar::showState);
     connect(session, &RunSession::reacted, this, &RunToolBar::showState);
-    connect(session, &RunSession::clockMoved, this, &RunToolBar::showState);
+    connect(&session->clock(), &RunClock::clockMoved, this, &RunToolBar::showState);
     showState();
 }
 
@@ -87,11 +89,11 @@ void RunToolBar::buildSpeedMenu() {
 }
 
 void RunToolBar::showState() {
-    m_play->setEnabled(!m_session->playing() && !m_session->completed());
-    m_pause->setEnabled(m_session->playing());
+    m_play->setEnabled(!m_session->clock().playing() && !m_session->completed());
+    m_pause->setEnabled(m_session->clock().playing());
     m_step->setEnabled(!m_session->completed());
     m_state->setText(tr("  t = %1 s, step %2: %3")
-                         .arg(m_session->clock(), 0, 'f', 2)
+                         .arg(m_session->clock().time(), 0, 'f', 2)
                          .arg(m_session->controller().step())
                          .arg(m_session->stateText()));
 }

@@ -14,7 +14,7 @@ class RunSession;
 
 // The clock controls of Run mode (control.md §4): play, pause, step one reaction, the
 // speed (0.1x-100x of wall time, or as fast as possible), Interrupt all / Resume, and the
-// run's state and simulated time (RunSession::clock()). The clock actions and the speed
+// run's state and simulated time (RunClock::time()). The clock actions and the speed
 // menu also go into the main window's Run menu.
 class RunToolBar : public QToolBar {
     Q_OBJECT

@@ -106,8 +106,8 @@ TeleopPad::TeleopPad(RunSession *session, QWidget *parent)
 void TeleopPad::jog(int axis, int sign) {
     double delta[3] = {0, 0, 0};
     delta[axis] = sign * m_step->value();
-    const Status moved =
-        m_session->jog(m_effector->currentText().toStdString(), delta[0], delta[1], delta[2]);
+    const Status moved = m_session->teleoperation().jog(m_effector->currentText().toStdString(),
+                                                        delta[0], delta[1], delta[2]);
     if (!moved.ok()) {
         m_feedback->setText(tr("Refused: %1").arg(QString::fromStdString(moved.error())));
         return;
@@ -118,7 +118,8 @@ void TeleopPad::jog(int axis, int sign) {
 void TeleopPad::grasp() {
     const QString effector = m_effector->currentText();
     const QString object = m_object->currentText();
-    const Status taken = m_session->grasp(effector.toStdString(), object.toStdString());
+    const Status taken =
+        m_session->teleoperation().grasp(effector.toStdString(), object.toStdString());
     m_feedback->setText(taken.ok() ? tr("%1 holds %2").arg(effector, object)
                                    : tr("Refused: %1").arg(QString::fromStdString(taken.error())));
 }
@@ -126,7 +127,7 @@ void TeleopPad::grasp() {
 void TeleopPad::release() {
     const QString effector = m_effector->currentText();
     const std::string held = m_session->world().holding(effector.toStdString());
-    const Status released = m_session->release(effector.toStdString());
+    const Status released = m_session->teleoperation().release(effector.toStdString());
     m_feedback->setText(released.ok()
                             ? tr("%1 released %2").arg(effector, QString::fromStdString(held))
                             : tr("Refused: %1").arg(QString::fromStdString(released.error())));

@@ -97,7 +97,7 @@ int main(int argc, char **argv) {
         window.show();
         // cli.md §4: with --run, the picture shows the run's end, reached as fast as possible.
         if (yalta::monitor::RunMode *run = window.runMode())
-            run->session()->runToEnd();
+            run->session()->clock().runToEnd();
         if (yalta::monitor::ReplayMode *replay = window.replayMode())
             replay->session()->seek(replay->session()->count());
         // Queued, so that the layout requests posted by show() are handled first.
@@ -132,7 +132,7 @@ int main(int argc, char **argv) {
     else if (!running.ok())
         QMessageBox::warning(&window, QObject::tr("Run"), QString::fromStdString(running.error()));
     else if (yalta::monitor::RunMode *run = window.runMode())
-        run->session()->play();
+        run->session()->clock().play();
     else if (yalta::monitor::ReplayMode *replay = window.replayMode())
         replay->session()->play();
     return QApplication::exec();

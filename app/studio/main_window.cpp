@@ -426,7 +426,7 @@ void MainWindow::applyRunEdit() {
 bool MainWindow::saveRunCheckpoint() {
     if (!m_runMode)
         return false;
-    m_runMode->session()->pause(); // a checkpoint is taken between reactions
+    m_runMode->session()->clock().pause(); // a checkpoint is taken between reactions
     const QString path = m_checkpointPathPrompt();
     if (path.isEmpty())
         return false;
@@ -459,14 +459,14 @@ bool MainWindow::maybeLeaveRun() {
     if (!m_runMode || m_runMode->session()->completed())
         return true;
     monitor::RunSession *session = m_runMode->session();
-    const bool playing = session->playing();
-    session->pause();
+    const bool playing = session->clock().playing();
+    session->clock().pause();
     const RunExitChoice choice = m_runExitPrompt();
     if (choice == RunExitChoice::Quit
         || (choice == RunExitChoice::SaveCheckpointAndQuit && saveRunCheckpoint()))
         return true;
     if (playing)
-        session->play(); // cancelled: the run goes on as it was
+        session->clock().play(); // cancelled: the run goes on as it was
     return false;
 }
 

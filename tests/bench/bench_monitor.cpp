@@ -62,8 +62,8 @@ std::optional<double> longestGap(monitor::RunSession *session, double speed) {
     QObject::connect(&probe, &QTimer::timeout, [&] {
         longest = std::max(longest, static_cast<double>(sinceLast.restart()));
     });
-    session->setSpeed(speed);
-    session->play();
+    session->clock().setSpeed(speed);
+    session->clock().play();
     sinceLast.start();
     probe.start();
     loop.exec();
@@ -102,7 +102,7 @@ void BM_ConnectorAssemblyAt100x(benchmark::State &state) {
 BENCHMARK(BM_ConnectorAssemblyAt100x)->Iterations(3)->Unit(benchmark::kMillisecond);
 
 void BM_ConnectorAssemblyFastest(benchmark::State &state) {
-    runConnectorAssembly(state, monitor::RunSession::kFastest);
+    runConnectorAssembly(state, monitor::RunClock::kFastest);
 }
 BENCHMARK(BM_ConnectorAssemblyFastest)->Iterations(3)->Unit(benchmark::kMillisecond);
 
@@ -136,7 +136,7 @@ LargePlan *largePlan() {
                              });
         for (int i = 0; i < 30 && !session->completed(); ++i) {
             changes.clear();
-            session->step();
+            session->clock().step();
             QCoreApplication::processEvents();
             const bool touchesRoot = std::any_of(changes.begin(), changes.end(),
                                                  [](const auto &c) { return c.first == "0"; });

@@ -3,6 +3,11 @@
 add_executable(yalta_monitor_tests
     ${PROJECT_SOURCE_DIR}/tests/editor/gui_test_main.cpp
     run_fixture.h
+    controller_rig.h
+    run_clock_unit_test.cpp
+    operator_commands_test.cpp
+    teleoperation_test.cpp
+    kb_edits_test.cpp
     run_completion_test.cpp
     operator_controls_test.cpp
     stop_then_redo_test.cpp

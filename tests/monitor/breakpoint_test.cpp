@@ -48,13 +48,13 @@ protected:
     void playUntilPaused() {
         QEventLoop loop;
         QObject::connect(session(), &RunSession::stateChanged, &loop, [&] {
-            if (!session()->playing())
+            if (!session()->clock().playing())
                 loop.quit();
         });
         QTimer::singleShot(60000, &loop, &QEventLoop::quit);
-        session()->setSpeed(RunSession::kFastest);
-        session()->play();
-        if (session()->playing())
+        session()->clock().setSpeed(RunClock::kFastest);
+        session()->clock().play();
+        if (session()->clock().playing())
             loop.exec();
     }
 };
@@ -75,7 +75,7 @@ TEST_F(BreakpointsInRunMode, theRunPausesWhenTheNodeStartsAndGoesOnOnceRemoved) 
     playUntilPaused();
     ASSERT_EQ(hits.count(), 1);
     EXPECT_EQ(hits.at(0).at(0).toString(), QString::fromStdString(kAssembly));
-    EXPECT_FALSE(session()->playing());
+    EXPECT_FALSE(session()->clock().playing());
     EXPECT_FALSE(session()->completed());
     EXPECT_EQ(statusOf(kAssembly), NodeStatus::Running);
     EXPECT_EQ(statusOf("0.0"), NodeStatus::Done); // the fetches ran to their end first

@@ -42,19 +42,19 @@ TEST_F(DiagramButtons, anEventAndABranchAreSentFromTheirNodes) {
 (plan p (params) (seq (react go_on) (alt 1 (seq (act ActAtom a)) (seq (act ActAtom b)))))
 )",
           armWorld());
-    EXPECT_FALSE(session()->runToEnd());
+    EXPECT_FALSE(session()->clock().runToEnd());
     ControlButtonItem *send = onNode(QStringLiteral("event_go_on"), "0.0");
     ASSERT_NE(send, nullptr);
     EXPECT_EQ(controls()->button(QStringLiteral("branch_1_1")), nullptr);
     clickOnView(send);
-    EXPECT_FALSE(session()->runToEnd());
+    EXPECT_FALSE(session()->clock().runToEnd());
     EXPECT_EQ(statusOf("0.0"), NodeStatus::Done);
     EXPECT_EQ(controls()->button(QStringLiteral("event_go_on")), nullptr);
     ASSERT_NE(onNode(QStringLiteral("branch_1_1"), "0.1"), nullptr);
     ControlButtonItem *second = onNode(QStringLiteral("branch_1_2"), "0.1");
     ASSERT_NE(second, nullptr);
     clickOnView(second);
-    EXPECT_TRUE(session()->runToEnd());
+    EXPECT_TRUE(session()->clock().runToEnd());
     EXPECT_EQ(statusOf("0.1.1.0"), NodeStatus::Done);
     EXPECT_EQ(statusOf("0.1.0.0"), NodeStatus::Skipped);
     EXPECT_TRUE(controls()->buttons().empty());
@@ -62,7 +62,7 @@ TEST_F(DiagramButtons, anEventAndABranchAreSentFromTheirNodes) {
 
 TEST_F(DiagramButtons, aTrappedActionOffersRedoBackAndTerminateOnItsBox) {
     start(kFetch, armWorld("[0.5, 0, 0]", "[]")); // bras1 is not free: take traps
-    EXPECT_FALSE(session()->runToEnd());
+    EXPECT_FALSE(session()->clock().runToEnd());
     EXPECT_EQ(statusOf("0.1"), NodeStatus::Trapped);
     ASSERT_NE(onNode(QStringLiteral("redo_take"), "0.1"), nullptr);
     ControlButtonItem *back = onNode(QStringLiteral("back_take"), "0.1");
@@ -73,26 +73,26 @@ TEST_F(DiagramButtons, aTrappedActionOffersRedoBackAndTerminateOnItsBox) {
     // The row does not overlap: each button starts after the one before.
     EXPECT_GT(terminate->pos().x(), back->pos().x());
     clickOnView(back); // disabled: nothing happens
-    EXPECT_FALSE(session()->runToEnd());
+    EXPECT_FALSE(session()->clock().runToEnd());
     EXPECT_EQ(statusOf("0.1"), NodeStatus::Trapped);
     clickOnView(terminate);
-    EXPECT_TRUE(session()->runToEnd());
+    EXPECT_TRUE(session()->clock().runToEnd());
 }
 
 TEST_F(DiagramButtons, aRunningActionIsStoppedFromItsBoxThenResumedWithBack) {
     start(kFetch, armWorld());
-    session()->runUntil(0.4); // on its way on the robot
+    session()->clock().runUntil(0.4); // on its way on the robot
     ASSERT_EQ(statusOf("0.0"), NodeStatus::Running);
     ControlButtonItem *stop = onNode(QStringLiteral("stop_go"), "0.0");
     ASSERT_NE(stop, nullptr);
     clickOnView(stop);
     ASSERT_TRUE(stepUntil([this] { return statusOf("0.0") == NodeStatus::Trapped; }));
-    EXPECT_FALSE(session()->runToEnd());
+    EXPECT_FALSE(session()->clock().runToEnd());
     ControlButtonItem *back = onNode(QStringLiteral("back_go"), "0.0");
     ASSERT_NE(back, nullptr);
     EXPECT_TRUE(back->isEnabled()); // halted on the robot: back resumes it
     clickOnView(back);
-    EXPECT_TRUE(session()->runToEnd());
+    EXPECT_TRUE(session()->clock().runToEnd());
     EXPECT_EQ(statusOf("0.0"), NodeStatus::Done);
 }
 

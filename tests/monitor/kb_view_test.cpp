@@ -38,7 +38,7 @@ protected:
 TEST_F(KbViewTest, aTrappedPreconditionIsFixedFromTheViewAndRedoRunsThePlanOn) {
     // bras1 is not free: take's precondition fails and the action traps.
     start(kFetch, armWorld("[0.5, 0, 0]", "[]"));
-    EXPECT_FALSE(session()->runToEnd());
+    EXPECT_FALSE(session()->clock().runToEnd());
     ASSERT_EQ(statusOf("0.1"), NodeStatus::Trapped);
     EXPECT_EQ(view()->factItem(R"((free "bras1"))"), nullptr);
 
@@ -49,7 +49,7 @@ TEST_F(KbViewTest, aTrappedPreconditionIsFixedFromTheViewAndRedoRunsThePlanOn) {
     EXPECT_EQ(statusOf("0.1"), NodeStatus::Trapped); // the operator still decides
 
     ASSERT_TRUE(click(QStringLiteral("redo_take")));
-    EXPECT_TRUE(session()->runToEnd());
+    EXPECT_TRUE(session()->clock().runToEnd());
     EXPECT_EQ(statusOf("0.1"), NodeStatus::Done);
     view()->refreshNow();
     EXPECT_NE(view()->factItem(R"((holds "bras1" "male"))"), nullptr);
@@ -74,7 +74,7 @@ TEST_F(KbViewTest, theTreeFollowsContainsAndItsValuesFollowTheRun) {
     ASSERT_NE(view()->valueItem("battery"), nullptr);
     EXPECT_EQ(view()->valueItem("battery")->text(1), QStringLiteral("80"));
 
-    EXPECT_TRUE(session()->runToEnd());
+    EXPECT_TRUE(session()->clock().runToEnd());
     view()->refreshNow();
     // The same row, updated in place.
     EXPECT_EQ(view()->valueItem("bras1.position"), position);
@@ -143,7 +143,7 @@ TEST_F(KbViewTest, classesInstancesAndStockAreCreatedAndLogged) {
                                       QStringLiteral("nowhere"))
                      .ok());
     EXPECT_EQ(session()->kb().findObject("lost"), nullptr);
-    ASSERT_TRUE(session()->setValueText("tray.position", "(vec 0.3 0.3 0)").ok());
+    ASSERT_TRUE(session()->kbEdits().setValueText("tray.position", "(vec 0.3 0.3 0)").ok());
 
     const Status stocked = view()->addStock(QStringLiteral("tray"), QStringLiteral("thing"), 2);
     ASSERT_TRUE(stocked.ok()) << stocked.error();
@@ -162,7 +162,7 @@ TEST_F(KbViewTest, classesInstancesAndStockAreCreatedAndLogged) {
     EXPECT_TRUE(rows.contains(QStringLiteral("instance tray : bin")));
     EXPECT_TRUE(rows.contains(QStringLiteral("stock tray +2 thing: thing_1 thing_2")));
     // The plan still runs to its end in the edited KB.
-    EXPECT_TRUE(session()->runToEnd());
+    EXPECT_TRUE(session()->clock().runToEnd());
 }
 
 TEST_F(KbViewTest, anEditIsSeenByTheRulesAtOnce) {
@@ -173,7 +173,7 @@ TEST_F(KbViewTest, anEditIsSeenByTheRulesAtOnce) {
 (plan p (params) (seq (act ActAtom w)))
 )",
           R"({"objects": {}, "variables": {"battery": 100}})");
-    EXPECT_FALSE(session()->runToEnd());
+    EXPECT_FALSE(session()->clock().runToEnd());
     ASSERT_EQ(statusOf("0.0"), NodeStatus::Running);
     QSignalSpy fired(session(), &RunSession::ruleTriggered);
     const int alarmsBefore = run()->alarmDock()->table()->rowCount();

@@ -35,7 +35,7 @@ class OnlineEditing : public RunFixture {
 protected:
     void SetUp() override {
         start(planWith("(act ActAtom a) (act ActAtom b) (act ActAtom c)"));
-        session()->runUntil(0.5); // a runs, b and c are pending
+        session()->clock().runUntil(0.5); // a runs, b and c are pending
         ASSERT_EQ(statusOf("0.0"), exec::NodeStatus::Running);
         m_edit = m_window->findChild<QAction *>(QStringLiteral("editRunAction"));
         m_apply = m_window->findChild<QAction *>(QStringLiteral("applyRunEditAction"));
@@ -62,7 +62,7 @@ TEST_F(OnlineEditing, anEditOfAPendingBranchIsAppliedAndRuns) {
     m_edit->trigger();
     ASSERT_TRUE(m_edit->isChecked());
     EXPECT_TRUE(m_apply->isEnabled());
-    EXPECT_FALSE(session()->playing());
+    EXPECT_FALSE(session()->clock().playing());
     // The running action is greyed and locked; the pending ones are not.
     EXPECT_LT(opacityOf("0.0"), 1.0);
     EXPECT_EQ(opacityOf("0.2"), 1.0);
@@ -75,7 +75,7 @@ TEST_F(OnlineEditing, anEditOfAPendingBranchIsAppliedAndRuns) {
     EXPECT_EQ(applied.value(), "node 0.2 replaced");
     EXPECT_FALSE(m_edit->isChecked());
     EXPECT_EQ(opacityOf("0.0"), 1.0);
-    ASSERT_TRUE(session()->runToEnd());
+    ASSERT_TRUE(session()->clock().runToEnd());
     for (const char *id : {"0.0", "0.1", "0.2", "0.2.0.0", "0.2.1.0"})
         EXPECT_EQ(statusOf(id), exec::NodeStatus::Done) << id;
     EXPECT_EQ(session()->controller().time(), 3.0);
@@ -95,12 +95,12 @@ TEST_F(OnlineEditing, anEditOfARunningNodeIsRefusedWithItsStatus) {
     m_edit->trigger();
     EXPECT_FALSE(m_edit->isChecked());
     EXPECT_EQ(lang::print(document()->program()), lang::print(session()->program()));
-    ASSERT_TRUE(session()->runToEnd());
+    ASSERT_TRUE(session()->clock().runToEnd());
     EXPECT_EQ(session()->controller().time(), 3.0);
 }
 
 TEST_F(OnlineEditing, anEditOfADoneNodeIsRefusedAndNewDeclarationsToo) {
-    session()->runUntil(1.5); // a done, b running
+    session()->clock().runUntil(1.5); // a done, b running
     ASSERT_EQ(statusOf("0.0"), exec::NodeStatus::Done);
     m_edit->trigger();
     editTo("(act ActAtom e) (act ActAtom b) (act ActAtom c)");

@@ -37,18 +37,18 @@ TEST_F(OperatorControls, anAwaitedEventAndAnAlternativesBranchAreSentFromThePane
 (plan p (params) (seq (react go_on) (alt 1 (seq (act ActAtom a)) (seq (act ActAtom b)))))
 )",
           armWorld());
-    EXPECT_FALSE(session()->runToEnd());
+    EXPECT_FALSE(session()->clock().runToEnd());
     EXPECT_TRUE(session()->stalled());
     // Every declared event is in the list; the awaited one has its own button.
     EXPECT_EQ(run()->operatorDock()->eventCombo()->findText(QStringLiteral("go_on")), 0);
     EXPECT_EQ(button(QStringLiteral("branch_1_1")), nullptr);
     ASSERT_TRUE(click(QStringLiteral("event_go_on")));
-    EXPECT_FALSE(session()->runToEnd());
+    EXPECT_FALSE(session()->clock().runToEnd());
     EXPECT_EQ(statusOf("0.0"), NodeStatus::Done);
     EXPECT_EQ(button(QStringLiteral("event_go_on")), nullptr);
     ASSERT_NE(button(QStringLiteral("branch_1_1")), nullptr);
     ASSERT_TRUE(click(QStringLiteral("branch_1_2")));
-    EXPECT_TRUE(session()->runToEnd());
+    EXPECT_TRUE(session()->clock().runToEnd());
     EXPECT_EQ(statusOf("0.1.1.0"), NodeStatus::Done);
     EXPECT_EQ(statusOf("0.1.0.0"), NodeStatus::Skipped);
     EXPECT_EQ(positionOf(session(), "bras1"), (expr::Vec3{0, 0.2, 0}));
@@ -75,7 +75,7 @@ TEST_F(OperatorControls, anAwaitedEventAndAnAlternativesBranchAreSentFromThePane
 
 TEST_F(OperatorControls, aFailedGraspIsLoggedTrappedAndRedoneAfterTheKbIsFixed) {
     start(kFetch, armWorld("[0.7, 0, 0]")); // out of the gripper's reach at (0.5, 0, 0)
-    EXPECT_FALSE(session()->runToEnd());
+    EXPECT_FALSE(session()->clock().runToEnd());
     EXPECT_EQ(statusOf("0.1"), NodeStatus::Trapped);
     // A failure is not an interruption: Back stays disabled; Redo and Terminate are offered.
     ASSERT_NE(button(QStringLiteral("back_take")), nullptr);
@@ -86,7 +86,7 @@ TEST_F(OperatorControls, aFailedGraspIsLoggedTrappedAndRedoneAfterTheKbIsFixed) 
     // The operator puts the connector within reach, then redoes the grasp.
     ASSERT_TRUE(session()->kb().setValue("male.position", expr::Vec3{0.5, 0, 0}).ok());
     ASSERT_TRUE(click(QStringLiteral("redo_take")));
-    EXPECT_TRUE(session()->runToEnd());
+    EXPECT_TRUE(session()->clock().runToEnd());
     EXPECT_TRUE(session()->kb().hasFact({"holds", {std::string("bras1"), std::string("male")}}));
     EXPECT_EQ(m_window->diagramPane()->scene()->nodeItem("0.1")->status(), NodeStatus::Done);
 }
@@ -94,7 +94,7 @@ TEST_F(OperatorControls, aFailedGraspIsLoggedTrappedAndRedoneAfterTheKbIsFixed) 
 TEST_F(OperatorControls, aPreconditionAlarmIsLoggedAndClickingItSelectsTheNode) {
     // bras1 is not free: take's precondition fails.
     start(kFetch, armWorld("[0.5, 0, 0]", "[]"));
-    EXPECT_FALSE(session()->runToEnd());
+    EXPECT_FALSE(session()->clock().runToEnd());
     EXPECT_EQ(statusOf("0.1"), NodeStatus::Trapped);
     QTableWidget *alarms = run()->alarmDock()->table();
     ASSERT_GE(alarms->rowCount(), 1);
@@ -108,38 +108,38 @@ TEST_F(OperatorControls, aPreconditionAlarmIsLoggedAndClickingItSelectsTheNode) 
     EXPECT_EQ(scene->selectedIds(), std::vector<std::string>{"0.1"});
     // Terminate gives the action up: the plan ends.
     ASSERT_TRUE(click(QStringLiteral("terminate_take")));
-    EXPECT_TRUE(session()->runToEnd());
+    EXPECT_TRUE(session()->clock().runToEnd());
 }
 
 TEST_F(OperatorControls, aStoppedMotionIsResumedWithBack) {
     start(kFetch, armWorld());
-    session()->runUntil(0.4);
+    session()->clock().runUntil(0.4);
     ASSERT_EQ(statusOf("0.0"), NodeStatus::Running);
     // Moving on the robot is not waiting for the operator.
     EXPECT_TRUE(run()->toolBar()->stateLabel()->text().endsWith(QStringLiteral("paused")))
         << run()->toolBar()->stateLabel()->text().toStdString();
     ASSERT_TRUE(click(QStringLiteral("stop_go")));
     ASSERT_TRUE(stepUntil([&] { return statusOf("0.0") == NodeStatus::Trapped; }));
-    EXPECT_FALSE(session()->runToEnd());
+    EXPECT_FALSE(session()->clock().runToEnd());
     const expr::Vec3 stoppedAt = positionOf(session(), "bras1");
     EXPECT_LT(stoppedAt.x, 0.5);
     ASSERT_TRUE(click(QStringLiteral("back_go")));
-    EXPECT_TRUE(session()->runToEnd());
+    EXPECT_TRUE(session()->clock().runToEnd());
     EXPECT_EQ(positionOf(session(), "bras1"), (expr::Vec3{0.5, 0, 0}));
 }
 
 TEST_F(OperatorControls, interruptAllPausesTheClockAndResumeFinishesTheRun) {
     start(kFetch, armWorld());
-    session()->runUntil(0.4);
+    session()->clock().runUntil(0.4);
     ASSERT_EQ(statusOf("0.0"), NodeStatus::Running);
     ASSERT_TRUE(click(QStringLiteral("interruptAllButton")));
     ASSERT_TRUE(stepUntil([&] { return statusOf("0.0") == NodeStatus::Trapped; }));
     const double pausedAt = session()->controller().time();
-    EXPECT_FALSE(session()->runToEnd());
+    EXPECT_FALSE(session()->clock().runToEnd());
     EXPECT_EQ(session()->controller().time(), pausedAt);
     EXPECT_TRUE(button(QStringLiteral("back_go"))->isEnabled());
     ASSERT_TRUE(click(QStringLiteral("resumeAllButton")));
-    EXPECT_TRUE(session()->runToEnd());
+    EXPECT_TRUE(session()->clock().runToEnd());
     EXPECT_EQ(positionOf(session(), "bras1"), (expr::Vec3{0.5, 0, 0}));
 }
 
@@ -148,10 +148,10 @@ TEST_F(OperatorControls, aSemiStartWaitsForTheConfirmButton) {
 (plan p (params) (seq (act ActAtom s)))
 )",
           armWorld());
-    EXPECT_FALSE(session()->runToEnd());
+    EXPECT_FALSE(session()->clock().runToEnd());
     EXPECT_EQ(positionOf(session(), "bras1"), (expr::Vec3{0, 0, 0}));
     ASSERT_TRUE(click(QStringLiteral("confirm_s")));
-    EXPECT_TRUE(session()->runToEnd());
+    EXPECT_TRUE(session()->clock().runToEnd());
     EXPECT_EQ(positionOf(session(), "bras1"), (expr::Vec3{0.1, 0, 0}));
 }
 
@@ -160,7 +160,7 @@ TEST_F(OperatorControls, aManualActionIsDrivenWithThePadAndEnded) {
 (plan p (params) (seq (act ActAtom m)))
 )",
           armWorld());
-    EXPECT_FALSE(session()->runToEnd());
+    EXPECT_FALSE(session()->clock().runToEnd());
     EXPECT_EQ(statusOf("0.0"), NodeStatus::Running);
     ASSERT_NE(button(QStringLiteral("end_m")), nullptr);
     // Stop keeps its place, disabled: a manual action is ended or terminated (issue 18).
@@ -175,7 +175,7 @@ TEST_F(OperatorControls, aManualActionIsDrivenWithThePadAndEnded) {
     EXPECT_NEAR(jogged.x, 0.2, 1e-9);
     EXPECT_NEAR(jogged.z, 0.1, 1e-9);
     ASSERT_TRUE(click(QStringLiteral("end_m")));
-    EXPECT_TRUE(session()->runToEnd());
+    EXPECT_TRUE(session()->clock().runToEnd());
     EXPECT_EQ(statusOf("0.0"), NodeStatus::Done);
     // The robot never ran the primitive: the arm is where the pad left it.
     EXPECT_EQ(positionOf(session(), "bras1"), jogged);
@@ -190,7 +190,7 @@ TEST_F(OperatorControls, clickingAnAlarmInsideACompositeOpensItsWindowAndSelects
     world.erase(world.find(busy), busy.size());
     startFile(QStringLiteral(YALTA_SOURCE_DIR "/plans/connecteurs.yalta"),
               m_files.write(QStringLiteral("busy.world.json"), world).toStdString());
-    EXPECT_FALSE(session()->runToEnd());
+    EXPECT_FALSE(session()->clock().runToEnd());
     EXPECT_EQ(statusOf("0.0.0.0:0.1"), NodeStatus::Trapped);
     QTableWidget *alarms = run()->alarmDock()->table();
     ASSERT_EQ(alarms->rowCount(), 1);

@@ -43,7 +43,7 @@ protected:
 TEST_F(OperatorDesk, anActionsButtonsKeepTheirPlacesFromRunningToTrapped) {
     start(kFetch, armWorld());
     m_window->resize(1280, 800);
-    session()->runUntil(0.4);
+    session()->clock().runUntil(0.4);
     ASSERT_EQ(statusOf("0.0"), NodeStatus::Running);
     // Running: the five slots are there, Stop alone enabled.
     QPushButton *stop = button(QStringLiteral("stop_go"));
@@ -74,7 +74,7 @@ TEST_F(OperatorDesk, anActionsButtonsKeepTheirPlacesFromRunningToTrapped) {
 
 TEST_F(OperatorDesk, aPressAimedAtAnotherStateIsRefusedWithAWord) {
     start(kFetch, armWorld());
-    session()->runUntil(0.4);
+    session()->clock().runUntil(0.4);
     ASSERT_TRUE(click(QStringLiteral("stop_go")));
     ASSERT_TRUE(stepUntil([&] { return statusOf("0.0") == NodeStatus::Trapped; }));
     // Stop pressed while the action was shown running, released once it is halted.
@@ -91,7 +91,7 @@ TEST_F(OperatorDesk, aPressAimedAtAnotherStateIsRefusedWithAWord) {
     EXPECT_TRUE(pressChoice(session(), QStringLiteral("action go"), QStringLiteral("halted"),
                             QStringLiteral("back_go"))
                     .ok());
-    EXPECT_TRUE(session()->runToEnd());
+    EXPECT_TRUE(session()->clock().runToEnd());
 }
 
 TEST_F(OperatorDesk, aRowThatNoLongerWaitsStaysWhileThePointerIsOverThePanel) {
@@ -99,7 +99,7 @@ TEST_F(OperatorDesk, aRowThatNoLongerWaitsStaysWhileThePointerIsOverThePanel) {
 (plan p (params) (seq (react go_on) (alt 1 (seq (act ActAtom a)) (seq nothing))))
 )",
           armWorld());
-    EXPECT_FALSE(session()->runToEnd());
+    EXPECT_FALSE(session()->clock().runToEnd());
     OperatorDock *dock = run()->operatorDock();
     TeleopPad *pad = dock->teleopPad();
     ASSERT_TRUE(QTest::qWaitForWindowExposed(m_window.get()));
@@ -113,7 +113,7 @@ TEST_F(OperatorDesk, aRowThatNoLongerWaitsStaysWhileThePointerIsOverThePanel) {
     // The pointer is over the rows (what an enter event marks) when the event is sent.
     dock->waitingPanel()->setAttribute(Qt::WA_UnderMouse, true);
     ASSERT_TRUE(click(QStringLiteral("event_go_on")));
-    EXPECT_FALSE(session()->runToEnd());
+    EXPECT_FALSE(session()->clock().runToEnd());
     QApplication::processEvents();
     QPushButton *send = button(QStringLiteral("event_go_on"));
     ASSERT_NE(send, nullptr); // kept, greyed, in its place
@@ -134,13 +134,13 @@ TEST_F(OperatorDesk, aRowThatNoLongerWaitsStaysWhileThePointerIsOverThePanel) {
 
 TEST_F(OperatorDesk, theStateLabelSaysTrappedAndWaitsOnlyWhenSomethingWaits) {
     start(kFetch, armWorld("[0.5, 0, 0]", "[]")); // bras1 not free: take traps
-    session()->runUntil(0.4);
+    session()->clock().runUntil(0.4);
     ASSERT_EQ(statusOf("0.0"), NodeStatus::Running);
     // A running action does not wait for the operator.
     EXPECT_TRUE(run()->operatorDock()->waitingTitle()->text().contains(
         QStringLiteral("Nothing waits for the operator")));
     EXPECT_FALSE(session()->waitsForOperator());
-    EXPECT_FALSE(session()->runToEnd());
+    EXPECT_FALSE(session()->clock().runToEnd());
     ASSERT_EQ(statusOf("0.1"), NodeStatus::Trapped);
     EXPECT_TRUE(stateText().endsWith(QStringLiteral("waiting for the operator, trapped: take")))
         << stateText().toStdString();
@@ -156,23 +156,23 @@ TEST_F(OperatorDesk, theClockRunsOnWhileTheRunWaitsForAScheduledInput) {
     m_window = std::make_unique<studio::MainWindow>();
     ASSERT_TRUE(m_window->openFile(plan).ok());
     ASSERT_TRUE(m_window->startRun({}, script.toStdString()).ok());
-    session()->setSpeed(100.0);
-    QSignalSpy moved(session(), &RunSession::clockMoved);
-    session()->play();
+    session()->clock().setSpeed(100.0);
+    QSignalSpy moved(&session()->clock(), &RunClock::clockMoved);
+    session()->clock().play();
     ASSERT_TRUE(moved.wait(5000));
     // No reaction yet: the last one is still at 0; the clock has moved, and the
     // controller's with it (issue 18 item 4: an operator input now reacts at that time).
     EXPECT_EQ(session()->controller().lastReactionTime(), 0.0);
-    EXPECT_NEAR(session()->controller().time(), session()->clock(), 1e-6);
-    EXPECT_GT(session()->clock(), 0.0);
-    EXPECT_LT(session()->clock(), 20.0);
+    EXPECT_NEAR(session()->controller().time(), session()->clock().time(), 1e-6);
+    EXPECT_GT(session()->clock().time(), 0.0);
+    EXPECT_LT(session()->clock().time(), 20.0);
     EXPECT_TRUE(stateText().startsWith(QStringLiteral("  t = ")));
     EXPECT_FALSE(stateText().startsWith(QStringLiteral("  t = 0.00 s")));
     // At fastest, it jumps to the input.
     QSignalSpy reacted(session(), &RunSession::reacted);
     run()->toolBar()->speedCombo()->setCurrentIndex(run()->toolBar()->speedCombo()->count() - 1);
     ASSERT_TRUE(reacted.wait(5000));
-    EXPECT_TRUE(session()->completed() || session()->clock() >= 20.0);
+    EXPECT_TRUE(session()->completed() || session()->clock().time() >= 20.0);
 }
 
 TEST_F(OperatorDesk, aConditionsAlarmSelectsItsCondNodeAndTheActionColumnElidesInTheMiddle) {
@@ -180,7 +180,7 @@ TEST_F(OperatorDesk, aConditionsAlarmSelectsItsCondNodeAndTheActionColumnElidesI
 (plan p (params) (seq (cond (condition odd) (seq nothing) (condition T) (seq nothing))))
 )",
           armWorld());
-    session()->runToEnd();
+    session()->clock().runToEnd();
     QTableWidget *alarms = run()->alarmDock()->table();
     ASSERT_GE(alarms->rowCount(), 1);
     EXPECT_TRUE(alarms->item(0, 3)->text().startsWith(QStringLiteral("condition odd")))
@@ -197,7 +197,7 @@ TEST_F(OperatorDesk, aConditionsAlarmSelectsItsCondNodeAndTheActionColumnElidesI
 
 TEST_F(OperatorDesk, anAlarmsActionCarriesItsWholePathInItsTooltip) {
     start(kFetch, armWorld("[0.5, 0, 0]", "[]"));
-    EXPECT_FALSE(session()->runToEnd());
+    EXPECT_FALSE(session()->clock().runToEnd());
     QTableWidget *alarms = run()->alarmDock()->table();
     ASSERT_GE(alarms->rowCount(), 1);
     EXPECT_EQ(alarms->item(0, 1)->toolTip(), QStringLiteral("take"));
@@ -228,7 +228,7 @@ TEST_F(OperatorDesk, theRunMenuHasTheClockWithItsShortcutsAndLeaveReplayOnlyInRe
     const int before = run()->toolBar()->speedCombo()->currentIndex();
     run()->toolBar()->fasterAction()->trigger();
     EXPECT_EQ(run()->toolBar()->speedCombo()->currentIndex(), before + 1);
-    EXPECT_EQ(session()->speed(), run()->toolBar()->speedCombo()->currentData().toDouble());
+    EXPECT_EQ(session()->clock().speed(), run()->toolBar()->speedCombo()->currentData().toDouble());
     EXPECT_EQ(run()->toolBar()->fasterAction()->shortcut(),
               QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Up));
     EXPECT_FALSE(leaveReplay->isEnabled());
@@ -238,17 +238,17 @@ TEST_F(OperatorDesk, theRunMenuHasTheClockWithItsShortcutsAndLeaveReplayOnlyInRe
 
 TEST_F(OperatorDesk, quittingALiveRunAsksAndCancelKeepsItGoing) {
     start(kFetch, armWorld());
-    session()->runUntil(0.4);
+    session()->clock().runUntil(0.4);
     int asked = 0;
     m_window->setRunExitPrompt([&] {
         ++asked;
         return studio::MainWindow::RunExitChoice::Cancel;
     });
-    session()->play();
+    session()->clock().play();
     EXPECT_FALSE(m_window->close());
     EXPECT_EQ(asked, 1);
     EXPECT_TRUE(m_window->isVisible());
-    EXPECT_TRUE(session()->playing()); // cancelled: the run goes on
+    EXPECT_TRUE(session()->clock().playing()); // cancelled: the run goes on
 
     m_window->setRunExitPrompt([] { return studio::MainWindow::RunExitChoice::Quit; });
     EXPECT_TRUE(m_window->close());
@@ -256,7 +256,7 @@ TEST_F(OperatorDesk, quittingALiveRunAsksAndCancelKeepsItGoing) {
 
 TEST_F(OperatorDesk, quittingALiveRunCanSaveACheckpointFirst) {
     start(kFetch, armWorld());
-    session()->runUntil(0.4);
+    session()->clock().runUntil(0.4);
     const QString checkpoint = m_files.path(QStringLiteral("c.yalta"));
     m_window->setRunExitPrompt(
         [] { return studio::MainWindow::RunExitChoice::SaveCheckpointAndQuit; });
@@ -266,21 +266,21 @@ TEST_F(OperatorDesk, quittingALiveRunCanSaveACheckpointFirst) {
     EXPECT_TRUE(QFile::exists(m_files.path(QStringLiteral("c.world.json"))));
     // Cancelling the file dialog cancels the quit.
     start(kFetch, armWorld());
-    session()->runUntil(0.4);
+    session()->clock().runUntil(0.4);
     m_window->setRunExitPrompt(
         [] { return studio::MainWindow::RunExitChoice::SaveCheckpointAndQuit; });
     m_window->setCheckpointPathPrompt([] { return QString(); });
     EXPECT_FALSE(m_window->close());
     // A completed run needs no question.
     m_window->setRunExitPrompt([] { return studio::MainWindow::RunExitChoice::Cancel; });
-    EXPECT_TRUE(session()->runToEnd());
+    EXPECT_TRUE(session()->clock().runToEnd());
     EXPECT_TRUE(m_window->close());
 }
 
 TEST_F(OperatorDesk, compositeWindowsAreDocksBesideThePlanTabbedNestedOnesToo) {
     startFile(QStringLiteral(YALTA_SOURCE_DIR "/plans/connecteurs.yalta"));
     m_window->resize(1280, 800);
-    ASSERT_TRUE(session()->runToEnd());
+    ASSERT_TRUE(session()->clock().runToEnd());
     const auto &windows = run()->compositeWindows()->windows();
     ASSERT_EQ(windows.size(), 3u);
     const QRect plan(m_window->diagramPane()->view()->mapTo(m_window.get(), QPoint()),

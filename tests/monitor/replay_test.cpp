@@ -104,7 +104,7 @@ TEST_F(Replay, reachesTheLiveRunsStatusesAtEveryStepForwardAndBack) {
     };
     snapshot();
     while (!session()->completed() && session()->controller().nextTime()) {
-        session()->step();
+        session()->clock().step();
         snapshot();
     }
     ASSERT_TRUE(session()->completed());
@@ -233,7 +233,7 @@ namespace {
 TEST_F(Replay, aTraceSavedFromTheStudioIsTheCliTraceAndReplaysTheRun) {
     startFile(kConnecteurs);
     const std::string cliTrace = recordTrace();
-    ASSERT_TRUE(session()->runToEnd());
+    ASSERT_TRUE(session()->clock().runToEnd());
     const QString savedPath = m_files.path(QStringLiteral("saved"));
     m_window->setTracePathPrompt([&] { return savedPath; });
     QAction *save = m_window->findChild<QAction *>(QStringLiteral("saveTraceAction"));
@@ -254,7 +254,7 @@ TEST_F(Replay, aTraceSavedFromTheStudioIsTheCliTraceAndReplaysTheRun) {
 TEST_F(Replay, aTraceSavedMidRunHasNoEndLineAndReplaysTheReactionsSoFar) {
     startFile(kConnecteurs);
     for (int i = 0; i < 5; ++i)
-        session()->step();
+        session()->clock().step();
     ASSERT_FALSE(session()->completed());
     const long long steps = session()->controller().step();
     ASSERT_GT(steps, 0);

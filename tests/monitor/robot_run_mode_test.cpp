@@ -67,12 +67,12 @@ TEST(RobotRunSession, TheConnecteursPlanRunsOnTheRobotWithTheIndicator) {
     EXPECT_TRUE(indicator.text().contains("connecting"));
     ASSERT_TRUE(QTest::qWaitFor([&] { return session.robotLink()->isConnected(); }, 3000));
     EXPECT_TRUE(indicator.text().contains("robot connected"));
-    session.play();
+    session.clock().play();
     ASSERT_TRUE(QTest::qWaitFor([&] { return session.completed(); }, 5000))
         << session.stateText().toStdString();
     // The pose topic moved the arm in the KB, which the world view draws.
     EXPECT_EQ(session.kb().read("bras1.position"), expr::Value(expr::Vec3{0.4, 0.0, 0.3}));
-    EXPECT_FALSE(session.jog("bras1", 0.1, 0, 0).ok()); // the robot's own controls
+    EXPECT_FALSE(session.teleoperation().jog("bras1", 0.1, 0, 0).ok()); // the robot's own controls
     server.dropClients();
     EXPECT_TRUE(QTest::qWaitFor([&] { return indicator.text().contains("link lost"); }, 3000));
 }
@@ -108,7 +108,7 @@ TEST(RobotRunMode, StartRunModeRunsOnTheChosenRobot) {
     RobotIndicator *indicator = window.runMode()->toolBar()->findChild<RobotIndicator *>();
     ASSERT_NE(indicator, nullptr);
     ASSERT_TRUE(QTest::qWaitFor([&] { return session->robotLink()->isConnected(); }, 3000));
-    session->play();
+    session->clock().play();
     EXPECT_TRUE(QTest::qWaitFor([&] { return session->completed(); }, 5000));
     EXPECT_FALSE(server.received("send_action_goal").empty());
     RunEnvironment world;

@@ -42,7 +42,7 @@ protected:
 
 TEST_F(RuleBadgesTest, theSafetyRuleIsShownOnTheMotionAndFlaggedWhenItFires) {
     start(kGuarded, kObstacle);
-    session()->runUntil(0.1);
+    session()->clock().runUntil(0.1);
     ASSERT_EQ(statusOf("0.0"), NodeStatus::Running);
     EXPECT_EQ(badge("0.0"), nullptr); // a class without rules
     ASSERT_TRUE(stepUntil([&] { return statusOf("0.1") == NodeStatus::Running; }));
@@ -53,7 +53,7 @@ TEST_F(RuleBadgesTest, theSafetyRuleIsShownOnTheMotionAndFlaggedWhenItFires) {
         << badge("0.1")->toolTip().toStdString();
 
     // The arm comes within 5 cm of the obstacle: the rule fires and stops it.
-    EXPECT_FALSE(session()->runToEnd());
+    EXPECT_FALSE(session()->clock().runToEnd());
     ASSERT_EQ(statusOf("0.1"), NodeStatus::Trapped);
     ASSERT_NE(badge("0.1"), nullptr); // kept on the trapped action: the operator sees why
     EXPECT_EQ(badge("0.1")->fired(), QStringList{QStringLiteral("securite")});
@@ -61,14 +61,14 @@ TEST_F(RuleBadgesTest, theSafetyRuleIsShownOnTheMotionAndFlaggedWhenItFires) {
 
     // Terminated, the action is over: its badge goes.
     ASSERT_TRUE(click(QStringLiteral("terminate_go")));
-    EXPECT_TRUE(session()->runToEnd());
+    EXPECT_TRUE(session()->clock().runToEnd());
     EXPECT_NE(statusOf("0.1"), NodeStatus::Trapped);
     EXPECT_EQ(badge("0.1"), nullptr);
 }
 
 TEST_F(RuleBadgesTest, theConnectorAssemblysMotionsShowTheirRuleInTheCompositeWindows) {
     startFile(QStringLiteral(YALTA_SOURCE_DIR "/plans/connecteurs.yalta"));
-    session()->runUntil(0.3);
+    session()->clock().runUntil(0.3);
     const auto &windows = run()->compositeWindows()->windows();
     auto it = windows.find(QStringLiteral("0.0.0.0")); // chercher_male
     ASSERT_NE(it, windows.end());
@@ -81,7 +81,7 @@ TEST_F(RuleBadgesTest, theConnectorAssemblysMotionsShowTheirRuleInTheCompositeWi
     EXPECT_TRUE(b->fired().isEmpty());
     // The composite act itself (chercher has no rules) gets none on the main diagram.
     EXPECT_EQ(run()->ruleBadges()->badge("0.0.0.0"), nullptr);
-    ASSERT_TRUE(session()->runToEnd());
+    ASSERT_TRUE(session()->clock().runToEnd());
     for (const auto &[id, window] : windows)
         for (const char *act : {"0.0", "0.1", "0.2"})
             EXPECT_EQ(window->ruleBadges()->badge(act), nullptr) << id.toStdString() << act;

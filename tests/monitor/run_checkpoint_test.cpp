@@ -23,14 +23,14 @@ class RunCheckpoint : public RunFixture {};
 
 TEST_F(RunCheckpoint, aRunSavedMidwayContinuesFromItsCheckpointToTheSameEnd) {
     startFile(kConnecteurs);
-    ASSERT_TRUE(session()->runToEnd());
+    ASSERT_TRUE(session()->clock().runToEnd());
     const double endTime = session()->controller().time();
     const long long endStep = session()->controller().step();
     m_window.reset();
 
     // Midway: both arms are carrying their connectors to the rendezvous.
     startFile(kConnecteurs);
-    session()->runUntil(2.0);
+    session()->clock().runUntil(2.0);
     const std::string checkpoint = m_files.path(QStringLiteral("mid.yalta")).toStdString();
     const Status saved = session()->saveCheckpoint(checkpoint);
     ASSERT_TRUE(saved.ok()) << saved.error();
@@ -47,7 +47,7 @@ TEST_F(RunCheckpoint, aRunSavedMidwayContinuesFromItsCheckpointToTheSameEnd) {
     for (const editor::diagram::NodeItem *item : scene.nodeItems())
         running += item->status() == exec::NodeStatus::Running;
     EXPECT_GT(running, 0);
-    ASSERT_TRUE(session()->runToEnd());
+    ASSERT_TRUE(session()->clock().runToEnd());
     EXPECT_DOUBLE_EQ(session()->controller().time(), endTime);
     EXPECT_EQ(session()->controller().step(), endStep);
     // Every node shown ends done, and the assembly, started after the resume, opened its
@@ -61,7 +61,7 @@ TEST_F(RunCheckpoint, aRunSavedMidwayContinuesFromItsCheckpointToTheSameEnd) {
 
 TEST_F(RunCheckpoint, withAnotherWorldFileTheRunRecovers) {
     startFile(kConnecteurs);
-    session()->runUntil(2.0);
+    session()->clock().runUntil(2.0);
     const std::string checkpoint = m_files.path(QStringLiteral("mid.yalta")).toStdString();
     ASSERT_TRUE(session()->saveCheckpoint(checkpoint).ok());
     m_window.reset();

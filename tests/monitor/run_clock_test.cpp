@@ -28,31 +28,31 @@ protected:
 
 TEST_F(RunClockTest, anOperatorsEventDuringAScheduledWaitReactsAtTheTimeShown) {
     startWithScript(kBell, "at 20 send Revent(bell)\n");
-    session()->runUntil(12.0);
+    session()->clock().runUntil(12.0);
     // Waiting for the bell at 20: the clock shown and the controller's stand at 12.
-    EXPECT_EQ(session()->clock(), 12.0);
+    EXPECT_EQ(session()->clock().time(), 12.0);
     EXPECT_EQ(session()->controller().time(), 12.0);
     EXPECT_EQ(session()->controller().lastReactionTime(), 0.0);
 
     QSignalSpy reacted(session(), &RunSession::reacted);
-    session()->sendEvent("go_on");
-    session()->step();
+    session()->operatorCommands().sendEvent("go_on");
+    session()->clock().step();
     ASSERT_GE(reacted.count(), 1);
     EXPECT_EQ(reacted.first().at(1).toDouble(), 12.0) << "the time the operator saw";
     EXPECT_EQ(session()->controller().lastReactionTime(), 12.0);
     EXPECT_EQ(statusOf("0.0"), exec::NodeStatus::Done);
 
     // The bell still comes at 20, and the plan completes then.
-    EXPECT_TRUE(session()->runToEnd());
+    EXPECT_TRUE(session()->clock().runToEnd());
     EXPECT_EQ(session()->controller().lastReactionTime(), 20.0);
 }
 
 TEST_F(RunClockTest, withoutAScheduledInputTheClockWaitsWithTheOperator) {
     // Nothing scheduled: the run waits for the operator alone and its clock stays put.
     startWithScript(kBell, "");
-    session()->runUntil(12.0);
+    session()->clock().runUntil(12.0);
     EXPECT_EQ(session()->controller().time(), 0.0);
-    EXPECT_EQ(session()->clock(), 0.0);
+    EXPECT_EQ(session()->clock().time(), 0.0);
     EXPECT_TRUE(session()->stalled());
 }
 

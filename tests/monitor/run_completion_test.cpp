@@ -47,7 +47,7 @@ protected:
 };
 
 TEST_F(ConnectorAssembly, runsToTheEndWithEveryNodeDoneAndTheCompositeWindowsInOrder) {
-    ASSERT_TRUE(session()->runToEnd());
+    ASSERT_TRUE(session()->clock().runToEnd());
     EXPECT_TRUE(allDone(*m_window->diagramPane()->scene()));
     const auto &windows = run()->compositeWindows()->windows();
     ASSERT_EQ(windows.size(), 3u);
@@ -77,7 +77,7 @@ TEST_F(ConnectorAssembly, theStatusesOnTheDiagramFollowTheRunStepByStep) {
     // The par starts both fetches: their precondition first, then their bodies, in
     // their own windows; the assembly is still pending.
     editor::diagram::DiagramScene *scene = m_window->diagramPane()->scene();
-    session()->step();
+    session()->clock().step();
     EXPECT_EQ(scene->nodeItem("0.0.0.0")->status(), exec::NodeStatus::Checking);
     EXPECT_EQ(run()->compositeWindows()->window(kMale), nullptr);
     ASSERT_TRUE(stepUntil([&] { return run()->compositeWindows()->window(kMale) != nullptr; }));
@@ -93,7 +93,7 @@ TEST_F(ConnectorAssembly, theStatusesOnTheDiagramFollowTheRunStepByStep) {
     editor::diagram::NodeItem *maleItem = scene->nodeItem("0.0.0.0");
     EXPECT_TRUE(QTest::qWaitFor([&] { return maleItem->pulse(); }, 2000));
     EXPECT_TRUE(QTest::qWaitFor([&] { return !maleItem->pulse(); }, 2000));
-    ASSERT_TRUE(session()->runToEnd());
+    ASSERT_TRUE(session()->clock().runToEnd());
     QTest::qWait(StatusOverlay::kPulseMs * 2);
     for (const editor::diagram::NodeItem *item : scene->nodeItems())
         EXPECT_FALSE(item->pulse()) << item->nodeId();
@@ -132,7 +132,7 @@ TEST(RunModeInTheMainWindow, aPlanWithErrorsIsRefusedAndLeavingRunModeBringsTheE
     ASSERT_TRUE(window.startRun().ok());
     EXPECT_FALSE(window.textView()->isVisible()); // the diagram gets the room
     ASSERT_NE(window.findChild<QToolBar *>(QStringLiteral("runToolBar")), nullptr);
-    window.runMode()->session()->runToEnd();
+    window.runMode()->session()->clock().runToEnd();
     EXPECT_EQ(window.diagramPane()->scene()->nodeItem("0.1")->status(), exec::NodeStatus::Done);
     window.stopRun();
     EXPECT_EQ(window.runMode(), nullptr);

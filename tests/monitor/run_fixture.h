@@ -63,7 +63,7 @@ protected:
                 return true;
             if (!session()->controller().nextTime())
                 return pred();
-            session()->step();
+            session()->clock().step();
         }
         return false;
     }

@@ -17,15 +17,15 @@ class StopThenRedo : public RunFixture {};
 
 TEST_F(StopThenRedo, redoAfterAStopRunsTheActionAgainWithoutANewAlarm) {
     start(kFetch, armWorld());
-    session()->runUntil(0.4);
+    session()->clock().runUntil(0.4);
     ASSERT_EQ(statusOf("0.0"), NodeStatus::Running);
     ASSERT_TRUE(click(QStringLiteral("stop_go")));
     ASSERT_TRUE(stepUntil([&] { return statusOf("0.0") == NodeStatus::Trapped; }));
-    EXPECT_FALSE(session()->runToEnd());
+    EXPECT_FALSE(session()->clock().runToEnd());
     QTableWidget *alarms = run()->alarmDock()->table();
     const int alarmsAfterStop = alarms->rowCount();
     ASSERT_TRUE(click(QStringLiteral("redo_go")));
-    EXPECT_TRUE(session()->runToEnd());
+    EXPECT_TRUE(session()->clock().runToEnd());
     EXPECT_EQ(statusOf("0.0"), NodeStatus::Done);
     EXPECT_EQ(std::get<expr::Vec3>(*session()->kb().read("bras1.position")),
               (expr::Vec3{0.5, 0, 0}));

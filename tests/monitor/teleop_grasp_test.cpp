@@ -35,7 +35,7 @@ TEST_F(TeleopGrasp, aManualGraspIsDrivenWithThePadFromReachToRelease) {
 (plan p (params) (seq (act ActAtom m)))
 )",
           armWorld("[0.2, 0, 0]"));
-    EXPECT_FALSE(session()->runToEnd());
+    EXPECT_FALSE(session()->clock().runToEnd());
     ASSERT_EQ(statusOf("0.0"), NodeStatus::Running);
     TeleopPad *pad = run()->operatorDock()->teleopPad();
     pad->effectorCombo()->setCurrentText(QStringLiteral("bras1"));
@@ -67,7 +67,7 @@ TEST_F(TeleopGrasp, aManualGraspIsDrivenWithThePadFromReachToRelease) {
     EXPECT_NEAR(positionOf(session(), "bras1").x, 0.1, 1e-9);
 
     ASSERT_TRUE(click(QStringLiteral("end_m")));
-    EXPECT_TRUE(session()->runToEnd());
+    EXPECT_TRUE(session()->clock().runToEnd());
     EXPECT_EQ(statusOf("0.0"), NodeStatus::Done);
     // The action's effects: the operator took the connector.
     EXPECT_TRUE(session()->kb().hasFact({"holds", {std::string("bras1"), std::string("male")}}));

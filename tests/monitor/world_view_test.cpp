@@ -36,7 +36,7 @@ TEST_F(WorldViewTest, afterTheConnectorAssemblyTheArmsAreDrawnAtTheMeetingPlace)
     EXPECT_EQ(find(before, "bras1")->reach, 1.0);
     EXPECT_FALSE(find(before, "male")->effector);
 
-    ASSERT_TRUE(session()->runToEnd());
+    ASSERT_TRUE(session()->clock().runToEnd());
     const std::vector<WorldCanvas::Body> after = canvas()->bodies();
     for (const char *arm : {"bras1", "bras2"}) {
         const WorldCanvas::Body *b = find(after, arm);
@@ -84,7 +84,7 @@ TEST_F(WorldViewTest, theLabelsStayInsideTheirViewAndOffTheMarks) {
     startFile(QStringLiteral(YALTA_SOURCE_DIR "/plans/connecteurs.yalta"));
     for (bool end : {false, true}) {
         if (end) {
-            ASSERT_TRUE(session()->runToEnd());
+            ASSERT_TRUE(session()->clock().runToEnd());
         }
         for (const QSize size : {QSize(600, 300), QSize(320, 200), QSize(300, 600)}) {
             canvas()->resize(size);
