@@ -27,6 +27,8 @@ add_library(yalta_editor STATIC
     drop_controller.h
     edit_actions.cpp
     edit_actions.h
+    list_rows.cpp
+    list_rows.h
     node_search.cpp
     node_search.h
     node_search_box.cpp

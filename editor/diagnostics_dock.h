@@ -2,6 +2,7 @@
 
 #include <QDockWidget>
 #include <cstddef>
+#include <vector>
 
 class QListWidget;
 class QListWidgetItem;
@@ -12,8 +13,9 @@ class PlanDocument;
 
 // The diagnostics panel (language.md §5): one row per diagnostic of the document, in
 // file order, written `LINE:COL: error|warning: message`; past kShownDiagnostics, one
-// last row says how many more there are. It rebuilds its list whenever the document
-// emits changed(); the document must outlive it. Clicking a row (or pressing Enter on it)
+// last row says how many more there are. After each edit of the document (and a save,
+// which can rename it) it makes anew only the rows that differ from what it showed; the
+// document must outlive it. Clicking a row (or pressing Enter on it)
 // emits diagnosticActivated() with that diagnostic's place, which the main window sends
 // to the text view.
 class DiagnosticsDock : public QDockWidget {
@@ -29,6 +31,8 @@ signals:
     void diagnosticActivated(int line, int column);
 
 private:
+    struct Row;
+    std::vector<Row> rows() const;
     void reload();
     void activate(QListWidgetItem *item);
 

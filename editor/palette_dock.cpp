@@ -9,6 +9,7 @@
 #include "editor/commands/term_scope.h"
 #include "editor/diagram/diagram_scene.h"
 #include "editor/drop_controller.h"
+#include "editor/list_rows.h"
 #include "editor/palette_list.h"
 #include "editor/plan_document.h"
 #include "editor/plan_snippet.h"
@@ -19,6 +20,7 @@
 #include <QListWidget>
 #include <QMenu>
 #include <QUndoStack>
+#include <map>
 #include <unordered_set>
 
 namespace yalta::editor {
@@ -148,7 +150,7 @@ PaletteDock::PaletteDock(PlanDocument *document, diagram::DiagramScene *scene, Q
     m_insertMenu->setObjectName(QStringLiteral("insertMenu"));
     setWidget(m_list);
     connect(m_list, &QListWidget::itemActivated, this, &PaletteDock::activate);
-    connect(m_document, &PlanDocument::changed, this, &PaletteDock::reload);
+    connect(m_document, &PlanDocument::edited, this, &PaletteDock::update);
     reload();
 }
 
@@ -177,24 +179,27 @@ std::string PaletteDock::scope() const {
     return commands::scopeOf(m_scene->rootId());
 }
 
-void PaletteDock::reload() {
-    const QString current = m_list->currentItem() ? m_list->currentItem()->text() : QString();
-    m_list->clear();
-    m_list->addItems(kConstructs);
-    for (const lang::ClassDecl &cls : m_document->program().classes) {
-        auto *item = new QListWidgetItem(QString::fromStdString(cls.name.text), m_list);
+// What one row of the palette shows: its entry, the icon of its kind, its tooltip.
+struct PaletteDock::Entry {
+    QString text;
+    QString icon; // a resource, or none
+    QString toolTip;
+};
+
+std::vector<PaletteDock::Entry> PaletteDock::entries() const {
+    std::vector<Entry> entries;
+    for (const QString &construct : kConstructs)
+        entries.push_back({construct, {}, {}});
+    const lang::Program &program = m_document->program();
+    for (const lang::ClassDecl &cls : program.classes) {
         // The kind's icon, as on the diagram's boxes.
-        item->setIcon(QIcon(QStringLiteral(":/icons/diagram/%1.svg")
-                                .arg(QString::fromLatin1(lang::classKindName(
-                                    cls.kind.value_or(lang::ClassKind::Atomic))))));
-        item->setToolTip(tr("A new %1 action of class %2")
-                             .arg(QString::fromLatin1(lang::classKindName(
-                                      cls.kind.value_or(lang::ClassKind::Atomic))),
-                                  item->text()));
+        const QString kind =
+            QString::fromLatin1(lang::classKindName(cls.kind.value_or(lang::ClassKind::Atomic)));
+        entries.push_back({qs(cls.name.text), QStringLiteral(":/icons/diagram/%1.svg").arg(kind),
+                           tr("A new %1 action of class %2").arg(kind, qs(cls.name.text))});
     }
     // Declared instances the shown term does not use yet: declarations made elsewhere (a
     // file, the declarations panel) are placed from here. A class body names only its own.
-    const lang::Program &program = m_document->program();
     const std::string shownScope = scope();
     std::unordered_set<std::string> used;
     if (const commands::AddressedTerm term(program, shownScope); term.root())
@@ -205,52 +210,108 @@ void PaletteDock::reload() {
         if (used.contains(action.name.text) || kConstructs.contains(qs(action.name.text))
             || program.findClass(action.name.text))
             continue;
-        auto *item = new QListWidgetItem(qs(action.name.text), m_list);
-        item->setIcon(QIcon(QStringLiteral(":/icons/diagram/atomic.svg")));
-        item->setToolTip((shownScope.empty()
-                              ? tr("The declared action %1 (class %2), not yet in the plan")
-                              : tr("The local action %1 (class %2), not yet in the body"))
-                             .arg(item->text(), qs(action.className.text)));
+        entries.push_back(
+            {qs(action.name.text), QStringLiteral(":/icons/diagram/atomic.svg"),
+             (shownScope.empty() ? tr("The declared action %1 (class %2), not yet in the plan")
+                                 : tr("The local action %1 (class %2), not yet in the body"))
+                 .arg(qs(action.name.text), qs(action.className.text))});
     }
-    const QList<QListWidgetItem *> same = m_list->findItems(current, Qt::MatchExactly);
-    if (!same.isEmpty())
-        m_list->setCurrentItem(same.front());
-    reloadMenu();
+    return entries;
 }
 
-// The actions belong to the dock and go later: the one being triggered is still running
-// when its insertion reloads the palette.
-void PaletteDock::reloadMenu() {
-    for (QAction *action : m_insertMenu->actions()) {
-        m_insertMenu->removeAction(action);
-        action->deleteLater();
+// Only what the change can alter: the classes and the declared instances (any
+// declaration), or the instances the shown term uses (an edit of that term); an edit of
+// another term (the plan's, while a class body is shown, or a body's) alters nothing here.
+void PaletteDock::update(const DocumentChange &change) {
+    if (change.kind == DocumentChange::Kind::Term && commands::scopeOf(change.nodeId) != scope())
+        return;
+    reload();
+}
+
+// The rows that still show their entry keep their items (list_rows.h); the menu changes
+// only when the entries do.
+void PaletteDock::reload() {
+    const QString current = m_list->currentItem() ? m_list->currentItem()->text() : QString();
+    const std::vector<Entry> wanted = entries();
+    constexpr int IconRole = Qt::UserRole;
+    const bool changed = updateListRows(
+        *m_list, static_cast<int>(wanted.size()),
+        [&wanted](const QListWidgetItem &item, int row) {
+            const Entry &entry = wanted[static_cast<std::size_t>(row)];
+            return item.text() == entry.text && item.toolTip() == entry.toolTip
+                   && item.data(IconRole).toString() == entry.icon;
+        },
+        [&wanted](int row) {
+            const Entry &entry = wanted[static_cast<std::size_t>(row)];
+            auto *item = new QListWidgetItem(entry.text);
+            if (!entry.icon.isEmpty())
+                item->setIcon(QIcon(entry.icon));
+            item->setData(IconRole, entry.icon);
+            item->setToolTip(entry.toolTip);
+            return item;
+        });
+    if (!m_list->currentItem() || m_list->currentItem()->text() != current) {
+        const QList<QListWidgetItem *> same = m_list->findItems(current, Qt::MatchExactly);
+        if (!same.isEmpty())
+            m_list->setCurrentItem(same.front());
     }
+    if (changed || m_entryActions.empty())
+        reloadMenu();
+}
+
+// An entry's action is kept while the entry is listed. The actions belong to the dock and
+// go later: the one being triggered is still running when its insertion reloads the
+// palette.
+void PaletteDock::reloadMenu() {
+    std::map<QString, QAction *> previous;
+    for (QAction *action : m_entryActions)
+        previous[action->text()] = action;
+    m_entryActions.clear();
+    m_insertMenu->clear(); // the separators; the actions are the dock's
     for (int row = 0; row < m_list->count(); ++row) {
         const QString entry = m_list->item(row)->text();
-        auto *action = new QAction(m_list->item(row)->icon(), entry, this);
-        connect(action, &QAction::triggered, this, [this, entry] { insert(entry); });
-        m_insertMenu->addAction(action);
-        action->setObjectName(QStringLiteral("insert_") + entry);
+        QAction *action = nullptr;
+        if (auto kept = previous.find(entry); kept != previous.end()) {
+            action = kept->second;
+            previous.erase(kept);
+        } else {
+            action = new QAction(entry, this);
+            connect(action, &QAction::triggered, this, [this, entry] { insert(entry); });
+            action->setObjectName(QStringLiteral("insert_") + entry);
+            action->setToolTip(tr("Insert %1 after the selected node").arg(entry));
+        }
+        action->setIcon(m_list->item(row)->icon());
         const int extra = row - static_cast<int>(kConstructs.size());
         if (row < kConstructs.size())
             action->setShortcut(QKeySequence(Qt::CTRL | Qt::ALT | Qt::Key(kConstructKeys[row])));
-        else if (extra < 9)
-            action->setShortcut(QKeySequence(Qt::CTRL | Qt::ALT | Qt::Key(Qt::Key_1 + extra)));
-        action->setToolTip(tr("Insert %1 after the selected node").arg(entry));
+        else
+            action->setShortcut(extra < 9
+                                    ? QKeySequence(Qt::CTRL | Qt::ALT | Qt::Key(Qt::Key_1 + extra))
+                                    : QKeySequence());
+        m_insertMenu->addAction(action);
+        m_entryActions.push_back(action);
         if (row + 1 == kConstructs.size())
             m_insertMenu->addSeparator();
     }
+    for (const auto &[entry, action] : previous)
+        action->deleteLater();
     m_insertMenu->addSeparator();
-    auto *find = new QAction(tr("Choose from the &Palette…"), this);
-    connect(find, &QAction::triggered, this, [this] {
+    m_insertMenu->addAction(findAction());
+}
+
+QAction *PaletteDock::findAction() {
+    if (m_findAction)
+        return m_findAction;
+    m_findAction = new QAction(tr("Choose from the &Palette…"), this);
+    connect(m_findAction, &QAction::triggered, this, [this] {
         show();
         raise();
         m_list->setFocus();
     });
-    m_insertMenu->addAction(find);
-    find->setObjectName(QStringLiteral("insertFromPalette"));
-    find->setShortcut(QKeySequence(Qt::CTRL | Qt::ALT | Qt::Key_I));
-    find->setToolTip(tr("Go to the palette: type an entry's name, then Enter"));
+    m_findAction->setObjectName(QStringLiteral("insertFromPalette"));
+    m_findAction->setShortcut(QKeySequence(Qt::CTRL | Qt::ALT | Qt::Key_I));
+    m_findAction->setToolTip(tr("Go to the palette: type an entry's name, then Enter"));
+    return m_findAction;
 }
 
 void PaletteDock::activate(QListWidgetItem *item) {

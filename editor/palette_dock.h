@@ -1,12 +1,15 @@
 #pragma once
 
 #include "editor/commands/insertion_target.h"
+#include "editor/document_change.h"
 #include "lang/plan_node.h"
 
 #include <QDockWidget>
 #include <QPointer>
 #include <string>
+#include <vector>
 
+class QAction;
 class QListWidget;
 class QListWidgetItem;
 class QGraphicsView;
@@ -33,7 +36,9 @@ class DiagramScene;
 // is selected. Entries dragged onto a diagram's insertion points go there (DropController).
 // The Insert menu has a shortcut for each construct (Ctrl+Alt+P, C, A, T, R, N) and for the
 // first nine classes and instances (Ctrl+Alt+1 to 9); Ctrl+Alt+I goes to the list, where
-// typing a name and Enter inserts any entry.
+// typing a name and Enter inserts any entry. An edit changes only the rows and menu
+// actions it alters (PlanDocument::edited): a new class is one new row, and an edit of a
+// term leaves the rows as they are unless it places a declared instance or takes it out.
 class PaletteDock : public QDockWidget {
     Q_OBJECT
 
@@ -74,15 +79,21 @@ signals:
     void refused(const QString &reason);
 
 private:
+    struct Entry;
+    std::vector<Entry> entries() const;
     void declareFirstCondition(lang::Node &cond);
+    void update(const DocumentChange &change);
     void reload();
     void reloadMenu();
+    QAction *findAction();
     void activate(QListWidgetItem *item);
 
     PlanDocument *m_document;
     diagram::DiagramScene *m_scene;
     QListWidget *m_list;
     QMenu *m_insertMenu;
+    std::vector<QAction *> m_entryActions; // one per row, in the menu
+    QAction *m_findAction = nullptr;
     QPointer<DropController> m_dropController;
 };
 

@@ -28,6 +28,8 @@
 #include <QPushButton>
 #include <QUndoStack>
 #include <QVBoxLayout>
+#include <optional>
+#include <utility>
 
 namespace yalta::editor {
 
@@ -89,7 +91,46 @@ PropertiesDock::PropertiesDock(PlanDocument *document,
     setObjectName(QStringLiteral("propertiesDock"));
     setToolTip(tr("The properties of the selected node"));
     connect(m_scene, &QGraphicsScene::selectionChanged, this, &PropertiesDock::rebuild);
-    connect(m_document, &PlanDocument::changed, this, &PropertiesDock::rebuild);
+    // The change is known at edited(); the form follows at changed(), once the diagrams
+    // have shown the edit and their selection is the one to show.
+    connect(m_document, &PlanDocument::edited, this,
+            [this](const DocumentChange &change) { m_pendingChange = change; });
+    connect(m_document, &PlanDocument::changed, this, [this] {
+        if (std::optional<DocumentChange> change = std::exchange(m_pendingChange, std::nullopt))
+            update(*change);
+    });
+    rebuild();
+}
+
+namespace {
+
+// The node `id` or one inside it ("0.1" holds "0.1.2"; "C:0" holds "C:0.1").
+bool holds(const std::string &ancestor, const std::string &id) {
+    return id.size() >= ancestor.size() && id.compare(0, ancestor.size(), ancestor) == 0
+           && (id.size() == ancestor.size() || id[ancestor.size()] == '.');
+}
+
+} // namespace
+
+// The form is made again only when the edit can change it: the whole text; a declaration
+// while the form shows some (an instance, its class and actuals, the events, the sync
+// graphs, the conditions, the plan's header); the term at the node shown, inside it (its
+// branches, a par's actions) or around it (a branch's place among its siblings, a node
+// moved or taken out). An edit of an unrelated node leaves every widget as it is.
+void PropertiesDock::update(const DocumentChange &change) {
+    switch (change.kind) {
+    case DocumentChange::Kind::Whole:
+        break;
+    case DocumentChange::Kind::Declarations:
+        if (!m_showsDeclarations)
+            return;
+        break;
+    case DocumentChange::Kind::Term:
+        if (m_nodeId.empty()
+            || (!holds(change.nodeId, m_nodeId) && !holds(m_nodeId, change.nodeId)))
+            return;
+        break;
+    }
     rebuild();
 }
 
@@ -108,6 +149,7 @@ void PropertiesDock::push(QUndoCommand *command) {
 
 // The old form goes later: its widgets may be the very ones whose signal led here.
 void PropertiesDock::rebuild() {
+    ++m_builds;
     if (m_form) {
         // Out of the dock now (findChild and the layout must see only the new form),
         // deleted once the signal that led here has returned.
@@ -136,6 +178,7 @@ void PropertiesDock::rebuild() {
         // The plan itself, when nothing of its diagram is selected (its root draws nothing).
         const bool plan = selected.empty() && commands::scopeOf(m_scene->rootId()).empty()
                           && m_document->program().plan;
+        m_showsDeclarations = plan; // its header
         auto *hint =
             new QLabel(plan ? tr("The plan; select a node of the diagram for its properties.")
                        : selected.empty() ? tr("Select a node of the diagram.")
@@ -151,6 +194,10 @@ void PropertiesDock::rebuild() {
     title->setObjectName(QStringLiteral("propertiesTitle"));
     form->addRow(title);
     const lang::Program &program = m_document->program();
+    // An alt's number and branches, a seq's instructions and nothing are the term's only.
+    m_showsDeclarations =
+        node->kind != lang::NodeKind::Alt && node->kind != lang::NodeKind::Nothing
+        && (node->kind != lang::NodeKind::Seq || m_nodeId == commands::rootIdOf({}));
     const std::string id = m_nodeId;
     auto rename = [this, id](const std::string &name) {
         push(new commands::SetNodeNameCommand(m_document, id, name));

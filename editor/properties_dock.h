@@ -1,6 +1,9 @@
 #pragma once
 
+#include "editor/document_change.h"
+
 #include <QDockWidget>
+#include <optional>
 #include <string>
 
 class QFormLayout;
@@ -25,8 +28,10 @@ class DiagramScene;
 // branch's place (left, right) or removal; with nothing selected in the main plan's
 // diagram, the plan's name and parameters. A body's actions and sync graphs are the
 // class's own (term_scope.h). Each change is one command on the document's undo stack.
-// The form is rebuilt when the selection or the document changes; the document and the
-// scene must outlive it.
+// The form is rebuilt when the selection changes, and after an edit of the document that
+// can change what it shows (PlanDocument::edited: the node shown, in or around it, or a
+// declaration the form shows); other edits leave its widgets as they are. The document
+// and the scene must outlive it.
 class PropertiesDock : public QDockWidget {
     Q_OBJECT
 
@@ -38,8 +43,11 @@ public:
 
     // The diagram whose selection the dock shows from now on.
     void setScene(diagram::DiagramScene *scene);
+    // How many times the form was made, for the tests.
+    int formsBuilt() const { return m_builds; }
 
 private:
+    void update(const DocumentChange &change);
     void rebuild();
     void addActionRows(QFormLayout *form, const lang::Node &node);
     void addParRows(QFormLayout *form, const lang::Node &node);
@@ -54,6 +62,9 @@ private:
     diagram::DiagramScene *m_scene;
     QWidget *m_form = nullptr;
     std::string m_nodeId;
+    std::optional<DocumentChange> m_pendingChange; // from edited() to changed()
+    bool m_showsDeclarations = false; // the form shows some: a declaration edit changes it
+    int m_builds = 0;
 };
 
 } // namespace yalta::editor

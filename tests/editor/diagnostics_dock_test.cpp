@@ -1,3 +1,5 @@
+#include "editor/commands/insert_nodes_command.h"
+#include "editor/commands/set_node_name_command.h"
 #include "editor/diagnostics_dock.h"
 #include "editor/plan_document.h"
 #include "tests/editor/plan_files.h"
@@ -5,6 +7,8 @@
 #include <QListWidget>
 #include <QSignalSpy>
 #include <QTest>
+#include <QUndoStack>
+#include <algorithm>
 #include <gtest/gtest.h>
 
 namespace yalta::editor {
@@ -94,6 +98,49 @@ TEST(DiagnosticsDockTest, ClickingARowEmitsItsPlace) {
     ASSERT_EQ(activated.count(), 1);
     EXPECT_EQ(activated.at(0).at(0).toInt(), error.pos.line);
     EXPECT_EQ(activated.at(0).at(1).toInt(), error.pos.column);
+}
+
+// Issue 15: after an edit only the rows of the diagnostics that changed are made anew; an
+// edit that changes none leaves every row as it was.
+TEST(DiagnosticsDockTest, AnEditKeepsTheRowsOfTheDiagnosticsItLeavesAsTheyWere) {
+    test::PlanFiles files;
+    PlanDocument document;
+    DiagnosticsDock dock(&document);
+    auto *list = dock.findChild<QListWidget *>();
+    ASSERT_NE(list, nullptr);
+    const std::string plan = "(class step (kind atomic))\n"
+                             "(action a step) (action b step) (action x nosuch)\n"
+                             "(plan p (params) (seq (act ActAtom a) (act ActAtom b)))\n";
+    ASSERT_TRUE(document.load(files.write(QStringLiteral("one.yalta"), plan)).ok());
+    ASSERT_TRUE(document.syntaxOk());
+    const int before = list->count();
+    ASSERT_GT(before, 0);
+    std::vector<QListWidgetItem *> rows;
+    for (int i = 0; i < before; ++i)
+        rows.push_back(list->item(i));
+
+    // A placeholder after b's act: the same diagnostics, the same rows.
+    document.undoStack()->push(new commands::InsertNodesCommand(&document, "0", 2, {lang::Node{}}));
+    ASSERT_NE(document.findNode("0.2"), nullptr);
+    ASSERT_EQ(list->count(), before);
+    for (int i = 0; i < before; ++i)
+        EXPECT_EQ(list->item(i), rows[static_cast<std::size_t>(i)]) << i;
+
+    // b's act runs an undeclared instance: b is unused now, and ghost unknown; the
+    // diagnostics that stay keep their rows.
+    document.undoStack()->push(new commands::SetNodeNameCommand(&document, "0.1", "ghost"));
+    ASSERT_EQ(static_cast<std::size_t>(list->count()), document.diagnostics().size());
+    ASSERT_GT(list->count(), before);
+    int kept = 0;
+    for (int i = 0; i < list->count(); ++i) {
+        EXPECT_EQ(list->item(i)->text(), expectedRow(document.diagnostics()[i])) << i;
+        kept += std::count(rows.begin(), rows.end(), list->item(i)) > 0 ? 1 : 0;
+    }
+    EXPECT_EQ(kept, before);
+    document.undoStack()->undo();
+    ASSERT_EQ(list->count(), before);
+    for (int i = 0; i < before; ++i)
+        EXPECT_EQ(list->item(i), rows[static_cast<std::size_t>(i)]) << i;
 }
 
 } // namespace

@@ -1,3 +1,4 @@
+#include "editor/commands/add_instance_command.h"
 #include "editor/diagram/diagram_scene.h"
 #include "editor/diagram/diagram_view.h"
 #include "editor/diagram/node_item.h"
@@ -6,9 +7,11 @@
 #include "editor/plan_document.h"
 #include "lang/printer.h"
 
+#include <QAction>
 #include <QApplication>
 #include <QDropEvent>
 #include <QListWidget>
+#include <QMenu>
 #include <QMimeData>
 #include <QTest>
 #include <QUndoStack>
@@ -135,6 +138,48 @@ TEST_F(PaletteDockTest, AnEntryDroppedOnANodeGoesAfterIt) {
     EXPECT_TRUE(drop.isAccepted());
     EXPECT_EQ(lang::printNode(*m_document.findNode("0.0.1")),
               "(seq (act ActAtom act3) nothing (act ActAtom act4))");
+}
+
+// Issue 15: an edit changes only the rows (and Insert menu actions) it alters. A construct
+// inserted into the term leaves every row as it was; a new unused instance is one new row.
+TEST_F(PaletteDockTest, AnEditLeavesTheRowsItDoesNotAlterUntouched) {
+    QListWidget &list = *m_dock.list();
+    std::vector<QListWidgetItem *> rows;
+    for (int i = 0; i < list.count(); ++i)
+        rows.push_back(list.item(i));
+    const QList<QAction *> actions = m_dock.insertMenu()->actions();
+    QList<QAction *> entryActions; // the separators are the menu's, made anew
+    for (QAction *action : actions)
+        if (!action->isSeparator())
+            entryActions << action;
+
+    m_scene.selectIds({"0.0.0.0"}); // act1
+    ASSERT_TRUE(m_dock.insert(QStringLiteral("nothing")));
+    ASSERT_EQ(list.count(), static_cast<int>(rows.size()));
+    for (std::size_t i = 0; i < rows.size(); ++i)
+        EXPECT_EQ(list.item(static_cast<int>(i)), rows[i]) << i;
+    EXPECT_EQ(m_dock.insertMenu()->actions(), actions);
+
+    lang::ActionDecl spare;
+    spare.name.text = "spare";
+    spare.className.text = "step";
+    m_document.undoStack()->push(new commands::AddInstanceCommand(&m_document, spare));
+    ASSERT_EQ(list.count(), static_cast<int>(rows.size()) + 1);
+    for (std::size_t i = 0; i < rows.size(); ++i)
+        EXPECT_EQ(list.item(static_cast<int>(i)), rows[i]) << i;
+    EXPECT_EQ(list.item(list.count() - 1)->text(), QStringLiteral("spare"));
+    const QList<QAction *> more = m_dock.insertMenu()->actions();
+    for (QAction *action : entryActions)
+        EXPECT_TRUE(more.contains(action)) << action->text().toStdString();
+    QAction *spareAction = m_dock.findChild<QAction *>(QStringLiteral("insert_spare"));
+    ASSERT_NE(spareAction, nullptr);
+    EXPECT_TRUE(more.contains(spareAction));
+    EXPECT_EQ(spareAction->shortcut(), QKeySequence(Qt::CTRL | Qt::ALT | Qt::Key_2));
+
+    m_document.undoStack()->undo();
+    EXPECT_EQ(list.count(), static_cast<int>(rows.size()));
+    for (std::size_t i = 0; i < rows.size(); ++i)
+        EXPECT_EQ(list.item(static_cast<int>(i)), rows[i]) << i;
 }
 
 } // namespace

@@ -1,7 +1,10 @@
+#include "editor/commands/set_actual_command.h"
+#include "editor/commands/set_node_name_command.h"
 #include "editor/diagram/diagram_scene.h"
 #include "editor/plan_document.h"
 #include "editor/properties_dock.h"
 #include "lang/printer.h"
+#include "tests/editor/plan_files.h"
 
 #include <QComboBox>
 #include <QLabel>
@@ -207,6 +210,48 @@ TEST_F(PropertiesDockTest, SetsAReactEventAndAnAltNumber) {
     select("0.2");
     type(field<QLineEdit>(QStringLiteral("altNumberEdit")), QStringLiteral("9"));
     EXPECT_EQ(m_document.findNode("0.2")->name.text, "9");
+}
+
+// Issue 15: the form follows the edits that can change it. An edit of another node leaves
+// its widgets as they are; an edit of the node shown, or of its declaration, makes it anew.
+TEST_F(PropertiesDockTest, AnEditOfAnotherNodeLeavesTheFormUntouched) {
+    test::PlanFiles files;
+    const std::string plan =
+        "(class step (kind atomic) (params speed))\n"
+        "(action a step (speed 1)) (action b step (speed 2))\n"
+        "(action c step (speed 3))\n"
+        "(plan p (params) (seq (act ActAtom a) (act ActAtom b) (act ActAtom c)))\n";
+    ASSERT_TRUE(m_document.load(files.write(QStringLiteral("three.yalta"), plan)).ok());
+    m_scene.showPlan(m_document.program());
+    QObject::connect(&m_document, &PlanDocument::changed, &m_scene,
+                     [this] { m_scene.showPlan(m_document.program()); });
+    select("0.0");
+    ASSERT_EQ(m_dock.nodeId(), "0.0");
+    const QWidget *form = m_dock.widget();
+    QLineEdit *instance = field<QLineEdit>(QStringLiteral("instanceEdit"));
+    QLineEdit *speed = field<QLineEdit>(QStringLiteral("param_speed"));
+    ASSERT_NE(speed, nullptr);
+    const int built = m_dock.formsBuilt();
+
+    m_document.undoStack()->push(new commands::SetNodeNameCommand(&m_document, "0.2", "b"));
+    ASSERT_EQ(m_document.findNode("0.2")->name.text, "b");
+    EXPECT_EQ(m_dock.formsBuilt(), built);
+    EXPECT_EQ(m_dock.widget(), form);
+    EXPECT_EQ(field<QLineEdit>(QStringLiteral("instanceEdit")), instance);
+    m_document.undoStack()->undo();
+    EXPECT_EQ(m_dock.formsBuilt(), built);
+    EXPECT_EQ(m_dock.widget(), form);
+
+    // The declaration of the instance shown: its actual is shown anew.
+    m_document.undoStack()->push(
+        new commands::SetActualCommand(&m_document, "a", "speed", "5", {}));
+    EXPECT_EQ(m_dock.formsBuilt(), built + 1);
+    ASSERT_NE(field<QLineEdit>(QStringLiteral("param_speed")), nullptr);
+    EXPECT_EQ(field<QLineEdit>(QStringLiteral("param_speed"))->text(), QStringLiteral("5"));
+    // The node shown itself.
+    m_document.undoStack()->push(new commands::SetNodeNameCommand(&m_document, "0.0", "c"));
+    EXPECT_EQ(m_dock.formsBuilt(), built + 2);
+    EXPECT_EQ(field<QLineEdit>(QStringLiteral("instanceEdit"))->text(), QStringLiteral("c"));
 }
 
 } // namespace
