@@ -2,13 +2,16 @@
 // on a generated plan of 5,000 and of 50,000 actions, the time from one edit command
 // (insert, move, delete one action, and the undo of an insert) to the next idle turn of
 // the event loop, every view connected to the document having caught up; and the time
-// to open the 50,000-action file until the window is idle.
+// to open the 50,000-action file until the window is idle; and in Run mode, the time from
+// one reaction's status notifications to the next idle turn.
 
 #include "app/studio/main_window.h"
 #include "editor/commands/delete_node_command.h"
 #include "editor/commands/insert_nodes_command.h"
 #include "editor/commands/move_node_command.h"
 #include "editor/plan_document.h"
+#include "monitor/run_mode.h"
+#include "monitor/run_session.h"
 #include "plan_generator.h"
 #include "qt_bench.h"
 
@@ -18,9 +21,12 @@
 #include <QTemporaryDir>
 #include <QTest>
 #include <QUndoStack>
+#include <algorithm>
 #include <benchmark/benchmark.h>
 #include <map>
 #include <memory>
+#include <utility>
+#include <vector>
 
 using namespace yalta;
 
@@ -168,8 +174,117 @@ BENCHMARK(BM_StudioOpen)
     ->UseManualTime()
     ->Unit(benchmark::kMillisecond);
 
+using Changes = std::vector<std::pair<QString, exec::NodeStatus>>;
+
+void collectIds(const lang::Node &node, std::vector<std::string> &ids) {
+    ids.push_back(node.id);
+    for (const lang::Node &child : node.children)
+        collectIds(child, ids);
+}
+
+// The 50,000-action plan in Run mode, and one reaction of it recorded: the status changes
+// the interpreter announced (none of the root's: a reaction deep in the plan, as most
+// are), and each node's status before it, to put back between iterations.
+struct RunningPlan {
+    QTemporaryDir dir;
+    std::unique_ptr<studio::MainWindow> window;
+    Changes reaction;
+    Changes before;
+};
+
+// They go before the QApplication (main clears them).
+std::map<int, std::unique_ptr<RunningPlan>> &runningPlans() {
+    static std::map<int, std::unique_ptr<RunningPlan>> running;
+    return running;
+}
+
+RunningPlan *runningPlan(int actions) {
+    std::unique_ptr<RunningPlan> &plan = runningPlans()[actions];
+    if (plan)
+        return plan->window ? plan.get() : nullptr;
+    plan = std::make_unique<RunningPlan>();
+    const QString path = writePlan(plan->dir, actions);
+    plan->window = std::make_unique<studio::MainWindow>();
+    if (path.isEmpty() || !plan->window->openFile(path).ok() || !plan->window->startRun().ok()) {
+        plan->window.reset();
+        return nullptr;
+    }
+    plan->window->show();
+    if (!QTest::qWaitForWindowExposed(plan->window.get())) {
+        plan->window.reset();
+        return nullptr;
+    }
+    untilIdle();
+    monitor::RunSession *session = plan->window->runMode()->session();
+    std::vector<std::string> ids;
+    collectIds(session->program().plan->body, ids);
+    Changes changes;
+    const QMetaObject::Connection recording =
+        QObject::connect(session, &monitor::RunSession::nodeStatusChanged,
+                         [&changes](const QString &id, exec::NodeStatus status) {
+                             changes.emplace_back(id, status);
+                         });
+    for (int i = 0; i < 50 && !session->completed() && plan->reaction.empty(); ++i) {
+        std::map<std::string, exec::NodeStatus> statuses;
+        for (const std::string &id : ids)
+            statuses[id] = session->nodeStatus(id);
+        changes.clear();
+        session->clock().step();
+        untilIdle();
+        const bool touchesRoot = std::any_of(changes.begin(), changes.end(),
+                                             [](const auto &c) { return c.first == "0"; });
+        if (changes.empty() || touchesRoot)
+            continue;
+        plan->reaction = changes;
+        for (const auto &[id, status] : changes)
+            plan->before.emplace_back(id, statuses[id.toStdString()]);
+    }
+    QObject::disconnect(recording);
+    if (plan->reaction.empty())
+        plan->window.reset();
+    return plan->window ? plan.get() : nullptr;
+}
+
+// What the session sends on one reaction (RunSession, RunClock): the interpreter's status
+// notifications, the reaction, the turn's state change.
+void announce(monitor::RunSession *session, const Changes &changes) {
+    for (const auto &[id, status] : changes)
+        emit session->nodeStatusChanged(id, status);
+    emit session->reacted(session->controller().step(), session->controller().time());
+    emit session->stateChanged();
+}
+
+// One reaction's status changes on a running plan, from the interpreter's notifications to
+// the next idle turn (every Run-mode view caught up): the recorded reaction's changes are
+// taken back untimed, then announced again, timed.
+void BM_StudioStatusChangeOnOneReaction(benchmark::State &state) {
+    RunningPlan *plan = runningPlan(static_cast<int>(state.range(0)));
+    if (!plan) {
+        state.SkipWithError("no generated plan in Run mode");
+        return;
+    }
+    monitor::RunSession *session = plan->window->runMode()->session();
+    for (auto _ : state) {
+        announce(session, plan->before);
+        untilIdle();
+        QElapsedTimer reacting;
+        reacting.start();
+        announce(session, plan->reaction);
+        untilIdle();
+        state.SetIterationTime(reacting.nsecsElapsed() / 1e9);
+    }
+    state.counters["changes"] = static_cast<double>(plan->reaction.size());
+}
+BENCHMARK(BM_StudioStatusChangeOnOneReaction)
+    ->Arg(50000)
+    ->UseManualTime()
+    ->Unit(benchmark::kMillisecond);
+
 } // namespace
 
 int main(int argc, char **argv) {
-    return bench::runQtBenchmarks(argc, argv, [] { openPlans().clear(); });
+    return bench::runQtBenchmarks(argc, argv, [] {
+        openPlans().clear();
+        runningPlans().clear();
+    });
 }
