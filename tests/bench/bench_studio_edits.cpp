@@ -44,6 +44,19 @@ void untilIdle() {
     QCoreApplication::sendPostedEvents();
 }
 
+// A main window on the plan file, in Run mode when asked, shown and idle; none when the
+// file cannot be opened or run.
+std::unique_ptr<studio::MainWindow> shownWindow(const QString &path, bool run) {
+    auto window = std::make_unique<studio::MainWindow>();
+    if (path.isEmpty() || !window->openFile(path).ok() || (run && !window->startRun().ok()))
+        return nullptr;
+    window->show();
+    if (!QTest::qWaitForWindowExposed(window.get()))
+        return nullptr;
+    untilIdle();
+    return window;
+}
+
 // One shown main window per plan size, opened once for all the edit benchmarks.
 struct OpenPlan {
     QTemporaryDir dir;
@@ -60,18 +73,7 @@ studio::MainWindow *windowOn(int actions) {
     std::unique_ptr<OpenPlan> &plan = openPlans()[actions];
     if (!plan) {
         plan = std::make_unique<OpenPlan>();
-        plan->window = std::make_unique<studio::MainWindow>();
-        const QString path = writePlan(plan->dir, actions);
-        if (path.isEmpty() || !plan->window->openFile(path).ok()) {
-            plan->window.reset();
-            return nullptr;
-        }
-        plan->window->show();
-        if (!QTest::qWaitForWindowExposed(plan->window.get())) {
-            plan->window.reset();
-            return nullptr;
-        }
-        untilIdle();
+        plan->window = shownWindow(writePlan(plan->dir, actions), false);
     }
     return plan->window.get();
 }
@@ -203,18 +205,9 @@ RunningPlan *runningPlan(int actions) {
     if (plan)
         return plan->window ? plan.get() : nullptr;
     plan = std::make_unique<RunningPlan>();
-    const QString path = writePlan(plan->dir, actions);
-    plan->window = std::make_unique<studio::MainWindow>();
-    if (path.isEmpty() || !plan->window->openFile(path).ok() || !plan->window->startRun().ok()) {
-        plan->window.reset();
+    plan->window = shownWindow(writePlan(plan->dir, actions), true);
+    if (!plan->window)
         return nullptr;
-    }
-    plan->window->show();
-    if (!QTest::qWaitForWindowExposed(plan->window.get())) {
-        plan->window.reset();
-        return nullptr;
-    }
-    untilIdle();
     monitor::RunSession *session = plan->window->runMode()->session();
     std::vector<std::string> ids;
     collectIds(session->program().plan->body, ids);
