@@ -150,7 +150,7 @@ PaletteDock::PaletteDock(PlanDocument *document, diagram::DiagramScene *scene, Q
     m_insertMenu->setObjectName(QStringLiteral("insertMenu"));
     setWidget(m_list);
     connect(m_list, &QListWidget::itemActivated, this, &PaletteDock::activate);
-    connect(m_document, &PlanDocument::edited, this, &PaletteDock::update);
+    connect(m_document, &PlanDocument::edited, this, &PaletteDock::follow);
     reload();
 }
 
@@ -222,7 +222,7 @@ std::vector<PaletteDock::Entry> PaletteDock::entries() const {
 // Only what the change can alter: the classes and the declared instances (any
 // declaration), or the instances the shown term uses (an edit of that term); an edit of
 // another term (the plan's, while a class body is shown, or a body's) alters nothing here.
-void PaletteDock::update(const DocumentChange &change) {
+void PaletteDock::follow(const DocumentChange &change) {
     if (change.kind == DocumentChange::Kind::Term && commands::scopeOf(change.nodeId) != scope())
         return;
     reload();

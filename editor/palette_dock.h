@@ -82,7 +82,7 @@ private:
     struct Entry;
     std::vector<Entry> entries() const;
     void declareFirstCondition(lang::Node &cond);
-    void update(const DocumentChange &change);
+    void follow(const DocumentChange &change); // an edit of the document
     void reload();
     void reloadMenu();
     QAction *findAction();

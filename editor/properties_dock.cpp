@@ -97,7 +97,7 @@ PropertiesDock::PropertiesDock(PlanDocument *document,
             [this](const DocumentChange &change) { m_pendingChange = change; });
     connect(m_document, &PlanDocument::changed, this, [this] {
         if (std::optional<DocumentChange> change = std::exchange(m_pendingChange, std::nullopt))
-            update(*change);
+            follow(*change);
     });
     rebuild();
 }
@@ -117,7 +117,7 @@ bool holds(const std::string &ancestor, const std::string &id) {
 // graphs, the conditions, the plan's header); the term at the node shown, inside it (its
 // branches, a par's actions) or around it (a branch's place among its siblings, a node
 // moved or taken out). An edit of an unrelated node leaves every widget as it is.
-void PropertiesDock::update(const DocumentChange &change) {
+void PropertiesDock::follow(const DocumentChange &change) {
     switch (change.kind) {
     case DocumentChange::Kind::Whole:
         break;

@@ -47,7 +47,7 @@ public:
     int formsBuilt() const { return m_builds; }
 
 private:
-    void update(const DocumentChange &change);
+    void follow(const DocumentChange &change); // an edit of the document
     void rebuild();
     void addActionRows(QFormLayout *form, const lang::Node &node);
     void addParRows(QFormLayout *form, const lang::Node &node);

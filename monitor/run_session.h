@@ -128,7 +128,8 @@ private:
                std::unique_ptr<script::ScriptedEnvironment> script);
     Status resume(); // program() is a checkpoint: the controller continues its run
     // The run's controller from now on (made anew over a robot, or resumed), observed, and
-    // the parts that act on it made for it.
+    // the parts that act on it made for it; only while the session is being made, before
+    // anyone holds its parts.
     void attach(std::unique_ptr<control::Controller> controller);
 
     // control::ControllerObserver
