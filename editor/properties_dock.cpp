@@ -15,9 +15,11 @@
 #include "editor/commands/set_plan_header_command.h"
 #include "editor/commands/term_insertion.h"
 #include "editor/commands/term_scope.h"
+#include "editor/declaration_text.h"
 #include "editor/diagram/diagram_scene.h"
 #include "editor/plan_document.h"
 #include "editor/plan_snippet.h"
+#include "lang/printer.h"
 #include "lang/sync_graph.h"
 
 #include <QComboBox>
@@ -113,16 +115,15 @@ bool holds(const std::string &ancestor, const std::string &id) {
 } // namespace
 
 // The form is made again only when the edit can change it: the whole text; a declaration
-// while the form shows some (an instance, its class and actuals, the events, the sync
-// graphs, the conditions, the plan's header); the term at the node shown, inside it (its
-// branches, a par's actions) or around it (a branch's place among its siblings, a node
-// moved or taken out). An edit of an unrelated node leaves every widget as it is.
+// edit that changes what the form shows of the declarations; the term at the node shown,
+// inside it (its branches, a par's actions) or around it (a branch's place among its
+// siblings, a node moved or taken out). Any other edit leaves every widget as it is.
 void PropertiesDock::follow(const DocumentChange &change) {
     switch (change.kind) {
     case DocumentChange::Kind::Whole:
         break;
     case DocumentChange::Kind::Declarations:
-        if (!m_showsDeclarations)
+        if (declarationsShown() == m_declarationsShown)
             return;
         break;
     case DocumentChange::Kind::Term:
@@ -178,7 +179,8 @@ void PropertiesDock::rebuild() {
         // The plan itself, when nothing of its diagram is selected (its root draws nothing).
         const bool plan = selected.empty() && commands::scopeOf(m_scene->rootId()).empty()
                           && m_document->program().plan;
-        m_showsDeclarations = plan; // its header
+        m_showsPlan = plan;
+        m_declarationsShown = declarationsShown();
         auto *hint =
             new QLabel(plan ? tr("The plan; select a node of the diagram for its properties.")
                        : selected.empty() ? tr("Select a node of the diagram.")
@@ -194,10 +196,8 @@ void PropertiesDock::rebuild() {
     title->setObjectName(QStringLiteral("propertiesTitle"));
     form->addRow(title);
     const lang::Program &program = m_document->program();
-    // An alt's number and branches, a seq's instructions and nothing are the term's only.
-    m_showsDeclarations =
-        node->kind != lang::NodeKind::Alt && node->kind != lang::NodeKind::Nothing
-        && (node->kind != lang::NodeKind::Seq || m_nodeId == commands::rootIdOf({}));
+    m_showsPlan = node->kind == lang::NodeKind::Seq && m_nodeId == commands::rootIdOf({});
+    m_declarationsShown = declarationsShown();
     const std::string id = m_nodeId;
     auto rename = [this, id](const std::string &name) {
         push(new commands::SetNodeNameCommand(m_document, id, name));
@@ -234,6 +234,65 @@ void PropertiesDock::rebuild() {
         break;
     case lang::NodeKind::Nothing:
         break;
+    }
+}
+
+// What the form reads from the declarations, as text: an instance's declaration and its
+// class (parameters), the names offered in its combo boxes (classes, events, sync graphs,
+// conditions), a par's sync graph, the plan's header; and the node itself, which a
+// renamed declaration renames too. Empty for a form that reads none.
+std::string PropertiesDock::declarationsShown() const {
+    using commands::DeclarationKind;
+    const lang::Program &program = m_document->program();
+    std::string shown;
+    auto names = [&shown](const auto &decls) {
+        for (const auto &decl : decls)
+            shown += decl.name.text + ' ';
+        shown += '\n';
+    };
+    if (m_showsPlan && program.plan) {
+        shown = program.plan->name.text;
+        for (const lang::Binding &param : program.plan->params)
+            shown += ' ' + param.name.text + ' ' + printExpression(param.value);
+        return shown;
+    }
+    const lang::Node *node = m_nodeId.empty() ? nullptr : m_document->findNode(m_nodeId);
+    if (!node)
+        return shown;
+    const std::string scope = commands::scopeOf(m_nodeId);
+    switch (node->kind) {
+    case lang::NodeKind::Act: {
+        shown = node->name.text + '\n';
+        names(program.classes);
+        const lang::ActionDecl *action = commands::findInstance(program, scope, node->name.text);
+        if (!action)
+            return shown;
+        shown +=
+            declarationText(program, {DeclarationKind::Instance, scope, node->name.text}, false);
+        if (program.findClass(action->className.text))
+            shown += declarationText(program, {DeclarationKind::Class, {}, action->className.text},
+                                     false);
+        return shown;
+    }
+    case lang::NodeKind::React:
+        shown = node->name.text + '\n';
+        names(program.events);
+        return shown;
+    case lang::NodeKind::Par: {
+        shown = lang::printNode(*node) + '\n';
+        static const std::vector<lang::SyncDecl> none;
+        const std::vector<lang::SyncDecl> *syncs = commands::syncsIn(program, scope);
+        for (const lang::SyncDecl &sync : syncs ? *syncs : none)
+            shown +=
+                declarationText(program, {DeclarationKind::Sync, scope, sync.name.text}, false);
+        return shown;
+    }
+    case lang::NodeKind::Cond:
+    case lang::NodeKind::Tq:
+        names(program.conditions);
+        return shown;
+    default:
+        return shown; // an alt's number and branches, a seq's instructions: the term's only
     }
 }
 

@@ -30,7 +30,7 @@ class DiagramScene;
 // class's own (term_scope.h). Each change is one command on the document's undo stack.
 // The form is rebuilt when the selection changes, and after an edit of the document that
 // can change what it shows (PlanDocument::edited: the node shown, in or around it, or a
-// declaration the form shows); other edits leave its widgets as they are. The document
+// declaration the form reads); other edits leave its widgets as they are. The document
 // and the scene must outlive it.
 class PropertiesDock : public QDockWidget {
     Q_OBJECT
@@ -49,6 +49,7 @@ public:
 private:
     void follow(const DocumentChange &change); // an edit of the document
     void rebuild();
+    std::string declarationsShown() const;
     void addActionRows(QFormLayout *form, const lang::Node &node);
     void addParRows(QFormLayout *form, const lang::Node &node);
     void addGuardRows(QFormLayout *form, const lang::Node &node);
@@ -63,7 +64,8 @@ private:
     QWidget *m_form = nullptr;
     std::string m_nodeId;
     std::optional<DocumentChange> m_pendingChange; // from edited() to changed()
-    bool m_showsDeclarations = false; // the form shows some: a declaration edit changes it
+    bool m_showsPlan = false;                      // the plan's name and parameters
+    std::string m_declarationsShown;               // declarationsShown() when the form was made
     int m_builds = 0;
 };
 

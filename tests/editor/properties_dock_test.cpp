@@ -242,6 +242,12 @@ TEST_F(PropertiesDockTest, AnEditOfAnotherNodeLeavesTheFormUntouched) {
     EXPECT_EQ(m_dock.formsBuilt(), built);
     EXPECT_EQ(m_dock.widget(), form);
 
+    // Another instance's declaration: nothing the form reads.
+    m_document.undoStack()->push(
+        new commands::SetActualCommand(&m_document, "b", "speed", "7", {}));
+    EXPECT_EQ(m_dock.formsBuilt(), built);
+    EXPECT_EQ(m_dock.widget(), form);
+
     // The declaration of the instance shown: its actual is shown anew.
     m_document.undoStack()->push(
         new commands::SetActualCommand(&m_document, "a", "speed", "5", {}));
