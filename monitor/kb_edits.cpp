@@ -5,25 +5,6 @@
 
 namespace yalta::monitor {
 
-namespace {
-
-const char *typeOf(const expr::Value &value) {
-    switch (value.index()) {
-    case 1:
-        return "a truth value";
-    case 2:
-        return "a number";
-    case 3:
-        return "a string";
-    case 4:
-        return "a vector";
-    default:
-        return "null";
-    }
-}
-
-} // namespace
-
 KbEdits::KbEdits(control::Controller &controller,
                  kb::KnowledgeBase &kb,
                  const lang::Program &program,
@@ -79,8 +60,8 @@ Status KbEdits::setValueText(const std::string &path, const std::string &text) {
     std::optional<expr::Value> before = m_kb.read(path);
     if (before && !std::holds_alternative<std::monostate>(*before)
         && before->index() != value.value().index())
-        return Status::failure("*" + path + " holds " + typeOf(*before) + ", not "
-                               + typeOf(value.value()));
+        return Status::failure("*" + path + " holds " + expr::typeName(*before) + ", not "
+                               + expr::typeName(value.value()));
     Status set = m_kb.setValue(path, value.value());
     if (!set)
         return set;

@@ -11,21 +11,6 @@ namespace {
 using lang::Expr;
 using lang::ExprKind;
 
-const char *typeName(const Value &v) {
-    switch (v.index()) {
-    case 0:
-        return "null";
-    case 1:
-        return "a truth value";
-    case 2:
-        return "a number";
-    case 3:
-        return "a string";
-    default:
-        return "a vector";
-    }
-}
-
 void addPath(std::vector<std::string> &paths, std::string path) {
     if (std::find(paths.begin(), paths.end(), path) == paths.end())
         paths.push_back(std::move(path));

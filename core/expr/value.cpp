@@ -29,4 +29,19 @@ std::string valueText(const Value &value) {
     return std::visit(Visitor{}, value);
 }
 
+const char *typeName(const Value &v) {
+    switch (v.index()) {
+    case 0:
+        return "null";
+    case 1:
+        return "a truth value";
+    case 2:
+        return "a number";
+    case 3:
+        return "a string";
+    default:
+        return "a vector";
+    }
+}
+
 } // namespace yalta::expr

@@ -27,6 +27,9 @@ using Params = std::vector<Param>;
 // The text of a value as a script literal compares it (cli.md §2: `7` matches 7 and "7"):
 // numbers in their shortest form, strings as they are, true/false, null, (x y z).
 std::string valueText(const Value &value);
+// What a value is, for messages: "null", "a truth value", "a number", "a string", "a
+// vector".
+const char *typeName(const Value &value);
 std::string numberText(double number);
 
 } // namespace yalta::expr
