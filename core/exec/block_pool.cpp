@@ -1,5 +1,6 @@
 #include "exec/block_pool.h"
 
+#include <mutex>
 #include <new>
 
 #if defined(__SANITIZE_ADDRESS__)
@@ -19,11 +20,58 @@ namespace {
 
 constexpr std::size_t kAlignment = 16;
 
+// The chunks of the pools that went, for the next pools: a run's memory is then memory
+// already touched by the run before (no page to fault in again), and a process that runs
+// plan after plan holds at most what its busiest moment needed, up to a bound.
+class ChunkCache {
+public:
+    static ChunkCache &instance() {
+        static ChunkCache cache;
+        return cache;
+    }
+    void *take(std::size_t bytes) {
+        {
+            std::lock_guard lock(m_mutex);
+            if (!m_chunks.empty()) {
+                void *chunk = m_chunks.back();
+                m_chunks.pop_back();
+                return chunk;
+            }
+        }
+        return ::operator new(bytes);
+    }
+    void give(std::vector<void *> &chunks) {
+        std::lock_guard lock(m_mutex);
+        for (void *chunk : chunks) {
+            if (m_chunks.size() < kKept)
+                m_chunks.push_back(chunk);
+            else
+                ::operator delete(chunk);
+        }
+        chunks.clear();
+    }
+    void empty() {
+        std::lock_guard lock(m_mutex);
+        for (void *chunk : m_chunks)
+            ::operator delete(chunk);
+        m_chunks.clear();
+    }
+    ~ChunkCache() { empty(); }
+
+private:
+    static constexpr std::size_t kKept = 1024; // 64 MiB of 64 KiB chunks
+    std::mutex m_mutex;
+    std::vector<void *> m_chunks;
+};
+
 } // namespace
 
+void BlockPool::emptyCache() {
+    ChunkCache::instance().empty();
+}
+
 BlockPool::~BlockPool() {
-    for (void *chunk : m_chunks)
-        ::operator delete(chunk);
+    ChunkCache::instance().give(m_chunks);
 }
 
 void *BlockPool::take(std::size_t size) {
@@ -40,7 +88,7 @@ void *BlockPool::take(std::size_t size) {
     }
     if (m_left < rounded) {
         // The old chunk's tail, smaller than this block, is left unused.
-        m_chunks.push_back(::operator new(kChunkBytes));
+        m_chunks.push_back(ChunkCache::instance().take(kChunkBytes));
         m_bump = static_cast<char *>(m_chunks.back());
         m_left = kChunkBytes;
     }

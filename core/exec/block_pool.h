@@ -11,7 +11,9 @@ namespace yalta::exec::detail {
 // a block given back serves the next request of its class, in O(1). What a run frees
 // and makes again by the thousand (runners, the nodes of its agenda and registries)
 // costs no call to malloc once the run is in steady state. Larger requests go to
-// operator new. The chunks go when the pool goes. Under AddressSanitizer every block
+// operator new. The chunks go back, when the pool goes, to a cache of the process that
+// the next pools take theirs from (a bounded one, guarded by a mutex: a chunk is taken
+// or given once per 64 KiB). Under AddressSanitizer every block
 // comes from operator new, so that a block used after it was given back is still caught.
 class BlockPool {
 public:
@@ -22,6 +24,9 @@ public:
 
     void *take(std::size_t size);
     void give(void *block, std::size_t size);
+    // Frees the chunks the cache holds (for a measure of what one run holds, or a process
+    // done with running plans).
+    static void emptyCache();
 
 private:
     static constexpr std::size_t kGrain = 16;

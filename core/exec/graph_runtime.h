@@ -30,14 +30,31 @@ public:
     const lang::SyncGraph &graph() const { return m_graph; }
 
 private:
+    // Lists by vertex (or by group) in one array each: list i is items[start[i]] up to
+    // items[start[i + 1]]. A par of ten thousand actions holds three arrays, not thirty
+    // thousand small vectors.
+    struct Lists {
+        std::vector<int> start;
+        std::vector<int> items;
+
+        // From (owner, item) pairs, in their order within each owner.
+        static Lists of(std::size_t owners, const std::vector<std::pair<int, int>> &pairs);
+        const int *begin(int owner) const {
+            return items.data() + start[static_cast<std::size_t>(owner)];
+        }
+        const int *end(int owner) const {
+            return items.data() + start[static_cast<std::size_t>(owner) + 1];
+        }
+    };
+
     lang::SyncGraph m_graph;
     std::vector<char> m_inGraph;
-    std::vector<std::vector<int>> m_successors;
-    std::vector<std::vector<int>> m_predecessors;
+    Lists m_successors;
+    Lists m_predecessors;
     // by group: edges into the group from outside, both ends still in the graph
     std::vector<int> m_blocking;
-    std::vector<std::vector<int>> m_members; // by group, in term order
-    std::vector<int> m_inGraphCount;         // by group
+    Lists m_members;                 // by group, in term order
+    std::vector<int> m_inGraphCount; // by group
 };
 
 } // namespace yalta::exec

@@ -4,6 +4,7 @@
 // in one reaction; the heap a loaded and running plan holds per action.
 
 #include "counting_allocator.h"
+#include "exec/block_pool.h"
 #include "exec/interpreter.h"
 #include "lang/analysis.h"
 
@@ -134,6 +135,8 @@ void reportHeapPerAction(benchmark::State &state, const std::string &text, int a
     long long program = 0;
     long long running = 0;
     for (auto _ : state) {
+        // What the run holds, its pool's chunks included: none left from earlier runs.
+        exec::detail::BlockPool::emptyCache();
         long long before = bench::heapCounts().liveBytes;
         auto loaded = std::make_shared<lang::Program>(lang::analyze(text).program);
         program = bench::heapCounts().liveBytes - before;
