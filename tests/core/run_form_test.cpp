@@ -9,6 +9,8 @@
 #include "interpreter_support.h"
 #include "lang/parser.h"
 
+#include <thread>
+
 using namespace yalta;
 using namespace yalta::test;
 using exec::detail::ActionTable;
@@ -173,4 +175,26 @@ TEST(Interpreter, statusesHoldByIdAcrossAnEditOfTheRunningPlanAndInsideAComposit
     EXPECT_EQ(interpreter.status("0.1:0.0"), exec::NodeStatus::Done);
     EXPECT_EQ(interpreter.status("0.1"), exec::NodeStatus::Done);
     EXPECT_EQ(interpreter.status("0.2"), exec::NodeStatus::Checking); // the edited node runs
+}
+
+// A run resumed in a job thread (util/large_stack) goes on and ends in another: its
+// runners' memory belongs to the run, not to the thread that made them.
+TEST(Interpreter, aRunMadeInOneThreadGoesOnAndEndsInAnother) {
+    lang::Analysis analysis =
+        lang::analyze("(class step (kind atomic)) (action a step)\n"
+                      "(action b step)\n"
+                      "(plan p (params) (seq (act ActAtom a) (act ActAtom b)))");
+    std::unique_ptr<exec::Interpreter> interpreter;
+    std::thread maker([&] {
+        interpreter = std::make_unique<exec::Interpreter>(analysis.program);
+        interpreter->react({});
+        interpreter->react(PlanRun::parseInputs("Ract(a, ok)"));
+    });
+    maker.join();
+    EXPECT_EQ(PlanRun::texts(interpreter->react(PlanRun::parseInputs("Ract(a, end)")).outputs),
+              (Texts{"Qact(a, effet, {})", "Qact(b, pre, {})"}));
+    interpreter->react(PlanRun::parseInputs("Ract(b, ok)"));
+    interpreter->react(PlanRun::parseInputs("Ract(b, end)"));
+    EXPECT_TRUE(interpreter->completed());
+    interpreter.reset();
 }
