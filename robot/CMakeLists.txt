@@ -9,7 +9,7 @@ add_library(yalta_robot STATIC
     robot_link.cpp
     robot_sensors.cpp
     robot_driver.cpp
-    alarm_forwarder.cpp
+    alarm_publisher.cpp
     robot_run.cpp
 )
 add_library(yalta::robot ALIAS yalta_robot)

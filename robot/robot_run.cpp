@@ -1,7 +1,7 @@
 #include "robot/robot_run.h"
 
 #include "control/controller.h"
-#include "robot/alarm_forwarder.h"
+#include "robot/alarm_publisher.h"
 #include "robot/robot_driver.h"
 #include "robot/robot_link.h"
 #include "robot/robot_sensors.h"
@@ -52,9 +52,10 @@ RobotRunResult runOnRobot(std::shared_ptr<lang::Program> program,
         }
     }
     link.startClock();
-    AlarmForwarder observer(trace, link);
-    control::Controller controller(std::move(program), kb, link, script, observer,
+    control::Controller controller(std::move(program), kb, link, script, trace,
                                    control::Controller::Options{});
+    AlarmPublisher publisher(link);
+    Subscription publishing = controller.observe(publisher);
     RobotDriver driver(controller, link, limits);
     result.run = driver.run(trace, script);
     link.close();

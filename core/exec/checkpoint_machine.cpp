@@ -162,7 +162,7 @@ lang::Program Machine::checkpoint(std::vector<SExpr> extra) const {
     std::vector<SExpr> ids;
     eachNode(out.plan->body, [&](const lang::Node &n) { ids.push_back(stringExpr(n.id)); });
     items.push_back(formExpr("ids", std::move(ids)));
-    items.push_back(sortedPairs("status", m_status.all(m_program.plan->body),
+    items.push_back(sortedPairs("status", m_status.all(),
                                 [](NodeStatus s) { return symbolExpr(statusName(s)); }));
     items.push_back(sortedPairs("loops", m_iterations,
                                 [](int n) { return numberExpr(static_cast<double>(n)); }));
@@ -193,7 +193,7 @@ Status Machine::restore(bool recovery) {
                                + std::to_string(in.ids().size()) + " node ids for the "
                                + std::to_string(nodes.size()) + " nodes of the plan term");
     // A restored run's places do not hold: the residual term is not the plan's.
-    m_status.keepById(m_program.plan->body);
+    m_status.keepById();
     for (std::size_t i = 0; i < nodes.size(); ++i)
         nodes[i]->id = in.ids()[i];
     m_resumed = true;

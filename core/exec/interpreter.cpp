@@ -256,19 +256,26 @@ int Machine::planActionIndex(const Runner &runner) const {
                : -1;
 }
 
+namespace {
+
+// The one of best and candidate that comes first in term order (best may be null).
+Runner *earlier(Runner *best, Runner *candidate) {
+    return !best || candidate->key() < best->key() ? candidate : best;
+}
+
+} // namespace
+
 Runner *Machine::firstAwaiting(const std::string &action) const {
     Runner *best = nullptr;
     if (const ResolvedAction *planAction = m_planActions.find(action)) {
         for (Runner *r = m_awaitingPlanAction[m_planActions.indexOf(planAction)]; r;
              r = r->registration().next)
-            if (!best || r->key() < best->key())
-                best = r;
+            best = earlier(best, r);
         if (best)
             return best;
     }
     for (Runner *r : waitingFor(WaitKind::Action, action))
-        if (!best || r->key() < best->key())
-            best = r;
+        best = earlier(best, r);
     return best;
 }
 
@@ -480,11 +487,9 @@ void Machine::routeTo(Runner *runner, const Signal &input) {
 void Machine::route(const std::vector<Signal> &inputs) {
     // Routing goes through the waiting registry: an input costs what it reaches.
     auto first = [&](WaitKind kind, const std::string &name) -> Runner * {
-        const RunnerList &runners = waitingFor(kind, name);
         Runner *best = nullptr;
-        for (Runner *r : runners)
-            if (!best || r->key() < best->key())
-                best = r;
+        for (Runner *r : waitingFor(kind, name))
+            best = earlier(best, r);
         return best;
     };
     for (const Signal &input : inputs) {

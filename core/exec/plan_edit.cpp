@@ -87,7 +87,7 @@ EditVerdict Machine::applyEdit(const PlanEdit &edit) {
     std::vector<lang::Node *> ancestors;
     lang::Node *target = findById(m_program.plan->body, edit.nodeId, &ancestors);
     // The nodes after the edit change places: from now on the statuses go by id.
-    m_status.keepById(m_program.plan->body);
+    m_status.keepById();
     *target = edit.replacement;
     lang::assignIds(*target, edit.nodeId);
     // Only the graphs of the running pars that contain the edit are recomputed.

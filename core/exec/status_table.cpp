@@ -89,10 +89,10 @@ NodeStatus StatusTable::get(const std::string &id) const {
     return it == m_byId.end() ? NodeStatus::Pending : it->second;
 }
 
-void StatusTable::keepById(const lang::Node &plan) {
+void StatusTable::keepById() {
     if (!m_byPlace)
         return;
-    walk(plan, [&](const lang::Node &node, int place) {
+    walk(*m_plan, [&](const lang::Node &node, int place) {
         std::uint8_t slot = m_status[static_cast<std::size_t>(place)];
         if (slot != kUnset)
             m_byId[node.id] = static_cast<NodeStatus>(slot);
@@ -104,10 +104,10 @@ void StatusTable::keepById(const lang::Node &plan) {
     m_plan = nullptr;
 }
 
-std::map<std::string, NodeStatus> StatusTable::all(const lang::Node &plan) const {
+std::map<std::string, NodeStatus> StatusTable::all() const {
     std::map<std::string, NodeStatus> out(m_byId.begin(), m_byId.end());
     if (m_byPlace)
-        walk(plan, [&](const lang::Node &node, int place) {
+        walk(*m_plan, [&](const lang::Node &node, int place) {
             std::uint8_t slot = m_status[static_cast<std::size_t>(place)];
             if (slot != kUnset)
                 out[node.id] = static_cast<NodeStatus>(slot);

@@ -38,10 +38,10 @@ public:
     NodeStatus get(const std::string &id) const;
 
     // From now on, every status by its id (before the plan's term changes).
-    void keepById(const lang::Node &plan);
+    void keepById();
     bool byPlace() const { return m_byPlace; }
     // Every status set, by id (a checkpoint's), and a restored run's.
-    std::map<std::string, NodeStatus> all(const lang::Node &plan) const;
+    std::map<std::string, NodeStatus> all() const;
     std::unordered_map<std::string, NodeStatus> &byId() { return m_byId; }
 
 private:
@@ -59,7 +59,7 @@ private:
     // Built at the first look-up by id (views the plan's node ids, which hold as long as
     // places do).
     mutable std::unordered_map<std::string_view, int> m_placeOfId;
-    const lang::Node *m_plan = nullptr;
+    const lang::Node *m_plan = nullptr; // the term indexed, while places hold
 };
 
 } // namespace yalta::exec::detail

@@ -113,25 +113,25 @@ void report(benchmark::State &state, std::vector<double> &samples) {
     state.counters["p90_us"] = samples[samples.size() * 9 / 10] * 1e6;
 }
 
-void BM_StartToGoalOnTheWire(benchmark::State &state) {
+// Times one round trip per iteration, `leg` choosing which of its two legs counts.
+template<typename Leg>
+void timeLeg(benchmark::State &state, Leg leg) {
     std::vector<double> samples;
     for (auto _ : state) {
-        double t = rig->once().first;
+        double t = leg(rig->once());
         samples.push_back(t);
         state.SetIterationTime(t);
     }
     report(state, samples);
 }
+
+void BM_StartToGoalOnTheWire(benchmark::State &state) {
+    timeLeg(state, [](const auto &legs) { return legs.first; });
+}
 BENCHMARK(BM_StartToGoalOnTheWire)->Iterations(500)->UseManualTime()->Unit(benchmark::kMicrosecond);
 
 void BM_ResultToRactEnd(benchmark::State &state) {
-    std::vector<double> samples;
-    for (auto _ : state) {
-        double t = rig->once().second;
-        samples.push_back(t);
-        state.SetIterationTime(t);
-    }
-    report(state, samples);
+    timeLeg(state, [](const auto &legs) { return legs.second; });
 }
 BENCHMARK(BM_ResultToRactEnd)->Iterations(500)->UseManualTime()->Unit(benchmark::kMicrosecond);
 

@@ -78,6 +78,16 @@ studio::MainWindow *windowOn(int actions) {
     return plan->window.get();
 }
 
+// The document of the window on the benchmark's plan size, or null (the run skipped).
+editor::PlanDocument *documentFor(benchmark::State &state) {
+    studio::MainWindow *window = windowOn(static_cast<int>(state.range(0)));
+    if (!window) {
+        state.SkipWithError("cannot open the generated plan");
+        return nullptr;
+    }
+    return window->document();
+}
+
 lang::Node oneAction() {
     lang::Node act;
     act.kind = lang::NodeKind::Act;
@@ -88,12 +98,9 @@ lang::Node oneAction() {
 // Times `edit` pushed on the window's undo stack until idle, undoing it untimed after.
 template<class MakeCommand>
 void timeEdit(benchmark::State &state, MakeCommand makeCommand) {
-    studio::MainWindow *window = windowOn(static_cast<int>(state.range(0)));
-    if (!window) {
-        state.SkipWithError("cannot open the generated plan");
+    editor::PlanDocument *document = documentFor(state);
+    if (!document)
         return;
-    }
-    editor::PlanDocument *document = window->document();
     for (auto _ : state) {
         document->undoStack()->push(makeCommand(document));
         untilIdle();
@@ -132,12 +139,9 @@ BENCHMARK(BM_StudioDeleteOneAction)->Arg(5000)->Arg(50000)->Unit(benchmark::kMil
 
 // The undo of an insert, timed; the insert itself untimed.
 void BM_StudioUndoInsert(benchmark::State &state) {
-    studio::MainWindow *window = windowOn(static_cast<int>(state.range(0)));
-    if (!window) {
-        state.SkipWithError("cannot open the generated plan");
+    editor::PlanDocument *document = documentFor(state);
+    if (!document)
         return;
-    }
-    editor::PlanDocument *document = window->document();
     for (auto _ : state) {
         state.PauseTiming();
         document->undoStack()->push(

@@ -107,11 +107,11 @@ TEST(StatusTable, aNodesPlaceIsItsIndexInTermOrderAndItsStatusIsFoundByIdToo) {
     EXPECT_TRUE(table.set(StatusTable::kNoPlace, "0.0:0", exec::NodeStatus::Trapped));
     EXPECT_EQ(table.get("0.0:0"), exec::NodeStatus::Trapped);
 
-    std::map<std::string, exec::NodeStatus> before = table.all(plan);
+    std::map<std::string, exec::NodeStatus> before = table.all();
     EXPECT_EQ(before.size(), 3U);
-    table.keepById(plan);
+    table.keepById();
     EXPECT_FALSE(table.byPlace());
-    EXPECT_EQ(table.all(plan), before);
+    EXPECT_EQ(table.all(), before);
     EXPECT_EQ(table.get(innerB), exec::NodeStatus::Running);
     EXPECT_EQ(table.childPlace(0, 0, hint), StatusTable::kNoPlace);
     EXPECT_TRUE(table.set(4, innerB, exec::NodeStatus::Done)); // a place no longer counts
