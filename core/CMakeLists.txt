@@ -17,6 +17,7 @@ yalta_core_part(lang
         lang/expr.cpp
         lang/expr_checker.cpp
         lang/expr_parser.cpp
+        lang/gathered_nodes.cpp
         lang/lexer.cpp
         lang/parser.cpp
         lang/plan_node.cpp

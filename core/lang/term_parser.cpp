@@ -101,23 +101,13 @@ bool isIdentifierText(const std::string &s) {
            && ((s[0] >= 'A' && s[0] <= 'Z') || (s[0] >= 'a' && s[0] <= 'z') || s[0] == '_');
 }
 
-// Moves the nodes gathered in scratch into node's children, sized exactly (a program's
-// heap is what its vectors hold: a plan's main sequence keeping its gathering buffer,
-// up to twice its size, cost 47 bytes per action).
-void settleChildren(TokenCursor &cursor, std::vector<Node> &scratch, Node &node) {
-    node.children.reserve(scratch.size());
-    for (Node &child : scratch)
-        node.children.push_back(std::move(child));
-    cursor.keepScratch(std::move(scratch));
-}
-
 void readBranches(TokenCursor &cursor, Node &node) {
-    std::vector<Node> branches = cursor.takeScratch();
+    GatheredNodes branches(cursor.nodeChunks());
     while (!cursor.atListEnd()) {
         if (std::optional<Node> branch = parseBranch(cursor))
-            branches.push_back(std::move(*branch));
+            branches.push(std::move(*branch));
     }
-    settleChildren(cursor, branches, node);
+    branches.settleInto(node.children);
 }
 
 void takeTrailing(TokenCursor &cursor, Node &node) {
@@ -130,14 +120,14 @@ void takeTrailing(TokenCursor &cursor, Node &node) {
 bool parseSeq(TokenCursor &cursor, Node &node) {
     node.kind = NodeKind::Seq;
     bool ok = true;
-    std::vector<Node> instructions = cursor.takeScratch();
+    GatheredNodes instructions(cursor.nodeChunks());
     while (!cursor.atListEnd()) {
         if (std::optional<Node> instruction = parseInstruction(cursor))
-            instructions.push_back(std::move(*instruction));
+            instructions.push(std::move(*instruction));
         else
             ok = false;
     }
-    settleChildren(cursor, instructions, node);
+    instructions.settleInto(node.children);
     if (node.children.empty() && ok)
         cursor.error(node.pos, "empty seq: a seq holds at least one instruction "
                                "(write (seq nothing))");

@@ -184,17 +184,4 @@ TokenCursor::integer(std::string_view what, long long minimum, long long maximum
     return static_cast<long long>(value);
 }
 
-std::vector<Node> TokenCursor::takeScratch() {
-    if (m_scratch.empty())
-        return {};
-    std::vector<Node> list = std::move(m_scratch.back());
-    m_scratch.pop_back();
-    return list;
-}
-
-void TokenCursor::keepScratch(std::vector<Node> list) {
-    list.clear();
-    m_scratch.push_back(std::move(list));
-}
-
 } // namespace yalta::lang

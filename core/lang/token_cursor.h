@@ -1,6 +1,7 @@
 #pragma once
 
 #include "lang/diagnostic.h"
+#include "lang/gathered_nodes.h"
 #include "lang/lexer.h"
 #include "lang/plan_node.h"
 #include "lang/source_pos.h"
@@ -65,11 +66,9 @@ public:
 
     bool aborted() const { return m_aborted; }
 
-    // Lists in which the term parser gathers a node's children before moving them into a
-    // vector of the exact size: one allocation per node rather than a series of
-    // reallocations and a final shrink. They live as long as the parse.
-    std::vector<Node> takeScratch();
-    void keepScratch(std::vector<Node> list);
+    // The chunks in which the term parser gathers a list's children before moving them
+    // into a vector of the exact size (GatheredNodes). They live as long as the parse.
+    NodeChunks &nodeChunks() { return m_nodeChunks; }
     // After a form that could not be closed was recovered from: the end of the file is
     // not reported again as unclosed.
     void suppressEndReport() { m_reportedEnd = true; }
@@ -82,7 +81,7 @@ private:
     bool m_aborted = false;
     bool m_reportedEnd = false;
     std::size_t m_commentCursor = 0;
-    std::vector<std::vector<Node>> m_scratch;
+    NodeChunks m_nodeChunks;
 };
 
 } // namespace yalta::lang
