@@ -1,6 +1,7 @@
 #include "lang/gathered_nodes.h"
 
 #include <algorithm>
+#include <iterator>
 #include <utility>
 
 namespace yalta::lang {
@@ -8,10 +9,8 @@ namespace yalta::lang {
 namespace {
 
 // Small first, as most lists hold a few nodes and a list ten thousand levels deep holds
-// one chunk per level; bounded, so that a spare chunk is never much larger than a list
-// needs.
+// one chunk per level.
 constexpr std::size_t kFirstChunk = 4;
-constexpr std::size_t kLargestChunk = 4096;
 
 } // namespace
 
@@ -31,28 +30,51 @@ void NodeChunks::giveBack(std::vector<Node> chunk) {
 }
 
 GatheredNodes::~GatheredNodes() {
-    for (std::vector<Node> &chunk : m_filled)
+    if (m_first.capacity() != 0)
+        m_chunks.giveBack(std::move(m_first));
+    for (std::vector<Node> &chunk : m_more)
         m_chunks.giveBack(std::move(chunk));
+}
+
+std::vector<Node> &GatheredNodes::chunkWithRoom() {
+    if (m_first.capacity() == 0)
+        m_first = m_chunks.take(kFirstChunk);
+    std::vector<Node> &last = m_more.empty() ? m_first : m_more.back();
+    if (last.size() < last.capacity())
+        return last;
+    m_more.push_back(m_chunks.take(last.capacity() * 2));
+    return m_more.back();
 }
 
 void GatheredNodes::push(Node node) {
-    if (m_filled.empty() || m_filled.back().size() == m_filled.back().capacity()) {
-        const std::size_t capacity =
-            m_filled.empty() ? kFirstChunk
-                             : std::min(kLargestChunk, m_filled.back().capacity() * 2);
-        m_filled.push_back(m_chunks.take(capacity));
+    if (m_direct)
+        m_into.push_back(std::move(node));
+    else {
+        chunkWithRoom().push_back(std::move(node));
+        ++m_size;
     }
-    m_filled.back().push_back(std::move(node));
-    ++m_size;
 }
 
-void GatheredNodes::settleInto(std::vector<Node> &into) {
-    into.reserve(into.size() + m_size);
-    for (std::vector<Node> &chunk : m_filled) {
-        std::move(chunk.begin(), chunk.end(), std::back_inserter(into));
+void GatheredNodes::expect(std::size_t more) {
+    m_into.reserve(m_into.size() + m_size + more);
+    settle();
+    m_direct = true;
+}
+
+void GatheredNodes::settle() {
+    if (m_size == 0 && m_first.capacity() == 0)
+        return;
+    if (!m_direct)
+        m_into.reserve(m_into.size() + m_size);
+    auto moveOut = [this](std::vector<Node> &chunk) {
+        std::move(chunk.begin(), chunk.end(), std::back_inserter(m_into));
         m_chunks.giveBack(std::move(chunk));
-    }
-    m_filled.clear();
+    };
+    moveOut(m_first);
+    m_first = {};
+    for (std::vector<Node> &chunk : m_more)
+        moveOut(chunk);
+    m_more.clear();
     m_size = 0;
 }
 

@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cstdio>
+#include <functional>
 
 namespace yalta::lang {
 
@@ -194,6 +195,40 @@ void Lexer::skipBlanksAndComments() {
         else
             return;
     }
+}
+
+std::size_t Lexer::listsAhead(const Token &token) const {
+    const std::less<const char *> before;
+    if (before(token.text.data(), m_text.data())
+        || before(m_text.data() + m_text.size(), token.text.data()))
+        return 0; // not a token of this text (the end's, which views nothing)
+    std::size_t lists = 0;
+    int depth = 0;
+    for (std::size_t at = static_cast<std::size_t>(token.text.data() - m_text.data());
+         at < m_text.size(); ++at) {
+        switch (m_text[at]) {
+        case '(':
+            lists += depth == 0 ? 1 : 0;
+            ++depth;
+            break;
+        case ')':
+            if (--depth < 0)
+                return lists;
+            break;
+        case ';':
+            at = m_text.find('\n', at);
+            if (at == std::string_view::npos)
+                return lists;
+            break;
+        case '"':
+            while (++at < m_text.size() && m_text[at] != '"')
+                at += m_text[at] == '\\' ? 1 : 0;
+            break;
+        default:
+            break;
+        }
+    }
+    return lists;
 }
 
 Token Lexer::next() {

@@ -44,6 +44,11 @@ public:
     SourcePos endPos() const { return m_endPos; }
     // An unterminated string ran to the end: the lists it swallowed are not unclosed.
     bool sawUnterminatedString() const { return m_unterminated; }
+    // How many lists open directly inside the list being read, counted from `token` (one
+    // of this text's) up to the ')' that closes that list, strings and comments skipped as
+    // next() skips them. A raw scan, for sizing a long list's children once; a malformed
+    // text only makes the count a poorer guess.
+    std::size_t listsAhead(const Token &token) const;
 
 private:
     bool atEnd() const { return m_offset >= m_text.size(); }

@@ -101,13 +101,26 @@ bool isIdentifierText(const std::string &s) {
            && ((s[0] >= 'A' && s[0] <= 'Z') || (s[0] >= 'a' && s[0] <= 'z') || s[0] == '_');
 }
 
-void readBranches(TokenCursor &cursor, Node &node) {
-    GatheredNodes branches(cursor.nodeChunks());
+// Reads the rest of the list into node's children, one parse(cursor) each; false if any
+// could not be read.
+template<class Parse>
+bool readChildren(TokenCursor &cursor, Node &node, Parse parse) {
+    bool ok = true;
+    GatheredNodes children(cursor.nodeChunks(), node.children);
     while (!cursor.atListEnd()) {
-        if (std::optional<Node> branch = parseBranch(cursor))
-            branches.push(std::move(*branch));
+        if (std::optional<Node> child = parse(cursor))
+            children.push(std::move(*child));
+        else
+            ok = false;
+        if (children.wantsCount())
+            children.expect(cursor.listsLeftInList());
     }
-    branches.settleInto(node.children);
+    children.settle();
+    return ok;
+}
+
+void readBranches(TokenCursor &cursor, Node &node) {
+    readChildren(cursor, node, parseBranch);
 }
 
 void takeTrailing(TokenCursor &cursor, Node &node) {
@@ -119,15 +132,7 @@ void takeTrailing(TokenCursor &cursor, Node &node) {
 // (seq Instruction ...)
 bool parseSeq(TokenCursor &cursor, Node &node) {
     node.kind = NodeKind::Seq;
-    bool ok = true;
-    GatheredNodes instructions(cursor.nodeChunks());
-    while (!cursor.atListEnd()) {
-        if (std::optional<Node> instruction = parseInstruction(cursor))
-            instructions.push(std::move(*instruction));
-        else
-            ok = false;
-    }
-    instructions.settleInto(node.children);
+    const bool ok = readChildren(cursor, node, parseInstruction);
     if (node.children.empty() && ok)
         cursor.error(node.pos, "empty seq: a seq holds at least one instruction "
                                "(write (seq nothing))");

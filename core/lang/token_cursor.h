@@ -69,6 +69,8 @@ public:
     // The chunks in which the term parser gathers a list's children before moving them
     // into a vector of the exact size (GatheredNodes). They live as long as the parse.
     NodeChunks &nodeChunks() { return m_nodeChunks; }
+    // How many lists follow, from the current token to the end of the list it is in.
+    std::size_t listsLeftInList() const { return m_lexer.listsAhead(m_token); }
     // After a form that could not be closed was recovered from: the end of the file is
     // not reported again as unclosed.
     void suppressEndReport() { m_reportedEnd = true; }

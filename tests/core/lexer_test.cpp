@@ -150,3 +150,18 @@ TEST(Lexer, aControlCharacterIsPartOfAnAtomAndTheLexerMovesOn) {
     EXPECT_NE(l.diagnostics[0].message.find("unexpected"), std::string::npos);
     EXPECT_EQ(l.tokens.size(), 2u); // the parentheses; both atoms were malformed
 }
+
+TEST(Lexer, listsAheadCountsTheListsLeftInTheEnclosingListSkippingStringsAndComments) {
+    const std::string text = "(seq (a) (b \"(\" (c)) ; (not a list\n (d \"\\\")\") ) (e)";
+    Diagnostics diagnostics;
+    Lexer lexer(text, diagnostics);
+    lexer.next(); // (
+    lexer.next(); // seq
+    Token first = lexer.next(); // the '(' of (a)
+    ASSERT_EQ(first.kind, TokenKind::Open);
+    EXPECT_EQ(lexer.listsAhead(first), 3u); // (a) (b ...) (d ...); (e) is outside the seq
+    Token a = lexer.next(); // a
+    EXPECT_EQ(lexer.listsAhead(a), 0u);
+    Token end;
+    EXPECT_EQ(lexer.listsAhead(end), 0u); // not a token of this text
+}

@@ -1,3 +1,4 @@
+#include "lang/gathered_nodes.h"
 #include "lang/parser.h"
 #include "lang/printer.h"
 #include "test_support.h"
@@ -234,4 +235,25 @@ TEST(Parser, nestingAtTheLimitIsReadAndPastItRefused) {
         EXPECT_TRUE(past.refused);
         return 0;
     });
+}
+
+// A list long enough to be counted ahead (GatheredNodes::kLongList) reads as a short one
+// does, with its children's vector sized once, exactly, even when comments and strings
+// around its items hold parentheses.
+TEST(Parser, aLongListReadsWholeIntoChildrenSizedExactly) {
+    const int count = 3 * static_cast<int>(GatheredNodes::kLongList) + 7;
+    std::string text = "(class step (kind atomic) (params who))\n";
+    std::string seq = "(plan p (params) (seq\n";
+    for (int i = 0; i < count; ++i) {
+        const std::string name = "a" + std::to_string(i);
+        text += "(action " + name + " step (who \"(" + name + "\"))\n";
+        seq += "  (act ActAtom " + name + ")" + (i % 100 == 0 ? " ; (a comment (\n" : "\n");
+    }
+    ParseResult r = parseOk(text + seq + "))\n");
+    const Node &body = planBody(r);
+    ASSERT_EQ(body.children.size(), static_cast<std::size_t>(count));
+    EXPECT_EQ(body.children.capacity(), body.children.size());
+    for (int i = 0; i < count; ++i)
+        ASSERT_EQ(body.children[static_cast<std::size_t>(i)].name.text, "a" + std::to_string(i));
+    EXPECT_EQ(body.children[1].comments.leading().size(), 1u); // the comment after a0
 }
