@@ -242,7 +242,10 @@ void Controller::react(PlanRun &run, std::vector<Signal> inputs) {
     run.started = true;
     ++m_step;
     m_lastReaction = m_time;
-    exec::Reaction reaction = run.interpreter->react(inputs);
+    // Taken from the run, not reacted into in place: what the outputs set off below may
+    // react again (a backup launched), and that reaction must not empty this one.
+    exec::Reaction reaction = std::exchange(run.room, {});
+    run.interpreter->react(inputs, reaction);
     if (run.backup.empty())
         m_observers.reaction(m_step, m_time, inputs, reaction);
     else
@@ -250,8 +253,9 @@ void Controller::react(PlanRun &run, std::vector<Signal> inputs) {
     for (const Signal &output : reaction.outputs) {
         route(output, run);
         if (m_error)
-            return;
+            break;
     }
+    run.room = std::move(reaction);
 }
 
 void Controller::route(const Signal &output, PlanRun &run) {

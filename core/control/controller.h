@@ -158,6 +158,7 @@ private:
         std::unique_ptr<exec::InterpreterObserver> prefixer; // backups: ids get "name/"
         Subscription observed;            // the interpreter's reports, into m_interpreterObservers
         std::vector<exec::Signal> inputs; // for its next reaction, in arrival order
+        exec::Reaction room; // the last reaction's vectors, whose room the next one reuses
         bool started = false;
     };
 

@@ -37,7 +37,7 @@ SyncGraph::Flow SyncGraph::flowOf(const Node &node, bool conditional, std::strin
             name.remove_prefix(namePrefix.size());
         m_vertices.push_back({&node, name, conditional});
         // An instance occurs once (checked); if not, the first occurrence names it.
-        m_index.emplace(name, v);
+        m_index.try_emplace(name, v);
         flow.first = {v};
         flow.last = {v};
         flow.nullable = false;
@@ -117,7 +117,7 @@ SyncGraph SyncGraph::fromParts(std::vector<std::string_view> names,
                                std::vector<std::pair<int, int>> withPairs) {
     SyncGraph graph;
     for (std::string_view name : names) {
-        graph.m_index.emplace(name, static_cast<int>(graph.m_vertices.size()));
+        graph.m_index.try_emplace(name, static_cast<int>(graph.m_vertices.size()));
         graph.m_vertices.push_back({nullptr, name, false});
     }
     graph.m_edges = std::move(edges);

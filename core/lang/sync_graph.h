@@ -1,13 +1,13 @@
 #pragma once
 
 #include "lang/declarations.h"
+#include "lang/name_table.h"
 #include "lang/plan_node.h"
 #include "lang/program.h"
 
 #include <optional>
 #include <string>
 #include <string_view>
-#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -75,7 +75,7 @@ private:
     void computeGroups();
 
     std::vector<Vertex> m_vertices;
-    std::unordered_map<std::string_view, int> m_index;
+    NameTable<int> m_index; // open-addressed: a par of 10,000 branches is looked up per action
     std::vector<std::pair<int, int>> m_edges;
     std::size_t m_sequenceEdges = 0;
     std::vector<WithPair> m_withPairs;

@@ -98,14 +98,20 @@ void BM_EndEventInAParOfRunningBranches(benchmark::State &state) {
     std::vector<std::string> names;
     for (int b = 0; b < branches; ++b)
         names.push_back(std::string("a").append(std::to_string(b)).append("_0"));
+    // As a driver does (scripted_run, the controller): one input vector and one reaction
+    // kept from one reaction to the next.
+    std::vector<exec::Signal> input(1);
+    exec::Reaction reaction;
     for (auto _ : state) {
         state.PauseTiming();
         exec::Interpreter interpreter(program);
         std::vector<exec::Signal> inputs = answers(interpreter.react({}).outputs);
         interpreter.react(inputs); // every first action is running now
         state.ResumeTiming();
-        for (int b = 0; b < branches; ++b)
-            interpreter.react({exec::Signal::ract(names[static_cast<std::size_t>(b)], "end")});
+        for (int b = 0; b < branches; ++b) {
+            input.front() = exec::Signal::ract(names[static_cast<std::size_t>(b)], "end");
+            interpreter.react(input, reaction);
+        }
     }
     state.counters["us_per_end_event"] =
         benchmark::Counter(static_cast<double>(branches) * static_cast<double>(state.iterations()),
