@@ -194,8 +194,14 @@ void Machine::unregisterWaiting(Runner *runner) {
                 m_byPath.erase(it);
         }
     }
-    if (was.listed)
-        m_waiting.erase(&runner->key());
+    if (was.listed) {
+        if (was.previousListed)
+            was.previousListed->registration().nextListed = was.nextListed;
+        else
+            m_firstListed = was.nextListed;
+        if (was.nextListed)
+            was.nextListed->registration().previousListed = was.previousListed;
+    }
     was = {};
 }
 
@@ -219,8 +225,12 @@ void Machine::updateWaiting(Runner *runner) {
     if (named)
         now.name = runner->waitName();
     now.paths = std::move(paths);
-    if (now.listed)
-        m_waiting.emplace(&runner->key(), runner);
+    if (now.listed) {
+        now.nextListed = m_firstListed;
+        if (m_firstListed)
+            m_firstListed->registration().previousListed = runner;
+        m_firstListed = runner;
+    }
     if (now.kind == WaitKind::Action && (now.planAction = planActionIndex(*runner)) >= 0) {
         Runner *&head = m_awaitingPlanAction[static_cast<std::size_t>(now.planAction)];
         now.next = head;
@@ -657,7 +667,12 @@ std::vector<Waiting> Machine::waiting() const {
     std::vector<Waiting> out;
     if (m_completed)
         return out;
-    for (const auto &[key, runner] : m_waiting)
+    std::vector<Runner *> listed;
+    for (Runner *r = m_firstListed; r; r = r->registration().nextListed)
+        listed.push_back(r);
+    std::sort(listed.begin(), listed.end(),
+              [](const Runner *a, const Runner *b) { return a->key() < b->key(); });
+    for (const Runner *runner : listed)
         out.push_back(runner->describeWait());
     return out;
 }

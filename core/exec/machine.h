@@ -159,6 +159,10 @@ public:
         int planAction = -1;
         Runner *previous = nullptr;
         Runner *next = nullptr;
+        // The runners listed as waiting (waiting()) are a list too, in no order: the
+        // query sorts them, joining and leaving it costs nothing.
+        Runner *previousListed = nullptr;
+        Runner *nextListed = nullptr;
     };
     Registration &registration() { return m_registration; }
     // The block it lives in (makeRunnerOf): its pool and size.
@@ -377,7 +381,7 @@ private:
     };
     std::unordered_map<const lang::Node *, RunningPar> m_runningPars;
 
-    TermOrdered m_waiting{&m_pool}; // term order
+    Runner *m_firstListed = nullptr; // through Registration::nextListed
     using ByName = std::pmr::unordered_map<std::string_view, RunnerList>;
     std::array<ByName, kWaitKinds> m_byName{ByName(&m_pool), ByName(&m_pool), ByName(&m_pool),
                                             ByName(&m_pool), ByName(&m_pool), ByName(&m_pool)};
