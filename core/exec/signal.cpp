@@ -53,20 +53,26 @@ bool isOutput(SignalKind kind) {
     return static_cast<int>(kind) <= static_cast<int>(SignalKind::Qconfirm);
 }
 
-std::vector<std::string> argumentTexts(const Signal &signal) {
-    std::vector<std::string> args{signal.subject};
+void argumentTexts(const Signal &signal, std::vector<std::string> &into) {
+    std::size_t count = 0;
+    auto next = [&into, &count]() -> std::string & {
+        if (count == into.size())
+            into.emplace_back();
+        return into[count++];
+    };
+    next().assign(signal.subject);
     switch (signal.kind) {
     case SignalKind::Qact:
     case SignalKind::Qalarm:
     case SignalKind::Ract:
     case SignalKind::Rcond:
-        args.push_back(signal.word);
+        next().assign(signal.word);
         break;
     case SignalKind::Ralt:
-        args.push_back(std::to_string(signal.branch));
+        next() = std::to_string(signal.branch);
         break;
     case SignalKind::Rval:
-        args.push_back(expr::valueText(signal.value));
+        next() = expr::valueText(signal.value);
         break;
     case SignalKind::Qcond:
     case SignalKind::Qevent:
@@ -78,9 +84,15 @@ std::vector<std::string> argumentTexts(const Signal &signal) {
         break;
     }
     if (signal.params)
-        args.push_back(paramsText(*signal.params));
+        next() = paramsText(*signal.params);
     if (signal.reason)
-        args.push_back(*signal.reason);
+        next().assign(*signal.reason);
+    into.resize(count);
+}
+
+std::vector<std::string> argumentTexts(const Signal &signal) {
+    std::vector<std::string> args;
+    argumentTexts(signal, args);
     return args;
 }
 

@@ -56,6 +56,8 @@ bool isOutput(SignalKind kind);
 // The arguments as text, for matching script patterns (cli.md §2) and for $1..$9: the
 // subject, the word or branch or value, then params (as {k: v}) and the reason.
 std::vector<std::string> argumentTexts(const Signal &signal);
+// The same into texts kept from one signal to the next, whose room is reused.
+void argumentTexts(const Signal &signal, std::vector<std::string> &into);
 // "Qact(a, pre, {who: left})", for messages.
 std::string toText(const Signal &signal);
 

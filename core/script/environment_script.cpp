@@ -349,57 +349,59 @@ Result<exec::Signal> instantiate(const ScriptSignal &signal, const exec::Signal 
 Result<exec::Signal> instantiate(const ScriptSignal &signal,
                                  const exec::Signal &matched,
                                  const std::vector<std::string> &given) {
-    std::vector<std::string> args;
-    for (const ScriptArg &arg : signal.args) {
-        if (arg.kind != ScriptArg::Kind::Match) {
-            args.push_back(arg.text);
-            continue;
-        }
-        if (arg.match > static_cast<int>(given.size()))
+    for (const ScriptArg &arg : signal.args)
+        if (arg.kind == ScriptArg::Kind::Match && arg.match > static_cast<int>(given.size()))
             return Result<exec::Signal>::failure(
                 std::to_string(arg.line) + ":" + std::to_string(arg.column) + ": $"
                 + std::to_string(arg.match) + " is past the last argument of "
                 + exec::toText(matched) + " (it has " + std::to_string(given.size()) + ")");
-        args.push_back(given[static_cast<std::size_t>(arg.match - 1)]);
-    }
+    // Each argument as text, read where it is: a literal's own, or the output's $n.
+    const std::size_t count = signal.args.size();
+    auto text = [&signal, &given](std::size_t i) -> const std::string & {
+        const ScriptArg &arg = signal.args[i];
+        return arg.kind == ScriptArg::Kind::Match ? given[static_cast<std::size_t>(arg.match - 1)]
+                                                  : arg.text;
+    };
     exec::Signal s;
     s.kind = signal.kind;
-    s.subject = args.empty() ? "" : args[0];
+    if (count > 0)
+        s.subject = text(0);
     switch (signal.kind) {
     case SignalKind::Ract:
-        s.word = args[1];
-        if (args.size() > 2)
-            s.reason = args[2];
+        s.word = text(1);
+        if (count > 2)
+            s.reason = text(2);
         break;
     case SignalKind::Rcond:
-        s.word = args[1];
+        s.word = text(1);
         break;
     case SignalKind::Ralt: {
         double b = 0;
-        if (!parseNumber(args[1], b) || b != std::floor(b) || std::fabs(b) > 1e15)
+        if (!parseNumber(text(1), b) || b != std::floor(b) || std::fabs(b) > 1e15)
             return Result<exec::Signal>::failure(
                 std::to_string(signal.line) + ":" + std::to_string(signal.column)
-                + ": Ralt's branch is an integer, not '" + args[1] + "'");
+                + ": Ralt's branch is an integer, not '" + text(1) + "'");
         s.branch = static_cast<long long>(b);
         break;
     }
     case SignalKind::Rval: {
         const ScriptArg &v = signal.args[1];
+        const std::string &given1 = text(1);
         double n = 0;
         if (v.kind == ScriptArg::Kind::Literal && v.quoted)
-            s.value = args[1];
-        else if (args[1] == "true" || args[1] == "false")
-            s.value = args[1] == "true";
-        else if (parseNumber(args[1], n))
+            s.value = given1;
+        else if (given1 == "true" || given1 == "false")
+            s.value = given1 == "true";
+        else if (parseNumber(given1, n))
             s.value = n;
         else
-            s.value = args[1];
+            s.value = given1;
         break;
     }
     default:
         break;
     }
-    return Result<exec::Signal>::success(s);
+    return Result<exec::Signal>::success(std::move(s));
 }
 
 } // namespace yalta::script

@@ -34,7 +34,7 @@ Status ScriptedEnvironment::respond(const std::vector<exec::Signal> &outputs, do
 
 Result<bool> ScriptedEnvironment::respondTo(const exec::Signal &output, double now) {
     // The output's argument texts, made once for every rule that looks at them.
-    std::vector<std::string> args;
+    std::vector<std::string> &args = m_arguments;
     bool made = false;
     for (std::size_t r = 0; r < m_script.rules.size(); ++r) {
         const ScriptRule &rule = m_script.rules[r];
@@ -42,7 +42,7 @@ Result<bool> ScriptedEnvironment::respondTo(const exec::Signal &output, double n
             || rule.pattern.kind != output.kind)
             continue;
         if (!made) {
-            args = exec::argumentTexts(output);
+            exec::argumentTexts(output, args);
             made = true;
         }
         if (!matches(rule.pattern, args))

@@ -45,6 +45,7 @@ private:
     std::vector<int> m_uses;
     std::multimap<std::pair<double, long long>, exec::Signal> m_queue;
     long long m_order = 0;
+    std::vector<std::string> m_arguments; // the last output's argument texts, their room reused
 };
 
 } // namespace yalta::script
