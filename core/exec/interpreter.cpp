@@ -621,6 +621,10 @@ void Machine::react(const std::vector<Signal> &inputs, Reaction &reaction) {
     if (!m_restored.outputs.empty() || !m_restored.internal.empty() || !m_restored.ignored.empty())
         reaction = std::move(m_restored); // recovery: the queries asked again
     m_restored = {};
+    // An answer most often sets off one output (the next query, a start): room for as
+    // many outputs as inputs spares a reaction answering thousands of them the regrowth of
+    // its outputs, each move a signal's strings.
+    reaction.outputs.reserve(inputs.size());
     m_current = &reaction;
     ++m_reactionNumber;
     if (!m_root && m_program.plan && !m_completed)
