@@ -75,10 +75,10 @@ private:
     static std::uint32_t tagOf(std::size_t hash) { return static_cast<std::uint32_t>(hash >> 32); }
 
     static std::size_t slotsFor(std::size_t count) {
-        std::size_t slots = 16;
-        while (slots < count * 2)
-            slots *= 2;
-        return slots;
+        std::size_t slotCount = 16;
+        while (slotCount < count * 2)
+            slotCount *= 2;
+        return slotCount;
     }
 
     // The slot holding key, or the empty slot where it would go.
@@ -92,8 +92,8 @@ private:
         }
     }
 
-    void rehash(std::size_t slots) {
-        m_slots.assign(slots, Slot{});
+    void rehash(std::size_t slotCount) {
+        m_slots.assign(slotCount, Slot{});
         for (std::size_t i = 0; i < m_items.size(); ++i) {
             std::size_t hash = hashOf(m_items[i].first);
             m_slots[probe(m_items[i].first, hash)] = {static_cast<std::uint32_t>(i), tagOf(hash)};
