@@ -189,3 +189,20 @@ TEST(ScriptedRun, anActionWithoutADeclarationTrapsInsteadOfCrashing) {
         std::string::npos)
         << run.trace;
 }
+
+// The environment keeps one output's argument texts for the next: an output with fewer
+// arguments must not match a pattern through the texts the one before left behind.
+TEST(ScriptedRun, anOutputsArgumentsAreItsOwnNotThoseOfTheOutputBefore) {
+    Result<script::EnvironmentScript> parsed =
+        script::parseEnvironmentScript("on Qact(*, pre, *) send Ract($1, nok, $3)\n"
+                                       "on Qact(*, pre) send Ract($1, ok)\n");
+    ASSERT_TRUE(parsed) << parsed.error();
+    script::ScriptedEnvironment environment(parsed.value());
+    ASSERT_TRUE(environment.respondTo(
+        exec::Signal::qact("a", "pre", expr::Params{{"who", std::string("left")}}), 0.0));
+    ASSERT_TRUE(environment.respondTo(exec::Signal::qact("b", "pre"), 0.0));
+    std::vector<exec::Signal> due = environment.takeDue(0.0);
+    ASSERT_EQ(due.size(), 2u);
+    EXPECT_EQ(exec::toText(due[0]), "Ract(a, nok, {who: left})");
+    EXPECT_EQ(exec::toText(due[1]), "Ract(b, ok)");
+}
