@@ -40,7 +40,7 @@ bool isInstructionKeyword(std::string_view head);
 // to tell its optional (params ...) from its term).
 std::optional<Node> parseInstructionBody(TokenCursor &cursor,
                                          const TokenCursor::Frame &frame,
-                                         const std::string &head,
+                                         std::string_view head,
                                          SourcePos pos,
                                          Comments comments);
 // Splices nested seqs into their parent (fmt's canonical shape; not in a checkpoint).

@@ -40,7 +40,7 @@ public:
 
 private:
     void topLevelForm();
-    bool dispatch(const std::string &head,
+    bool dispatch(std::string_view head,
                   const TokenCursor::Frame &frame,
                   SourcePos pos,
                   Comments comments);
@@ -87,11 +87,12 @@ void ProgramParser::topLevelForm() {
         m_cursor.skipRest(frame);
         return;
     }
-    std::string head(m_cursor.token().text);
+    // A view of the source, which outlives the parse.
+    const std::string_view head = m_cursor.token().text;
     SourcePos headPos = m_cursor.token().pos;
     m_cursor.advance();
     if (!dispatch(head, frame, pos, std::move(comments))) {
-        m_cursor.error(headPos, "unknown form '" + head
+        m_cursor.error(headPos, "unknown form '" + std::string(head)
                                     + "' (expected yalta, relation, event, condition, class, "
                                       "action, sync, rule, plan or checkpoint)");
         m_cursor.skipRest(frame);
@@ -99,7 +100,7 @@ void ProgramParser::topLevelForm() {
 }
 
 // Reads the form named head, the cursor past it; false if head names no top-level form.
-bool ProgramParser::dispatch(const std::string &head,
+bool ProgramParser::dispatch(std::string_view head,
                              const TokenCursor::Frame &frame,
                              SourcePos pos,
                              Comments comments) {

@@ -341,11 +341,12 @@ std::optional<Node> parseInstruction(TokenCursor &cursor) {
         cursor.skipRest(frame);
         return std::nullopt;
     }
-    std::string head(cursor.token().text);
+    // A view of the source, which outlives the parse.
+    const std::string_view head = cursor.token().text;
     SourcePos headPos = cursor.token().pos;
     cursor.advance();
     if (!isInstructionKeyword(head)) {
-        cursor.error(headPos, "unknown instruction '" + head
+        cursor.error(headPos, "unknown instruction '" + std::string(head)
                                   + "' (expected seq, par, alt, cond, tq, act, react or nothing)");
         cursor.skipRest(frame);
         return std::nullopt;
@@ -360,7 +361,7 @@ bool isInstructionKeyword(std::string_view head) {
 
 std::optional<Node> parseInstructionBody(TokenCursor &cursor,
                                          const TokenCursor::Frame &frame,
-                                         const std::string &head,
+                                         std::string_view head,
                                          SourcePos pos,
                                          Comments comments) {
     Node node;
@@ -387,7 +388,7 @@ std::optional<Node> parseInstructionBody(TokenCursor &cursor,
         return std::nullopt;
     }
     takeTrailing(cursor, node);
-    cursor.leave(frame, "of '" + head + "'");
+    cursor.leave(frame, "of '" + std::string(head) + "'");
     return node;
 }
 
