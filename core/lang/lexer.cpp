@@ -232,34 +232,43 @@ std::size_t Lexer::listsAhead(const Token &token) const {
 }
 
 Token Lexer::next() {
+    Token token;
+    next(token);
+    return token;
+}
+
+void Lexer::next(Token &token) {
     // A loop, not recursion: a text of a million bad atoms must not exhaust the stack.
     for (;;) {
         skipBlanksAndComments();
-        Token token;
+        token.kind = TokenKind::End;
         token.pos = {m_line, m_column};
+        token.text = {};
+        token.number = 0.0;
+        token.value.clear();
+        token.malformed = false;
         if (atEnd()) {
             m_endPos = token.pos;
-            token.kind = TokenKind::End;
-            return token;
+            return;
         }
         unsigned char c = peekByte();
         if (c == '(' || c == ')') {
             token.kind = c == '(' ? TokenKind::Open : TokenKind::Close;
             token.text = m_text.substr(m_offset, 1);
             advanceByte();
-            return token;
+            return;
         }
-        if (c == '"')
-            return readString();
+        if (c == '"') {
+            readString(token);
+            return;
+        }
         if (readAtom(token))
-            return token;
+            return;
     }
 }
 
-Token Lexer::readString() {
-    Token token;
+void Lexer::readString(Token &token) {
     token.kind = TokenKind::String;
-    token.pos = {m_line, m_column};
     std::size_t start = m_offset;
     advanceByte(); // the opening quote
     for (;;) {
@@ -267,7 +276,7 @@ Token Lexer::readString() {
             error(token.pos, "unterminated string");
             m_unterminated = true;
             token.text = m_text.substr(start);
-            return token;
+            return;
         }
         unsigned char c = peekByte();
         if (c == '"') {
@@ -309,7 +318,6 @@ Token Lexer::readString() {
             token.value.append(m_text.substr(before, m_offset - before));
     }
     token.text = m_text.substr(start, m_offset - start);
-    return token;
 }
 
 bool Lexer::readAtom(Token &token) {

@@ -39,6 +39,8 @@ public:
     Lexer(std::string_view text, Diagnostics &diagnostics);
 
     Token next();
+    // The same into a token kept from one call to the next (its value's room reused).
+    void next(Token &token);
     const std::vector<SourceComment> &comments() const { return m_comments; }
     // The place just past the last character: where an unclosed list is reported.
     SourcePos endPos() const { return m_endPos; }
@@ -57,7 +59,7 @@ private:
     bool skipCodePoint(); // validates one UTF-8 sequence; false (and an error) if invalid
     void skipBlanksAndComments();
     void readComment();
-    Token readString();
+    void readString(Token &token);
     bool readAtom(Token &token); // false when the atom was malformed (and reported)
     void error(SourcePos pos, std::string message);
 

@@ -9,7 +9,7 @@ namespace yalta::lang {
 TokenCursor::TokenCursor(std::string_view text, Diagnostics &diagnostics)
     : m_lexer(text, diagnostics)
     , m_diagnostics(diagnostics) {
-    m_token = m_lexer.next();
+    m_lexer.next(m_token);
 }
 
 void TokenCursor::advance() {
@@ -21,7 +21,7 @@ void TokenCursor::advance() {
         --m_depth;
     else if (m_token.kind == TokenKind::End)
         return;
-    m_token = m_lexer.next();
+    m_lexer.next(m_token);
     if (m_token.kind == TokenKind::Open && m_depth + 1 > kMaxNesting) {
         // Stop reading here: the parse functions recurse once per level, so the limit
         // is what keeps a hostile file from exhausting the stack.
