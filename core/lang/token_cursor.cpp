@@ -2,6 +2,7 @@
 
 #include "lang/parser.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace yalta::lang {
@@ -148,7 +149,8 @@ std::optional<Name> TokenCursor::name(std::string_view what, bool allowDots) {
         advance();
         return std::nullopt;
     }
-    if (!allowDots && result.text.find('.') != std::string::npos) {
+    // Names are short: a loop over their bytes beats a call to memchr.
+    if (!allowDots && std::find(result.text.begin(), result.text.end(), '.') != result.text.end()) {
         error(m_token.pos, "a name cannot contain '.': " + describeToken()
                                + " (dots join instance and data paths)");
         advance();
