@@ -4,6 +4,7 @@
 #include "control/world_checkpoint.h"
 #include "editor/large_stack_call.h"
 #include "lang/printer.h"
+#include "robot/alarm_publisher.h"
 #include "robot/bridge_file.h"
 #include "robot/robot_link.h"
 #include "robot/robot_sensors.h"
@@ -124,6 +125,7 @@ RunSession::createOnRobot(std::shared_ptr<lang::Program> program,
     session.m_sensors = std::make_unique<robot::RobotSensors>(session.m_file.kb);
     session.m_link = std::make_unique<robot::RobotLink>(
         std::move(bridge).value(), session.m_file.kb, QUrl(QString::fromStdString(url)));
+    session.m_alarmPublisher = std::make_unique<robot::AlarmPublisher>(*session.m_link);
     control::ControllerObserver &observer = session;
     session.attach(std::make_unique<control::Controller>(session.m_program, session.m_file.kb,
                                                          *session.m_link, nullptr, observer,
@@ -158,6 +160,8 @@ void RunSession::attach(std::unique_ptr<control::Controller> controller) {
     m_controller = std::move(controller);
     m_statusSubscription = m_controller->observeInterpreters(*this);
     m_traceSubscription = m_controller->observe(m_traceWriter);
+    if (m_alarmPublisher)
+        m_alarmSubscription = m_controller->observe(*m_alarmPublisher);
     m_clock = std::make_unique<RunClock>(*m_controller, m_link.get());
     m_operatorCommands = std::make_unique<OperatorCommands>(*m_controller);
     m_teleoperation =

@@ -21,6 +21,7 @@
 #include <vector>
 
 namespace yalta::robot {
+class AlarmPublisher;
 class RobotLink;
 class RobotSensors;
 } // namespace yalta::robot
@@ -167,6 +168,9 @@ private:
     // A run on a robot (createOnRobot): after the controller, so that they go before it.
     std::unique_ptr<robot::RobotSensors> m_sensors;
     std::unique_ptr<robot::RobotLink> m_link;
+    // The alarms, published on the robot's side as `yalta run --robot` does.
+    std::unique_ptr<robot::AlarmPublisher> m_alarmPublisher;
+    Subscription m_alarmSubscription;
     // The parts act on all of the above: last, so that they go first.
     std::unique_ptr<RunClock> m_clock;
     std::unique_ptr<OperatorCommands> m_operatorCommands;

@@ -17,9 +17,11 @@
 #include <QApplication>
 #include <QLineEdit>
 #include <QRadioButton>
+#include <QTemporaryDir>
 #include <QTest>
 #include <QTimer>
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 namespace yalta::monitor {
 namespace {
@@ -75,6 +77,35 @@ TEST(RobotRunSession, TheConnecteursPlanRunsOnTheRobotWithTheIndicator) {
     EXPECT_FALSE(session.teleoperation().jog("bras1", 0.1, 0, 0).ok()); // the robot's own controls
     server.dropClients();
     EXPECT_TRUE(QTest::qWaitFor([&] { return indicator.text().contains("link lost"); }, 3000));
+}
+
+// As `yalta run --robot` does, a run the studio drives on the robot publishes its alarms
+// on the bridge's alarm topic: an aborted goal traps its action, and the cell hears it.
+TEST(RobotRunSession, ItsAlarmsGoOutOnTheBridgesAlarmTopic) {
+    RosbridgeTestServer server;
+    server.setDefault({RosbridgeTestServer::Play::Abort, 10, "gripper jammed"});
+    Result<std::string> bridge = readFile(kSource + "/plans/connecteurs.bridge.json");
+    ASSERT_TRUE(bridge) << bridge.error();
+    nlohmann::json patched = nlohmann::json::parse(bridge.value());
+    patched["alarm_topic"] = "/yalta/alarms";
+    QTemporaryDir dir;
+    const std::string bridgePath = dir.filePath("b.bridge.json").toStdString();
+    ASSERT_TRUE(writeFileAtomically(bridgePath, patched.dump()));
+    Result<std::unique_ptr<RunSession>> made =
+        RunSession::createOnRobot(connecteurs(), "", server.url(), bridgePath);
+    ASSERT_TRUE(made) << made.error();
+    RunSession &session = *made.value();
+    ASSERT_TRUE(QTest::qWaitFor([&] { return session.robotLink()->isConnected(); }, 3000));
+    session.clock().play();
+    auto published = [&server] {
+        for (const nlohmann::json &p : server.received("publish"))
+            if (p.value("topic", "") == "/yalta/alarms")
+                return true;
+        return false;
+    };
+    ASSERT_TRUE(QTest::qWaitFor(published, 5000)) << session.stateText().toStdString();
+    ASSERT_FALSE(server.received("advertise").empty());
+    EXPECT_EQ(server.received("advertise")[0]["topic"], "/yalta/alarms");
 }
 
 TEST(RobotRunSession, ABadBridgeFileIsRefusedWithItsPointer) {
