@@ -147,6 +147,7 @@ add_library(yalta_editor STATIC
     diagram/insertion_points.h
     diagram/layout_engine.cpp
     diagram/layout_engine.h
+    diagram/layout_relayout.cpp
     diagram/minimap_widget.cpp
     diagram/minimap_widget.h
     diagram/node_item.cpp

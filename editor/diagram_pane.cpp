@@ -34,6 +34,7 @@ DiagramPane::DiagramPane(PlanDocument *document, QWidget *parent)
     layout->setSpacing(0);
     layout->addWidget(toolBar);
     layout->addWidget(m_view);
+    connect(m_document, &PlanDocument::edited, this, &DiagramPane::noteChange);
     connect(m_document, &PlanDocument::changed, this, &DiagramPane::reload);
     // The minimap sits in the view's bottom right corner, shown when the plan overflows.
     // The viewport's own resize: the view's comes before the viewport has its new size.
@@ -43,10 +44,23 @@ DiagramPane::DiagramPane(PlanDocument *document, QWidget *parent)
     reload();
 }
 
+void DiagramPane::noteChange(const DocumentChange &change) {
+    if (!m_unshown)
+        m_unshown = change;
+    else if (*m_unshown != change)
+        m_unshown = DocumentChange{DocumentChange::Kind::Whole, {}};
+}
+
 void DiagramPane::reload() {
     if (!m_document->syntaxOk())
         return;
-    m_scene->showPlan(m_document->program());
+    const DocumentChange change = m_unshown.value_or(DocumentChange{});
+    m_unshown.reset();
+    // A class body's ids ("CLASS:0.1") are not the main plan's: its edit is laid out whole.
+    if (change.kind == DocumentChange::Kind::Term && !change.mayChangeDeclarations())
+        m_scene->showEditedPlan(m_document->program(), change.nodeId);
+    else
+        m_scene->showPlan(m_document->program());
     if (m_document->filePath() != m_shownFile) {
         m_shownFile = m_document->filePath();
         m_viewActions->setExportBaseName(QFileInfo(m_shownFile).completeBaseName());

@@ -1,8 +1,10 @@
 #pragma once
 
+#include "editor/document_change.h"
 #include "editor/node_search_box.h"
 
 #include <QWidget>
+#include <optional>
 
 class QAction;
 
@@ -21,7 +23,9 @@ class MinimapWidget;
 // a search box that finds nodes by name, class or parameter value), and a minimap in the
 // view's corner whenever the view shows only part of the plan.
 // It lays the plan out again whenever the document changes and its syntax is OK; a text
-// that does not parse leaves the last good diagram in place. The document must outlive it.
+// that does not parse leaves the last good diagram in place. After an edit of the main
+// plan's term only the changed subtree is laid out again (DiagramScene::showEditedPlan).
+// The document must outlive it.
 class DiagramPane : public QWidget {
     Q_OBJECT
 
@@ -44,6 +48,7 @@ protected:
     bool eventFilter(QObject *watched, QEvent *event) override;
 
 private:
+    void noteChange(const DocumentChange &change);
     void reload();
     void placeMinimap();
 
@@ -54,6 +59,9 @@ private:
     NodeSearchBox *m_search;
     diagram::MinimapWidget *m_minimap;
     QString m_shownFile; // the file whose diagram is shown: a new file is fitted
+    // What changed since the diagram was last laid out: one term edit can be laid out from
+    // the diagram shown; anything more (edits while the text did not parse) is Whole.
+    std::optional<DocumentChange> m_unshown;
 };
 
 } // namespace yalta::editor

@@ -19,6 +19,19 @@ DiagramLayout &DiagramLayout::operator=(const DiagramLayout &other) {
     return *this;
 }
 
+void NodeBox::translate(QPointF by) {
+    rect.translate(by);
+    for (QRectF &bar : bars)
+        bar.translate(by);
+    for (QRectF &marker : markers)
+        marker.translate(by);
+    for (Connector &connector : connectors)
+        for (QPointF &point : connector.points)
+            point += by;
+    for (Caption &caption : captions)
+        caption.rect.translate(by);
+}
+
 int DiagramLayout::find(std::string_view id) const {
     const auto it = m_byId.find(id);
     return it == m_byId.end() ? -1 : it->second;

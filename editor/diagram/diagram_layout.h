@@ -54,6 +54,8 @@ struct NodeBox {
     std::vector<Caption> captions;
 
     bool operator==(const NodeBox &other) const = default;
+    // Moves every part by the same amount (an edit before the node displaced it).
+    void translate(QPointF by);
     // Whether the two draw the same: all but `parent`, an index into the layout's boxes
     // that moves whenever a node is added or removed before this one.
     bool drawsAs(const NodeBox &other) const {
@@ -70,6 +72,7 @@ struct NodeBox {
 struct SyncLink {
     lang::SyncKind kind = lang::SyncKind::Before;
     std::string syncName;
+    std::string parId;  // the par whose rule it is: its links move with it
     std::string fromId; // node ids of the two act nodes
     std::string toId;
     QPointF from;
@@ -78,6 +81,10 @@ struct SyncLink {
 
     QPointF control1() const { return from + (to - from) / 3 + bend; }
     QPointF control2() const { return from + (to - from) * 2 / 3 + bend; }
+    void translate(QPointF by) {
+        from += by;
+        to += by;
+    }
     bool operator==(const SyncLink &other) const = default;
 };
 

@@ -37,6 +37,19 @@ void DiagramScene::showPlan(const lang::Program &program) {
     showLayout(onLargeStack([&] { return engine.layoutPlan(program); }));
 }
 
+void DiagramScene::showEditedPlan(const lang::Program &program, const std::string &changedId) {
+    if (!program.plan) {
+        showPlan(program);
+        return;
+    }
+    LayoutEngine engine(m_style);
+    DiagramLayout before = std::move(m_layout);
+    m_layout = DiagramLayout();
+    showLayout(onLargeStack([&] {
+        return engine.relayout(std::move(before), program.plan->body, program, nullptr, changedId);
+    }));
+}
+
 std::string DiagramScene::rootId() const {
     return m_layout.boxes.empty() ? std::string() : m_layout.boxes.front().id;
 }

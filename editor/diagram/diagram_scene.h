@@ -30,6 +30,11 @@ public:
 
     // The program's main plan (none: an empty scene).
     void showPlan(const lang::Program &program);
+    // The main plan again after an edit that changed only the subtree at changedId
+    // (DocumentChange::nodeId), the scene showing the plan before it: only that subtree
+    // is laid out again, the rest moved (LayoutEngine::relayout); the same scene as
+    // showPlan() would make.
+    void showEditedPlan(const lang::Program &program, const std::string &changedId);
     // A composite class's body, named after the class's local instances and syncs.
     void
     showTerm(const lang::Node &root, const lang::Program &program, const lang::ClassDecl *owner);

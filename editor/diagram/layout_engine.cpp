@@ -136,19 +136,7 @@ DiagramLayout LayoutEngine::layoutPlan(const lang::Program &program) {
 DiagramLayout LayoutEngine::layoutTerm(const Node &root,
                                        const lang::Program &program,
                                        const lang::ClassDecl *owner) {
-    m_program = &program;
-    m_owner = owner;
-    m_actions.clear();
-    m_classes.clear();
-    // First declaration wins, as in Program's finders; a class's local instances hide
-    // the plan's.
-    if (owner)
-        for (const lang::ActionDecl &local : owner->actions)
-            m_actions.emplace(local.name.text, &local);
-    for (const lang::ActionDecl &action : program.actions)
-        m_actions.emplace(action.name.text, &action);
-    for (const lang::ClassDecl &cls : program.classes)
-        m_classes.emplace(cls.name.text, &cls);
+    useDeclarations(program, owner);
     m_measured.clear();
     m_boxes.clear();
     measure(root);
@@ -160,13 +148,33 @@ DiagramLayout LayoutEngine::layoutTerm(const Node &root,
     layout.boxes = std::move(m_boxes);
     layout.index();
     addSyncLinks(root, layout);
-    // A link that arches over boxes may leave the term's rect.
-    for (const SyncLink &link : layout.syncs)
-        for (const QPointF &point : {link.control1(), link.control2()})
-            layout.bounds |= QRectF(point, QSizeF(1, 1));
+    addLinkBounds(layout);
     m_measured.clear();
     m_boxes.clear();
     return layout;
+}
+
+// First declaration wins, as in Program's finders; a class's local instances hide the
+// plan's.
+void LayoutEngine::useDeclarations(const lang::Program &program, const lang::ClassDecl *owner) {
+    m_program = &program;
+    m_owner = owner;
+    m_actions.clear();
+    m_classes.clear();
+    if (owner)
+        for (const lang::ActionDecl &local : owner->actions)
+            m_actions.emplace(local.name.text, &local);
+    for (const lang::ActionDecl &action : program.actions)
+        m_actions.emplace(action.name.text, &action);
+    for (const lang::ClassDecl &cls : program.classes)
+        m_classes.emplace(cls.name.text, &cls);
+}
+
+// A link that arches over boxes may leave the term's rect.
+void LayoutEngine::addLinkBounds(DiagramLayout &layout) {
+    for (const SyncLink &link : layout.syncs)
+        for (const QPointF &point : {link.control1(), link.control2()})
+            layout.bounds |= QRectF(point, QSizeF(1, 1));
 }
 
 double LayoutEngine::textWidth(const std::string &text, TextRole role) const {
@@ -226,11 +234,25 @@ int LayoutEngine::measure(const Node &node) {
     m_measured.emplace_back();
     for (const Node &child : node.children)
         measure(child);
-    const std::vector<int> children = childIndices(node, index);
-    auto childSize = [&](std::size_t i) {
-        return m_measured[static_cast<std::size_t>(children[i])].size;
-    };
+    const QSizeF size = sizeOf(node, childSizes(node, index));
+    Measured &self = m_measured[static_cast<std::size_t>(index)];
+    self.size = size;
+    self.count = static_cast<int>(m_measured.size()) - index;
+    return index;
+}
 
+std::vector<QSizeF> LayoutEngine::childSizes(const Node &node, int index) const {
+    std::vector<QSizeF> sizes;
+    sizes.reserve(node.children.size());
+    for (int child : childIndices(node, index))
+        sizes.push_back(m_measured[static_cast<std::size_t>(child)].size);
+    return sizes;
+}
+
+// One node's size from its children's: all a node's size depends on, so that an edit
+// can size the changed node's ancestors from their other children's earlier sizes.
+QSizeF LayoutEngine::sizeOf(const Node &node, const std::vector<QSizeF> &children) const {
+    auto childSize = [&](std::size_t i) { return children[i]; };
     QSizeF size;
     switch (node.kind) {
     case NodeKind::Seq: {
@@ -255,7 +277,7 @@ int LayoutEngine::measure(const Node &node) {
     }
     case NodeKind::Cond:
     case NodeKind::Alt:
-        size = measureChoice(node, index);
+        size = measureChoice(node, children);
         break;
     case NodeKind::Tq: {
         const QSizeF body = children.empty() ? QSizeF(kEmptyWidth, kEmptyHeight) : childSize(0);
@@ -282,19 +304,15 @@ int LayoutEngine::measure(const Node &node) {
         size = QSizeF(kNothingWidth, kNothingHeight);
         break;
     }
-    Measured &self = m_measured[static_cast<std::size_t>(index)];
-    self.size = QSizeF(snap(size.width()), snap(size.height()));
-    self.count = static_cast<int>(m_measured.size()) - index;
-    return index;
+    return QSizeF(snap(size.width()), snap(size.height()));
 }
 
 // A cond or an alt: a mark, a fan line, one slot per branch (its caption over it), a
 // merge line. A slot is as wide as its branch or its caption, whichever is wider.
-QSizeF LayoutEngine::measureChoice(const Node &node, int index) {
-    const std::vector<int> children = childIndices(node, index);
+QSizeF LayoutEngine::measureChoice(const Node &node, const std::vector<QSizeF> &children) const {
     double slotSpan = 0, height = 0;
     for (std::size_t i = 0; i < children.size(); ++i) {
-        const QSizeF branch = m_measured[static_cast<std::size_t>(children[i])].size;
+        const QSizeF branch = children[i];
         const double caption = textWidth(branchCaption(node, i), TextRole::Caption) + kPad;
         slotSpan += std::max(branch.width(), caption) + (i ? kBranchGap : 0);
         height = std::max(height, branch.height());
@@ -304,41 +322,50 @@ QSizeF LayoutEngine::measureChoice(const Node &node, int index) {
 }
 
 void LayoutEngine::place(const Node &node, int index, QPointF topLeft, int parent, int depth) {
-    const QSizeF size = m_measured[static_cast<std::size_t>(index)].size;
     const int self = static_cast<int>(m_boxes.size());
     m_boxes.emplace_back();
-    // m_boxes grows while children are placed: refer to this box by index, not reference.
-    auto box = [this, self]() -> NodeBox & {
-        return m_boxes[static_cast<std::size_t>(self)];
-    };
-    box().id = node.id;
-    box().rect = QRectF(topLeft, size);
-    box().parent = parent;
-    box().depth = depth;
+    NodeBox &box = m_boxes.back();
+    box.id = node.id;
+    box.rect = QRectF(topLeft, m_measured[static_cast<std::size_t>(index)].size);
+    box.parent = parent;
+    box.depth = depth;
     const std::vector<int> children = childIndices(node, index);
-    auto childSize = [&](std::size_t i) {
-        return m_measured[static_cast<std::size_t>(children[i])].size;
-    };
-    const double left = topLeft.x(), top = topLeft.y();
+    // The box is done before its children are placed: placing them grows m_boxes, which
+    // would leave `box` dangling.
+    const std::vector<QPointF> tops = placeParts(node, box, childSizes(node, index));
+    for (std::size_t i = 0; i < children.size(); ++i)
+        place(node.children[i], children[i], tops[i], self, depth + 1);
+}
+
+// A node's own drawing (shape, text, bars, marks, captions, the connectors between its
+// children) inside box.rect, from its children's sizes; returns where each child goes.
+// A pure function of the node, its rect and the sizes: an edit elsewhere that only moves
+// the node moves all of it by the same amount.
+std::vector<QPointF>
+LayoutEngine::placeParts(const Node &node, NodeBox &box, const std::vector<QSizeF> &children) const {
+    std::vector<QPointF> tops;
+    tops.reserve(children.size());
+    auto childSize = [&](std::size_t i) { return children[i]; };
+    const QSizeF size = box.rect.size();
+    const double left = box.rect.left(), top = box.rect.top();
     const double centre = left + size.width() / 2;
 
     switch (node.kind) {
     case NodeKind::Seq: {
-        box().shape = BoxShape::Seq;
+        box.shape = BoxShape::Seq;
         double y = top;
         for (std::size_t i = 0; i < children.size(); ++i) {
             const QSizeF child = childSize(i);
             if (i)
-                box().connectors.push_back(
+                box.connectors.push_back(
                     {{QPointF(centre, y - kSeqGap), QPointF(centre, y)}, true});
-            place(node.children[i], children[i], QPointF(centre - child.width() / 2, y), self,
-                  depth + 1);
+            tops.push_back(QPointF(centre - child.width() / 2, y));
             y += child.height() + kSeqGap;
         }
         break;
     }
     case NodeKind::Par: {
-        box().shape = BoxShape::Par;
+        box.shape = BoxShape::Par;
         double branches = 0;
         for (std::size_t i = 0; i < children.size(); ++i)
             branches += childSize(i).width() + (i ? kBranchGap : 0);
@@ -353,20 +380,20 @@ void LayoutEngine::place(const Node &node, int index, QPointF topLeft, int paren
             if (i == 0)
                 firstCentre = branchCentre;
             lastCentre = branchCentre;
-            box().connectors.push_back(
+            box.connectors.push_back(
                 {{QPointF(branchCentre, forkTop + kBar), QPointF(branchCentre, branchTop)}, true});
-            box().connectors.push_back({{QPointF(branchCentre, branchTop + child.height()),
-                                         QPointF(branchCentre, joinTop)},
-                                        false});
-            place(node.children[i], children[i], QPointF(x, branchTop), self, depth + 1);
+            box.connectors.push_back({{QPointF(branchCentre, branchTop + child.height()),
+                                       QPointF(branchCentre, joinTop)},
+                                      false});
+            tops.push_back(QPointF(x, branchTop));
             x += child.width() + kBranchGap;
         }
         const double barLeft = firstCentre - kBarOverhang;
         const double barWidth = lastCentre - firstCentre + 2 * kBarOverhang;
-        box().bars = {QRectF(barLeft, forkTop, barWidth, kBar),
-                      QRectF(barLeft, joinTop, barWidth, kBar)};
+        box.bars = {QRectF(barLeft, forkTop, barWidth, kBar),
+                    QRectF(barLeft, joinTop, barWidth, kBar)};
         const std::string caption = constructCaption(node);
-        box().captions.push_back(
+        box.captions.push_back(
             {QRectF(std::min(barLeft, left + size.width() - textWidth(caption, TextRole::Caption)),
                     top, textWidth(caption, TextRole::Caption), kCaption),
              caption, CaptionRole::Construct});
@@ -374,21 +401,21 @@ void LayoutEngine::place(const Node &node, int index, QPointF topLeft, int paren
     }
     case NodeKind::Cond:
     case NodeKind::Alt:
-        box().shape = node.kind == NodeKind::Cond ? BoxShape::Cond : BoxShape::Alt;
-        placeChoice(node, index, box(), self, depth);
+        box.shape = node.kind == NodeKind::Cond ? BoxShape::Cond : BoxShape::Alt;
+        tops = placeChoice(node, box, children);
         break;
     case NodeKind::Tq: {
-        box().shape = BoxShape::Tq;
+        box.shape = BoxShape::Tq;
         const double laneX = left + size.width() - kLoopLane / 2;
         const double innerLeft = left + kPad;
         const double innerWidth = size.width() - 2 * kPad - kLoopLane;
         const double bodyTop = top + kTqHeader;
         const std::string guard = branchCaption(node, 0);
         const double guardWidth = textWidth(guard, TextRole::Caption);
-        box().captions.push_back(
+        box.captions.push_back(
             {QRectF(innerLeft, top + 2, textWidth("tq", TextRole::Caption), kCaption), "tq",
              CaptionRole::Construct});
-        box().captions.push_back(
+        box.captions.push_back(
             {QRectF(laneX - kPad / 2 - guardWidth, top + 2, guardWidth, kCaption), guard,
              CaptionRole::Guard});
         if (!children.empty()) {
@@ -396,53 +423,54 @@ void LayoutEngine::place(const Node &node, int index, QPointF topLeft, int paren
             const double bodyCentre = innerLeft + innerWidth / 2;
             const double loopY = bodyTop - 5;
             const double belowY = bodyTop + body.height() + kPad / 2;
-            box().connectors.push_back(
+            box.connectors.push_back(
                 {{QPointF(bodyCentre, top), QPointF(bodyCentre, bodyTop)}, true});
-            box().connectors.push_back(
+            box.connectors.push_back(
                 {{QPointF(bodyCentre, bodyTop + body.height()), QPointF(bodyCentre, belowY),
                   QPointF(laneX, belowY), QPointF(laneX, loopY), QPointF(bodyCentre + 4, loopY)},
                  true});
-            place(node.children[0], children[0], QPointF(bodyCentre - body.width() / 2, bodyTop),
-                  self, depth + 1);
+            tops.push_back(QPointF(bodyCentre - body.width() / 2, bodyTop));
         }
         break;
     }
     case NodeKind::Act: {
         switch (node.actType) {
         case lang::ActType::Atom:
-            box().shape = BoxShape::Atomic;
+            box.shape = BoxShape::Atomic;
             break;
         case lang::ActType::Cont:
-            box().shape = BoxShape::Continuous;
+            box.shape = BoxShape::Continuous;
             break;
         case lang::ActType::Comp:
-            box().shape = BoxShape::Composite;
+            box.shape = BoxShape::Composite;
             break;
         }
-        describeAction(node, box());
+        describeAction(node, box);
         break;
     }
     case NodeKind::React:
-        box().shape = BoxShape::React;
-        box().title = node.name.text;
-        box().subtitle = "react";
-        box().icon = "event";
+        box.shape = BoxShape::React;
+        box.title = node.name.text;
+        box.subtitle = "react";
+        box.icon = "event";
         break;
     case NodeKind::Nothing:
-        box().shape = BoxShape::Nothing;
-        box().title = "nothing";
+        box.shape = BoxShape::Nothing;
+        box.title = "nothing";
         break;
     }
+    return tops;
 }
 
-void LayoutEngine::placeChoice(const Node &node, int index, NodeBox &box, int self, int depth) {
-    const std::vector<int> children = childIndices(node, index);
+std::vector<QPointF> LayoutEngine::placeChoice(const Node &node,
+                                               NodeBox &box,
+                                               const std::vector<QSizeF> &children) const {
     const QRectF rect = box.rect;
     const double centre = rect.center().x();
     std::vector<double> slotWidths;
     double slotSpan = 0;
     for (std::size_t i = 0; i < children.size(); ++i) {
-        const QSizeF branch = m_measured[static_cast<std::size_t>(children[i])].size;
+        const QSizeF branch = children[i];
         const double caption = textWidth(branchCaption(node, i), TextRole::Caption) + kPad;
         slotWidths.push_back(std::max(branch.width(), caption));
         slotSpan += slotWidths.back() + (i ? kBranchGap : 0);
@@ -460,13 +488,11 @@ void LayoutEngine::placeChoice(const Node &node, int index, NodeBox &box, int se
     box.connectors.push_back(
         {{QPointF(centre, rect.top() + kMarker), QPointF(centre, fanY)}, false});
 
-    // Children are placed after the box's own parts: placing them grows m_boxes, which
-    // would leave `box` dangling.
     std::vector<QPointF> childTops;
     double x = centre - slotSpan / 2;
     double firstCentre = centre, lastCentre = centre;
     for (std::size_t i = 0; i < children.size(); ++i) {
-        const QSizeF branch = m_measured[static_cast<std::size_t>(children[i])].size;
+        const QSizeF branch = children[i];
         const double slotCentre = x + slotWidths[i] / 2;
         if (i == 0)
             firstCentre = slotCentre;
@@ -490,40 +516,44 @@ void LayoutEngine::placeChoice(const Node &node, int index, NodeBox &box, int se
     box.connectors.push_back({{QPointF(firstCentre, fanY), QPointF(lastCentre, fanY)}, false});
     box.connectors.push_back({{QPointF(firstCentre, mergeY), QPointF(lastCentre, mergeY)}, false});
     box.connectors.push_back({{QPointF(centre, mergeY), QPointF(centre, rect.bottom())}, false});
-
-    for (std::size_t i = 0; i < children.size(); ++i)
-        place(node.children[i], children[i], childTops[i], self, depth + 1);
+    return childTops;
 }
 
 // The rules of every par of the term, each between the act nodes it names in that par's
 // own graph (lang::SyncGraph: the checker's reading of which action a name means there).
 void LayoutEngine::addSyncLinks(const Node &node, DiagramLayout &layout) const {
-    if (node.kind == NodeKind::Par) {
-        if (const lang::SyncDecl *rules = lang::syncRulesOf(*m_program, node, m_owner)) {
-            const lang::SyncGraph graph = lang::SyncGraph::build(node, rules);
-            for (const lang::SyncRule &rule : rules->rules) {
-                const int first = graph.find(rule.first.text);
-                const int second = graph.find(rule.second.text);
-                if (first < 0 || second < 0)
-                    continue; // the checker reports it; there is nothing to draw between
-                SyncLink link;
-                link.kind = rule.kind;
-                link.syncName = rules->name.text;
-                link.fromId = graph.vertex(first).act->id;
-                link.toId = graph.vertex(second).act->id;
-                const int a = layout.find(link.fromId), b = layout.find(link.toId);
-                if (a < 0 || b < 0)
-                    continue;
-                std::tie(link.from, link.to) =
-                    facingSides(layout.boxes[static_cast<std::size_t>(a)].rect,
-                                layout.boxes[static_cast<std::size_t>(b)].rect);
-                routeAroundBoxes(link, layout, layout.find(node.id));
-                layout.syncs.push_back(std::move(link));
-            }
-        }
-    }
+    addParLinks(node, layout);
     for (const Node &child : node.children)
         addSyncLinks(child, layout);
+}
+
+// The links of one node's own rules (a par's): they depend only on the boxes inside it.
+void LayoutEngine::addParLinks(const Node &node, DiagramLayout &layout) const {
+    if (node.kind != NodeKind::Par)
+        return;
+    const lang::SyncDecl *rules = lang::syncRulesOf(*m_program, node, m_owner);
+    if (!rules)
+        return;
+    const lang::SyncGraph graph = lang::SyncGraph::build(node, rules);
+    for (const lang::SyncRule &rule : rules->rules) {
+        const int first = graph.find(rule.first.text);
+        const int second = graph.find(rule.second.text);
+        if (first < 0 || second < 0)
+            continue; // the checker reports it; there is nothing to draw between
+        SyncLink link;
+        link.kind = rule.kind;
+        link.syncName = rules->name.text;
+        link.parId = node.id;
+        link.fromId = graph.vertex(first).act->id;
+        link.toId = graph.vertex(second).act->id;
+        const int a = layout.find(link.fromId), b = layout.find(link.toId);
+        if (a < 0 || b < 0)
+            continue;
+        std::tie(link.from, link.to) = facingSides(layout.boxes[static_cast<std::size_t>(a)].rect,
+                                                   layout.boxes[static_cast<std::size_t>(b)].rect);
+        routeAroundBoxes(link, layout, layout.find(node.id));
+        layout.syncs.push_back(std::move(link));
+    }
 }
 
 // A straight link that would cross another box arches over it (or beside it, for a

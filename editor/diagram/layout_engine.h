@@ -5,6 +5,7 @@
 #include "lang/program.h"
 
 #include <QSizeF>
+#include <string>
 #include <string_view>
 #include <unordered_map>
 #include <vector>
@@ -17,6 +18,10 @@ namespace yalta::editor::diagram {
 // action, a react and a nothing a box. No Qt item is made here: the result is plain data,
 // a pure function of the term, the declarations it names and the text measure, so that
 // it can be tested and timed alone. Two passes: sizes bottom-up, then places top-down.
+// After an edit, relayout() lays out the changed subtree alone and moves the rest
+// (layout_relayout.cpp): a node's size depends only on its children's sizes, and its
+// drawing only on its rect and its children's sizes, so an untouched subtree keeps its
+// drawing, translated.
 class LayoutEngine {
 public:
     explicit LayoutEngine(const TextMeasure &measure);
@@ -27,6 +32,18 @@ public:
     // body (owner that class, whose local instances and syncs it names).
     DiagramLayout
     layoutTerm(const lang::Node &root, const lang::Program &program, const lang::ClassDecl *owner);
+    // The layout of the term at root after an edit that changed only the subtree at
+    // changedId (the same node before and after: DocumentChange::nodeId), made from
+    // `before`, the layout of that term before the edit: the changed subtree is laid out
+    // anew, its ancestors are sized again from their children's sizes, and every other
+    // subtree keeps its boxes, moved by the amount the change displaced it. Equal to
+    // layoutTerm(root, program, owner); when `before` is not a layout of this term (no
+    // such id, another root), that is what it returns.
+    DiagramLayout relayout(DiagramLayout before,
+                           const lang::Node &root,
+                           const lang::Program &program,
+                           const lang::ClassDecl *owner,
+                           const std::string &changedId);
 
 private:
     // The size of a node's subtree and how many nodes it holds, in preorder.
@@ -35,13 +52,30 @@ private:
         int count = 1;
     };
 
+    // The path from the root to the changed node and what relayout() keeps of it
+    // (layout_relayout.cpp).
+    struct EditPath;
+
+    void useDeclarations(const lang::Program &program, const lang::ClassDecl *owner);
     int measure(const lang::Node &node);
+    QSizeF sizeOf(const lang::Node &node, const std::vector<QSizeF> &children) const;
+    QSizeF measureChoice(const lang::Node &node, const std::vector<QSizeF> &children) const;
     void place(const lang::Node &node, int index, QPointF topLeft, int parent, int depth);
-    void placeChoice(const lang::Node &node, int index, NodeBox &box, int self, int depth);
+    std::vector<QPointF>
+    placeParts(const lang::Node &node, NodeBox &box, const std::vector<QSizeF> &children) const;
+    std::vector<QPointF>
+    placeChoice(const lang::Node &node, NodeBox &box, const std::vector<QSizeF> &children) const;
     void addSyncLinks(const lang::Node &node, DiagramLayout &layout) const;
+    void addParLinks(const lang::Node &node, DiagramLayout &layout) const;
+    static void addLinkBounds(DiagramLayout &layout);
     static void routeAroundBoxes(SyncLink &link, const DiagramLayout &layout, int par);
 
-    QSizeF measureChoice(const lang::Node &node, int index);
+    void placeAlong(EditPath &path, std::size_t k, QPointF topLeft, int parent,
+                    std::vector<NodeBox> &before);
+    void linkAlong(const EditPath &path, std::size_t k, std::vector<SyncLink> &before,
+                   DiagramLayout &layout) const;
+
+    std::vector<QSizeF> childSizes(const lang::Node &node, int index) const;
     std::vector<int> childIndices(const lang::Node &node, int index) const;
     std::string branchCaption(const lang::Node &choice, std::size_t branch) const;
     std::string constructCaption(const lang::Node &node) const;

@@ -13,6 +13,10 @@ add_executable(yalta_gui_tests
     palette_drop.h
     studio_fixture.h
     diagram_layout_test.cpp
+    diagram_relayout_test.cpp
+    diagram_edit_items_test.cpp
+    nested_plan.h
+    random_edits.h
     diagram_scene_test.cpp
     plan_commands_test.cpp
     edit_actions_test.cpp
@@ -42,7 +46,7 @@ add_executable(yalta_gui_tests
 # Tests name their shared fixtures and the studio by path from the repository root.
 target_include_directories(yalta_gui_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(yalta_gui_tests PRIVATE
-    yalta::studio_app yalta::editor Qt6::Test GTest::gtest yalta::warnings)
+    yalta::studio_app yalta::editor yalta_gen Qt6::Test GTest::gtest yalta::warnings)
 target_compile_definitions(yalta_gui_tests PRIVATE YALTA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # Discovery runs the binary at build time without ENVIRONMENT: the main sets offscreen
 # itself when QT_QPA_PLATFORM is unset (DESIGN.md §4).
