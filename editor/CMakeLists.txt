@@ -6,6 +6,8 @@
 add_library(yalta_editor STATIC
     plan_document.cpp
     plan_document.h
+    term_read_back.cpp
+    term_read_back.h
     autosave.cpp
     autosave.h
     diagnostic_badge_item.cpp

@@ -2,7 +2,9 @@
 
 #include "editor/commands/node_path.h"
 #include "editor/large_stack_call.h"
+#include "editor/term_read_back.h"
 #include "lang/analysis.h"
+#include "lang/checker.h"
 #include "lang/printer.h"
 #include "util/files.h"
 
@@ -49,20 +51,24 @@ void PlanDocument::replaceText(std::string text) {
 // node places point into what is shown; should the canonical text not parse (a printer
 // bug), the text itself and its places are the honest fallback.
 void PlanDocument::show(std::string text) {
-    lang::Analysis analysis = onLargeStack([&text] {
+    bool canonical = false;
+    lang::Analysis analysis = onLargeStack([&text, &canonical] {
         lang::Analysis read = lang::analyze(text);
         if (read.syntaxOk) {
-            std::string canonical = lang::print(read.program);
-            if (canonical != text) {
-                lang::Analysis shown = lang::analyze(canonical);
+            std::string printed = lang::print(read.program);
+            canonical = printed == text;
+            if (!canonical) {
+                lang::Analysis shown = lang::analyze(printed);
                 if (shown.syntaxOk) {
                     read = std::move(shown);
-                    text = std::move(canonical);
+                    text = std::move(printed);
+                    canonical = true;
                 }
             }
         }
         return read;
     });
+    m_canonical = canonical;
     m_text = std::move(text);
     m_program = std::move(analysis.program);
     m_diagnostics = std::move(analysis.diagnostics);
@@ -102,9 +108,39 @@ void PlanDocument::applyEdit(const std::function<void(lang::Program &)> &edit,
     edit(m_program);
     if (m_program.plan)
         lang::assignIds(m_program.plan->body);
-    refresh(onLargeStack([this] { return lang::print(m_program); }));
+    m_lastEditReread = !placeTermEdit(change);
+    if (m_lastEditReread)
+        refresh(onLargeStack([this] { return lang::print(m_program); }));
     emit edited(change);
     emit changed();
+}
+
+// An edit of the main plan's term after which reading the printed text again would give
+// the program back as it is (readsBackAsItself: the declarations and the rest of the term
+// were read from the text before, and print the same): the printer then gives the term's
+// places as it prints (printPlacingTerms) and the edited program is checked as it is,
+// which is what the reading would have given, without the reading (issue 15, item 4).
+// False when it does not apply: the caller reads the text again.
+bool PlanDocument::placeTermEdit(const DocumentChange &change) {
+    if (change.kind != DocumentChange::Kind::Term || change.mayChangeDeclarations()
+        || !m_canonical || !m_syntaxOk || !m_program.plan || m_program.checkpoint)
+        return false;
+    const std::string &id = change.nodeId;
+    const lang::Node *changed = commands::findTermNode(m_program, id);
+    const std::size_t dot = id.rfind('.');
+    const lang::Node *parent =
+        dot == std::string::npos ? nullptr : commands::findTermNode(m_program, id.substr(0, dot));
+    const int depth = static_cast<int>(std::count(id.begin(), id.end(), '.'));
+    if (!changed || (dot != std::string::npos && !parent))
+        return false;
+    return onLargeStack([&] {
+        if (!readsBackAsItself(*changed, parent, depth))
+            return false;
+        m_text = lang::printPlacingTerms(m_program);
+        m_diagnostics = lang::check(m_program);
+        lang::sortByPlace(m_diagnostics);
+        return true;
+    });
 }
 
 // Reads the canonical text of an edited program back, as load() does, so that the
@@ -116,6 +152,7 @@ void PlanDocument::refresh(std::string text) {
         m_program = std::move(analysis.program);
     m_diagnostics = std::move(analysis.diagnostics);
     m_syntaxOk = analysis.syntaxOk;
+    m_canonical = analysis.syntaxOk;
     m_text = std::move(text);
 }
 

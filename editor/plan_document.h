@@ -24,7 +24,9 @@ namespace yalta::editor {
 // Edits go through the undo stack: each command (editor/commands/) names the nodes it
 // changes by their stable ids and calls applyEdit(), after which the document prints the
 // canonical text again, re-reads it (so that diagnostics and places point into the new
-// text, and ids are those of the new term), and emits edited() then changed().
+// text, and ids are those of the new term), and emits edited() then changed(). An edit
+// of the main plan's term is not re-read: the printer places the term as it prints and
+// the edited program is checked, which gives what the re-reading would (placeTermEdit).
 class PlanDocument : public QObject {
     Q_OBJECT
 
@@ -63,6 +65,9 @@ public:
     int warningCount() const;
 
     QUndoStack *undoStack() const { return m_undoStack; }
+    // Whether the last edit read its printed text again (placeTermEdit did not apply): for
+    // the tests that compare the two ways.
+    bool lastEditReread() const { return m_lastEditReread; }
     // Unsaved edits: the undo stack is not at the state of the last load.
     bool isModified() const;
 
@@ -84,6 +89,7 @@ signals:
 private:
     void refresh(std::string text);
     void show(std::string text);
+    bool placeTermEdit(const DocumentChange &change);
 
     QUndoStack *m_undoStack;
     QString m_filePath;
@@ -92,6 +98,10 @@ private:
     lang::Program m_program;
     lang::Diagnostics m_diagnostics;
     bool m_syntaxOk = true;
+    // The text is the canonical text of the program and its places are those of reading
+    // it: what an edit can be placed from without reading the text again.
+    bool m_canonical = false;
+    bool m_lastEditReread = false;
 };
 
 } // namespace yalta::editor

@@ -53,8 +53,11 @@ std::string quote(const std::string &text) {
 // shape of language.md §2-§4.
 class Printer {
 public:
-    explicit Printer(TextWriter &writer)
-        : w(writer) {}
+    // placing: the printer fills the places of the term nodes it prints (their own, their
+    // names', their guards'), whose program the caller holds as non-const.
+    explicit Printer(TextWriter &writer, bool placing = false)
+        : w(writer)
+        , m_placing(placing) {}
 
     void program(const Program &p);
     void node(const Node &n);
@@ -81,7 +84,13 @@ private:
         }
     }
 
+    // Where the writer puts the place of what it writes next, when placing.
+    SourcePos *placeOf(const SourcePos &pos) const {
+        return m_placing ? const_cast<SourcePos *>(&pos) : nullptr;
+    }
+
     TextWriter &w;
+    bool m_placing;
 };
 
 void Printer::expr(const Expr &e) {
@@ -249,12 +258,14 @@ void Printer::plan(const PlanDecl &p) {
 
 void Printer::guard(const Guard &g) {
     w.comments(g.comments);
-    w.list([&] {
-        w.atom("condition");
-        w.atom(g.condition.text);
-        if (g.state != State::Nil)
-            w.atom(stateName(g.state));
-    });
+    w.list(
+        [&] {
+            w.atom("condition");
+            w.atom(g.condition.text, placeOf(g.condition.pos));
+            if (g.state != State::Nil)
+                w.atom(stateName(g.state));
+        },
+        TextWriter::kNoComments, placeOf(g.pos));
 }
 
 void Printer::state(const Node &n) {
@@ -265,7 +276,7 @@ void Printer::state(const Node &n) {
 void Printer::node(const Node &n) {
     w.comments(n.comments.leading());
     if (n.kind == NodeKind::Nothing) {
-        w.atom("nothing");
+        w.atom("nothing", placeOf(n.pos));
         return;
     }
     w.list(
@@ -278,7 +289,7 @@ void Printer::node(const Node &n) {
             case NodeKind::Par:
             case NodeKind::Alt:
                 state(n);
-                w.atom(n.name.text);
+                w.atom(n.name.text, placeOf(n.name.pos));
                 each(n.children, [&](const Node &branch) { node(branch); });
                 break;
             case NodeKind::Cond:
@@ -293,18 +304,18 @@ void Printer::node(const Node &n) {
                 break;
             case NodeKind::Act:
                 w.atom(actTypeName(n.actType));
-                w.atom(n.name.text);
+                w.atom(n.name.text, placeOf(n.name.pos));
                 state(n);
                 break;
             case NodeKind::React:
-                w.atom(n.name.text);
+                w.atom(n.name.text, placeOf(n.name.pos));
                 state(n);
                 break;
             case NodeKind::Nothing:
                 break;
             }
         },
-        n.comments.trailing());
+        n.comments.trailing(), placeOf(n.pos));
 }
 
 void Printer::sexpr(const SExpr &s) {
@@ -377,6 +388,12 @@ void Printer::program(const Program &p) {
 std::string print(const Program &program) {
     TextWriter writer;
     Printer(writer).program(program);
+    return writer.finish();
+}
+
+std::string printPlacingTerms(Program &program) {
+    TextWriter writer;
+    Printer(writer, true).program(program);
     return writer.finish();
 }
 

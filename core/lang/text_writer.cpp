@@ -7,8 +7,10 @@ const Comments TextWriter::kNoComments;
 void TextWriter::emit(std::string_view text) {
     m_out.append(text);
     for (char c : text) {
-        if (c == '\n')
+        if (c == '\n') {
             m_column = 0;
+            ++m_line;
+        }
         else if ((static_cast<unsigned char>(c) & 0xC0) != 0x80)
             ++m_column;
     }
@@ -19,6 +21,7 @@ void TextWriter::newLine(int indent) {
     m_out += '\n';
     m_out.append(static_cast<std::size_t>(indent), ' ');
     m_column = indent;
+    ++m_line;
 }
 
 void TextWriter::separate() {
@@ -26,7 +29,7 @@ void TextWriter::separate() {
         emit(" ");
 }
 
-void TextWriter::atom(std::string_view text) {
+void TextWriter::atom(std::string_view text, SourcePos *place) {
     switch (m_mode) {
     case Mode::Measure:
         if (overBudget())
@@ -40,6 +43,7 @@ void TextWriter::atom(std::string_view text) {
         return;
     case Mode::Flat:
         separate();
+        mark(place);
         emit(text);
         m_first = false;
         return;
@@ -49,6 +53,7 @@ void TextWriter::atom(std::string_view text) {
             newLine(m_indent);
         else
             separate();
+        mark(place);
         emit(text);
         m_first = false;
         return;

@@ -15,12 +15,16 @@ namespace yalta::lang {
 // its items; the writer calls it up to three times — to measure it against the space
 // left (stopping at the first character past it), to write it flat, or to write it
 // broken — so the printer needs no layout code and printing stays linear in the text.
+//
+// An atom or a list may be given a place to fill: when it is written (not measured) the
+// writer sets it to the line and column of its first character (the list's '('), which
+// is where the reader would place it, so that the printer can report places as it prints.
 class TextWriter {
 public:
     explicit TextWriter(int width = 100)
         : m_width(width) {}
 
-    void atom(std::string_view text);
+    void atom(std::string_view text, SourcePos *place = nullptr);
     // Says that the next item is the last of its list, so that its line also carries the
     // closing parentheses that follow it: they count against the width.
     void last() {
@@ -31,7 +35,7 @@ public:
     void comments(const Comments &lines);
 
     template<class Body>
-    void list(Body &&body, const Comments &trailing = kNoComments);
+    void list(Body &&body, const Comments &trailing = kNoComments, SourcePos *place = nullptr);
 
     // A top-level form: separated from the previous one by a blank line.
     template<class Body>
@@ -58,13 +62,19 @@ private:
     void emit(std::string_view text);
     void newLine(int indent);
     void separate();
+    // The next character written is the first of what `place` places.
+    void mark(SourcePos *place) const {
+        if (place)
+            *place = SourcePos{m_line, m_column + 1};
+    }
     template<class Body>
-    void layout(Body &&body, const Comments &trailing, int closersAfter);
+    void layout(Body &&body, const Comments &trailing, int closersAfter, SourcePos *place);
     bool overBudget() const { return m_measured > m_budget; }
 
     int m_width;
     std::string m_out;
-    int m_column = 0;
+    int m_column = 0; // code points, as SourcePos counts them
+    int m_line = 1;
     Mode m_mode = Mode::Broken;
     bool m_first = true;  // the next item is the first of its list: no space before it
     bool m_lined = false; // in a broken list: items now go on lines of their own
@@ -77,7 +87,7 @@ private:
 };
 
 template<class Body>
-void TextWriter::list(Body &&body, const Comments &trailing) {
+void TextWriter::list(Body &&body, const Comments &trailing, SourcePos *place) {
     switch (m_mode) {
     case Mode::Measure:
         if (overBudget())
@@ -94,6 +104,7 @@ void TextWriter::list(Body &&body, const Comments &trailing) {
         return;
     case Mode::Flat:
         separate();
+        mark(place);
         emit("(");
         m_first = true;
         body();
@@ -107,14 +118,14 @@ void TextWriter::list(Body &&body, const Comments &trailing) {
             newLine(m_indent);
             m_lined = true;
         }
-        layout(body, trailing, closersAfter);
+        layout(body, trailing, closersAfter, place);
         return;
     }
     }
 }
 
 template<class Body>
-void TextWriter::layout(Body &&body, const Comments &trailing, int closersAfter) {
+void TextWriter::layout(Body &&body, const Comments &trailing, int closersAfter, SourcePos *place) {
     if (trailing.empty()) {
         m_mode = Mode::Measure;
         m_measured = 0;
@@ -124,6 +135,7 @@ void TextWriter::layout(Body &&body, const Comments &trailing, int closersAfter)
         bool fits = m_measured + 2 <= m_budget;
         m_mode = Mode::Flat;
         if (fits) {
+            mark(place);
             emit("(");
             m_first = true;
             body();
@@ -140,6 +152,7 @@ void TextWriter::layout(Body &&body, const Comments &trailing, int closersAfter)
     m_indent = m_column + 2;
     m_lined = false;
     m_closersForLast = trailing.empty() ? closersAfter + 1 : 0;
+    mark(place);
     emit("(");
     m_first = true;
     body();
@@ -171,7 +184,7 @@ void TextWriter::form(const Comments &leading, Body &&body, const Comments &trai
     m_lined = false;
     m_first = true;
     m_nextIsLast = false;
-    layout(body, trailing, 0);
+    layout(body, trailing, 0, nullptr);
 }
 
 } // namespace yalta::lang

@@ -17,6 +17,7 @@ add_executable(yalta_gui_tests
     diagram_edit_items_test.cpp
     nested_plan.h
     random_edits.h
+    document_places_test.cpp
     diagram_scene_test.cpp
     plan_commands_test.cpp
     edit_actions_test.cpp
