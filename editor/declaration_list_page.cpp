@@ -136,12 +136,18 @@ void DeclarationListPage::reload() {
     const QString selected = selectedName();
     m_list->clear();
     const std::string where = scope().toStdString();
-    for (const std::string &name : commands::declarationNames(program, m_kind, where)) {
-        const commands::DeclarationRef ref{m_kind, where, name};
+    const std::vector<std::string> names = commands::declarationNames(program, m_kind, where);
+    for (std::size_t i = 0; i < names.size(); ++i) {
+        const std::string &name = names[i];
         // The row shows the declaration; its comments, kept by every edit, in the tooltip.
-        auto *item = new QListWidgetItem(oneLine(declarationText(program, ref, false)), m_list);
-        item->setToolTip(QString::fromStdString(declarationText(program, ref)));
+        // By its place in the list: a search by name per row is quadratic (50,000
+        // instances took 8 s to list).
+        // The item is filled before it joins the list, which would announce every change.
+        const lang::Program fragment = commands::copyDeclarationAt(program, m_kind, where, i);
+        auto *item = new QListWidgetItem(oneLine(fragmentText(fragment, m_kind, false)));
+        item->setToolTip(QString::fromStdString(fragmentText(fragment, m_kind, true)));
         item->setData(Qt::UserRole, QString::fromStdString(name));
+        m_list->addItem(item);
         if (item->data(Qt::UserRole).toString() == selected)
             m_list->setCurrentItem(item);
     }

@@ -37,9 +37,12 @@ Result<lang::Program> parseDeclaration(commands::DeclarationKind kind, const std
 std::string declarationText(const lang::Program &program,
                             const commands::DeclarationRef &ref,
                             bool withComments) {
-    lang::Program fragment = commands::copyDeclaration(program, ref);
+    return fragmentText(commands::copyDeclaration(program, ref), ref.kind, withComments);
+}
+
+std::string fragmentText(lang::Program fragment, commands::DeclarationKind kind, bool withComments) {
     if (!withComments)
-        commands::dropComments(fragment, ref.kind);
+        commands::dropComments(fragment, kind);
     std::string text = lang::print(fragment);
     while (!text.empty() && text.back() == '\n')
         text.pop_back();

@@ -22,6 +22,8 @@ Result<lang::Program> parseDeclaration(commands::DeclarationKind kind, const std
 std::string declarationText(const lang::Program &program,
                             const commands::DeclarationRef &ref,
                             bool withComments = true);
+// The same for a fragment holding the declaration alone (commands::copyDeclarationAt).
+std::string fragmentText(lang::Program fragment, commands::DeclarationKind kind, bool withComments);
 
 // A new class with only its kind, and for a composite an empty body, `(seq nothing)`,
 // for its tab to show and for the palette to fill.

@@ -265,10 +265,16 @@ std::string fragmentName(const lang::Program &fragment, DeclarationKind kind) {
 }
 
 lang::Program copyDeclaration(const lang::Program &program, const DeclarationRef &ref) {
+    return copyDeclarationAt(program, ref.kind, ref.scope, declarationIndex(program, ref).value());
+}
+
+lang::Program copyDeclarationAt(const lang::Program &program,
+                                DeclarationKind kind,
+                                const std::string &scope,
+                                std::size_t index) {
     lang::Program fragment;
-    const std::size_t index = declarationIndex(program, ref).value();
-    withList(program, ref.kind, ref.scope, [&](const auto &from) {
-        withList(fragment, ref.kind, {}, [&](auto &to) {
+    withList(program, kind, scope, [&](const auto &from) {
+        withList(fragment, kind, {}, [&](auto &to) {
             if constexpr (std::is_same_v<decltype(from[0]), decltype(std::as_const(to)[0])>)
                 to.push_back(from[index]);
         });

@@ -31,6 +31,12 @@ std::optional<std::size_t> declarationIndex(const lang::Program &program,
 std::string fragmentName(const lang::Program &fragment, DeclarationKind kind);
 // A fragment holding a copy of the declaration (which must exist).
 lang::Program copyDeclaration(const lang::Program &program, const DeclarationRef &ref);
+// The same for the declaration at index of that kind's list in scope (which must exist):
+// for a walk over the list, which would otherwise search it once per name.
+lang::Program copyDeclarationAt(const lang::Program &program,
+                                DeclarationKind kind,
+                                const std::string &scope,
+                                std::size_t index);
 // Removes the declaration (which must exist) and returns it as a fragment.
 lang::Program takeDeclaration(lang::Program &program, const DeclarationRef &ref);
 // Puts the fragment's declaration of that kind at index of the scope's list.

@@ -39,20 +39,33 @@ MinimapWidget::MinimapWidget(DiagramView *view, QWidget *parent)
     render();
 }
 
-void MinimapWidget::render() {
+// Where the scene goes in the map: cheap, and done at once, so that a click maps to the
+// scene as the map now stands. False when there is nothing to draw.
+bool MinimapWidget::placeScene() {
     QGraphicsScene *scene = m_view->scene();
     const QRectF all = scene ? scene->sceneRect() : QRectF();
-    if (all.isEmpty() || width() <= 0 || height() <= 0) {
-        m_picture = QPixmap();
-        update();
-        return;
-    }
+    if (all.isEmpty() || width() <= 0 || height() <= 0)
+        return false;
     const double scale = std::min(width() / all.width(), height() / all.height());
     const QSizeF size = all.size() * scale;
     const QPointF origin((width() - size.width()) / 2, (height() - size.height()) / 2);
     m_sceneToMap = QTransform::fromTranslate(-all.left(), -all.top())
                    * QTransform::fromScale(scale, scale)
                    * QTransform::fromTranslate(origin.x(), origin.y());
+    return true;
+}
+
+void MinimapWidget::render() {
+    if (!placeScene()) {
+        m_picture = QPixmap();
+        update();
+        return;
+    }
+    if (!isVisible())
+        return; // drawn when shown
+    QGraphicsScene *scene = m_view->scene();
+    const QRectF all = scene->sceneRect();
+    const QSizeF size = all.size() * std::min(width() / all.width(), height() / all.height());
     m_picture = QPixmap(size.toSize().expandedTo(QSize(1, 1)));
     m_picture.fill(Qt::white);
     QPainter painter(&m_picture);
@@ -77,7 +90,13 @@ void MinimapWidget::paintEvent(QPaintEvent *) {
 }
 
 void MinimapWidget::resizeEvent(QResizeEvent *) {
-    render();
+    placeScene();
+    m_renderLater.start();
+}
+
+void MinimapWidget::showEvent(QShowEvent *) {
+    placeScene();
+    m_renderLater.start();
 }
 
 void MinimapWidget::mousePressEvent(QMouseEvent *event) {

@@ -11,8 +11,10 @@ class DiagramView;
 
 // The minimap of a large plan (gui.md §1): the whole scene in small, with the part the
 // view shows framed; a click or a drag there centres the view on that point. The scene
-// is drawn once into a pixmap and again only a moment after it changes, so that
-// scrolling costs a rectangle, not a repaint of thousands of items.
+// is drawn once into a pixmap and again only a moment after it changes or the map is
+// resized or shown, so that scrolling costs a rectangle, not a repaint of thousands of
+// items, and a hidden map (a plan that fits) or one resized many times while a window is
+// laid out costs nothing.
 class MinimapWidget : public QWidget {
     Q_OBJECT
 
@@ -25,10 +27,12 @@ public:
 protected:
     void paintEvent(QPaintEvent *event) override;
     void resizeEvent(QResizeEvent *event) override;
+    void showEvent(QShowEvent *event) override;
     void mousePressEvent(QMouseEvent *event) override;
     void mouseMoveEvent(QMouseEvent *event) override;
 
 private:
+    bool placeScene();
     void render();
     void centreViewAt(QPointF mapPoint);
 
