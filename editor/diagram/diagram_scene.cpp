@@ -35,6 +35,7 @@ void DiagramScene::applyColours() {
 void DiagramScene::showPlan(const lang::Program &program) {
     LayoutEngine engine(m_style);
     showLayout(onLargeStack([&] { return engine.layoutPlan(program); }));
+    m_boxesDrawn = engine.boxesDrawn();
 }
 
 void DiagramScene::showEditedPlan(const lang::Program &program, const std::string &changedId) {
@@ -48,6 +49,7 @@ void DiagramScene::showEditedPlan(const lang::Program &program, const std::strin
     showLayout(onLargeStack([&] {
         return engine.relayout(std::move(before), program.plan->body, program, nullptr, changedId);
     }));
+    m_boxesDrawn = engine.boxesDrawn();
 }
 
 std::string DiagramScene::rootId() const {
@@ -59,6 +61,7 @@ void DiagramScene::showTerm(const lang::Node &root,
                             const lang::ClassDecl *owner) {
     LayoutEngine engine(m_style);
     showLayout(onLargeStack([&] { return engine.layoutTerm(root, program, owner); }));
+    m_boxesDrawn = engine.boxesDrawn();
 }
 
 // Only what changed is touched (issue 15, item 4): a node whose box is the same as before

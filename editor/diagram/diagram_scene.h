@@ -40,6 +40,8 @@ public:
     showTerm(const lang::Node &root, const lang::Program &program, const lang::ClassDecl *owner);
 
     const DiagramLayout &diagramLayout() const { return m_layout; }
+    // How many boxes the last layout drew anew; the others it moved (showEditedPlan).
+    std::size_t boxesDrawn() const { return m_boxesDrawn; }
     // The id of the term's root seq ("0", or "CLASS:0" for a class body); empty when the
     // scene shows no term.
     std::string rootId() const;
@@ -68,6 +70,7 @@ private:
 
     DiagramStyle m_style;
     DiagramLayout m_layout;
+    std::size_t m_boxesDrawn = 0;
     std::vector<NodeItem *> m_nodeItems; // in the layout's preorder
     std::vector<SyncItem *> m_syncItems;
     // Keys view the ids held by the items' boxes; rebuilt whenever those change.

@@ -146,6 +146,7 @@ DiagramLayout LayoutEngine::layoutTerm(const Node &root,
     DiagramLayout layout;
     layout.bounds = QRectF(QPointF(0, 0), m_measured.front().size);
     layout.boxes = std::move(m_boxes);
+    m_drawn = layout.boxes.size();
     layout.index();
     addSyncLinks(root, layout);
     addLinkBounds(layout);
@@ -322,7 +323,7 @@ QSizeF LayoutEngine::measureChoice(const Node &node, const std::vector<QSizeF> &
 }
 
 void LayoutEngine::place(const Node &node, int index, QPointF topLeft, int parent, int depth) {
-    const int self = static_cast<int>(m_boxes.size());
+    const int self = m_base + static_cast<int>(m_boxes.size());
     m_boxes.emplace_back();
     NodeBox &box = m_boxes.back();
     box.id = node.id;

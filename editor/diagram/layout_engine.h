@@ -44,6 +44,9 @@ public:
                            const lang::Program &program,
                            const lang::ClassDecl *owner,
                            const std::string &changedId);
+    // How many boxes the last layout drew anew (measured and placed, or an ancestor's
+    // own parts drawn again); the others it moved. For the tests and the benchmark.
+    std::size_t boxesDrawn() const { return m_drawn; }
 
 private:
     // The size of a node's subtree and how many nodes it holds, in preorder.
@@ -70,8 +73,7 @@ private:
     static void addLinkBounds(DiagramLayout &layout);
     static void routeAroundBoxes(SyncLink &link, const DiagramLayout &layout, int par);
 
-    void placeAlong(EditPath &path, std::size_t k, QPointF topLeft, int parent,
-                    std::vector<NodeBox> &before);
+    void placeAlong(EditPath &path, std::vector<NodeBox> &boxes);
     void linkAlong(const EditPath &path, std::size_t k, std::vector<SyncLink> &before,
                    DiagramLayout &layout) const;
 
@@ -91,6 +93,8 @@ private:
     std::unordered_map<std::string_view, const lang::ClassDecl *> m_classes;
     std::vector<Measured> m_measured;
     std::vector<NodeBox> m_boxes;
+    std::size_t m_drawn = 0;
+    int m_base = 0; // the index place() gives its first box (relayout: the changed node's)
 };
 
 } // namespace yalta::editor::diagram

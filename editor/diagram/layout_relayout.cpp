@@ -4,7 +4,9 @@
 // measured and placed again; its ancestors are sized again from their children's sizes
 // (the changed child's new one, the others' from `before`) and draw their own parts
 // again; every other subtree keeps its boxes and links, moved (NodeBox::translate) by
-// what the change displaced it. Coordinates are multiples of small powers of two (sizes
+// what the change displaced it. The boxes are edited in place in the vector of `before`:
+// the changed subtree's range is replaced, the boxes after it shift by the difference in
+// count (their parent indices with them), and nothing else is copied. Coordinates are multiples of small powers of two (sizes
 // are whole, centres halve them), so a moved box is exactly the box a whole layout makes.
 
 #include "editor/diagram/layout_engine.h"
@@ -61,6 +63,8 @@ std::size_t subtreeEnd(const std::vector<NodeBox> &boxes, std::size_t first) {
 // for an ancestor, childSizes are its children's sizes after the edit, and old[i] the
 // range its child i (off the path) had in `before`, with the amount it moves.
 struct LayoutEngine::EditPath {
+    std::vector<std::size_t> ancestorBox; // each ancestor's box in `before`
+    std::size_t first = 0, end = 0;       // the changed subtree's boxes in `before`
     struct Kept {
         std::size_t first = 0, end = 0; // boxes in `before`
         std::size_t firstLink = 0, endLink = 0; // links in `before` of the pars among them
@@ -79,7 +83,8 @@ DiagramLayout LayoutEngine::relayout(DiagramLayout before,
                                      const lang::ClassDecl *owner,
                                      const std::string &changedId) {
     const std::optional<std::vector<std::size_t>> path = pathTo(root, changedId);
-    if (!path || before.boxes.empty() || before.boxes.front().id != root.id)
+    // An edit of the root is an edit of the whole term.
+    if (!path || path->empty() || before.boxes.empty() || before.boxes.front().id != root.id)
         return layoutTerm(root, program, owner);
 
     EditPath edit;
@@ -101,10 +106,17 @@ DiagramLayout LayoutEngine::relayout(DiagramLayout before,
     if (std::find(linkPar.begin(), linkPar.end(), kNone) != linkPar.end()
         || !std::is_sorted(linkPar.begin(), linkPar.end()))
         return layoutTerm(root, program, owner);
+    const int changed = before.find(changedId);
+    if (changed < 0)
+        return layoutTerm(root, program, owner);
+    edit.first = static_cast<std::size_t>(changed);
+    edit.end = subtreeEnd(before.boxes, edit.first);
     for (std::size_t k = 0; k < last; ++k) {
         const Node &node = *edit.nodes[k];
-        if (before.find(node.id) < 0)
+        const int box = before.find(node.id);
+        if (box < 0)
             return layoutTerm(root, program, owner);
+        edit.ancestorBox.push_back(static_cast<std::size_t>(box));
         for (std::size_t i = 0; i < node.children.size(); ++i) {
             EditPath::Kept kept;
             if (i != edit.path[k]) {
@@ -139,12 +151,12 @@ DiagramLayout LayoutEngine::relayout(DiagramLayout before,
         edit.sizes[k] = sizeOf(node, sizes);
     }
 
-    m_boxes.reserve(before.boxes.size() + m_measured.size());
-    placeAlong(edit, 0, QPointF(0, 0), kNone, before.boxes);
+    placeAlong(edit, before.boxes);
 
     DiagramLayout layout;
     layout.bounds = QRectF(QPointF(0, 0), edit.sizes.front());
-    layout.boxes = std::move(m_boxes);
+    layout.boxes = std::move(before.boxes);
+    m_drawn = last + m_measured.size();
     layout.index();
     linkAlong(edit, 0, before.syncs, layout);
     addLinkBounds(layout);
@@ -153,40 +165,71 @@ DiagramLayout LayoutEngine::relayout(DiagramLayout before,
     return layout;
 }
 
-// The ancestor at depth k: its own box drawn again at its new rect, then its children in
-// order, the one on the path recursively (the changed node laid out afresh), the others
-// moved out of `before`.
-void LayoutEngine::placeAlong(
-    EditPath &edit, std::size_t k, QPointF topLeft, int parent, std::vector<NodeBox> &before) {
-    const Node &node = *edit.nodes[k];
-    const int depth = static_cast<int>(k);
-    if (k + 1 == edit.nodes.size()) {
-        place(node, 0, topLeft, parent, depth);
-        return;
+// Top down: each ancestor's own box drawn again at its new rect (in place), which says
+// where its children go and so by how much each kept subtree moves; then the changed
+// subtree placed afresh and put in place of its old range, the boxes after it shifted.
+void LayoutEngine::placeAlong(EditPath &edit, std::vector<NodeBox> &boxes) {
+    const std::size_t last = edit.nodes.size() - 1;
+    QPointF topLeft(0, 0);
+    for (std::size_t k = 0; k < last; ++k) {
+        NodeBox &box = boxes[edit.ancestorBox[k]];
+        box.rect = QRectF(topLeft, edit.sizes[k]);
+        box.title.clear();
+        box.subtitle.clear();
+        box.icon.clear();
+        box.bars.clear();
+        box.markers.clear();
+        box.connectors.clear();
+        box.captions.clear();
+        const std::vector<QPointF> tops = placeParts(*edit.nodes[k], box, edit.childSizes[k]);
+        for (std::size_t i = 0; i < tops.size(); ++i)
+            if (i != edit.path[k])
+                edit.kept[k][i].by = tops[i] - boxes[edit.kept[k][i].first].rect.topLeft();
+        topLeft = tops[edit.path[k]];
     }
-    const int self = static_cast<int>(m_boxes.size());
-    m_boxes.emplace_back();
-    NodeBox &box = m_boxes.back();
-    box.id = node.id;
-    box.rect = QRectF(topLeft, edit.sizes[k]);
-    box.parent = parent;
-    box.depth = depth;
-    const std::vector<QPointF> tops = placeParts(node, box, edit.childSizes[k]);
-    for (std::size_t i = 0; i < node.children.size(); ++i) {
-        if (i == edit.path[k]) {
-            placeAlong(edit, k + 1, tops[i], self, before);
-            continue;
-        }
-        EditPath::Kept &kept = edit.kept[k][i];
-        kept.by = tops[i] - before[kept.first].rect.topLeft();
-        const int offset = static_cast<int>(m_boxes.size()) - static_cast<int>(kept.first);
-        for (std::size_t j = kept.first; j < kept.end; ++j) {
-            NodeBox &moved = m_boxes.emplace_back(std::move(before[j]));
-            moved.parent = j == kept.first ? self : moved.parent + offset;
-            if (!kept.by.isNull())
-                moved.translate(kept.by);
-        }
+
+    // The changed subtree, numbered from its old place.
+    m_boxes.clear();
+    m_boxes.reserve(m_measured.size());
+    m_base = static_cast<int>(edit.first);
+    place(*edit.nodes[last], 0, topLeft, static_cast<int>(edit.ancestorBox[last - 1]),
+          static_cast<int>(last));
+    m_base = 0;
+    const std::size_t oldCount = edit.end - edit.first, newCount = m_boxes.size();
+    const auto tail = static_cast<std::ptrdiff_t>(edit.end);
+    if (newCount > oldCount) {
+        const std::size_t grow = newCount - oldCount;
+        boxes.resize(boxes.size() + grow);
+        std::move_backward(boxes.begin() + tail,
+                           boxes.end() - static_cast<std::ptrdiff_t>(grow), boxes.end());
+    } else if (newCount < oldCount) {
+        const std::size_t shrink = oldCount - newCount;
+        std::move(boxes.begin() + tail, boxes.end(),
+                  boxes.begin() + tail - static_cast<std::ptrdiff_t>(shrink));
+        boxes.resize(boxes.size() - shrink);
     }
+    std::move(m_boxes.begin(), m_boxes.end(),
+              boxes.begin() + static_cast<std::ptrdiff_t>(edit.first));
+    m_boxes.clear();
+
+    // The kept subtrees: moved, and those after the changed one renumbered (a parent in
+    // the tail moved with it; an ancestor stands before the changed subtree).
+    const auto shift = static_cast<std::ptrdiff_t>(newCount) - static_cast<std::ptrdiff_t>(oldCount);
+    for (std::size_t k = 0; k < last; ++k)
+        for (std::size_t i = 0; i < edit.kept[k].size(); ++i) {
+            if (i == edit.path[k])
+                continue;
+            const EditPath::Kept &kept = edit.kept[k][i];
+            const bool after = kept.first >= edit.end;
+            const std::ptrdiff_t offset = after ? shift : 0;
+            for (std::size_t j = kept.first; j < kept.end; ++j) {
+                NodeBox &box = boxes[static_cast<std::size_t>(static_cast<std::ptrdiff_t>(j) + offset)];
+                if (after && box.parent >= static_cast<int>(edit.end))
+                    box.parent += static_cast<int>(shift);
+                if (!kept.by.isNull())
+                    box.translate(kept.by);
+            }
+        }
 }
 
 // The links in the order a whole layout makes them (par by par in preorder): an

@@ -1,12 +1,16 @@
 #include "editor/diagram/minimap_widget.h"
 
+#include "editor/diagram/diagram_scene.h"
 #include "editor/diagram/diagram_view.h"
+#include "editor/diagram/node_item.h"
 
 #include <QGraphicsScene>
 #include <QMouseEvent>
 #include <QPainter>
 #include <QScrollBar>
+#include <QStyleOptionGraphicsItem>
 #include <algorithm>
+#include <vector>
 
 namespace yalta::editor::diagram {
 
@@ -69,8 +73,42 @@ void MinimapWidget::render() {
     m_picture = QPixmap(size.toSize().expandedTo(QSize(1, 1)));
     m_picture.fill(Qt::white);
     QPainter painter(&m_picture);
-    scene->render(&painter, QRectF(QPointF(0, 0), size), all);
+    const QTransform toPicture = QTransform::fromTranslate(-all.left(), -all.top())
+                                 * QTransform::fromScale(size.width() / all.width(),
+                                                         size.height() / all.height());
+    auto *diagram = qobject_cast<DiagramScene *>(scene);
+    if (diagram && NodeItem::isFar(QStyleOptionGraphicsItem::levelOfDetailFromTransform(toPicture)))
+        drawFar(*diagram, painter, toPicture);
+    else
+        scene->render(&painter, QRectF(QPointF(0, 0), size), all);
     update();
+}
+
+// What QGraphicsScene::render draws that far out, drawn straight: the background, each
+// node's blocks (NodeItem::paintFar) in the items' order (parents first), then the few
+// other items (links, badges) on top. The scene's own render sets up a style option and
+// the painter's state for each of the 50,000 items of a large plan: some 100 ms a render.
+void MinimapWidget::drawFar(DiagramScene &scene, QPainter &painter, const QTransform &toPicture) {
+    painter.fillRect(QRectF(QPointF(0, 0), m_picture.size()), scene.backgroundBrush());
+    painter.setTransform(toPicture);
+    for (const NodeItem *item : scene.nodeItems())
+        if (item->isVisible())
+            item->paintFar(&painter, item->isSelected());
+    // Unsorted (Qt's "no order"): sorting the 50,000 would cost more than drawing them.
+    std::vector<QGraphicsItem *> others;
+    for (QGraphicsItem *item : scene.items(Qt::SortOrder(-1)))
+        if (item->type() != NodeItem::Type && item->isVisible())
+            others.push_back(item);
+    std::stable_sort(others.begin(), others.end(), [](QGraphicsItem *a, QGraphicsItem *b) {
+        return a->zValue() < b->zValue();
+    });
+    QStyleOptionGraphicsItem option;
+    for (QGraphicsItem *item : others) {
+        painter.setTransform(item->sceneTransform() * toPicture);
+        option.exposedRect = item->boundingRect();
+        option.state = item->isSelected() ? QStyle::State_Selected : QStyle::State_None;
+        item->paint(&painter, &option, nullptr);
+    }
 }
 
 void MinimapWidget::paintEvent(QPaintEvent *) {

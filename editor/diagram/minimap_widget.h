@@ -7,6 +7,7 @@
 
 namespace yalta::editor::diagram {
 
+class DiagramScene;
 class DiagramView;
 
 // The minimap of a large plan (gui.md §1): the whole scene in small, with the part the
@@ -34,6 +35,7 @@ protected:
 private:
     bool placeScene();
     void render();
+    void drawFar(DiagramScene &scene, QPainter &painter, const QTransform &toPicture);
     void centreViewAt(QPointF mapPoint);
 
     DiagramView *m_view;

@@ -86,23 +86,30 @@ QRectF NodeItem::boundingRect() const {
     return m_box.rect.adjusted(-3, -3, 3, 3);
 }
 
+bool NodeItem::isFar(double levelOfDetail) {
+    return levelOfDetail < kShapeDetail;
+}
+
+// Far out: one block per leaf and per bar, no pens, no text.
+void NodeItem::paintFar(QPainter *painter, bool selected) const {
+    if (isAction(m_box.shape) || m_box.shape == BoxShape::React)
+        painter->fillRect(m_box.rect, m_status ? m_style.border(m_status) : m_style.connector());
+    for (const QRectF &bar : m_box.bars)
+        painter->fillRect(bar, m_style.ink());
+    if (selected) {
+        // An outline a pixel wide whatever the zoom: a selected construct must not hide
+        // what it holds.
+        painter->setPen(QPen(m_style.selection(), 0));
+        painter->setBrush(Qt::NoBrush);
+        painter->drawRect(m_box.rect);
+    }
+}
+
 void NodeItem::paint(QPainter *painter, const QStyleOptionGraphicsItem *option, QWidget *) {
     const double lod =
         QStyleOptionGraphicsItem::levelOfDetailFromTransform(painter->worldTransform());
     if (lod < kShapeDetail) {
-        // Far out: one block per leaf and per bar, no pens, no text.
-        if (isAction(m_box.shape) || m_box.shape == BoxShape::React)
-            painter->fillRect(m_box.rect,
-                              m_status ? m_style.border(m_status) : m_style.connector());
-        for (const QRectF &bar : m_box.bars)
-            painter->fillRect(bar, m_style.ink());
-        if (option->state & QStyle::State_Selected) {
-            // An outline a pixel wide whatever the zoom: a selected construct must not
-            // hide what it holds.
-            painter->setPen(QPen(m_style.selection(), 0));
-            painter->setBrush(Qt::NoBrush);
-            painter->drawRect(m_box.rect);
-        }
+        paintFar(painter, option->state & QStyle::State_Selected);
         return;
     }
     const bool detailed = lod >= kTextDetail;

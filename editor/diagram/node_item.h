@@ -41,6 +41,11 @@ public:
     // every item would cost thousands of strings per layout).
     QString toolTipText() const;
 
+    // What the item paints far out (level of detail below isFar): blocks, no text. The
+    // minimap draws the items so, without the scene's per-item set-up.
+    static bool isFar(double levelOfDetail);
+    void paintFar(QPainter *painter, bool selected) const;
+
     int type() const override { return Type; }
     QRectF boundingRect() const override;
     void paint(QPainter *painter, const QStyleOptionGraphicsItem *option, QWidget *widget) override;

@@ -77,6 +77,10 @@ protected:
 TEST_F(DiagramEditItemsTest, anInsertLeavesTheEarlierSubtreesAloneAndMovesTheLaterOnesAsOne) {
     insertInto("0.2.0", 1);
     expectTheWholeLayout();
+    // Drawn anew: the changed branch (its 12 boxes and the one inserted) and its two
+    // ancestors; the other 353 boxes were moved or kept.
+    EXPECT_EQ(m_pane.scene()->boxesDrawn(), 15u);
+    EXPECT_EQ(m_pane.scene()->diagramLayout().boxes.size(), 368u);
     const std::map<std::string, Shown> after = shown();
 
     int untouched = 0, moved = 0;
@@ -141,6 +145,7 @@ TEST_F(DiagramEditItemsTest, aDeleteInTheLastParLeavesEveryOtherParAlone) {
 TEST_F(DiagramEditItemsTest, anInsertAtTheRootLaysTheWholeTermOutAgain) {
     insertInto("0", 0); // at the root: the whole term is the changed subtree
     expectTheWholeLayout();
+    EXPECT_EQ(m_pane.scene()->boxesDrawn(), m_pane.scene()->diagramLayout().boxes.size());
     m_document.undoStack()->undo();
     expectTheWholeLayout();
 }
