@@ -20,6 +20,11 @@ constexpr double kMargin = 24;
 
 DiagramScene::DiagramScene(QObject *parent)
     : PaperScene(parent) {
+    // No BSP tree: an edit early in a large plan moves every box after it, and the tree
+    // had to be built again each time (some 40 ms at 50,000 boxes, more than the
+    // layout); without it a paint or a click looks through the items in a line, a few
+    // milliseconds at 50,000 (issue 15, item 4).
+    setItemIndexMethod(NoIndex);
     applyColours();
 }
 
@@ -68,7 +73,8 @@ void DiagramScene::showTerm(const lang::Node &root,
 // keeps its item as it was (no geometry change, no repaint); a node that moved or changed
 // gets its box on the item that showed its id; new nodes take the items of the ids that
 // are gone, and only then are items made or deleted (deleting thousands one by one is
-// quadratic in QGraphicsScene). Statuses and the selection stay with the node ids.
+// quadratic in QGraphicsScene). The scene keeps no index to update (see the
+// constructor). Statuses and the selection stay with the node ids.
 void DiagramScene::showLayout(DiagramLayout layout) {
     const std::vector<std::string> selected = selectedIds();
     std::unordered_map<std::string, std::pair<std::optional<exec::NodeStatus>, int>> statuses;
@@ -92,14 +98,6 @@ void DiagramScene::showLayout(DiagramLayout layout) {
     for (NodeItem *item : m_nodeItems)
         if (const auto it = previous.find(item->nodeId()); it != previous.end() && it->second)
             spare.push_back(item);
-    std::size_t changed = 0;
-    for (std::size_t i = 0; i < boxes; ++i)
-        if (!items[i] || !items[i]->box().drawsAs(m_layout.boxes[i]))
-            ++changed;
-    // Many moved boxes: the BSP tree is built once at the end rather than item by item.
-    const bool rebuildIndex = changed > boxes / 8 + 16;
-    if (rebuildIndex)
-        setItemIndexMethod(NoIndex);
     std::size_t nextSpare = 0;
     for (std::size_t i = 0; i < boxes; ++i) {
         const NodeBox &box = m_layout.boxes[i];
@@ -136,8 +134,6 @@ void DiagramScene::showLayout(DiagramLayout layout) {
             addItem(m_syncItems.back());
         }
     }
-    if (rebuildIndex)
-        setItemIndexMethod(BspTreeIndex);
     setSceneRect(m_layout.bounds.adjusted(-kMargin, -kMargin, kMargin, kMargin));
     selectIds(selected);
 }
