@@ -60,8 +60,9 @@ std::size_t subtreeEnd(const std::vector<NodeBox> &boxes, std::size_t first) {
 } // namespace
 
 // nodes[k] is the changed node's ancestor at depth k, the last one the changed node;
-// for an ancestor, childSizes are its children's sizes after the edit, and old[i] the
-// range its child i (off the path) had in `before`, with the amount it moves.
+// for an ancestor, childSizes are its children's sizes after the edit, and kept[k][i]
+// the boxes and links its child i (off the path) has in `before`, with the amount they
+// move.
 struct LayoutEngine::EditPath {
     std::vector<std::size_t> ancestorBox; // each ancestor's box in `before`
     std::size_t first = 0, end = 0;       // the changed subtree's boxes in `before`
@@ -98,8 +99,8 @@ DiagramLayout LayoutEngine::relayout(DiagramLayout before,
     edit.kept.resize(last);
 
     // Where each old par's links are, by the par's place in `before` (links come par by
-    // par in preorder, so those of a subtree's pars are one run): looked up before any
-    // box is moved out of `before`, whose index views the boxes' ids.
+    // par in preorder, so those of a subtree's pars are one run). Every look-up in
+    // `before` is done here, before its boxes move: its index views their ids.
     std::vector<int> linkPar(before.syncs.size());
     for (std::size_t i = 0; i < before.syncs.size(); ++i)
         linkPar[i] = before.find(before.syncs[i].parId);
