@@ -84,10 +84,28 @@ void DiagramScene::showLayout(DiagramLayout layout) {
 
     m_layout = std::move(layout);
     const std::size_t boxes = m_layout.boxes.size(), links = m_layout.syncs.size();
-    std::unordered_map<std::string_view, NodeItem *> previous = std::move(m_byId);
-    m_byId.clear();
+    m_byId.clear(); // it views the items' ids, which setBox() may change
     std::vector<NodeItem *> items(boxes, nullptr);
-    for (std::size_t i = 0; i < boxes; ++i) {
+    // The items whose node stands at the same place counted from the start or from the
+    // end are taken without a look-up: after an edit, all but the changed subtree's
+    // (ids are paths, and the nodes before and after it keep theirs, in preorder).
+    const std::size_t shown = m_nodeItems.size();
+    std::size_t head = 0, tail = 0;
+    while (head < boxes && head < shown && m_nodeItems[head]->nodeId() == m_layout.boxes[head].id)
+        ++head;
+    while (tail < boxes - head && tail < shown - head
+           && m_nodeItems[shown - 1 - tail]->nodeId() == m_layout.boxes[boxes - 1 - tail].id)
+        ++tail;
+    for (std::size_t i = 0; i < head; ++i)
+        items[i] = m_nodeItems[i];
+    for (std::size_t j = 0; j < tail; ++j)
+        items[boxes - 1 - j] = m_nodeItems[shown - 1 - j];
+    // The others by id.
+    std::unordered_map<std::string_view, NodeItem *> previous;
+    previous.reserve(shown - head - tail);
+    for (std::size_t i = head; i < shown - tail; ++i)
+        previous.emplace(m_nodeItems[i]->nodeId(), m_nodeItems[i]);
+    for (std::size_t i = head; i < boxes - tail; ++i) {
         const auto it = previous.find(m_layout.boxes[i].id);
         if (it != previous.end() && it->second) {
             items[i] = it->second;
@@ -95,9 +113,9 @@ void DiagramScene::showLayout(DiagramLayout layout) {
         }
     }
     std::vector<NodeItem *> spare; // the items of ids that are gone, in their old order
-    for (NodeItem *item : m_nodeItems)
-        if (const auto it = previous.find(item->nodeId()); it != previous.end() && it->second)
-            spare.push_back(item);
+    for (std::size_t i = head; i < shown - tail; ++i)
+        if (const auto it = previous.find(m_nodeItems[i]->nodeId()); it->second)
+            spare.push_back(m_nodeItems[i]);
     std::size_t nextSpare = 0;
     for (std::size_t i = 0; i < boxes; ++i) {
         const NodeBox &box = m_layout.boxes[i];
