@@ -101,10 +101,12 @@ void timeEdit(benchmark::State &state, MakeCommand makeCommand) {
     editor::PlanDocument *document = documentFor(state);
     if (!document)
         return;
+    int reread = 0;
     for (auto _ : state) {
         document->undoStack()->push(makeCommand(document));
         untilIdle();
         state.PauseTiming();
+        reread += document->lastEditReread() ? 1 : 0;
         if (document->undoStack()->index() != 1)
             state.SkipWithError("the edit was refused");
         document->undoStack()->undo();
@@ -112,6 +114,9 @@ void timeEdit(benchmark::State &state, MakeCommand makeCommand) {
         document->undoStack()->clear();
         state.ResumeTiming();
     }
+    // The timed edits whose text the document read again (0: each was placed by the
+    // printer, PlanDocument::placeTermEdit).
+    state.counters["reread"] = reread;
 }
 
 void BM_StudioInsertOneAction(benchmark::State &state) {
@@ -142,6 +147,7 @@ void BM_StudioUndoInsert(benchmark::State &state) {
     editor::PlanDocument *document = documentFor(state);
     if (!document)
         return;
+    int reread = 0;
     for (auto _ : state) {
         state.PauseTiming();
         document->undoStack()->push(
@@ -151,9 +157,11 @@ void BM_StudioUndoInsert(benchmark::State &state) {
         document->undoStack()->undo();
         untilIdle();
         state.PauseTiming();
+        reread += document->lastEditReread() ? 1 : 0;
         document->undoStack()->clear();
         state.ResumeTiming();
     }
+    state.counters["reread"] = reread;
 }
 BENCHMARK(BM_StudioUndoInsert)->Arg(5000)->Arg(50000)->Unit(benchmark::kMillisecond);
 
