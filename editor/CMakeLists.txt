@@ -6,6 +6,8 @@
 add_library(yalta_editor STATIC
     plan_document.cpp
     plan_document.h
+    term_read_back.cpp
+    term_read_back.h
     autosave.cpp
     autosave.h
     diagnostic_badge_item.cpp
@@ -147,6 +149,7 @@ add_library(yalta_editor STATIC
     diagram/insertion_points.h
     diagram/layout_engine.cpp
     diagram/layout_engine.h
+    diagram/layout_relayout.cpp
     diagram/minimap_widget.cpp
     diagram/minimap_widget.h
     diagram/node_item.cpp

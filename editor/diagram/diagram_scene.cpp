@@ -20,6 +20,11 @@ constexpr double kMargin = 24;
 
 DiagramScene::DiagramScene(QObject *parent)
     : PaperScene(parent) {
+    // No BSP tree: an edit early in a large plan moves every box after it, and the tree
+    // had to be built again each time (some 40 ms at 50,000 boxes, more than the
+    // layout); without it a paint or a click looks through the items in a line, a few
+    // milliseconds at 50,000 (issue 15, item 4).
+    setItemIndexMethod(NoIndex);
     applyColours();
 }
 
@@ -35,6 +40,21 @@ void DiagramScene::applyColours() {
 void DiagramScene::showPlan(const lang::Program &program) {
     LayoutEngine engine(m_style);
     showLayout(onLargeStack([&] { return engine.layoutPlan(program); }));
+    m_boxesDrawn = engine.boxesDrawn();
+}
+
+void DiagramScene::showEditedPlan(const lang::Program &program, const std::string &changedId) {
+    if (!program.plan) {
+        showPlan(program);
+        return;
+    }
+    LayoutEngine engine(m_style);
+    DiagramLayout before = std::move(m_layout);
+    m_layout = DiagramLayout();
+    showLayout(onLargeStack([&] {
+        return engine.relayout(std::move(before), program.plan->body, program, nullptr, changedId);
+    }));
+    m_boxesDrawn = engine.boxesDrawn();
 }
 
 std::string DiagramScene::rootId() const {
@@ -46,13 +66,15 @@ void DiagramScene::showTerm(const lang::Node &root,
                             const lang::ClassDecl *owner) {
     LayoutEngine engine(m_style);
     showLayout(onLargeStack([&] { return engine.layoutTerm(root, program, owner); }));
+    m_boxesDrawn = engine.boxesDrawn();
 }
 
 // Only what changed is touched (issue 15, item 4): a node whose box is the same as before
 // keeps its item as it was (no geometry change, no repaint); a node that moved or changed
 // gets its box on the item that showed its id; new nodes take the items of the ids that
 // are gone, and only then are items made or deleted (deleting thousands one by one is
-// quadratic in QGraphicsScene). Statuses and the selection stay with the node ids.
+// quadratic in QGraphicsScene). The scene keeps no index to update (see the
+// constructor). Statuses and the selection stay with the node ids.
 void DiagramScene::showLayout(DiagramLayout layout) {
     const std::vector<std::string> selected = selectedIds();
     std::unordered_map<std::string, std::pair<std::optional<exec::NodeStatus>, int>> statuses;
@@ -62,10 +84,28 @@ void DiagramScene::showLayout(DiagramLayout layout) {
 
     m_layout = std::move(layout);
     const std::size_t boxes = m_layout.boxes.size(), links = m_layout.syncs.size();
-    std::unordered_map<std::string_view, NodeItem *> previous = std::move(m_byId);
-    m_byId.clear();
+    m_byId.clear(); // it views the items' ids, which setBox() may change
     std::vector<NodeItem *> items(boxes, nullptr);
-    for (std::size_t i = 0; i < boxes; ++i) {
+    // The items whose node stands at the same place counted from the start or from the
+    // end are taken without a look-up: after an edit, all but the changed subtree's
+    // (ids are paths, and the nodes before and after it keep theirs, in preorder).
+    const std::size_t shown = m_nodeItems.size();
+    std::size_t head = 0, tail = 0;
+    while (head < boxes && head < shown && m_nodeItems[head]->nodeId() == m_layout.boxes[head].id)
+        ++head;
+    while (tail < boxes - head && tail < shown - head
+           && m_nodeItems[shown - 1 - tail]->nodeId() == m_layout.boxes[boxes - 1 - tail].id)
+        ++tail;
+    for (std::size_t i = 0; i < head; ++i)
+        items[i] = m_nodeItems[i];
+    for (std::size_t j = 0; j < tail; ++j)
+        items[boxes - 1 - j] = m_nodeItems[shown - 1 - j];
+    // The others by id.
+    std::unordered_map<std::string_view, NodeItem *> previous;
+    previous.reserve(shown - head - tail);
+    for (std::size_t i = head; i < shown - tail; ++i)
+        previous.emplace(m_nodeItems[i]->nodeId(), m_nodeItems[i]);
+    for (std::size_t i = head; i < boxes - tail; ++i) {
         const auto it = previous.find(m_layout.boxes[i].id);
         if (it != previous.end() && it->second) {
             items[i] = it->second;
@@ -73,17 +113,9 @@ void DiagramScene::showLayout(DiagramLayout layout) {
         }
     }
     std::vector<NodeItem *> spare; // the items of ids that are gone, in their old order
-    for (NodeItem *item : m_nodeItems)
-        if (const auto it = previous.find(item->nodeId()); it != previous.end() && it->second)
-            spare.push_back(item);
-    std::size_t changed = 0;
-    for (std::size_t i = 0; i < boxes; ++i)
-        if (!items[i] || !items[i]->box().drawsAs(m_layout.boxes[i]))
-            ++changed;
-    // Many moved boxes: the BSP tree is built once at the end rather than item by item.
-    const bool rebuildIndex = changed > boxes / 8 + 16;
-    if (rebuildIndex)
-        setItemIndexMethod(NoIndex);
+    for (std::size_t i = head; i < shown - tail; ++i)
+        if (const auto it = previous.find(m_nodeItems[i]->nodeId()); it->second)
+            spare.push_back(m_nodeItems[i]);
     std::size_t nextSpare = 0;
     for (std::size_t i = 0; i < boxes; ++i) {
         const NodeBox &box = m_layout.boxes[i];
@@ -120,8 +152,6 @@ void DiagramScene::showLayout(DiagramLayout layout) {
             addItem(m_syncItems.back());
         }
     }
-    if (rebuildIndex)
-        setItemIndexMethod(BspTreeIndex);
     setSceneRect(m_layout.bounds.adjusted(-kMargin, -kMargin, kMargin, kMargin));
     selectIds(selected);
 }

@@ -30,11 +30,18 @@ public:
 
     // The program's main plan (none: an empty scene).
     void showPlan(const lang::Program &program);
+    // The main plan again after an edit that changed only the subtree at changedId
+    // (DocumentChange::nodeId), the scene showing the plan before it: only that subtree
+    // is laid out again, the rest moved (LayoutEngine::relayout); the same scene as
+    // showPlan() would make.
+    void showEditedPlan(const lang::Program &program, const std::string &changedId);
     // A composite class's body, named after the class's local instances and syncs.
     void
     showTerm(const lang::Node &root, const lang::Program &program, const lang::ClassDecl *owner);
 
     const DiagramLayout &diagramLayout() const { return m_layout; }
+    // How many boxes the last layout drew anew; the others it moved (showEditedPlan).
+    std::size_t boxesDrawn() const { return m_boxesDrawn; }
     // The id of the term's root seq ("0", or "CLASS:0" for a class body); empty when the
     // scene shows no term.
     std::string rootId() const;
@@ -63,6 +70,7 @@ private:
 
     DiagramStyle m_style;
     DiagramLayout m_layout;
+    std::size_t m_boxesDrawn = 0;
     std::vector<NodeItem *> m_nodeItems; // in the layout's preorder
     std::vector<SyncItem *> m_syncItems;
     // Keys view the ids held by the items' boxes; rebuilt whenever those change.
