@@ -4,7 +4,7 @@
 find_package(Threads REQUIRED)
 
 yalta_core_part(util
-    SOURCES util/files.cpp util/large_stack.cpp util/located_error.cpp
+    SOURCES util/allocator_policy.cpp util/files.cpp util/large_stack.cpp util/located_error.cpp
     PRIVATE Threads::Threads)
 
 yalta_core_part(lang

@@ -9,6 +9,7 @@
 #include "monitor/replay_session.h"
 #include "monitor/run_mode.h"
 #include "monitor/run_session.h"
+#include "util/allocator_policy.h"
 
 #include <QApplication>
 #include <QFile>
@@ -36,6 +37,7 @@ bool hasDisplay() {
 
 int main(int argc, char **argv) {
     using namespace yalta::studio;
+    yalta::keepFreedMemoryForReuse();
 
     // Everything that can be answered without a window is answered before QApplication
     // exists: it aborts when there is no display (DESIGN.md §4).

@@ -19,6 +19,21 @@ void appendAll(std::vector<int> &to, const std::vector<int> &from) {
     to.insert(to.end(), from.begin(), from.end());
 }
 
+// The act nodes below a par: its graph's vertices, counted first so that their lists are
+// sized once (a par of 10,000 branches would otherwise hold a third more than it needs).
+std::size_t actsBelow(const Node &par) {
+    std::size_t acts = 0;
+    std::vector<const Node *> todo{&par};
+    while (!todo.empty()) {
+        const Node *node = todo.back();
+        todo.pop_back();
+        acts += node->kind == NodeKind::Act ? 1 : 0;
+        for (const Node &child : node->children)
+            todo.push_back(&child);
+    }
+    return acts;
+}
+
 } // namespace
 
 void SyncGraph::connect(const std::vector<int> &from, const std::vector<int> &to) {
@@ -91,6 +106,9 @@ SyncGraph::Flow SyncGraph::flowOf(const Node &node, bool conditional, std::strin
 
 SyncGraph SyncGraph::build(const Node &par, const SyncDecl *rules, std::string_view namePrefix) {
     SyncGraph graph;
+    const std::size_t acts = actsBelow(par);
+    graph.m_vertices.reserve(acts);
+    graph.m_index.reserve(acts);
     for (const Node &branch : par.children)
         graph.flowOf(branch, false, namePrefix);
     graph.m_sequenceEdges = graph.m_edges.size();

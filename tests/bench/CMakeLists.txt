@@ -1,16 +1,16 @@
 # Benchmarks (Google Benchmark), run by hand; figures go into the issue notes:
 #   build/tests/bench/yalta_bench_language
-add_executable(yalta_bench_language bench_language.cpp plan_generator.cpp)
+add_executable(yalta_bench_language bench_language.cpp bench_main.cpp plan_generator.cpp)
 target_link_libraries(yalta_bench_language PRIVATE yalta::core yalta::warnings
-                      benchmark::benchmark benchmark::benchmark_main)
+                      benchmark::benchmark)
 
-add_executable(yalta_bench_interpreter bench_interpreter.cpp counting_allocator.cpp)
+add_executable(yalta_bench_interpreter bench_interpreter.cpp bench_main.cpp counting_allocator.cpp)
 target_link_libraries(yalta_bench_interpreter PRIVATE yalta::core yalta::warnings
-                      benchmark::benchmark benchmark::benchmark_main)
+                      benchmark::benchmark)
 
-add_executable(yalta_bench_control bench_control.cpp)
+add_executable(yalta_bench_control bench_control.cpp bench_main.cpp)
 target_link_libraries(yalta_bench_control PRIVATE yalta::core yalta::warnings
-                      benchmark::benchmark benchmark::benchmark_main)
+                      benchmark::benchmark)
 target_compile_definitions(yalta_bench_control PRIVATE YALTA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 if(NOT YALTA_CORE_ONLY)
@@ -34,9 +34,9 @@ if(NOT YALTA_CORE_ONLY)
                           benchmark::benchmark)
 endif()
 
-add_executable(yalta_bench_simulate bench_simulate.cpp)
+add_executable(yalta_bench_simulate bench_simulate.cpp bench_main.cpp)
 target_link_libraries(yalta_bench_simulate PRIVATE yalta::core yalta::warnings
-                      benchmark::benchmark benchmark::benchmark_main)
+                      benchmark::benchmark)
 
 if(NOT YALTA_CORE_ONLY)
     # The robot link's round trips on loopback (issue 16): its own main (a QCoreApplication).

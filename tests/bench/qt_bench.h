@@ -4,6 +4,8 @@
 // and a main() that makes the QApplication (offscreen unless told otherwise) around the
 // benchmarks.
 
+#include "util/allocator_policy.h"
+
 #include <QApplication>
 #include <QFile>
 #include <QString>
@@ -27,6 +29,7 @@ writePlanFile(const QTemporaryDir &dir, const QString &name, const std::string &
 
 // Runs the benchmarks; beforeQuit frees what must go before the QApplication (windows).
 inline int runQtBenchmarks(int argc, char **argv, const std::function<void()> &beforeQuit = {}) {
+    yalta::keepFreedMemoryForReuse(); // as the studio does
     if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM"))
         qputenv("QT_QPA_PLATFORM", "offscreen");
     QApplication app(argc, argv);
