@@ -157,19 +157,38 @@ void Machine::deferReduction(Runner *runner) {
         runner->onAgenda() = true;
 }
 
+namespace {
+
+// Which of a registration's lists (Registration::awaiting or ::inWaitingList).
+using ListLinks = Runner::Registration::Links Runner::Registration::*;
+
+void pushFront(Runner *&head, Runner *runner, ListLinks links) {
+    (runner->registration().*links).next = head;
+    if (head)
+        (head->registration().*links).previous = runner;
+    head = runner;
+}
+
+void unlink(Runner *&head, Runner *runner, ListLinks links) {
+    const Runner::Registration::Links &own = runner->registration().*links;
+    if (own.previous)
+        (own.previous->registration().*links).next = own.next;
+    else
+        head = own.next;
+    if (own.next)
+        (own.next->registration().*links).previous = own.previous;
+}
+
+} // namespace
+
 void Machine::unregisterWaiting(Runner *runner) {
     Runner::Registration &was = runner->registration();
     auto unlist = [runner](RunnerList &list) {
         list.erase(std::remove(list.begin(), list.end(), runner), list.end());
     };
     if (was.planAction >= 0) {
-        Runner *&head = m_awaitingPlanAction[static_cast<std::size_t>(was.planAction)];
-        if (was.previous)
-            was.previous->registration().next = was.next;
-        else
-            head = was.next;
-        if (was.next)
-            was.next->registration().previous = was.previous;
+        unlink(m_awaitingPlanAction[static_cast<std::size_t>(was.planAction)], runner,
+               &Runner::Registration::awaiting);
     } else if (was.kind != WaitKind::None && was.kind != WaitKind::Values) {
         auto &table = m_byName[static_cast<int>(was.kind)];
         auto it = table.find(was.name);
@@ -194,14 +213,8 @@ void Machine::unregisterWaiting(Runner *runner) {
                 m_byPath.erase(it);
         }
     }
-    if (was.listed) {
-        if (was.previousListed)
-            was.previousListed->registration().nextListed = was.nextListed;
-        else
-            m_firstListed = was.nextListed;
-        if (was.nextListed)
-            was.nextListed->registration().previousListed = was.previousListed;
-    }
+    if (was.listed)
+        unlink(m_firstListed, runner, &Runner::Registration::inWaitingList);
     was = {};
 }
 
@@ -225,18 +238,11 @@ void Machine::updateWaiting(Runner *runner) {
     if (named)
         now.name = runner->waitName();
     now.paths = std::move(paths);
-    if (now.listed) {
-        now.nextListed = m_firstListed;
-        if (m_firstListed)
-            m_firstListed->registration().previousListed = runner;
-        m_firstListed = runner;
-    }
+    if (now.listed)
+        pushFront(m_firstListed, runner, &Runner::Registration::inWaitingList);
     if (now.kind == WaitKind::Action && (now.planAction = planActionIndex(*runner)) >= 0) {
-        Runner *&head = m_awaitingPlanAction[static_cast<std::size_t>(now.planAction)];
-        now.next = head;
-        if (head)
-            head->registration().previous = runner;
-        head = runner;
+        pushFront(m_awaitingPlanAction[static_cast<std::size_t>(now.planAction)], runner,
+                  &Runner::Registration::awaiting);
     } else if (now.kind != WaitKind::None && now.kind != WaitKind::Values) {
         m_byName[static_cast<int>(now.kind)][now.name].push_back(runner);
     }
@@ -279,7 +285,7 @@ Runner *Machine::firstAwaiting(const std::string &action) const {
     Runner *best = nullptr;
     if (const ResolvedAction *planAction = m_planActions.find(action)) {
         for (Runner *r = m_awaitingPlanAction[m_planActions.indexOf(planAction)]; r;
-             r = r->registration().next)
+             r = r->registration().awaiting.next)
             best = earlier(best, r);
         if (best)
             return best;
@@ -672,7 +678,7 @@ std::vector<Waiting> Machine::waiting() const {
     if (m_completed)
         return out;
     std::vector<Runner *> listed;
-    for (Runner *r = m_firstListed; r; r = r->registration().nextListed)
+    for (Runner *r = m_firstListed; r; r = r->registration().inWaitingList.next)
         listed.push_back(r);
     std::sort(listed.begin(), listed.end(),
               [](const Runner *a, const Runner *b) { return a->key() < b->key(); });

@@ -153,16 +153,19 @@ public:
         WaitKind kind = WaitKind::None;
         std::string_view name; // views the runner's own name, stable while it lives
         std::vector<std::string> paths;
+        // The links of a list through the runners' registrations.
+        struct Links {
+            Runner *previous = nullptr;
+            Runner *next = nullptr;
+        };
         // An answer awaited by an action of the main plan: the runners awaiting one for
-        // that action are a list through their registrations, its head by the action's
-        // index in the plan's table (no name hashed to join or leave it).
+        // that action are a list, its head by the action's index in the plan's table (no
+        // name hashed to join or leave it).
         int planAction = -1;
-        Runner *previous = nullptr;
-        Runner *next = nullptr;
+        Links awaiting;
         // The runners listed as waiting (waiting()) are a list too, in no order: the
         // query sorts them, joining and leaving it costs nothing.
-        Runner *previousListed = nullptr;
-        Runner *nextListed = nullptr;
+        Links inWaitingList;
     };
     Registration &registration() { return m_registration; }
     // The block it lives in (makeRunnerOf): its pool and size.
@@ -381,7 +384,7 @@ private:
     };
     std::unordered_map<const lang::Node *, RunningPar> m_runningPars;
 
-    Runner *m_firstListed = nullptr; // through Registration::nextListed
+    Runner *m_firstListed = nullptr; // through Registration::inWaitingList
     using ByName = std::pmr::unordered_map<std::string_view, RunnerList>;
     std::array<ByName, kWaitKinds> m_byName{ByName(&m_pool), ByName(&m_pool), ByName(&m_pool),
                                             ByName(&m_pool), ByName(&m_pool), ByName(&m_pool)};
