@@ -274,9 +274,13 @@ int Machine::planActionIndex(const Runner &runner) const {
 
 namespace {
 
+bool inTermOrder(const Runner *a, const Runner *b) {
+    return a->key() < b->key();
+}
+
 // The one of best and candidate that comes first in term order (best may be null).
 Runner *earlier(Runner *best, Runner *candidate) {
-    return !best || candidate->key() < best->key() ? candidate : best;
+    return !best || inTermOrder(candidate, best) ? candidate : best;
 }
 
 } // namespace
@@ -640,8 +644,7 @@ void Machine::react(const std::vector<Signal> &inputs, Reaction &reaction) {
         route(inputs);
         std::vector<Runner *> receivers = std::move(m_receivers);
         m_receivers.clear();
-        std::sort(receivers.begin(), receivers.end(),
-                  [](Runner *a, Runner *b) { return a->key() < b->key(); });
+        std::sort(receivers.begin(), receivers.end(), inTermOrder);
         m_delivering = true;
         for (Runner *r : receivers)
             for (const Signal *s : m_routed[static_cast<std::size_t>(r->routedSlot())])
@@ -680,8 +683,7 @@ std::vector<Waiting> Machine::waiting() const {
     std::vector<Runner *> listed;
     for (Runner *r = m_firstListed; r; r = r->registration().inWaitingList.next)
         listed.push_back(r);
-    std::sort(listed.begin(), listed.end(),
-              [](const Runner *a, const Runner *b) { return a->key() < b->key(); });
+    std::sort(listed.begin(), listed.end(), inTermOrder);
     for (const Runner *runner : listed)
         out.push_back(runner->describeWait());
     return out;
